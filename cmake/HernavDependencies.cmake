@@ -1,0 +1,61 @@
+# Finds every dependency and says which Debian package to install when one is missing.
+# `scripts/install-deps.sh` installs them all.
+include(FindPackageHandleStandardArgs)
+find_package(PkgConfig QUIET)
+
+function(hernav_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "hernav needs ${what}: install the Debian package '${package}' "
+                        "(or run scripts/install-deps.sh)")
+  endif()
+endfunction()
+
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+hernav_require(Eigen3_FOUND "Eigen 3.4" libeigen3-dev)
+
+find_package(yaml-cpp QUIET)
+hernav_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
+
+find_package(CLI11 QUIET CONFIG)
+hernav_require(CLI11_FOUND "CLI11" libcli11-dev)
+
+find_package(assimp QUIET)
+hernav_require(assimp_FOUND "assimp" libassimp-dev)
+
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+hernav_require(OpenCV_FOUND "OpenCV (core, imgproc, imgcodecs)" libopencv-dev)
+
+find_package(ZLIB QUIET)
+hernav_require(ZLIB_FOUND "zlib" zlib1g-dev)
+
+find_package(OpenMP QUIET COMPONENTS CXX)
+hernav_require(OpenMP_CXX_FOUND "OpenMP (comes with g++; libgomp)" libgomp1)
+
+if(NOT PkgConfig_FOUND)
+  message(FATAL_ERROR "hernav needs pkg-config to find Bullet: install the Debian package 'pkg-config'")
+endif()
+pkg_check_modules(BULLET QUIET IMPORTED_TARGET bullet)
+hernav_require(BULLET_FOUND "Bullet" libbullet-dev)
+
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
+hernav_require(OpenGL_EGL_FOUND "EGL (glvnd)" libegl-dev)
+hernav_require(OpenGL_OpenGL_FOUND "OpenGL (glvnd)" libopengl-dev)
+
+set(HERNAV_HAVE_MPI OFF)
+if(HERNAV_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  hernav_require(MPI_CXX_FOUND "Open MPI (-DHERNAV_MPI=ON)" "libopenmpi-dev openmpi-bin")
+  set(HERNAV_HAVE_MPI ON)
+endif()
+
+add_library(hernav_deps INTERFACE)
+add_library(hernav::deps ALIAS hernav_deps)
+target_link_libraries(hernav_deps INTERFACE
+  Eigen3::Eigen yaml-cpp CLI11::CLI11 assimp::assimp ${OpenCV_LIBS} ZLIB::ZLIB OpenMP::OpenMP_CXX
+  PkgConfig::BULLET OpenGL::EGL OpenGL::OpenGL)
+target_include_directories(hernav_deps SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+if(HERNAV_HAVE_MPI)
+  target_link_libraries(hernav_deps INTERFACE MPI::MPI_CXX)
+  target_compile_definitions(hernav_deps INTERFACE HERNAV_HAVE_MPI=1)
+endif()

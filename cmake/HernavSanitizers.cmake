@@ -1,0 +1,5 @@
+# -DHERNAV_SANITIZE=ON builds everything with ASan + UBSan; CI runs the unit tests this way.
+if(HERNAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -1,0 +1,35 @@
+// The whole configuration of a hernav run: one section per module, each defined by its module.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hernav/core/config_schema.hpp"
+#include "hernav/sim/sim_config.hpp"
+
+namespace hernav::app {
+
+struct Config {
+  std::string run_dir = "runs/default";  // relative to the current folder, not the config file
+  int seed = 1;
+  int threads = 2;
+  sim::SimConfig sim;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("run_dir", run_dir, "folder shared by all stages of one pipeline (relative to the current folder)");
+    v.field("seed", seed, "seed of every random stream of the run", config::Range{0, 2147483647});
+    v.field("threads", threads, "worker threads (OpenMP); 0 = OMP_NUM_THREADS or all cores",
+            config::Range{0, 256});
+    v.section("sim", sim);
+  }
+};
+
+// The config a command runs with: the file (or the bundled default when none is given), then
+// every --set, then checks that span several keys.
+Config load_config(const std::string& file, const std::vector<std::string>& overrides);
+
+// Where the bundled data (configs/, scenes/) lives: $HERNAV_DATA_DIR or the source tree.
+std::filesystem::path data_dir();
+
+}  // namespace hernav::app

@@ -1,0 +1,184 @@
+// The typed-config machinery. Every config struct lists its keys once, in a visit() method:
+//
+//   template <class V> void visit(V& v) {
+//     v.field("grid_size", grid_size, "grid cell size in metres", config::Range{0.01, 5.0});
+//     v.section("camera", camera);
+//   }
+//
+// and the same list then drives reading YAML (with file:line errors, unknown-key suggestions and
+// range checks), writing the resolved config, and nothing else has to repeat the key names.
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <initializer_list>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "hernav/core/error.hpp"
+
+namespace hernav::config {
+
+// Inclusive numeric range a value must lie in.
+struct Range {
+  double lo;
+  double hi;
+};
+
+// The string must be one of these words.
+struct OneOf {
+  std::vector<std::string> words;
+  OneOf(std::initializer_list<const char*> list) : words(list.begin(), list.end()) {}
+};
+
+// A path in a config file. Reading resolves it against the folder of the file that names it
+// (or the current directory, for --set), so `value` is absolute once loaded.
+struct Path {
+  std::string value;
+  std::filesystem::path path() const { return value; }
+  bool empty() const { return value.empty(); }
+};
+
+// Where a value came from, for error messages: "file.yaml:12" or "--set a.b=c".
+struct Origin {
+  std::string file;
+  std::set<std::string> set_paths;  // keys given on the command line with --set
+  std::filesystem::path base_dir;   // relative Paths in the file resolve against this
+};
+
+// Levenshtein distance, for "did you mean" suggestions.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+// Scalar conversions; each throws config errors through the reader that calls it.
+bool parse_scalar(const YAML::Node& node, bool& out);
+bool parse_scalar(const YAML::Node& node, int& out);
+bool parse_scalar(const YAML::Node& node, double& out);
+bool parse_scalar(const YAML::Node& node, std::string& out);
+const char* type_name(const bool&);
+const char* type_name(const int&);
+const char* type_name(const double&);
+const char* type_name(const std::string&);
+
+class Reader {
+ public:
+  Reader(const YAML::Node& node, const Origin& origin, std::string prefix);
+
+  template <class T, class... Checks>
+  void field(const char* key, T& value, const char* /*help*/, const Checks&... checks) {
+    seen_.insert(key);
+    YAML::Node child = node_[key];
+    if (!child.IsDefined() || child.IsNull()) return;  // keep the default
+    read_value(child, key, value);
+    (check(child, key, value, checks), ...);
+  }
+
+  template <class S>
+  void section(const char* key, S& sub) {
+    seen_.insert(key);
+    YAML::Node child = node_[key];
+    if (!child.IsDefined() || child.IsNull()) return;
+    if (!child.IsMap()) error(child, key, "expected a section (a map of keys), got ", describe(child));
+    Reader nested(child, origin_, join(key));
+    sub.visit(nested);
+    nested.finish();
+  }
+
+  // Reports the first key in this map that no field() or section() asked for.
+  void finish() const;
+
+ private:
+  std::string join(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  std::string where(const YAML::Node& node, const std::string& key) const;
+  static std::string describe(const YAML::Node& node);
+  template <class... Parts>
+  [[noreturn]] void error(const YAML::Node& node, const std::string& key, Parts&&... parts) const {
+    fail(where(node, key), ": ", std::forward<Parts>(parts)...);
+  }
+
+  template <class T>
+  void read_value(const YAML::Node& node, const std::string& key, T& value) const {
+    if (!node.IsScalar() || !parse_scalar(node, value))
+      error(node, key, "expected ", type_name(value), ", got ", describe(node));
+  }
+  void read_value(const YAML::Node& node, const std::string& key, Path& value) const;
+  void read_value(const YAML::Node& node, const std::string& key, std::vector<Path>& value) const;
+  void read_value(const YAML::Node& node, const std::string& key, std::vector<std::string>& value) const;
+
+  template <class T>
+  void check(const YAML::Node& node, const std::string& key, const T& value, const Range& range) const {
+    if constexpr (std::is_arithmetic_v<T>) {
+      if (!(static_cast<double>(value) >= range.lo && static_cast<double>(value) <= range.hi))
+        error(node, key, "expected a value in [", range.lo, ", ", range.hi, "], got ", value);
+    }
+  }
+  void check(const YAML::Node& node, const std::string& key, const std::string& value, const OneOf& one_of) const;
+
+  YAML::Node node_;
+  const Origin& origin_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+};
+
+// Writes the struct as commented YAML (the `config show` output and config.resolved.yaml).
+class Writer {
+ public:
+  explicit Writer(YAML::Emitter& out) : out_(out) {}
+
+  template <class T, class... Checks>
+  void field(const char* key, const T& value, const char* help, const Checks&...) {
+    out_ << YAML::Key << key << YAML::Value;
+    write_value(value);
+    if (help && *help) out_ << YAML::Comment(help);
+  }
+  template <class S>
+  void section(const char* key, S& sub) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    sub.visit(*this);
+    out_ << YAML::EndMap;
+  }
+
+ private:
+  template <class T>
+  void write_value(const T& value) { out_ << value; }
+  void write_value(const double& value);
+  void write_value(const Path& value) { out_ << value.value; }
+  void write_value(const std::vector<Path>& value);
+  void write_value(const std::vector<std::string>& value);
+
+  YAML::Emitter& out_;
+};
+
+// A YAML file with command-line overrides applied, ready to be read into any config struct.
+class Document {
+ public:
+  // Loads `file` (an empty path means no file: every key keeps its default) and applies each
+  // "a.b.c=value" override in turn.
+  static Document load(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+  template <class S>
+  void read_into(S& config) const {
+    Reader reader(root_, origin_, "");
+    config.visit(reader);
+    reader.finish();
+  }
+
+  const Origin& origin() const { return origin_; }
+
+ private:
+  void apply_override(const std::string& assignment);
+  YAML::Node root_;
+  Origin origin_;
+};
+
+template <class S>
+std::string to_yaml(S& config) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  Writer writer(out);
+  config.visit(writer);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace hernav::config

@@ -1,0 +1,60 @@
+// The `sim:` section: scenes, grid, agent body, camera and episode rules.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "hernav/core/config_schema.hpp"
+
+namespace hernav::sim {
+
+struct CameraConfig {
+  int width = 256;
+  int height = 256;
+  double fov_deg = 90.0;  // vertical field of view
+  double height_m = 0.9;  // camera height above the floor
+  bool depth = false;     // also read back a depth image
+
+  template <class V>
+  void visit(V& v) {
+    v.field("width", width, "image width in pixels", config::Range{8, 4096});
+    v.field("height", height, "image height in pixels", config::Range{8, 4096});
+    v.field("fov_deg", fov_deg, "vertical field of view in degrees", config::Range{10, 170});
+    v.field("height_m", height_m, "camera height above the floor in metres", config::Range{0.05, 3.0});
+    v.field("depth", depth, "also render a depth image");
+  }
+};
+
+struct SimConfig {
+  std::vector<config::Path> scenes;       // each reset draws one of these
+  double grid_size = 0.18;                // metres between neighbouring cells
+  double agent_radius = 0.15;             // the agent is an upright cylinder of this radius
+  double agent_height = 1.0;              // ... and this height
+  double success_distance = 0.36;         // an episode succeeds within this distance of its goal
+  int max_steps = 200;                    // a time-out after this many steps (not a true end)
+  bool collision_ends_episode = true;     // the thesis's rule; false: AI2-THOR's (the move fails)
+  std::string actions = "core";           // core {ahead, left, right}; extended adds back, sideways
+  bool pose_cache = true;                 // render each (cell, heading) once and reuse it
+  std::string renderer = "auto";          // auto | device | surfaceless (EGL platform)
+  CameraConfig camera;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("scenes", scenes, "scene.yaml files; each episode draws one");
+    v.field("grid_size", grid_size, "grid cell size in metres", config::Range{0.01, 5.0});
+    v.field("agent_radius", agent_radius, "agent cylinder radius in metres", config::Range{0.01, 2.0});
+    v.field("agent_height", agent_height, "agent cylinder height in metres", config::Range{0.05, 3.0});
+    v.field("success_distance", success_distance, "success within this distance of the goal (m)",
+            config::Range{0.0, 100.0});
+    v.field("max_steps", max_steps, "steps before a time-out", config::Range{1, 1000000});
+    v.field("collision_ends_episode", collision_ends_episode,
+            "true: a collision fails the episode (thesis); false: the move fails and the episode goes on");
+    v.field("actions", actions, "core (ahead, turn left/right) or extended (+ back, left, right)",
+            config::OneOf{"core", "extended"});
+    v.field("pose_cache", pose_cache, "render each (cell, heading) once and reuse the frame");
+    v.field("renderer", renderer, "EGL platform: auto (GPU device, else Mesa surfaceless), device, surfaceless",
+            config::OneOf{"auto", "device", "surfaceless"});
+    v.section("camera", camera);
+  }
+};
+
+}  // namespace hernav::sim

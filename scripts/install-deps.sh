@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hernav builds and runs with. Does nothing when all are present.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config ccache
+  libeigen3-dev libbullet-dev libopencv-dev libassimp-dev libyaml-cpp-dev libcli11-dev
+  libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
+  libgtest-dev zlib1g-dev
+  libopenmpi-dev openmpi-bin
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,229 @@
+#include "hernav/core/config_schema.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <numeric>
+
+namespace hernav::config {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  std::iota(row.begin(), row.end(), 0);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+bool parse_scalar(const YAML::Node& node, bool& out) {
+  const std::string& s = node.Scalar();
+  if (s == "true" || s == "True" || s == "yes" || s == "on") return out = true, true;
+  if (s == "false" || s == "False" || s == "no" || s == "off") return out = false, true;
+  return false;
+}
+
+bool parse_scalar(const YAML::Node& node, int& out) {
+  const std::string& s = node.Scalar();
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (*end != '\0' || errno == ERANGE || v < std::numeric_limits<int>::min() ||
+      v > std::numeric_limits<int>::max())
+    return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+bool parse_scalar(const YAML::Node& node, double& out) {
+  const std::string& s = node.Scalar();
+  if (s.empty()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+bool parse_scalar(const YAML::Node& node, std::string& out) {
+  out = node.Scalar();
+  return true;
+}
+
+const char* type_name(const bool&) { return "true or false"; }
+const char* type_name(const int&) { return "an integer"; }
+const char* type_name(const double&) { return "a number"; }
+const char* type_name(const std::string&) { return "a string"; }
+
+Reader::Reader(const YAML::Node& node, const Origin& origin, std::string prefix)
+    : node_(node), origin_(origin), prefix_(std::move(prefix)) {}
+
+std::string Reader::where(const YAML::Node& node, const std::string& key) const {
+  const std::string path = join(key);
+  // A key given with --set (or inside a section given with --set) has no line in any file.
+  for (const auto& set_path : origin_.set_paths)
+    if (path == set_path || path.rfind(set_path + ".", 0) == 0) return "--set " + path;
+  if (origin_.file.empty()) return path;
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return origin_.file + ": " + path;
+  return cat(origin_.file, ":", mark.line + 1, ": ", path);
+}
+
+std::string Reader::describe(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a section";
+  return "nothing";
+}
+
+void Reader::finish() const {
+  for (const auto& item : node_) {
+    const std::string key = item.first.as<std::string>();
+    if (seen_.count(key)) continue;
+    std::string best;
+    std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+    for (const auto& known : seen_) {
+      const std::size_t d = edit_distance(key, known);
+      if (d < best_distance) best_distance = d, best = known;
+    }
+    std::string hint;
+    if (!best.empty() && best_distance <= std::max<std::size_t>(2, key.size() / 3))
+      hint = " (did you mean '" + best + "'?)";
+    else if (!seen_.empty()) {
+      hint = " (known keys:";
+      for (const auto& known : seen_) hint += " " + known;
+      hint += ")";
+    }
+    error(item.first, key, "unknown key", hint);
+  }
+}
+
+void Reader::read_value(const YAML::Node& node, const std::string& key, Path& value) const {
+  std::string text;
+  if (!node.IsScalar() || !parse_scalar(node, text)) error(node, key, "expected a path, got ", describe(node));
+  if (text.empty()) {
+    value.value.clear();
+    return;
+  }
+  std::filesystem::path p(text);
+  const bool from_command_line = where(node, key).rfind("--set", 0) == 0;
+  if (p.is_relative()) p = (from_command_line ? std::filesystem::current_path() : origin_.base_dir) / p;
+  value.value = p.lexically_normal().string();
+}
+
+void Reader::read_value(const YAML::Node& node, const std::string& key, std::vector<Path>& value) const {
+  if (!node.IsSequence()) error(node, key, "expected a list of paths, got ", describe(node));
+  value.clear();
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    Path p;
+    read_value(node[i], cat(key, "[", i, "]"), p);
+    value.push_back(p);
+  }
+}
+
+void Reader::read_value(const YAML::Node& node, const std::string& key, std::vector<std::string>& value) const {
+  if (!node.IsSequence()) error(node, key, "expected a list of strings, got ", describe(node));
+  value.clear();
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].IsScalar()) error(node[i], cat(key, "[", i, "]"), "expected a string, got ", describe(node[i]));
+    value.push_back(node[i].Scalar());
+  }
+}
+
+void Reader::check(const YAML::Node& node, const std::string& key, const std::string& value,
+                   const OneOf& one_of) const {
+  if (std::find(one_of.words.begin(), one_of.words.end(), value) != one_of.words.end()) return;
+  std::string list;
+  for (const auto& w : one_of.words) list += (list.empty() ? "" : ", ") + w;
+  error(node, key, "expected one of {", list, "}, got '", value, "'");
+}
+
+void Writer::write_value(const double& value) {
+  // Shortest text that reads back as the same double.
+  char buffer[32];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  std::string text(buffer);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  out_ << text;
+}
+
+void Writer::write_value(const std::vector<Path>& value) {
+  out_ << YAML::Flow << YAML::BeginSeq;
+  for (const auto& p : value) out_ << p.value;
+  out_ << YAML::EndSeq;
+}
+
+void Writer::write_value(const std::vector<std::string>& value) {
+  out_ << YAML::Flow << YAML::BeginSeq;
+  for (const auto& s : value) out_ << s;
+  out_ << YAML::EndSeq;
+}
+
+Document Document::load(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  Document doc;
+  if (!file.empty()) {
+    doc.origin_.file = file.string();
+    if (!std::filesystem::is_regular_file(file)) fail(file.string(), ": config file not found");
+    try {
+      doc.root_ = YAML::LoadFile(file.string());
+    } catch (const YAML::ParserException& e) {
+      fail(file.string(), ":", e.mark.line + 1, ": not valid YAML: ", e.msg);
+    } catch (const YAML::Exception& e) {
+      fail(file.string(), ": cannot read: ", e.what());
+    }
+    doc.origin_.base_dir = std::filesystem::absolute(file).parent_path();
+  } else {
+    doc.origin_.base_dir = std::filesystem::current_path();
+  }
+  if (!doc.root_.IsDefined() || doc.root_.IsNull()) doc.root_ = YAML::Node(YAML::NodeType::Map);
+  if (!doc.root_.IsMap()) fail(file.string(), ": expected a map of config keys at the top level");
+  for (const auto& assignment : overrides) doc.apply_override(assignment);
+  return doc;
+}
+
+void Document::apply_override(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) fail("--set ", assignment, ": expected key.path=value");
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    fail("--set ", assignment, ": value is not valid YAML: ", e.msg);
+  }
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (parts.back().empty()) fail("--set ", assignment, ": empty key in '", path, "'");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node current;
+  current.reset(root_);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = current[parts[i]];
+    if (!next.IsDefined() || next.IsNull()) {
+      current[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(current[parts[i]]);
+    } else if (!next.IsMap()) {
+      fail("--set ", assignment, ": '", parts[i], "' is a value, not a section");
+    }
+    current.reset(next);
+  }
+  current[parts.back()] = value;
+  origin_.set_paths.insert(path);
+}
+
+}  // namespace hernav::config
