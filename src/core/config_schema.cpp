@@ -138,6 +138,22 @@ void Reader::read_value(const YAML::Node& node, const std::string& key, std::vec
   }
 }
 
+void Reader::read_value(const YAML::Node& node, const std::string& key, std::vector<double>& value) const {
+  if (!node.IsSequence()) error(node, key, "expected a list of numbers, got ", describe(node));
+  value.clear();
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    double x = 0;
+    if (!node[i].IsScalar() || !parse_scalar(node[i], x))
+      error(node[i], cat(key, "[", i, "]"), "expected a number, got ", describe(node[i]));
+    value.push_back(x);
+  }
+}
+
+void Reader::check(const YAML::Node& node, const std::string& key, const std::vector<double>& value,
+                   const Size& size) const {
+  if (value.size() != size.n) error(node, key, "expected a list of ", size.n, " numbers, got ", value.size());
+}
+
 void Reader::check(const YAML::Node& node, const std::string& key, const std::string& value,
                    const OneOf& one_of) const {
   if (std::find(one_of.words.begin(), one_of.words.end(), value) != one_of.words.end()) return;
@@ -161,6 +177,12 @@ void Writer::write_value(const double& value) {
 void Writer::write_value(const std::vector<Path>& value) {
   out_ << YAML::Flow << YAML::BeginSeq;
   for (const auto& p : value) out_ << p.value;
+  out_ << YAML::EndSeq;
+}
+
+void Writer::write_value(const std::vector<double>& value) {
+  out_ << YAML::Flow << YAML::BeginSeq;
+  for (const double x : value) write_value(x);
   out_ << YAML::EndSeq;
 }
 

@@ -32,6 +32,11 @@ struct OneOf {
   OneOf(std::initializer_list<const char*> list) : words(list.begin(), list.end()) {}
 };
 
+// A list of numbers must have exactly this many entries.
+struct Size {
+  std::size_t n;
+};
+
 // A path in a config file. Reading resolves it against the folder of the file that names it
 // (or the current directory, for --set), so `value` is absolute once loaded.
 struct Path {
@@ -84,6 +89,25 @@ class Reader {
     nested.finish();
   }
 
+  // A list of sections, each read into a fresh S (an empty list is allowed).
+  template <class S>
+  void list(const char* key, std::vector<S>& items, const char* /*help*/) {
+    seen_.insert(key);
+    YAML::Node child = node_[key];
+    if (!child.IsDefined() || child.IsNull()) return;
+    if (!child.IsSequence()) error(child, key, "expected a list of sections, got ", describe(child));
+    items.clear();
+    for (std::size_t i = 0; i < child.size(); ++i) {
+      const std::string item_key = cat(key, "[", i, "]");
+      if (!child[i].IsMap()) error(child[i], item_key, "expected a section (a map of keys), got ", describe(child[i]));
+      S item;
+      Reader nested(child[i], origin_, join(item_key));
+      item.visit(nested);
+      nested.finish();
+      items.push_back(std::move(item));
+    }
+  }
+
   // Reports the first key in this map that no field() or section() asked for.
   void finish() const;
 
@@ -104,15 +128,22 @@ class Reader {
   void read_value(const YAML::Node& node, const std::string& key, Path& value) const;
   void read_value(const YAML::Node& node, const std::string& key, std::vector<Path>& value) const;
   void read_value(const YAML::Node& node, const std::string& key, std::vector<std::string>& value) const;
+  void read_value(const YAML::Node& node, const std::string& key, std::vector<double>& value) const;
 
   template <class T>
   void check(const YAML::Node& node, const std::string& key, const T& value, const Range& range) const {
     if constexpr (std::is_arithmetic_v<T>) {
       if (!(static_cast<double>(value) >= range.lo && static_cast<double>(value) <= range.hi))
         error(node, key, "expected a value in [", range.lo, ", ", range.hi, "], got ", value);
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      for (const double x : value)
+        if (!(x >= range.lo && x <= range.hi))
+          error(node, key, "expected values in [", range.lo, ", ", range.hi, "], got ", x);
     }
   }
   void check(const YAML::Node& node, const std::string& key, const std::string& value, const OneOf& one_of) const;
+  // A list of numbers: `Size{n}` fixes its length.
+  void check(const YAML::Node& node, const std::string& key, const std::vector<double>& value, const Size& size) const;
 
   YAML::Node node_;
   const Origin& origin_;
@@ -137,6 +168,18 @@ class Writer {
     sub.visit(*this);
     out_ << YAML::EndMap;
   }
+  template <class S>
+  void list(const char* key, std::vector<S>& items, const char* help) {
+    out_ << YAML::Key << key << YAML::Value;
+    if (help && *help) out_ << YAML::Comment(help);
+    out_ << YAML::BeginSeq;
+    for (auto& item : items) {
+      out_ << YAML::BeginMap;
+      item.visit(*this);
+      out_ << YAML::EndMap;
+    }
+    out_ << YAML::EndSeq;
+  }
 
  private:
   template <class T>
@@ -145,6 +188,7 @@ class Writer {
   void write_value(const Path& value) { out_ << value.value; }
   void write_value(const std::vector<Path>& value);
   void write_value(const std::vector<std::string>& value);
+  void write_value(const std::vector<double>& value);
 
   YAML::Emitter& out_;
 };

@@ -1,0 +1,12 @@
+// `hernav bench <what>`: speed and memory benchmarks, each in its own file.
+#include "hernav/app/cli.hpp"
+
+namespace hernav::app {
+
+void add_bench_command(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "measure speed (and memory) of hernav's parts");
+  bench->require_subcommand(1);
+  add_bench_sim(*bench);
+}
+
+}  // namespace hernav::app
