@@ -39,6 +39,9 @@ int run_cli(int argc, const char* const* argv) {
   });
 
   add_config_command(app);
+  add_render_command(app);
+  add_map_command(app);
+  add_bench_command(app);
 
   try {
     app.parse(argc, argv);

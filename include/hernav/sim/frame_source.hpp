@@ -1,0 +1,43 @@
+// Camera frames of one scene by pose index: rendered live each time, or (the pose cache)
+// rendered once per (cell, heading) and handed back as a view afterwards. The grid is discrete
+// and the scene static, so a pose always shows the same frame.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hernav/sim/renderer.hpp"
+#include "hernav/sim/scene_world.hpp"
+
+namespace hernav::sim {
+
+struct FrameView {
+  const std::uint8_t* rgb = nullptr;  // height rows of width*3 bytes, top row first
+  int width = 0;
+  int height = 0;
+  std::size_t bytes() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3; }
+};
+
+class FrameSource {
+ public:
+  FrameSource(const GlContext& context, std::shared_ptr<const SceneWorld> world, const CameraConfig& camera,
+              bool cache);
+
+  // The frame at a pose; valid until the next call (live) or for the source's life (cached).
+  FrameView frame(int pose);
+  // Renders every pose not yet cached (no-op without the cache).
+  void fill_cache();
+  std::size_t cached_poses() const { return cached_; }
+  int width() const { return renderer_.width(); }
+  int height() const { return renderer_.height(); }
+
+ private:
+  std::shared_ptr<const SceneWorld> world_;
+  Renderer renderer_;
+  bool cache_;
+  std::vector<std::uint8_t> live_;
+  std::vector<std::vector<std::uint8_t>> frames_;  // per pose; empty until first rendered
+  std::size_t cached_ = 0;
+};
+
+}  // namespace hernav::sim

@@ -1,0 +1,57 @@
+// Draws what the agent's camera sees: the scene's meshes with diffuse textures and a
+// directional light plus ambient, into an off-screen framebuffer, read back as RGB8 (and
+// optionally depth in metres). The same pose always gives the same pixels.
+#pragma once
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hernav/sim/gl_context.hpp"
+#include "hernav/sim/scene.hpp"
+#include "hernav/sim/sim_config.hpp"
+
+namespace hernav::sim {
+
+struct CameraPose {
+  Eigen::Vector2d position;  // (x, z)
+  double yaw_rad = 0.0;      // 0 looks along +z; positive turns right (towards -x)
+};
+CameraPose camera_pose(const Eigen::Vector2d& position, int heading);
+
+// An RGB8 image, rows top to bottom; depth (metres along the view axis) when asked for.
+struct Frame {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;
+  std::vector<float> depth;
+};
+
+class Renderer {
+ public:
+  // Uploads the scene to the context's GPU (or llvmpipe); the context must stay alive.
+  Renderer(const GlContext& context, const Scene& scene, const CameraConfig& camera);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // Renders into `rgb` (width*height*3 bytes) and, if given, `depth` (width*height floats).
+  void render(const CameraPose& pose, std::uint8_t* rgb, float* depth = nullptr);
+  Frame render(const CameraPose& pose);
+
+ private:
+  struct Gl;
+  std::unique_ptr<Gl> gl_;
+  const GlContext& context_;
+  int width_;
+  int height_;
+  bool want_depth_;
+  float eye_height_;
+  float fov_rad_;
+};
+
+}  // namespace hernav::sim

@@ -1,0 +1,280 @@
+#include "hernav/sim/renderer.hpp"
+
+#include <Eigen/Geometry>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+#include <string>
+
+#include "hernav/core/error.hpp"
+
+namespace hernav::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kNear = 0.05f;
+constexpr float kFar = 100.0f;
+
+// Lighting is computed per vertex: the meshes are flat-shaded (assimp's flat normals), so it
+// is the same on the whole face, and llvmpipe's fragment work is what bounds the frame rate.
+// Two-sided: room meshes are often single-sided and seen from both sides.
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+uniform mat4 view_projection;
+uniform vec3 light_direction;
+uniform float ambient;
+out float v_shade;
+out vec2 v_uv;
+void main() {
+  v_shade = ambient + (1.0 - ambient) * abs(dot(normalize(normal), -light_direction));
+  v_uv = uv;
+  gl_Position = view_projection * vec4(position, 1.0);
+}
+)";
+
+const char* kFragmentShader = R"(#version 330 core
+in float v_shade;
+in vec2 v_uv;
+uniform vec3 color;
+uniform bool textured;
+uniform sampler2D diffuse_map;
+out vec4 out_color;
+void main() {
+  vec3 albedo = color;
+  if (textured) albedo *= texture(diffuse_map, v_uv).rgb;
+  out_color = vec4(albedo * v_shade, 1.0);
+}
+)";
+
+GLuint compile(GLenum kind, const char* source) {
+  const GLuint shader = glCreateShader(kind);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    fail("OpenGL shader does not compile: ", log);
+  }
+  return shader;
+}
+
+struct DrawRange {
+  GLsizei count;
+  std::size_t offset;  // bytes into the index buffer
+  int material;
+};
+
+}  // namespace
+
+
+struct Renderer::Gl {
+  GLuint program = 0, vao = 0, vbo = 0, ibo = 0, fbo = 0, color_rb = 0, depth_rb = 0;
+  GLint u_view_projection = -1, u_light = -1, u_ambient = -1, u_color = -1, u_textured = -1, u_map = -1;
+  std::vector<GLuint> textures;
+  std::vector<Material> materials;
+  std::vector<DrawRange> draws;
+  Eigen::Vector3f light_direction;
+  float ambient = 0.35f;
+  float floor_height = 0.0f;
+  std::vector<std::uint8_t> rgba;
+};
+
+CameraPose camera_pose(const Eigen::Vector2d& position, int heading) {
+  return {position, (heading & 3) * kPi / 2};
+}
+
+Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraConfig& camera)
+    : gl_(std::make_unique<Gl>()),
+      context_(context),
+      width_(camera.width),
+      height_(camera.height),
+      want_depth_(camera.depth),
+      eye_height_(static_cast<float>(camera.height_m)),
+      fov_rad_(static_cast<float>(camera.fov_deg * kPi / 180.0)) {
+  context_.make_current();
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  if (width_ > max_size || height_ > max_size)
+    fail("sim.camera: ", width_, "x", height_, " is larger than this OpenGL's limit of ", max_size);
+
+  Gl& g = *gl_;
+  g.light_direction = scene.light_direction;
+  g.ambient = scene.ambient;
+  g.floor_height = scene.floor_height;
+  g.materials = scene.materials;
+  g.rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
+
+  g.program = glCreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  glAttachShader(g.program, vs);
+  glAttachShader(g.program, fs);
+  glLinkProgram(g.program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(g.program, GL_LINK_STATUS, &linked);
+  if (!linked) fail("OpenGL shader program does not link");
+  g.u_view_projection = glGetUniformLocation(g.program, "view_projection");
+  g.u_light = glGetUniformLocation(g.program, "light_direction");
+  g.u_ambient = glGetUniformLocation(g.program, "ambient");
+  g.u_color = glGetUniformLocation(g.program, "color");
+  g.u_textured = glGetUniformLocation(g.program, "textured");
+  g.u_map = glGetUniformLocation(g.program, "diffuse_map");
+
+  // All rendered parts in one interleaved vertex buffer: position, normal, uv.
+  std::vector<float> vertices;
+  std::vector<std::uint32_t> indices;
+  for (const auto& part : scene.parts) {
+    if (!part.render) continue;
+    const auto base = static_cast<std::uint32_t>(vertices.size() / 8);
+    for (std::size_t v = 0; v < part.positions.size(); ++v) {
+      const auto& p = part.positions[v];
+      const auto& n = part.normals[v];
+      const Eigen::Vector2f uv = part.uvs.empty() ? Eigen::Vector2f::Zero() : part.uvs[v];
+      vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
+    }
+    const std::size_t offset = indices.size() * sizeof(std::uint32_t);
+    for (const auto i : part.indices) indices.push_back(base + i);
+    g.draws.push_back({static_cast<GLsizei>(part.indices.size()), offset, part.material});
+  }
+  glGenVertexArrays(1, &g.vao);
+  glBindVertexArray(g.vao);
+  glGenBuffers(1, &g.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &g.ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+               GL_STATIC_DRAW);
+  const GLsizei stride = 8 * sizeof(float);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+  for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
+
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (const auto& image : scene.textures) {
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.cols, image.rows, 0, GL_RGB, GL_UNSIGNED_BYTE, image.ptr());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    g.textures.push_back(texture);
+  }
+
+  glGenFramebuffers(1, &g.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glGenRenderbuffers(1, &g.color_rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.color_rb);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.color_rb);
+  glGenRenderbuffers(1, &g.depth_rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.depth_rb);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_, height_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth_rb);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    fail("OpenGL cannot make a ", width_, "x", height_, " framebuffer");
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+    fail("OpenGL error ", error, " while uploading the scene ", scene.file.string());
+}
+
+Renderer::~Renderer() {
+  context_.make_current();
+  Gl& g = *gl_;
+  glDeleteFramebuffers(1, &g.fbo);
+  glDeleteRenderbuffers(1, &g.color_rb);
+  glDeleteRenderbuffers(1, &g.depth_rb);
+  if (!g.textures.empty()) glDeleteTextures(static_cast<GLsizei>(g.textures.size()), g.textures.data());
+  glDeleteBuffers(1, &g.vbo);
+  glDeleteBuffers(1, &g.ibo);
+  glDeleteVertexArrays(1, &g.vao);
+  glDeleteProgram(g.program);
+}
+
+void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
+  Gl& g = *gl_;
+  context_.make_current();
+  // View: the camera looks along `forward`; right = forward x up in a right-handed world.
+  const Eigen::Vector3f eye(static_cast<float>(pose.position.x()), g.floor_height + eye_height_,
+                            static_cast<float>(pose.position.y()));
+  const Eigen::Vector3f forward(static_cast<float>(-std::sin(pose.yaw_rad)), 0.0f, static_cast<float>(std::cos(pose.yaw_rad)));
+  const Eigen::Vector3f up = Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f right = forward.cross(up);
+  Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
+  view.row(0) << right.transpose(), -right.dot(eye);
+  view.row(1) << up.transpose(), -up.dot(eye);
+  view.row(2) << -forward.transpose(), forward.dot(eye);
+  const float f = 1.0f / std::tan(fov_rad_ / 2);
+  const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
+  Eigen::Matrix4f projection = Eigen::Matrix4f::Zero();
+  projection(0, 0) = f / aspect;
+  projection(1, 1) = -f;  // flipped so that framebuffer row 0 is the top of the image
+  projection(2, 2) = (kFar + kNear) / (kNear - kFar);
+  projection(2, 3) = 2 * kFar * kNear / (kNear - kFar);
+  projection(3, 2) = -1;
+  const Eigen::Matrix4f view_projection = projection * view;
+
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glViewport(0, 0, width_, height_);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glClearColor(0.55f, 0.6f, 0.65f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(g.program);
+  glUniformMatrix4fv(g.u_view_projection, 1, GL_FALSE, view_projection.data());
+  glUniform3f(g.u_light, g.light_direction.x(), g.light_direction.y(), g.light_direction.z());
+  glUniform1f(g.u_ambient, g.ambient);
+  glUniform1i(g.u_map, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindVertexArray(g.vao);
+  for (const auto& draw : g.draws) {
+    const Material& m = g.materials[static_cast<std::size_t>(draw.material)];
+    glUniform3f(g.u_color, m.color.x(), m.color.y(), m.color.z());
+    glUniform1i(g.u_textured, m.texture >= 0);
+    if (m.texture >= 0) glBindTexture(GL_TEXTURE_2D, g.textures[static_cast<std::size_t>(m.texture)]);
+    glDrawElements(GL_TRIANGLES, draw.count, GL_UNSIGNED_INT, reinterpret_cast<void*>(draw.offset));
+  }
+  // RGBA is the framebuffer's own layout, so the read is a plain copy; dropping alpha here is
+  // cheaper than the driver's RGB conversion.
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
+  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    rgb[3 * i] = g.rgba[4 * i];
+    rgb[3 * i + 1] = g.rgba[4 * i + 1];
+    rgb[3 * i + 2] = g.rgba[4 * i + 2];
+  }
+  if (depth) {
+    glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+    // Window depth in [0, 1] back to metres along the view axis.
+    const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    for (std::size_t i = 0; i < n; ++i) {
+      const float z = 2.0f * depth[i] - 1.0f;
+      depth[i] = 2.0f * kNear * kFar / (kFar + kNear - z * (kFar - kNear));
+    }
+  }
+}
+
+Frame Renderer::render(const CameraPose& pose) {
+  Frame frame;
+  frame.width = width_;
+  frame.height = height_;
+  frame.rgb.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
+  if (want_depth_) frame.depth.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
+  render(pose, frame.rgb.data(), want_depth_ ? frame.depth.data() : nullptr);
+  return frame;
+}
+
+}  // namespace hernav::sim

@@ -1,0 +1,102 @@
+// Rendering: real pictures (not flat), bit-identical for the same pose, different across
+// poses, and the pose cache handing back the same pixels as live rendering.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <map>
+#include <numeric>
+
+#include "hernav/core/error.hpp"
+#include "hernav/sim/env.hpp"
+#include "sim_test_support.hpp"
+
+namespace hernav {
+namespace {
+
+double pixel_variance(const sim::FrameView& f) {
+  const std::size_t n = f.bytes();
+  double sum = 0, sum2 = 0;
+  for (std::size_t i = 0; i < n; ++i) sum += f.rgb[i], sum2 += double(f.rgb[i]) * f.rgb[i];
+  const double mean = sum / double(n);
+  return sum2 / double(n) - mean * mean;
+}
+
+TEST(Renderer, FrameIsNotFlat) {
+  sim::Env env(test::small_room_config());
+  Rng rng(1);
+  env.reset(rng);
+  const auto f = env.frame();
+  EXPECT_EQ(f.width, 64);
+  EXPECT_EQ(f.height, 64);
+  EXPECT_GT(pixel_variance(f), 100.0);
+}
+
+TEST(Renderer, SamePoseRendersBitIdentically) {
+  auto config = test::small_room_config();
+  config.pose_cache = false;
+  sim::Env env(config);
+  Rng rng(2);
+  env.reset(rng);
+  const auto first = env.frame();
+  const std::vector<std::uint8_t> copy(first.rgb, first.rgb + first.bytes());
+  env.step(sim::Action::RotateLeft);
+  env.frame();  // something else in between
+  env.step(sim::Action::RotateRight);
+  const auto again = env.frame();
+  ASSERT_EQ(again.bytes(), copy.size());
+  EXPECT_EQ(std::memcmp(copy.data(), again.rgb, copy.size()), 0);
+}
+
+TEST(Renderer, PoseCacheMatchesLiveRendering) {
+  auto live_config = test::small_room_config();
+  live_config.pose_cache = false;
+  sim::Env live(live_config), cached(test::small_room_config());
+  for (int pose : {0, 5, 17, 101, 250}) {
+    live.reset_to(0, pose, 0);
+    cached.reset_to(0, pose, 0);
+    const auto a = live.frame();
+    const std::vector<std::uint8_t> copy(a.rgb, a.rgb + a.bytes());
+    const auto b = cached.frame();
+    EXPECT_EQ(std::memcmp(copy.data(), b.rgb, copy.size()), 0) << pose;
+    EXPECT_EQ(cached.frame().rgb, b.rgb);  // a stored view, not a new render
+  }
+  EXPECT_EQ(cached.frames(0).cached_poses(), 5u);
+}
+
+// A room where many places look alike cannot be learned from pixels: the default scene, at the
+// default camera size, must show a different frame for at least 99 % of all pose pairs.
+TEST(Renderer, AlmostAllPosesOfTheDefaultSceneLookDifferent) {
+  sim::SimConfig config;
+  config.scenes = {config::Path{test::default_scene().string()}};
+  config.camera.width = 64;
+  config.camera.height = 64;
+  sim::Env env(config);
+  auto& frames = env.frames(0);
+  const int poses = env.world(0).grid->pose_count();
+  std::map<std::string, int> groups;
+  for (int p = 0; p < poses; ++p) {
+    const auto f = frames.frame(p);
+    ++groups[std::string(reinterpret_cast<const char*>(f.rgb), f.bytes())];
+  }
+  double same_pairs = 0;
+  for (const auto& [frame, count] : groups) same_pairs += 0.5 * count * (count - 1);
+  const double pairs = 0.5 * poses * (poses - 1);
+  EXPECT_GE(1.0 - same_pairs / pairs, 0.99);
+}
+
+TEST(Renderer, DepthIsInMetres) {
+  auto config = test::small_room_config();
+  config.camera.depth = true;
+  sim::Env env(config);
+  const auto& grid = *env.world(0).grid;
+  const sim::SceneWorld& world = env.world(0);
+  sim::GlContext context;
+  sim::Renderer renderer(context, world.scene, config.camera);
+  // At the start (-0.72, -0.72) looking along -z, the south wall's inner face is at z = -1.2.
+  const auto frame = renderer.render(sim::camera_pose(grid.position(grid.start_cell()), 2));
+  const float centre = frame.depth[static_cast<std::size_t>(32 * 64 + 32)];
+  EXPECT_NEAR(centre, 0.48, 0.02);
+}
+
+}  // namespace
+}  // namespace hernav
