@@ -13,7 +13,8 @@ foreach(module core sim nn ae rl report app)
     target_link_libraries(test_${module} PRIVATE hernav_lib GTest::gtest_main)
     target_compile_definitions(test_${module} PRIVATE
       HERNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-      HERNAV_BINARY="$<TARGET_FILE:hernav>")
+      HERNAV_BINARY="$<TARGET_FILE:hernav>"
+      HERNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(test_${module} hernav)
     gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${module})
   endif()

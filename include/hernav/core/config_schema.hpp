@@ -216,11 +216,12 @@ class Document {
 };
 
 template <class S>
-std::string to_yaml(S& config) {
+std::string to_yaml(const S& config) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   Writer writer(out);
-  config.visit(writer);
+  // visit() is shared with the Reader, so it is not const; the Writer only reads.
+  const_cast<S&>(config).visit(writer);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

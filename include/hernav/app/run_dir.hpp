@@ -1,0 +1,13 @@
+// The run folder that all stages of one pipeline share (collect, train-ae, train, eval).
+#pragma once
+#include <filesystem>
+
+#include "hernav/app/config.hpp"
+
+namespace hernav::app {
+
+// Creates config.run_dir if needed and writes config.resolved.yaml into it (atomically), so a
+// run can always be reproduced from its folder. Returns the folder.
+std::filesystem::path prepare_run_dir(Config& config);
+
+}  // namespace hernav::app
