@@ -18,36 +18,35 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr float kNear = 0.05f;
 constexpr float kFar = 100.0f;
 
-// Lighting is computed per vertex: the meshes are flat-shaded (assimp's flat normals), so it
-// is the same on the whole face, and llvmpipe's fragment work is what bounds the frame rate.
-// Two-sided: room meshes are often single-sided and seen from both sides.
+// Lighting and the material colour are computed per vertex: the meshes are flat-shaded
+// (assimp's flat normals), so the result is the same on the whole face, and llvmpipe's
+// fragment work bounds the frame rate. Untextured materials sample a 1x1 white texture, so all
+// geometry with the same texture is one draw call. Two-sided: room meshes are often
+// single-sided and seen from both sides.
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
+layout(location = 3) in vec3 color;
 uniform mat4 view_projection;
 uniform vec3 light_direction;
 uniform float ambient;
-out float v_shade;
+out vec3 v_color;
 out vec2 v_uv;
 void main() {
-  v_shade = ambient + (1.0 - ambient) * abs(dot(normalize(normal), -light_direction));
+  v_color = color * (ambient + (1.0 - ambient) * abs(dot(normalize(normal), -light_direction)));
   v_uv = uv;
   gl_Position = view_projection * vec4(position, 1.0);
 }
 )";
 
 const char* kFragmentShader = R"(#version 330 core
-in float v_shade;
+in vec3 v_color;
 in vec2 v_uv;
-uniform vec3 color;
-uniform bool textured;
 uniform sampler2D diffuse_map;
 out vec4 out_color;
 void main() {
-  vec3 albedo = color;
-  if (textured) albedo *= texture(diffuse_map, v_uv).rgb;
-  out_color = vec4(albedo * v_shade, 1.0);
+  out_color = vec4(v_color * texture(diffuse_map, v_uv).rgb, 1.0);
 }
 )";
 
@@ -65,10 +64,11 @@ GLuint compile(GLenum kind, const char* source) {
   return shader;
 }
 
+// One draw call per texture: the indices of every part using it, contiguous.
 struct DrawRange {
   GLsizei count;
   std::size_t offset;  // bytes into the index buffer
-  int material;
+  std::size_t texture;  // into Gl::textures; the last one is plain white
 };
 
 }  // namespace
@@ -76,9 +76,8 @@ struct DrawRange {
 
 struct Renderer::Gl {
   GLuint program = 0, vao = 0, vbo = 0, ibo = 0, fbo = 0, color_rb = 0, depth_rb = 0;
-  GLint u_view_projection = -1, u_light = -1, u_ambient = -1, u_color = -1, u_textured = -1, u_map = -1;
+  GLint u_view_projection = -1, u_light = -1, u_ambient = -1, u_map = -1;
   std::vector<GLuint> textures;
-  std::vector<Material> materials;
   std::vector<DrawRange> draws;
   Eigen::Vector3f light_direction;
   float ambient = 0.35f;
@@ -108,7 +107,6 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   g.light_direction = scene.light_direction;
   g.ambient = scene.ambient;
   g.floor_height = scene.floor_height;
-  g.materials = scene.materials;
   g.rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
 
   g.program = glCreateProgram();
@@ -125,25 +123,33 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   g.u_view_projection = glGetUniformLocation(g.program, "view_projection");
   g.u_light = glGetUniformLocation(g.program, "light_direction");
   g.u_ambient = glGetUniformLocation(g.program, "ambient");
-  g.u_color = glGetUniformLocation(g.program, "color");
-  g.u_textured = glGetUniformLocation(g.program, "textured");
   g.u_map = glGetUniformLocation(g.program, "diffuse_map");
 
-  // All rendered parts in one interleaved vertex buffer: position, normal, uv.
+  // All rendered parts in one interleaved vertex buffer (position, normal, uv, colour), their
+  // indices grouped by texture.
+  constexpr int kFloats = 11;
+  const std::size_t white = scene.textures.size();
   std::vector<float> vertices;
-  std::vector<std::uint32_t> indices;
+  std::vector<std::vector<std::uint32_t>> indices_by_texture(white + 1);
   for (const auto& part : scene.parts) {
     if (!part.render) continue;
-    const auto base = static_cast<std::uint32_t>(vertices.size() / 8);
+    const Material& material = scene.materials[static_cast<std::size_t>(part.material)];
+    const std::size_t texture = material.texture >= 0 ? static_cast<std::size_t>(material.texture) : white;
+    const auto base = static_cast<std::uint32_t>(vertices.size() / kFloats);
     for (std::size_t v = 0; v < part.positions.size(); ++v) {
       const auto& p = part.positions[v];
       const auto& n = part.normals[v];
       const Eigen::Vector2f uv = part.uvs.empty() ? Eigen::Vector2f::Zero() : part.uvs[v];
-      vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y()});
+      const Eigen::Vector3f& c = material.color;
+      vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y(), c.x(), c.y(), c.z()});
     }
-    const std::size_t offset = indices.size() * sizeof(std::uint32_t);
-    for (const auto i : part.indices) indices.push_back(base + i);
-    g.draws.push_back({static_cast<GLsizei>(part.indices.size()), offset, part.material});
+    for (const auto i : part.indices) indices_by_texture[texture].push_back(base + i);
+  }
+  std::vector<std::uint32_t> indices;
+  for (std::size_t t = 0; t < indices_by_texture.size(); ++t) {
+    if (indices_by_texture[t].empty()) continue;
+    g.draws.push_back({static_cast<GLsizei>(indices_by_texture[t].size()), indices.size() * sizeof(std::uint32_t), t});
+    indices.insert(indices.end(), indices_by_texture[t].begin(), indices_by_texture[t].end());
   }
   glGenVertexArrays(1, &g.vao);
   glBindVertexArray(g.vao);
@@ -154,14 +160,17 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                GL_STATIC_DRAW);
-  const GLsizei stride = 8 * sizeof(float);
+  const GLsizei stride = kFloats * sizeof(float);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
   glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
-  for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(8 * sizeof(float)));
+  for (GLuint a = 0; a < 4; ++a) glEnableVertexAttribArray(a);
 
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  for (const auto& image : scene.textures) {
+  std::vector<cv::Mat> images = scene.textures;
+  images.push_back(cv::Mat(1, 1, CV_8UC3, cv::Scalar(255, 255, 255)));
+  for (const auto& image : images) {
     GLuint texture = 0;
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
@@ -240,10 +249,7 @@ void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(g.vao);
   for (const auto& draw : g.draws) {
-    const Material& m = g.materials[static_cast<std::size_t>(draw.material)];
-    glUniform3f(g.u_color, m.color.x(), m.color.y(), m.color.z());
-    glUniform1i(g.u_textured, m.texture >= 0);
-    if (m.texture >= 0) glBindTexture(GL_TEXTURE_2D, g.textures[static_cast<std::size_t>(m.texture)]);
+    glBindTexture(GL_TEXTURE_2D, g.textures[draw.texture]);
     glDrawElements(GL_TRIANGLES, draw.count, GL_UNSIGNED_INT, reinterpret_cast<void*>(draw.offset));
   }
   // RGBA is the framebuffer's own layout, so the read is a plain copy; dropping alpha here is
