@@ -38,7 +38,8 @@ target_include_directories(hernav_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_compile_definitions(hernav_lib PUBLIC
   HERNAV_VERSION="${PROJECT_VERSION}"
   HERNAV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  EIGEN_NO_DEBUG)
+  EIGEN_NO_DEBUG
+  EIGEN_DONT_PARALLELIZE)  # our OpenMP splits the work; see include/hernav/nn/gemm.hpp
 hernav_enable_warnings(hernav_lib)
 target_link_libraries(hernav_lib PUBLIC hernav::deps)
 

@@ -7,6 +7,7 @@ void add_bench_command(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "measure speed (and memory) of hernav's parts");
   bench->require_subcommand(1);
   add_bench_sim(*bench);
+  add_bench_nn(*bench);
 }
 
 }  // namespace hernav::app

@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "hernav/ae/ae_config.hpp"
 #include "hernav/core/config_schema.hpp"
+#include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
 
 namespace hernav::app {
@@ -14,6 +16,8 @@ struct Config {
   int seed = 1;
   int threads = 2;
   sim::SimConfig sim;
+  ae::AeConfig ae;
+  rl::RlConfig rl;
 
   template <class V>
   void visit(V& v) {
@@ -22,6 +26,8 @@ struct Config {
     v.field("threads", threads, "worker threads (OpenMP); 0 = OMP_NUM_THREADS or all cores",
             config::Range{0, 256});
     v.section("sim", sim);
+    v.section("ae", ae);
+    v.section("rl", rl);
   }
 };
 

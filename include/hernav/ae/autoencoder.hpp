@@ -1,0 +1,64 @@
+// The convolutional autoencoder of thesis table A.3 (and torch_reference.py's AE):
+//   encoder: residual blocks (Conv2d) -> flatten -> dense to the latent code z
+//   decoder: LeakyReLU(z) -> dense -> LeakyReLU -> reshape (bottleneck, side, side)
+//            -> residual blocks (ConvTranspose2d); no activation on the output
+// Sizes come from ModelConfig. One flat parameter buffer; T = float to train, double to check.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hernav/ae/model_config.hpp"
+#include "hernav/nn/activation.hpp"
+#include "hernav/nn/dense.hpp"
+#include "hernav/nn/optim.hpp"
+#include "hernav/nn/reshape.hpp"
+#include "hernav/nn/residual_block.hpp"
+
+namespace hernav::ae {
+
+template <class T>
+class Autoencoder {
+ public:
+  // Builds and initialises (He-normal, zero biases) from `seed`.
+  explicit Autoencoder(const ModelConfig& config, std::uint64_t seed = 1);
+  Autoencoder(const Autoencoder&) = delete;
+  Autoencoder& operator=(const Autoencoder&) = delete;
+
+  const ModelConfig& config() const { return config_; }
+  nn::Params<T>& params() { return params_; }
+  const nn::Params<T>& params() const { return params_; }
+
+  // x: (N, channels, resolution, resolution). Returns the reconstruction (same shape); latent()
+  // then holds z, (N, latent). Keeps pointers into x: keep it alive until backward.
+  nn::Tensor<T>& forward(const nn::Tensor<T>& x);
+  const nn::Tensor<T>& latent() const { return fc1_.forward_output(); }
+  // Back-propagates dL/dreconstruction (and, optionally, dL/dz of a loss on the code), adding to
+  // the parameter gradients.
+  void backward(const nn::Tensor<T>& d_reconstruction, const nn::Tensor<T>* d_latent = nullptr);
+  // dL/dx after backward, when set_need_input_grad(true) (off by default: training never needs it).
+  const nn::Tensor<T>& input_grad() const { return *input_grad_; }
+  void set_need_input_grad(bool need);
+
+  // The encoder alone: (N, latent) codes.
+  nn::Tensor<T>& encode(const nn::Tensor<T>& x);
+
+  // Forward, MSE against the input, backward, gradients clipped to [-clip_value, clip_value] (none
+  // when 0), one Adam step. Returns the loss before the step.
+  double train_step(const nn::Tensor<T>& x, nn::Adam<T>& adam, double clip_value);
+
+  double forward_flops(int batch) const;
+
+ private:
+  ModelConfig config_;
+  nn::Params<T> params_;
+  std::vector<std::unique_ptr<nn::EncoderBlock<T>>> encoder_;
+  nn::Dense<T> fc1_, fc2_;
+  nn::Reshape<T> unflatten_;
+  std::vector<std::unique_ptr<nn::DecoderBlock<T>>> decoder_;
+  nn::LeakyRelu<T> act_;
+  nn::Tensor<T> z_act_, loss_grad_;
+  const nn::Tensor<T>* input_grad_ = nullptr;
+};
+
+}  // namespace hernav::ae

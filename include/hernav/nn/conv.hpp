@@ -1,0 +1,73 @@
+// 3x3 convolutions with padding 1, lowered to Eigen GEMMs by im2col in L2-sized tiles, OpenMP
+// over the batch. Conv2d has torch's weight layout (out, in, 3, 3); ConvTranspose2d has torch's
+// (in, out, 3, 3) and, for stride 2, output_padding 1, so it doubles the size exactly (8 -> 16).
+// Both cache a pointer to their forward input: keep it alive until backward.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "hernav/core/rng.hpp"
+#include "hernav/nn/im2col.hpp"
+#include "hernav/nn/params.hpp"
+#include "hernav/nn/tensor.hpp"
+
+namespace hernav::nn {
+
+// Per-thread scratch of the convolution kernels, reused across calls.
+template <class T>
+struct ConvScratch {
+  std::vector<T, Eigen::aligned_allocator<T>> columns;
+  std::vector<T, Eigen::aligned_allocator<T>> grads;  // this thread's weight and bias gradients
+};
+
+template <class T>
+class Conv2d {
+ public:
+  Conv2d(Params<T>& params, const std::string& name, int in_channels, int out_channels, int stride);
+  void init(Rng& rng);
+
+  Shape output_shape(const Shape& input) const;
+  Tensor<T>& forward(const Tensor<T>& x);
+  // Adds dL/dweight and dL/dbias to the gradient buffer; returns dL/dx (empty when
+  // need_input_grad is false, as for a network's first layer).
+  Tensor<T>& backward(const Tensor<T>& dy);
+  double forward_flops(const Shape& input) const;  // multiply-adds x 2
+  const Tensor<T>& forward_output() const { return y_; }  // as changed in place by an activation
+
+  bool need_input_grad = true;
+
+ private:
+  ConvGeometry geometry(const Shape& input) const;
+  Params<T>& params_;
+  int in_, out_, stride_;
+  ParamView weight_, bias_;
+  const Tensor<T>* input_ = nullptr;
+  Tensor<T> y_, dx_;
+  std::vector<ConvScratch<T>> scratch_;
+};
+
+template <class T>
+class ConvTranspose2d {
+ public:
+  ConvTranspose2d(Params<T>& params, const std::string& name, int in_channels, int out_channels, int stride);
+  void init(Rng& rng);
+
+  Shape output_shape(const Shape& input) const;
+  Tensor<T>& forward(const Tensor<T>& x);
+  Tensor<T>& backward(const Tensor<T>& dy);
+  double forward_flops(const Shape& input) const;
+  const Tensor<T>& forward_output() const { return y_; }
+
+  bool need_input_grad = true;
+
+ private:
+  ConvGeometry geometry(const Shape& input) const;
+  Params<T>& params_;
+  int in_, out_, stride_;
+  ParamView weight_, bias_;
+  const Tensor<T>* input_ = nullptr;
+  Tensor<T> y_, dx_;
+  std::vector<ConvScratch<T>> scratch_;
+};
+
+}  // namespace hernav::nn

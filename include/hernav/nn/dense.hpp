@@ -1,0 +1,37 @@
+// Fully connected layer y = W x + b over the last dimension: an input of shape (..., in) gives
+// (..., out), every leading position one column of a single GEMM (Eigen threads it).
+// Weight (out x in) is stored column-major. Keeps a pointer to its forward input for backward.
+#pragma once
+#include <string>
+
+#include "hernav/core/rng.hpp"
+#include "hernav/nn/params.hpp"
+#include "hernav/nn/tensor.hpp"
+
+namespace hernav::nn {
+
+template <class T>
+class Dense {
+ public:
+  Dense(Params<T>& params, const std::string& name, int in_features, int out_features);
+  void init(Rng& rng);
+
+  // Any input whose size is a multiple of in_features; rank-4 images are flattened to (N, C*H*W).
+  Tensor<T>& forward(const Tensor<T>& x);
+  Tensor<T>& backward(const Tensor<T>& dy);
+  double forward_flops(std::size_t rows) const { return 2.0 * static_cast<double>(rows) * in_ * out_; }
+
+  const Tensor<T>& forward_output() const { return y_; }  // as changed in place by an activation
+  int in_features() const { return in_; }
+  int out_features() const { return out_; }
+  bool need_input_grad = true;
+
+ private:
+  Params<T>& params_;
+  int in_, out_;
+  ParamView weight_, bias_;
+  const Tensor<T>* input_ = nullptr;
+  Tensor<T> y_, dx_;
+};
+
+}  // namespace hernav::nn

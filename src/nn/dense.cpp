@@ -1,0 +1,69 @@
+// GCC 12 reports a false "maybe uninitialized" inside Eigen's AVX-512 GEMM packing (_mm256_undefined_pd);
+// the pragma must precede the Eigen headers.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include "hernav/nn/dense.hpp"
+
+#include <algorithm>
+
+#include "hernav/nn/gemm.hpp"
+
+namespace hernav::nn {
+namespace {
+
+template <class T>
+using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+
+}  // namespace
+
+template <class T>
+Dense<T>::Dense(Params<T>& params, const std::string& name, int in_features, int out_features)
+    : params_(params), in_(in_features), out_(out_features) {
+  weight_ = params.add(name + ".weight", {out_, in_});
+  bias_ = params.add(name + ".bias", {out_});
+}
+
+template <class T>
+void Dense<T>::init(Rng& rng) {
+  init_he_normal(std::span<T>(params_.value(weight_), weight_.size), in_, rng);
+  std::fill_n(params_.value(bias_), bias_.size, T(0));
+}
+
+template <class T>
+Tensor<T>& Dense<T>::forward(const Tensor<T>& x) {
+  const Shape& s = x.shape();
+  if (s.rank() < 1 || (s.rank() == 4 ? s[1] * s[2] * s[3] != in_ : s[s.rank() - 1] != in_))
+    fail("dense: expected input [..., ", in_, "], got ", s.str());
+  const auto rows = static_cast<Eigen::Index>(x.size() / static_cast<std::size_t>(in_));
+  if (s.rank() == 1) y_.resize({out_});
+  else if (s.rank() == 2 || s.rank() == 4) y_.resize({s[0], out_});
+  else y_.resize({s[0], s[1], out_});
+  input_ = &x;
+  const Eigen::Map<const Vec<T>> b(params_.value(bias_), out_);
+  gemm<T>(false, false, out_, rows, in_, T(1), params_.value(weight_), out_, x.data(), in_, T(0), y_.data(), out_);
+  y_.matrix(out_, rows).colwise() += b;
+  return y_;
+}
+
+template <class T>
+Tensor<T>& Dense<T>::backward(const Tensor<T>& dy) {
+  const Tensor<T>& x = *input_;
+  if (dy.shape() != y_.shape()) fail("dense: gradient shape ", dy.shape().str(), " != output ", y_.shape().str());
+  const auto rows = static_cast<Eigen::Index>(x.size() / static_cast<std::size_t>(in_));
+  const auto d = dy.matrix(out_, rows);
+  Eigen::Map<Vec<T>> gb(params_.grad(bias_), out_);
+  gemm<T>(false, true, out_, in_, rows, T(1), dy.data(), out_, x.data(), in_, T(1), params_.grad(weight_), out_);
+  gb += d.rowwise().sum();
+  if (need_input_grad) {
+    dx_.resize(x.shape());
+    gemm<T>(true, false, in_, rows, out_, T(1), params_.value(weight_), out_, dy.data(), out_, T(0), dx_.data(), in_);
+  } else {
+    dx_.resize({});
+  }
+  return dx_;
+}
+
+template class Dense<float>;
+template class Dense<double>;
+
+}  // namespace hernav::nn

@@ -1,0 +1,59 @@
+#include "hernav/nn/residual_block.hpp"
+
+#include <algorithm>
+
+namespace hernav::nn {
+
+template <class T, template <class> class Layer>
+ResidualBlock<T, Layer>::ResidualBlock(Params<T>& params, const std::string& name, int in_channels,
+                                       int out_channels, int stride)
+    : c1_(params, name + ".c1", in_channels, out_channels, stride),
+      c2_(params, name + ".c2", out_channels, out_channels, 1),
+      c3_(params, name + ".c3", out_channels, out_channels, 1) {}
+
+template <class T, template <class> class Layer>
+void ResidualBlock<T, Layer>::init(Rng& rng) {
+  c1_.init(rng);
+  c2_.init(rng);
+  c3_.init(rng);
+}
+
+template <class T, template <class> class Layer>
+Shape ResidualBlock<T, Layer>::output_shape(const Shape& input) const {
+  return c1_.output_shape(input);
+}
+
+template <class T, template <class> class Layer>
+double ResidualBlock<T, Layer>::forward_flops(const Shape& input) const {
+  const Shape mid = c1_.output_shape(input);
+  return c1_.forward_flops(input) + c2_.forward_flops(mid) + c3_.forward_flops(mid);
+}
+
+template <class T, template <class> class Layer>
+Tensor<T>& ResidualBlock<T, Layer>::forward(const Tensor<T>& x) {
+  Tensor<T>& a = c1_.forward(x);
+  act_.forward(a);
+  Tensor<T>& b = c2_.forward(a);
+  act_.forward(b);
+  Tensor<T>& y = c3_.forward(b);
+  y.array() += a.array();
+  return y;
+}
+
+template <class T, template <class> class Layer>
+Tensor<T>& ResidualBlock<T, Layer>::backward(const Tensor<T>& dy) {
+  Tensor<T>& d_b = c3_.backward(dy);
+  act_.backward(c2_.forward_output(), d_b);
+  const Tensor<T>& d_a_conv = c2_.backward(d_b);
+  d_a_.resize(dy.shape());
+  d_a_.array() = d_a_conv.array() + dy.array();
+  act_.backward(c1_.forward_output(), d_a_);
+  return c1_.backward(d_a_);
+}
+
+template class ResidualBlock<float, Conv2d>;
+template class ResidualBlock<double, Conv2d>;
+template class ResidualBlock<float, ConvTranspose2d>;
+template class ResidualBlock<double, ConvTranspose2d>;
+
+}  // namespace hernav::nn
