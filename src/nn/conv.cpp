@@ -126,12 +126,10 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
   const std::size_t in_size = static_cast<std::size_t>(in_) * g.height * g.width;
   const std::size_t n_grads = weight_.size + bias_.size;
   const Eigen::Map<const Mat<T>> w(params_.value(weight_), taps, out_);
-  if (need_input_grad) {
-    dx_.resize(x.shape());
-    dx_.zero();
-  } else {
+  if (need_input_grad)
+    dx_.resize(x.shape());  // zeroed image by image below, by the thread that owns it
+  else
     dx_.resize({});
-  }
   prepare(scratch_);
   int used = 1;
 #pragma omp parallel if (worth_threads(n_images, forward_flops(x.shape())))
@@ -148,6 +146,7 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
 #pragma omp for schedule(static)
     for (int n = 0; n < n_images; ++n) {
       const T* d = dy.data() + static_cast<std::size_t>(n) * out_ * pixels;
+      if (need_input_grad) std::fill_n(dx_.data() + n * in_size, in_size, T(0));
       for (int r0 = 0; r0 < g.out_height; r0 += rows) {
         const int r1 = std::min(r0 + rows, g.out_height), p = (r1 - r0) * g.out_width;
         im2col(x.data() + n * in_size, g, r0, r1, s.columns.data());

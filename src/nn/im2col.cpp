@@ -40,7 +40,7 @@ void for_each_row(const ConvGeometry& g, int row0, int row1, F&& row) {
 }  // namespace
 
 namespace {
-long tile_bytes = 1L << 20;
+long tile_bytes = 1L << 19;
 }  // namespace
 
 long conv_tile_bytes() { return tile_bytes; }

@@ -36,7 +36,11 @@ Tensor<T>& ResidualBlock<T, Layer>::forward(const Tensor<T>& x) {
   Tensor<T>& b = c2_.forward(a);
   act_.forward(b);
   Tensor<T>& y = c3_.forward(b);
-  y.array() += a.array();
+  T* out = y.data();
+  const T* skip = a.data();
+  const long n = static_cast<long>(y.size());
+#pragma omp parallel for simd schedule(static) if (n > 1 << 16)
+  for (long i = 0; i < n; ++i) out[i] += skip[i];
   return y;
 }
 
@@ -44,10 +48,17 @@ template <class T, template <class> class Layer>
 Tensor<T>& ResidualBlock<T, Layer>::backward(const Tensor<T>& dy) {
   Tensor<T>& d_b = c3_.backward(dy);
   act_.backward(c2_.forward_output(), d_b);
-  const Tensor<T>& d_a_conv = c2_.backward(d_b);
+  const Tensor<T>& d_conv = c2_.backward(d_b);
+  // dL/da = through c2 + through the skip, then through the LeakyReLU, in one pass.
   d_a_.resize(dy.shape());
-  d_a_.array() = d_a_conv.array() + dy.array();
-  act_.backward(c1_.forward_output(), d_a_);
+  const T* a = c1_.forward_output().data();
+  const T* through_c2 = d_conv.data();
+  const T* skip = dy.data();
+  T* d = d_a_.data();
+  const T slope = act_.slope;
+  const long n = static_cast<long>(dy.size());
+#pragma omp parallel for simd schedule(static) if (n > 1 << 16)
+  for (long i = 0; i < n; ++i) d[i] = (a[i] > T(0) ? T(1) : slope) * (through_c2[i] + skip[i]);
   return c1_.backward(d_a_);
 }
 

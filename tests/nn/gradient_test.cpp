@@ -205,7 +205,7 @@ std::function<Probe()> autoencoder_case() {
 struct Case {
   const char* name;
   std::function<Probe()> make;
-  long tile_bytes = 1L << 20;  // small values force the convolutions' multi-tile paths
+  long tile_bytes = 0;  // 0: the default; small values force the convolutions' multi-tile paths
   int samples = 24;            // coordinates checked per tensor
 };
 
@@ -224,7 +224,8 @@ class GradientCheck : public ::testing::TestWithParam<Case> {};
 
 TEST_P(GradientCheck, MatchesCentralDifferences) {
   const Case& c = GetParam();
-  set_conv_tile_bytes(c.tile_bytes);
+  const long default_tile = conv_tile_bytes();
+  if (c.tile_bytes) set_conv_tile_bytes(c.tile_bytes);
   Probe p = c.make();
   Params<D>* params = p.params.get();
   if (!params) params = &std::static_pointer_cast<ae::Autoencoder<D>>(p.keep)->params();
@@ -271,7 +272,7 @@ TEST_P(GradientCheck, MatchesCentralDifferences) {
     Tensor<D>& x = (*p.inputs)[k];
     if (input_grads[k].size()) check(p.input_names[k], x.data(), input_grads[k].data(), x.size());
   }
-  set_conv_tile_bytes(1L << 20);
+  set_conv_tile_bytes(default_tile);
 }
 
 Probe dense_probe(Shape input) {
@@ -307,7 +308,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"lstm_bptt_4_of_6", lstm_case(6, 4)},
         Case{"mse_loss_masked", loss_case(LossKind::mse)},
         Case{"huber_loss_masked", loss_case(LossKind::huber)},
-        Case{"autoencoder_32px", autoencoder_case(), 1L << 20, 8}),
+        Case{"autoencoder_32px", autoencoder_case(), 0, 8}),
     [](const ::testing::TestParamInfo<Case>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace

@@ -29,7 +29,8 @@ class ConvReference : public ::testing::TestWithParam<ConvShape> {};
 
 TEST_P(ConvReference, Conv2dMatchesDirectSum) {
   const ConvShape s = GetParam();
-  set_conv_tile_bytes(s.tile_bytes);
+  const long default_tile = conv_tile_bytes();
+  if (s.tile_bytes) set_conv_tile_bytes(s.tile_bytes);
   Rng rng(1);
   Params<float> params;
   Conv2d<float> conv(params, "c", s.c, s.k, s.stride);
@@ -56,13 +57,14 @@ TEST_P(ConvReference, Conv2dMatchesDirectSum) {
           worst = std::max(worst, std::abs(sum - y[((n * s.k + o) * ho + i) * wo + j]));
         }
   EXPECT_LT(worst, 1e-4);
-  set_conv_tile_bytes(1L << 20);
+  set_conv_tile_bytes(default_tile);
 }
 
 // torch.nn.ConvTranspose2d(c, k, 3, stride, padding=1, output_padding=stride - 1).
 TEST_P(ConvReference, ConvTranspose2dMatchesScatter) {
   const ConvShape s = GetParam();
-  set_conv_tile_bytes(s.tile_bytes);
+  const long default_tile = conv_tile_bytes();
+  if (s.tile_bytes) set_conv_tile_bytes(s.tile_bytes);
   Rng rng(2);
   Params<float> params;
   ConvTranspose2d<float> conv(params, "c", s.c, s.k, s.stride);
@@ -93,12 +95,12 @@ TEST_P(ConvReference, ConvTranspose2dMatchesScatter) {
   double worst = 0;
   for (std::size_t i = 0; i < ref.size(); ++i) worst = std::max(worst, std::abs(ref[i] - y[i]));
   EXPECT_LT(worst, 1e-4);
-  set_conv_tile_bytes(1L << 20);
+  set_conv_tile_bytes(default_tile);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ConvReference,
-                         ::testing::Values(ConvShape{2, 3, 8, 8, 4, 1, 1L << 20}, ConvShape{3, 4, 9, 7, 5, 2, 1L << 20},
-                                           ConvShape{2, 3, 16, 12, 2, 2, 1L << 20},
+                         ::testing::Values(ConvShape{2, 3, 8, 8, 4, 1, 0}, ConvShape{3, 4, 9, 7, 5, 2, 0},
+                                           ConvShape{2, 3, 16, 12, 2, 2, 0},
                                            ConvShape{2, 5, 11, 10, 3, 1, 400}, ConvShape{2, 2, 10, 9, 3, 2, 300}));
 
 // torch.nn.LSTM's equations, gate order i, f, g, o, one step at a time.

@@ -19,7 +19,8 @@ struct ConvGeometry {
   int tile_rows(int scalar_bytes) const;
 };
 
-// Bytes of im2col columns per tile (default 1 MiB, half this machine's L2). Tests lower it to
+// Bytes of im2col columns per tile (default 512 KiB: columns, their gradient and the weights
+// share a 2 MiB L2). Tests lower it to
 // run the multi-tile paths on small images.
 long conv_tile_bytes();
 void set_conv_tile_bytes(long bytes);
