@@ -1,0 +1,41 @@
+// What the LSTM sees at each step (thesis §3.2.2): the frozen encoder's latent code of the frame,
+// the agent's position (for `images_and_positions`), the episode's goal, and the previous action
+// as a one-hot. Acting and replay build it with the same function.
+#pragma once
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace hernav::rl {
+
+struct ObservationLayout {
+  int latent = 512;
+  bool position = true;  // false: images only
+  int actions = 3;
+  int size() const { return latent + (position ? 2 : 0) + 2 + actions; }
+};
+
+// Latent codes by (scene, pose): each reachable pose is encoded once per training run.
+class LatentTable {
+ public:
+  explicit LatentTable(int dim) : dim_(dim) {}
+  // Adds a scene with `poses` codes, zero until written; returns its index.
+  int add_scene(int poses);
+  float* code(int scene, int pose) { return &codes_[static_cast<std::size_t>(scene)][static_cast<std::size_t>(pose) * static_cast<std::size_t>(dim_)]; }
+  const float* code(int scene, int pose) const {
+    return &codes_[static_cast<std::size_t>(scene)][static_cast<std::size_t>(pose) * static_cast<std::size_t>(dim_)];
+  }
+  int dim() const { return dim_; }
+  int scenes() const { return static_cast<int>(codes_.size()); }
+  int poses(int scene) const { return static_cast<int>(codes_[static_cast<std::size_t>(scene)].size()) / std::max(1, dim_); }
+
+ private:
+  int dim_;
+  std::vector<std::vector<float>> codes_;
+};
+
+// Writes one observation (layout.size() floats) into `out`.
+void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
+                       const Eigen::Vector2f& goal, int previous_action, float* out);
+
+}  // namespace hernav::rl

@@ -1,0 +1,77 @@
+// Sequence replay of whole episodes (DRQN's bootstrapped random updates): a batch is B random
+// sequences of tau steps, each from a random episode at a random start, the LSTM state zeroed.
+// Short episodes are padded and masked, never dropped; rewards and ends are recomputed from
+// positions and the sequence's goal with the same reward function the environment uses.
+#pragma once
+#include <deque>
+#include <vector>
+
+#include "hernav/core/config_schema.hpp"
+#include "hernav/core/rng.hpp"
+#include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/drqn_network.hpp"
+#include "hernav/rl/episode.hpp"
+#include "hernav/rl/her.hpp"
+#include "hernav/rl/observation.hpp"
+#include "hernav/rl/reward.hpp"
+
+namespace hernav::rl {
+
+struct ReplayConfig {
+  int capacity = 200000;    // transitions; the oldest episodes go first
+  int sequence_length = 8;  // tau
+  int batch_size = 32;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("capacity", capacity, "transitions kept (oldest episodes are dropped)", config::Range{1, 1000000000});
+    v.field("sequence_length", sequence_length, "tau: steps per replayed sequence", config::Range{1, 10000});
+    v.field("batch_size", batch_size, "sequences per update", config::Range{1, 100000});
+  }
+};
+
+// The task's rules the replay needs to recompute rewards and ends.
+struct TaskRules {
+  double success_distance = 0.36;
+  bool collision_terminal = true;
+  RewardConfig reward;
+};
+
+// One sampled sequence: which episode, from which step, towards which goal.
+struct SequenceSample {
+  int episode = 0;
+  int start = 0;
+  Eigen::Vector2f goal{0, 0};
+  bool relabelled = false;
+};
+
+class SequenceReplay {
+ public:
+  SequenceReplay(const ReplayConfig& config, const HerConfig& her, const TaskRules& rules);
+
+  // Stores an episode (and, for the thesis's HER, its k relabelled copies).
+  void add(const Episode& episode, Rng& rng);
+  std::size_t transitions() const { return transitions_; }
+  std::size_t episode_count() const { return episodes_.size(); }
+  const Episode& episode(int i) const { return episodes_[static_cast<std::size_t>(i)]; }
+
+  std::vector<SequenceSample> sample(Rng& rng) const;
+  // Rewards, true ends and the mask of one sequence (tau entries each).
+  void targets(const SequenceSample& sample, float* rewards, float* dones, float* mask) const;
+  // The batch for these samples: observations of tau + 1 steps, actions, rewards, ends, mask.
+  void fill(const std::vector<SequenceSample>& samples, const ObservationLayout& layout, const LatentTable& latents,
+            SequenceBatch& batch) const;
+
+  void save(nn::Checkpoint& checkpoint, const std::string& prefix) const;
+  void load(const nn::Checkpoint& checkpoint, const std::string& prefix);
+
+ private:
+  ReplayConfig config_;
+  HerConfig her_;
+  HerStrategy strategy_;
+  TaskRules rules_;
+  std::deque<Episode> episodes_;
+  std::size_t transitions_ = 0;
+};
+
+}  // namespace hernav::rl

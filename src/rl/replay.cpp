@@ -1,0 +1,169 @@
+#include "hernav/rl/replay.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "hernav/core/error.hpp"
+
+namespace hernav::rl {
+
+SequenceReplay::SequenceReplay(const ReplayConfig& config, const HerConfig& her, const TaskRules& rules)
+    : config_(config), her_(her), strategy_(her_strategy(her.strategy)), rules_(rules) {}
+
+void SequenceReplay::add(const Episode& episode, Rng& rng) {
+  if (episode.length() == 0) return;
+  std::vector<Episode> incoming{episode};
+  if (her_.enabled && strategy_ == HerStrategy::thesis) {
+    auto copies = thesis_copies(episode, her_.k, rules_.success_distance, rng);
+    incoming.insert(incoming.end(), std::make_move_iterator(copies.begin()), std::make_move_iterator(copies.end()));
+  }
+  for (auto& e : incoming) {
+    transitions_ += static_cast<std::size_t>(e.length());
+    episodes_.push_back(std::move(e));
+  }
+  while (transitions_ > static_cast<std::size_t>(config_.capacity) && episodes_.size() > 1) {
+    transitions_ -= static_cast<std::size_t>(episodes_.front().length());
+    episodes_.pop_front();
+  }
+}
+
+std::vector<SequenceSample> SequenceReplay::sample(Rng& rng) const {
+  if (episodes_.empty()) fail("replay: sampled before any episode was stored");
+  const bool relabel_now = her_.enabled && strategy_ != HerStrategy::thesis && her_.k > 0;
+  const double relabel_probability = relabel_now ? double(her_.k) / double(her_.k + 1) : 0.0;
+  std::vector<SequenceSample> samples(static_cast<std::size_t>(config_.batch_size));
+  for (auto& s : samples) {
+    s.episode = static_cast<int>(rng.below(episodes_.size()));
+    const Episode& e = episodes_[static_cast<std::size_t>(s.episode)];
+    const int last_start = std::max(0, e.length() - config_.sequence_length);
+    s.start = static_cast<int>(rng.below(static_cast<std::uint64_t>(last_start + 1)));
+    s.goal = e.goal;
+    if (relabel_now && rng.chance(relabel_probability)) {
+      s.goal = relabelled_goal(strategy_, e, s.start, rng);
+      s.relabelled = true;
+    }
+  }
+  return samples;
+}
+
+void SequenceReplay::targets(const SequenceSample& sample, float* rewards, float* dones, float* mask) const {
+  const Episode& e = episodes_[static_cast<std::size_t>(sample.episode)];
+  const int tau = config_.sequence_length;
+  bool ended = false;
+  for (int i = 0; i < tau; ++i) {
+    const int t = sample.start + i;
+    rewards[i] = dones[i] = mask[i] = 0.0f;
+    if (ended || t >= e.length()) continue;
+    const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
+    const double d_t = (step.position - sample.goal).norm();
+    const double d_next = (step.next_position - sample.goal).norm();
+    rewards[i] = static_cast<float>(reward(rules_.reward, d_t, d_next, step.collided, rules_.success_distance));
+    const bool done = within(d_next, rules_.success_distance) || (step.collided && rules_.collision_terminal);
+    dones[i] = done ? 1.0f : 0.0f;
+    mask[i] = 1.0f;
+    ended = done;  // nothing after a true end belongs to this goal's episode
+  }
+}
+
+void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const ObservationLayout& layout,
+                          const LatentTable& latents, SequenceBatch& batch) const {
+  const int tau = config_.sequence_length;
+  const int b_count = static_cast<int>(samples.size());
+  const int width = layout.size();
+  batch.inputs.resize({tau + 1, b_count, width});
+  batch.inputs.zero();
+  batch.actions.assign(static_cast<std::size_t>(tau * b_count), 0);
+  batch.rewards.assign(static_cast<std::size_t>(tau * b_count), 0.0f);
+  batch.dones.assign(static_cast<std::size_t>(tau * b_count), 0.0f);
+  batch.mask.assign(static_cast<std::size_t>(tau * b_count), 0.0f);
+  std::vector<float> rewards(static_cast<std::size_t>(tau)), dones(rewards.size()), mask(rewards.size());
+  for (int b = 0; b < b_count; ++b) {
+    const SequenceSample& s = samples[static_cast<std::size_t>(b)];
+    const Episode& e = episodes_[static_cast<std::size_t>(s.episode)];
+    targets(s, rewards.data(), dones.data(), mask.data());
+    for (int i = 0; i < tau; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i * b_count + b);
+      batch.rewards[k] = rewards[static_cast<std::size_t>(i)];
+      batch.dones[k] = dones[static_cast<std::size_t>(i)];
+      batch.mask[k] = mask[static_cast<std::size_t>(i)];
+      const int t = s.start + i;
+      if (t < e.length()) batch.actions[k] = e.steps[static_cast<std::size_t>(t)].action;
+    }
+    // Observations o_start .. o_{start+tau}; o_t for t = length is the state after the last step.
+    for (int i = 0; i <= tau; ++i) {
+      const int t = s.start + i;
+      if (t > e.length()) break;
+      float* out = batch.inputs.data() + (static_cast<std::size_t>(i) * static_cast<std::size_t>(b_count) + static_cast<std::size_t>(b)) * static_cast<std::size_t>(width);
+      if (t < e.length()) {
+        const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
+        write_observation(layout, latents.code(e.scene, step.pose), step.position, s.goal, e.previous_action(t), out);
+      } else {
+        const EpisodeStep& last = e.steps.back();
+        write_observation(layout, latents.code(e.scene, last.next_pose), last.next_position, s.goal, last.action, out);
+      }
+    }
+  }
+  batch.h0 = nn::Tensor<float>();
+  batch.c0 = nn::Tensor<float>();
+}
+
+void SequenceReplay::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
+  // Flat arrays: per episode a header row, per step a row.
+  std::vector<std::int32_t> heads, steps;
+  std::vector<float> goals, positions;
+  for (const auto& e : episodes_) {
+    heads.insert(heads.end(), {e.scene, e.first_previous_action, e.relabelled ? 1 : 0, e.length()});
+    goals.insert(goals.end(), {e.goal.x(), e.goal.y()});
+    for (const auto& s : e.steps) {
+      steps.insert(steps.end(), {s.pose, s.next_pose, s.action, s.collided ? 1 : 0});
+      positions.insert(positions.end(), {s.position.x(), s.position.y(), s.next_position.x(), s.next_position.y()});
+    }
+  }
+  const auto n = static_cast<std::int64_t>(episodes_.size());
+  const auto m = static_cast<std::int64_t>(transitions_);
+  checkpoint.put_array<std::int32_t>(prefix + "episodes", heads, {n, 4});
+  checkpoint.put_array<float>(prefix + "goals", goals, {n, 2});
+  checkpoint.put_array<std::int32_t>(prefix + "steps", steps, {m, 4});
+  checkpoint.put_array<float>(prefix + "positions", positions, {m, 4});
+}
+
+void SequenceReplay::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
+  const auto& head_entry = checkpoint.get(prefix + "episodes");
+  const auto& step_entry = checkpoint.get(prefix + "steps");
+  if (head_entry.shape.size() != 2 || step_entry.shape.size() != 2) fail("checkpoint: replay arrays have the wrong rank");
+  const auto n = static_cast<std::size_t>(head_entry.shape[0]);
+  const auto m = static_cast<std::size_t>(step_entry.shape[0]);
+  std::vector<std::int32_t> heads(n * 4), steps(m * 4);
+  std::vector<float> goals(n * 2), positions(m * 4);
+  checkpoint.read_array<std::int32_t>(prefix + "episodes", heads);
+  checkpoint.read_array<float>(prefix + "goals", goals);
+  checkpoint.read_array<std::int32_t>(prefix + "steps", steps);
+  checkpoint.read_array<float>(prefix + "positions", positions);
+  episodes_.clear();
+  transitions_ = 0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Episode e;
+    e.scene = heads[4 * i];
+    e.first_previous_action = heads[4 * i + 1];
+    e.relabelled = heads[4 * i + 2] != 0;
+    const auto length = static_cast<std::size_t>(heads[4 * i + 3]);
+    if (at + length > m) fail("checkpoint: replay episodes run past their steps");
+    e.goal = {goals[2 * i], goals[2 * i + 1]};
+    for (std::size_t j = 0; j < length; ++j, ++at) {
+      EpisodeStep s;
+      s.pose = steps[4 * at];
+      s.next_pose = steps[4 * at + 1];
+      s.action = static_cast<std::uint8_t>(steps[4 * at + 2]);
+      s.collided = steps[4 * at + 3] != 0;
+      s.position = {positions[4 * at], positions[4 * at + 1]};
+      s.next_position = {positions[4 * at + 2], positions[4 * at + 3]};
+      e.steps.push_back(s);
+    }
+    transitions_ += length;
+    episodes_.push_back(std::move(e));
+  }
+  if (at != m) fail("checkpoint: replay has ", m - at, " steps that belong to no episode");
+}
+
+}  // namespace hernav::rl
