@@ -39,6 +39,7 @@ int run_cli(int argc, const char* const* argv) {
   });
 
   add_config_command(app);
+  add_gen_scenes_command(app);
 
   try {
     app.parse(argc, argv);

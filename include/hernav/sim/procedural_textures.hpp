@@ -1,0 +1,35 @@
+// Procedural textures for generated rooms, made with OpenCV. Every texture repeats seamlessly
+// (the renderer samples with GL_REPEAT) and covers one metre, since meshes carry UVs in metres;
+// paintings, screens and window views are drawn once for UVs that fit the face.
+#pragma once
+#include <opencv2/core.hpp>
+
+#include <string>
+
+#include "hernav/core/rng.hpp"
+#include "hernav/sim/procedural_model.hpp"
+
+namespace hernav::sim::gen {
+
+Colour hsv(double hue_deg, double saturation, double value);
+Colour mix(const Colour& a, const Colour& b, double t);
+Colour scaled(const Colour& c, double factor);
+
+// Images are RGB floats in 0..1, `size` x `size` pixels for one metre.
+cv::Mat3f paint_texture(Rng& rng, int size, const Colour& base, double variation);
+cv::Mat3f stripes_texture(Rng& rng, int size, const Colour& a, const Colour& b, int stripes);
+cv::Mat3f wallpaper_texture(Rng& rng, int size, const Colour& ground, const Colour& figure, int repeats);
+cv::Mat3f planks_texture(Rng& rng, int size, const Colour& base, int planks);
+cv::Mat3f tiles_texture(Rng& rng, int size, const Colour& a, const Colour& b, const Colour& grout, int tiles);
+cv::Mat3f grain_texture(Rng& rng, int size, const Colour& base);
+cv::Mat3f fabric_texture(Rng& rng, int size, const Colour& base);
+cv::Mat3f rug_texture(Rng& rng, int size, const Colour& a, const Colour& b, const Colour& c);
+cv::Mat3f stone_texture(Rng& rng, int size, const Colour& base);
+// Drawn once over a face (Uv::fit): an abstract picture, and the view out of a window.
+cv::Mat3f painting_texture(Rng& rng, int size);
+cv::Mat3f window_view_texture(Rng& rng, int size);
+
+// PNG bytes (maximum compression; the same image always gives the same bytes).
+std::string encode_png(const cv::Mat3f& rgb);
+
+}  // namespace hernav::sim::gen
