@@ -158,16 +158,22 @@ Model bookshelf(Rng& rng, const Palette& p, double w) {
   for (int s = 0; s < shelves; ++s) {
     const double y = plinth + s * gap;
     if (s > 0) m.box(body, B(-w / 2 + t, y - t / 2, -d / 2 + 0.01, w / 2 - t, y + t / 2, d / 2));
+    // Rows of books (one box each, the spines drawn by the texture), a few odd books and gaps.
     double x = -w / 2 + t + 0.01;
-    const double base = y + (s > 0 ? t / 2 : 0);
-    while (true) {
-      if (rng.chance(0.12)) x += draw(rng, 0.04, 0.2);  // a gap
-      const double bw = draw(rng, 0.02, 0.055), bh = std::min(gap - t - 0.02, draw(rng, 0.16, 0.3));
-      if (x + bw > w / 2 - t - 0.01) break;
+    const double base = y + (s > 0 ? t / 2 : 0), end = w / 2 - t - 0.01;
+    while (x < end - 0.03) {
+      const double r = rng.uniform();
+      if (r < 0.2) {
+        x += draw(rng, 0.05, 0.2);
+        continue;
+      }
+      const bool single = r < 0.4;
+      const double bw = std::min(end - x, single ? draw(rng, 0.03, 0.06) : draw(rng, 0.15, 0.5));
+      const double bh = std::min(gap - t - 0.02, draw(rng, 0.16, 0.3));
       const double bd = draw(rng, 0.14, std::min(0.24, d - 0.04));
-      const Material& cover = p.books[rng.below(p.books.size())];
+      const Material& cover = single ? p.books[rng.below(p.books.size())] : p.spines;
       m.box(cover, B(x, base, -d / 2 + 0.02, x + bw, base + bh, -d / 2 + 0.02 + bd));
-      x += bw + 0.002;
+      x += bw + 0.003;
     }
   }
   return m;
@@ -280,6 +286,28 @@ Model mirror(const Palette& p, double w, double h, double bottom) {
   return m;
 }
 
+Model wall_shelf(Rng& rng, const Palette& p, double w, double y) {
+  Model m("shelf");
+  const double d = 0.22;
+  m.box(p.wood, B(-w / 2, y - 0.025, -d / 2, w / 2, y, d / 2));
+  for (const double s : {-1.0, 1.0}) m.box(p.metal, B(s * (w / 2 - 0.1) - 0.01, y - 0.15, -d / 2, s * (w / 2 - 0.1) + 0.01, y - 0.025, -d / 2 + 0.02));
+  // Jars and a row of books on it.
+  double x = -w / 2 + 0.05;
+  while (x < w / 2 - 0.12) {
+    if (rng.chance(0.5)) {
+      const double r = draw(rng, 0.03, 0.06), h = draw(rng, 0.08, 0.25);
+      const Material& jar = p.books[rng.below(p.books.size())];
+      m.cylinder(jar, x + r, 0.0, y, y + h, r, r * 0.85, 10);
+      x += 2 * r + draw(rng, 0.03, 0.12);
+    } else {
+      const double bw = std::min(w / 2 - 0.05 - x, draw(rng, 0.12, 0.35)), bh = draw(rng, 0.16, 0.26);
+      m.box(p.spines, B(x, y, -d / 2 + 0.02, x + bw, y + bh, d / 2 - 0.03));
+      x += bw + draw(rng, 0.03, 0.12);
+    }
+  }
+  return m;
+}
+
 Model ceiling_lamp(Rng& rng, const Palette& p, double ceiling) {
   Model m("ceiling_lamp");
   const double drop = draw(rng, 0.25, 0.6), r = draw(rng, 0.15, 0.3);
@@ -307,14 +335,17 @@ void base_unit(Model& m, const Palette& p, double w, bool drawer, int doors, boo
 
 Model counter(Rng& rng, const Palette& p, double w) {
   Model m("counter");
-  base_unit(m, p, w, rng.chance(0.6), w > 0.55 ? 2 : 1, rng.chance(0.3));
+  const bool drawer = rng.chance(0.6);
+  base_unit(m, p, w, drawer, w > 0.55 ? 2 : 1, rng.chance(0.3));
   if (rng.chance(0.35)) {
     // Something on the worktop: a canister or a chopping board.
     const double x = rng.uniform(-w / 2 + 0.12, w / 2 - 0.12);
-    if (rng.chance(0.5))
-      m.cylinder(pick(rng, p.metal, p.ceramic), x, -0.12, kBaseTop, kBaseTop + draw(rng, 0.12, 0.25), 0.06, 0.06, 10);
-    else
+    if (rng.chance(0.5)) {
+      const Material& jar = pick(rng, p.metal, p.ceramic);
+      m.cylinder(jar, x, -0.12, kBaseTop, kBaseTop + draw(rng, 0.12, 0.25), 0.06, 0.06, 10);
+    } else {
       m.box(p.wood, B(x - 0.1, kBaseTop, -0.28, x + 0.1, kBaseTop + 0.3, -0.26));
+    }
   }
   return m;
 }
@@ -326,6 +357,17 @@ Model sink_unit(Rng& rng, const Palette& p, double w) {
   m.box(p.dark, B(-w / 2 + 0.12, kBaseTop + 0.006, -0.16, w / 2 - 0.12, kBaseTop + 0.008, 0.16));
   m.cylinder(p.metal, 0, -0.25, kBaseTop, kBaseTop + 0.3, 0.022, 0.018, 8);
   m.box(p.metal, B(-0.015, kBaseTop + 0.27, -0.25, 0.015, kBaseTop + 0.3, -0.08));
+  return m;
+}
+
+Model dishwasher(const Palette& p, double w) {
+  Model m("dishwasher");
+  const double d = kBaseDepth, face = d / 2 - 0.04;
+  m.box(p.dark, B(-w / 2 + 0.01, 0, -d / 2, w / 2 - 0.01, 0.1, face - 0.05));
+  m.box(p.appliance, B(-w / 2, 0.1, -d / 2, w / 2, kBaseTop - 0.04, face + 0.02));
+  m.box(p.dark, B(-w / 2 + 0.01, kBaseTop - 0.13, face + 0.02, w / 2 - 0.01, kBaseTop - 0.05, face + 0.025));
+  m.box(p.metal, B(-w / 2 + 0.08, kBaseTop - 0.17, face + 0.02, w / 2 - 0.08, kBaseTop - 0.15, face + 0.05));
+  m.box(p.counter_top, B(-w / 2, kBaseTop - 0.04, -d / 2, w / 2, kBaseTop, d / 2));
   return m;
 }
 
@@ -556,9 +598,16 @@ Model shower(const Palette& p, double s) {
   const double tray = 0.06, glass_h = 1.95, g = 0.01;
   m.box(p.ceramic, C(s, s, 0, tray));
   m.box(p.metal, C(0.08, 0.08, tray, tray + 0.003));
+  // Glass on the open sides, with metal edges so it reads as a screen and not as a wall.
   m.box(p.glass, B(-s / 2, tray, s / 2 - g, s / 2, glass_h, s / 2));
   m.box(p.glass, B(-s / 2, tray, -s / 2, -s / 2 + g, glass_h, s / 2 - g));
   m.box(p.glass, B(s / 2 - g, tray, -s / 2, s / 2, glass_h, s / 2 - g));
+  m.box(p.metal, B(-s / 2 - 0.005, glass_h - 0.03, s / 2 - 0.015, s / 2 + 0.005, glass_h, s / 2 + 0.005));
+  for (const double sx : {-1.0, 1.0}) {
+    m.box(p.metal, B(sx * s / 2 - 0.015, tray, s / 2 - 0.015, sx * s / 2 + 0.015, glass_h, s / 2 + 0.005));
+    m.box(p.metal, B(sx * s / 2 - 0.015, glass_h - 0.03, -s / 2, sx * s / 2 + 0.015, glass_h, s / 2));
+  }
+  m.box(p.metal, B(-0.012, 0.9, s / 2 + 0.005, 0.012, 1.3, s / 2 + 0.03));  // door handle
   m.box(p.metal, B(-0.015, 0.9, -s / 2, 0.015, 2.0, -s / 2 + 0.03));
   m.cylinder(p.metal, 0, -s / 2 + 0.12, 1.95, 1.97, 0.09, 0.09, 12);
   return m;
@@ -624,9 +673,10 @@ Model shelf_unit(Rng& rng, const Palette& p) {
       for (int s = 0; s < 2 + static_cast<int>(rng.below(2)); ++s)
         m.box(p.towel, B(-w / 2 + 0.03, y + t / 2 + s * 0.06, -d / 2 + 0.03, w / 2 - 0.03, y + t / 2 + s * 0.06 + 0.055, d / 2 - 0.03));
     } else {
-      for (int b = 0; b < 3; ++b)
-        m.cylinder(p.books[rng.below(p.books.size())], -w / 2 + (b + 0.5) * w / 3, 0, y + t / 2,
-                   y + t / 2 + draw(rng, 0.1, 0.22), 0.035, 0.03, 8);
+      for (int b = 0; b < 3; ++b) {
+        const Material& bottle = p.books[rng.below(p.books.size())];
+        m.cylinder(bottle, -w / 2 + (b + 0.5) * w / 3, 0, y + t / 2, y + t / 2 + draw(rng, 0.1, 0.22), 0.035, 0.03, 8);
+      }
     }
   }
   return m;

@@ -46,6 +46,8 @@ void Model::box(const Material& material, const Box3& bx, Uv uv) {
       {1, -1, {1, 0, 0}, {0, 0, 1}},  {2, +1, {1, 0, 0}, {0, 1, 0}}, {2, -1, {-1, 0, 0}, {0, 1, 0}},
   };
   for (const Face& f : faces) {
+    // Nobody sees the underside of what stands on the floor: leave it out (smaller files).
+    if (f.axis == 1 && f.sign < 0 && std::fabs(bx.y0) < 1e-9) continue;
     V3 normal{0, 0, 0};
     normal[f.axis] = f.sign;
     std::array<V3, 4> corners;

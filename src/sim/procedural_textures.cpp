@@ -76,6 +76,13 @@ Colour hsv(double hue_deg, double saturation, double value) {
   return {rgb[0] + m, rgb[1] + m, rgb[2] + m};
 }
 
+Colour random_hsv(Rng& rng, double h_lo, double h_hi, double s_lo, double s_hi, double v_lo, double v_hi) {
+  const double h = rng.uniform(h_lo, h_hi);
+  const double s = rng.uniform(s_lo, s_hi);
+  const double v = rng.uniform(v_lo, v_hi);
+  return hsv(h, s, v);
+}
+
 Colour mix(const Colour& a, const Colour& b, double t) {
   return {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
 }
@@ -247,23 +254,52 @@ cv::Mat3f stone_texture(Rng& rng, int size, const Colour& base) {
   return out;
 }
 
+cv::Mat3f books_texture(Rng& rng, int size) {
+  std::vector<int> ends;
+  std::vector<Colour> colours;
+  for (int x = 0; x < size;) {
+    x = std::min(size, x + 2 + static_cast<int>(rng.below(6)));
+    ends.push_back(x);
+    colours.push_back(random_hsv(rng, 0, 360, 0.3, 0.8, 0.25, 0.85));
+  }
+  const cv::Mat1f noise = fractal_noise(rng, size, 4, 4, 2);
+  cv::Mat3f out(size, size);
+  std::size_t k = 0;
+  for (int x = 0; x < size; ++x) {
+    while (x >= ends[k]) ++k;
+    const bool edge = x == ends[k] - 1;
+    for (int y = 0; y < size; ++y) {
+      // A lighter label band on some spines.
+      const bool label = k % 3 == 0 && (y % (size / 4)) > size / 10 && (y % (size / 4)) < size / 7;
+      const double f = (edge ? 0.6 : 1.0) * (label ? 1.35 : 1.0) * (0.92 + 0.16 * noise(y, x));
+      out(y, x) = pixel(scaled(colours[k], f));
+    }
+  }
+  return out;
+}
+
 cv::Mat3f painting_texture(Rng& rng, int size) {
   const double hue = rng.uniform(0, 360);
   auto colour = [&] {
-    return hsv(hue + rng.uniform(-60, 60) + (rng.chance(0.3) ? 180 : 0), rng.uniform(0.3, 0.9), rng.uniform(0.25, 0.95));
+    const double h = hue + rng.uniform(-60, 60);
+    const double opposite = rng.chance(0.3) ? 180 : 0;
+    const double sat = rng.uniform(0.3, 0.9);
+    return hsv(h + opposite, sat, rng.uniform(0.25, 0.95));
   };
   cv::Mat3b canvas(size, size, cv::Vec3b(0, 0, 0));
   auto scalar = [](const Colour& c) { return cv::Scalar(255 * c[0], 255 * c[1], 255 * c[2]); };
   canvas.setTo(scalar(colour()));
   const int shapes = 3 + static_cast<int>(rng.below(6));
   for (int i = 0; i < shapes; ++i) {
-    const cv::Point centre(static_cast<int>(rng.below(size)), static_cast<int>(rng.below(size)));
+    const int cx = static_cast<int>(rng.below(size));
+    const cv::Point centre(cx, static_cast<int>(rng.below(size)));
     const int r = static_cast<int>(size * rng.uniform(0.08, 0.35));
     if (rng.chance(0.5))
       cv::circle(canvas, centre, r, scalar(colour()), cv::FILLED, cv::LINE_8);
-    else
-      cv::rectangle(canvas, cv::Rect(centre.x - r, centre.y - r / 2, 2 * r, r + static_cast<int>(rng.below(r + 1))),
-                    scalar(colour()), cv::FILLED, cv::LINE_8);
+    else {
+      const cv::Rect box(centre.x - r, centre.y - r / 2, 2 * r, r + static_cast<int>(rng.below(r + 1)));
+      cv::rectangle(canvas, box, scalar(colour()), cv::FILLED, cv::LINE_8);
+    }
   }
   cv::Mat3f out;
   canvas.convertTo(out, CV_32FC3, 1.0 / 255.0);
@@ -272,11 +308,11 @@ cv::Mat3f painting_texture(Rng& rng, int size) {
 
 cv::Mat3f window_view_texture(Rng& rng, int size) {
   // Sky fading to the horizon, a few soft clouds, and a skyline or hills below.
-  const Colour zenith = hsv(rng.uniform(195, 225), rng.uniform(0.35, 0.7), rng.uniform(0.75, 0.95));
+  const Colour zenith = random_hsv(rng, 195, 225, 0.35, 0.7, 0.75, 0.95);
   const Colour horizon = mix(zenith, {0.95, 0.95, 0.97}, 0.6);
   const double ground_line = rng.uniform(0.62, 0.8);
-  const Colour ground = rng.chance(0.5) ? hsv(rng.uniform(80, 140), rng.uniform(0.3, 0.6), rng.uniform(0.35, 0.6))
-                                        : hsv(rng.uniform(20, 40), 0.12, rng.uniform(0.4, 0.6));
+  const Colour ground = rng.chance(0.5) ? random_hsv(rng, 80, 140, 0.3, 0.6, 0.35, 0.6)
+                                        : random_hsv(rng, 20, 40, 0.12, 0.12, 0.4, 0.6);
   struct Cloud { double x, y, rx, ry; };
   std::vector<Cloud> clouds(2 + rng.below(4));
   for (auto& c : clouds) c = {rng.uniform(), rng.uniform(0.08, 0.45), rng.uniform(0.08, 0.2), rng.uniform(0.03, 0.07)};

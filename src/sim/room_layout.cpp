@@ -242,7 +242,8 @@ bool RoomLayout::place_somewhere(Rng& rng, const Group& group, int tries, double
     const double lo_x = -width_ / 2 + wall_margin - e.x0, hi_x = width_ / 2 - wall_margin - e.x1;
     const double lo_z = -depth_ / 2 + wall_margin - e.z0, hi_z = depth_ / 2 - wall_margin - e.z1;
     if (hi_x < lo_x || hi_z < lo_z) continue;
-    if (place_at(group, rng.uniform(lo_x, hi_x), rng.uniform(lo_z, hi_z), q)) return true;
+    const double x = rng.uniform(lo_x, hi_x);
+    if (place_at(group, x, rng.uniform(lo_z, hi_z), q)) return true;
   }
   return false;
 }

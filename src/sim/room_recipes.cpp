@@ -1,6 +1,7 @@
 #include "hernav/sim/room_recipes.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "hernav/core/error.hpp"
@@ -10,6 +11,8 @@ namespace {
 
 using Ptr = std::shared_ptr<const Model>;
 const std::vector<int> kAllWalls{0, 1, 2, 3};
+// How far from the corner a run along the next wall starts: past the first run's depth.
+constexpr double kBaseDepthFit = 0.64;
 
 Ptr share(Model m) {
   m.recentre_xz();
@@ -82,6 +85,24 @@ void add_painting(Rng& rng, RoomLayout& room, const RoomStyle& style, int k, int
   room.place_on_some_wall(rng, {m}, kAllWalls, 20);
 }
 
+// Something on every wall where it fits (a painting or a shelf), so that no heading shows a
+// bare wall that looks the same from everywhere.
+void decorate_walls(Rng& rng, RoomLayout& room, const RoomStyle& style, int first_canvas, double shelf_chance) {
+  int canvas = first_canvas;
+  for (const int wall : kAllWalls) {
+    const double half = room.wall_length(wall) / 2;
+    Member m;
+    if (rng.chance(shelf_chance)) {
+      const double w = draw(rng, 0.6, 1.2), y = draw(rng, 1.35, 1.6);
+      m = against_back(share(wall_shelf(rng, style.palette, w, y)), 0, 0.0);
+    } else {
+      m = fitting(make_painting(rng, style, canvas++, 1.1, 1.1));
+    }
+    for (int t = 0; t < 10; ++t)
+      if (room.place_on_wall({m}, wall, rng.uniform(-half + 0.5, half - 0.5))) break;
+  }
+}
+
 void add_ceiling_lamp(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling) {
   Member m = at(share(ceiling_lamp(rng, style.palette, ceiling)), 0, 0);
   m.collide = false;
@@ -114,7 +135,10 @@ void living_room(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceil
     Member c = at(coffee, 0, ct_z);
     c.front = 0.45;
     g.push_back(c);
-    if (rng.chance(0.8)) g.push_back(cover(share(rug("rug", p.rug, sofa_w + draw(rng, 0.2, 0.6), draw(rng, 1.4, 2.0))), 0, ct_z - 0.1));
+    if (rng.chance(0.8)) {
+      const double rw = sofa_w + draw(rng, 0.2, 0.6);
+      g.push_back(cover(share(rug("rug", p.rug, rw, draw(rng, 1.4, 2.0))), 0, ct_z - 0.1));
+    }
     if (attempt < 2 && rng.chance(0.7)) {
       const double st_h = draw(rng, 0.5, 0.6);
       const Ptr side = share(table(rng, p, "side_table", 0.45, 0.45, st_h));
@@ -152,7 +176,8 @@ void living_room(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceil
     const Ptr board = share(sideboard(rng, p, draw(rng, 1.0, 1.6)));
     Group g{backed(board, 0.5)};
     if (rng.chance(0.6)) {
-      Member pot = at(share(plant(rng, p, 0.55)), draw(rng, -0.3, 0.3), 0.01 + depth_of(board) / 2);
+      const Ptr green = share(plant(rng, p, 0.55));
+      Member pot = at(green, draw(rng, -0.3, 0.3), 0.01 + depth_of(board) / 2);
       pot.y = top_of(board);
       g.push_back(pot);
     }
@@ -162,7 +187,7 @@ void living_room(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceil
   const int plants = 1 + static_cast<int>(rng.below(2));
   for (int k = 0; k < plants; ++k) add_plant(rng, room, style, 1.0);
   add_painting(rng, room, style, 0, sofa_wall, sofa_s, sofa_w - 0.3, 1.15);
-  for (int k = 1; k < 1 + static_cast<int>(rng.below(3)); ++k) add_painting(rng, room, style, k, -1, 0, 1.0, 1.1);
+  decorate_walls(rng, room, style, 1, 0.3);
   add_ceiling_lamp(rng, room, style, ceiling);
 }
 
@@ -228,6 +253,56 @@ void kitchen(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling)
       room.place_on_wall({against_back(above, 0, 0.01)}, run_wall, run_s + m.x);
     }
   }
+  // A second, shorter run on a wall beside the first, next to it where it fits (an L).
+  if (run_wall >= 0 && rng.chance(0.75)) {
+    const int units = 2 + static_cast<int>(rng.below(2));
+    const int washer = rng.chance(0.6) ? static_cast<int>(rng.below(units)) : -1;
+    std::vector<std::pair<Ptr, double>> parts;
+    double total = 0;
+    for (int k = 0; k < units; ++k) {
+      const double mw = k == washer ? 0.6 : draw(rng, 0.4, 0.9);
+      parts.emplace_back(k == washer ? share(dishwasher(p, mw)) : share(counter(rng, p, mw)), mw);
+      total += mw;
+    }
+    Group g;
+    double x = -total / 2;
+    for (const auto& [m, mw] : parts) {
+      Member member = against_back(m, x + mw / 2, 0.01);
+      member.front = 0.9;
+      g.push_back(member);
+      x += mw;
+    }
+    std::vector<int> sides = adjacent(run_wall);
+    if (rng.chance(0.5)) std::swap(sides[0], sides[1]);
+    bool placed = false;
+    double rx, rz;
+    int rq;
+    room.wall_frame(run_wall, run_s, rx, rz, rq);
+    for (const int w : sides) {
+      const double half = room.wall_length(w) / 2, lo = -half + total / 2 + 0.01, hi = half - total / 2 - 0.01;
+      std::vector<double> spots{lo + kBaseDepthFit, hi - kBaseDepthFit};
+      auto distance = [&](double s) {
+        double ox, oz;
+        int q;
+        room.wall_frame(w, s, ox, oz, q);
+        return std::hypot(ox - rx, oz - rz);
+      };
+      if (distance(spots[1]) < distance(spots[0])) std::swap(spots[0], spots[1]);
+      for (const double s : spots)
+        if (!placed && s >= lo && s <= hi && room.place_on_wall(g, w, s)) {
+          placed = true;
+          // Upper cabinets over the counters.
+          double cx = -total / 2;
+          const double bottom = draw(rng, 1.42, 1.5);
+          for (const auto& [m, mw] : parts) {
+            if (m->kind() == "counter" && rng.chance(0.7))
+              room.place_on_wall({against_back(share(upper_cabinet(rng, p, mw, bottom)), 0, 0.01)}, w, s + cx + mw / 2);
+            cx += mw;
+          }
+        }
+    }
+    if (!placed) room.place_on_some_wall(rng, g, sides, 10);
+  }
   add_windows(rng, room, style, 1 + static_cast<int>(rng.below(2)), 1.0, 1.1, 0.8, 1.4, 0.9, 1.2, ceiling);
 
   if (std::min(room.width(), room.depth()) >= 5.0 && rng.chance(0.65)) {
@@ -266,10 +341,13 @@ void kitchen(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling)
     if (room.place_somewhere(rng, g, 40, 0.3)) break;
   }
 
-  room.place_on_some_wall(rng, {backed(share(trash_bin(rng, p)), 0.2, 0.0, 0.03)}, kAllWalls, 20, rng.chance(0.5));
+  {
+    const Group bin{backed(share(trash_bin(rng, p)), 0.2, 0.0, 0.03)};
+    room.place_on_some_wall(rng, bin, kAllWalls, 20, rng.chance(0.5));
+  }
   if (rng.chance(0.5)) room.place_on_some_wall(rng, {backed(share(pantry(rng, p, draw(rng, 0.5, 0.8))), 0.6)}, kAllWalls, 20);
   if (rng.chance(0.6)) add_plant(rng, room, style, 0.9);
-  if (rng.chance(0.7)) add_painting(rng, room, style, 0, -1, 0, 0.9, 1.2);
+  decorate_walls(rng, room, style, 0, 0.5);
   add_ceiling_lamp(rng, room, style, ceiling);
 }
 
@@ -302,7 +380,10 @@ void bedroom(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling)
         g.push_back(against_back(lamp, sign * sx, 0.02 + depth_of(stand) / 2 - depth_of(lamp) / 2));
       }
     }
-    if (rng.chance(0.7)) g.push_back(cover(share(rug("rug", p.rug, bed_w + draw(rng, 0.6, 1.0), draw(rng, 1.2, 1.7))), 0, 0.01 + bed_l * 0.65));
+    if (rng.chance(0.7)) {
+      const double rw = bed_w + draw(rng, 0.6, 1.0);
+      g.push_back(cover(share(rug("rug", p.rug, rw, draw(rng, 1.2, 1.7))), 0, 0.01 + bed_l * 0.65));
+    }
     room.place_on_some_wall(rng, g, kAllWalls, 40, false, &bed_wall, &bed_s);
   }
   add_painting(rng, room, style, 0, bed_wall, bed_s, bed_w, head_h + 0.15);
@@ -320,14 +401,15 @@ void bedroom(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling)
   }
   {
     const Ptr chest = share(dresser(rng, p, draw(rng, 0.8, 1.3)));
-    const Ptr glass = share(mirror(p, draw(rng, 0.5, 0.8), draw(rng, 0.6, 0.9), top_of(chest) + draw(rng, 0.2, 0.35)));
+    const double mw = draw(rng, 0.5, 0.8), mh = draw(rng, 0.6, 0.9), mb = top_of(chest) + draw(rng, 0.2, 0.35);
+    const Ptr glass = share(mirror(p, mw, mh, mb));
     room.place_on_some_wall(rng, {backed(chest, 0.5), fitting(glass)}, kAllWalls, 25);
   }
   if (rng.chance(0.5)) room.place_on_some_wall(rng, {backed(share(floor_lamp(rng, p)), 0.1, 0.0, 0.05)}, kAllWalls, 20, true);
   if (rng.chance(0.6)) add_plant(rng, room, style, 1.0);
   if (rng.chance(0.5)) room.place_on_some_wall(rng, {backed(share(laundry_basket(rng, p)), 0.2, 0.0, 0.05)}, kAllWalls, 20, true);
   if (rng.chance(0.4)) room.place_on_some_wall(rng, {backed(share(bookshelf(rng, p, draw(rng, 0.6, 1.0))), 0.5)}, kAllWalls, 20);
-  if (rng.chance(0.6)) add_painting(rng, room, style, 1, -1, 0, 0.9, 1.1);
+  decorate_walls(rng, room, style, 1, 0.25);
   add_ceiling_lamp(rng, room, style, ceiling);
 }
 
@@ -356,16 +438,22 @@ void bathroom(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling
   {
     const double vw = draw(rng, 0.6, 1.0);
     const Ptr unit = share(vanity(rng, p, vw));
-    const Ptr glass = share(mirror(p, std::max(0.4, vw - draw(rng, 0.0, 0.2)), draw(rng, 0.6, 0.8), draw(rng, 1.15, 1.25)));
+    const double mw = std::max(0.4, vw - draw(rng, 0.0, 0.2)), mh = draw(rng, 0.6, 0.8), mb = draw(rng, 1.15, 1.25);
+    const Ptr glass = share(mirror(p, mw, mh, mb));
     room.place_on_some_wall(rng, {backed(unit, 0.6), fitting(glass)}, kAllWalls, 30);
   }
-  room.place_on_some_wall(rng, {backed(share(towel_rack(p, draw(rng, 0.5, 0.7), draw(rng, 1.05, 1.2))), 0.1)}, kAllWalls, 20);
-  room.place_on_some_wall(rng, {backed(share(wall_cabinet(p, draw(rng, 0.45, 0.7), draw(rng, 1.45, 1.55))), 0.0)}, kAllWalls, 20);
+  {
+    const double rw = draw(rng, 0.5, 0.7), ry = draw(rng, 1.05, 1.2);
+    room.place_on_some_wall(rng, {backed(share(towel_rack(p, rw, ry)), 0.1)}, kAllWalls, 20);
+    const double cw = draw(rng, 0.45, 0.7), cy = draw(rng, 1.45, 1.55);
+    room.place_on_some_wall(rng, {backed(share(wall_cabinet(p, cw, cy)), 0.0)}, kAllWalls, 20);
+  }
   if (rng.chance(0.7)) room.place_on_some_wall(rng, {backed(share(radiator(rng, p, draw(rng, 0.5, 0.8))), 0.1)}, kAllWalls, 20);
   room.place_on_some_wall(rng, {backed(share(laundry_basket(rng, p)), 0.2, 0.0, 0.03)}, kAllWalls, 20, true);
   if (rng.chance(0.7)) room.place_on_some_wall(rng, {backed(share(shelf_unit(rng, p)), 0.4)}, kAllWalls, 20);
   if (rng.chance(0.6)) room.place_on_some_wall(rng, {backed(share(trash_bin(rng, p)), 0.2, 0.0, 0.03)}, kAllWalls, 20, true);
   if (rng.chance(0.3)) add_plant(rng, room, style, 0.6);
+  decorate_walls(rng, room, style, 0, 0.5);
   add_ceiling_lamp(rng, room, style, ceiling);
 }
 

@@ -12,7 +12,7 @@ namespace hernav::sim::gen {
 // The materials one room's furniture is made of.
 struct Palette {
   Material wood, wood_dark, fabric, fabric_alt, linen, metal, cabinet, carcass, counter_top, appliance, dark,
-      screen, ceramic, glass, mirror, leaf, leaf_alt, pot, soil, shade, rug, towel, frame, door;
+      screen, ceramic, glass, mirror, leaf, leaf_alt, pot, soil, shade, rug, towel, frame, door, spines;
   std::vector<Material> books;
 };
 
@@ -43,11 +43,13 @@ Model painting(Rng& rng, const Palette& p, const Material& canvas, double width,
 Model window(Rng& rng, const Palette& p, const Material& view, double width, double height, double sill);
 Model door(Rng& rng, const Palette& p);
 Model mirror(const Palette& p, double width, double height, double bottom);
+Model wall_shelf(Rng& rng, const Palette& p, double width, double height);
 Model ceiling_lamp(Rng& rng, const Palette& p, double ceiling);
 
 // Kitchen. Base units are 0.62 m deep and 0.91 m high.
 Model counter(Rng& rng, const Palette& p, double width);
 Model sink_unit(Rng& rng, const Palette& p, double width);
+Model dishwasher(const Palette& p, double width);
 Model stove(Rng& rng, const Palette& p, double width);
 Model fridge(Rng& rng, const Palette& p, double width);
 Model upper_cabinet(Rng& rng, const Palette& p, double width, double bottom);

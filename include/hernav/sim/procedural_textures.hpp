@@ -12,6 +12,9 @@
 namespace hernav::sim::gen {
 
 Colour hsv(double hue_deg, double saturation, double value);
+// A colour drawn uniformly from hue, saturation and value ranges, in that order. (Draws are
+// made one statement at a time throughout: the order of a call's arguments is unspecified.)
+Colour random_hsv(Rng& rng, double h_lo, double h_hi, double s_lo, double s_hi, double v_lo, double v_hi);
 Colour mix(const Colour& a, const Colour& b, double t);
 Colour scaled(const Colour& c, double factor);
 
@@ -25,6 +28,8 @@ cv::Mat3f grain_texture(Rng& rng, int size, const Colour& base);
 cv::Mat3f fabric_texture(Rng& rng, int size, const Colour& base);
 cv::Mat3f rug_texture(Rng& rng, int size, const Colour& a, const Colour& b, const Colour& c);
 cv::Mat3f stone_texture(Rng& rng, int size, const Colour& base);
+// Book spines side by side (vertical stripes of random widths and colours).
+cv::Mat3f books_texture(Rng& rng, int size);
 // Drawn once over a face (Uv::fit): an abstract picture, and the view out of a window.
 cv::Mat3f painting_texture(Rng& rng, int size);
 cv::Mat3f window_view_texture(Rng& rng, int size);
