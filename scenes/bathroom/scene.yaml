@@ -1,4 +1,4 @@
-# bathroom_01: a bathroom of 3.6 x 3.2 m, written by `hernav gen-scenes` (seed 3, room 1).
+# bathroom_01: bathroom of 3.6 x 3.2 m, ceiling 2.585 m; written by `hernav gen-scenes` (seed 3, room 1).
 # Regenerate it rather than edit it; the format is docs/scenes.md.
 name: bathroom_01  # scene name
 category: bathroom  # room category

@@ -1,4 +1,4 @@
-# bedroom_01: a bedroom of 5.2 x 4.6 m, written by `hernav gen-scenes` (seed 3, room 1).
+# bedroom_01: bedroom of 5.2 x 4.6 m, ceiling 2.555 m; written by `hernav gen-scenes` (seed 3, room 1).
 # Regenerate it rather than edit it; the format is docs/scenes.md.
 name: bedroom_01  # scene name
 category: bedroom  # room category

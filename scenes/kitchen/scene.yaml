@@ -1,4 +1,4 @@
-# kitchen_01: a kitchen of 5.6 x 5.2 m, written by `hernav gen-scenes` (seed 3, room 1).
+# kitchen_01: kitchen of 5.6 x 5.2 m, ceiling 2.515 m; written by `hernav gen-scenes` (seed 3, room 1).
 # Regenerate it rather than edit it; the format is docs/scenes.md.
 name: kitchen_01  # scene name
 category: kitchen  # room category

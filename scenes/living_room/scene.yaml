@@ -1,4 +1,4 @@
-# living_room_01: a living_room of 6.6 x 5.6 m, written by `hernav gen-scenes` (seed 8, room 1).
+# living_room_01: living room of 6.6 x 5.6 m, ceiling 2.625 m; written by `hernav gen-scenes` (seed 8, room 1).
 # Regenerate it rather than edit it; the format is docs/scenes.md.
 name: living_room_01  # scene name
 category: living_room  # room category

@@ -153,8 +153,10 @@ GeneratedRoom generate_room(const std::string& category, std::uint64_t seed, int
     scene.light.direction = {lx, -1.0, lz};
     scene.light.ambient = std::round(light_rng.uniform(0.3, 0.45) * 100) / 100;
   }
-  const std::string header = cat("# ", scene.name, ": a ", category, " of ", room.width, " x ", room.depth,
-                                 " m, written by `hernav gen-scenes` (seed ", seed, ", room ", index,
+  std::string label = category;
+  std::replace(label.begin(), label.end(), '_', ' ');
+  const std::string header = cat("# ", scene.name, ": ", label, " of ", room.width, " x ", room.depth, " m, ceiling ",
+                                 room.height, " m; written by `hernav gen-scenes` (seed ", seed, ", room ", index,
                                  ").\n# Regenerate it rather than edit it; the format is docs/scenes.md.\n");
   room.files.emplace_back("scene.yaml", header + config::to_yaml(scene));
   return room;
@@ -207,7 +209,7 @@ std::vector<std::filesystem::path> generate_scenes(const GeneratorOptions& o) {
         if (path == "scene.yaml") write_file_atomic(dir / path, bytes);
       SceneFile check;
       config::Document::load(dir / "scene.yaml", {}).read_into(check);
-      log::info(name, ": ", room.width, " x ", room.depth, " m, ", room.scene.objects.size(), " objects (", room.kinds,
+      log::info(name, ": ", room.width, " x ", room.depth, " x ", room.height, " m, ", room.scene.objects.size(), " objects (", room.kinds,
                 " kinds), ", room.triangles, " triangles, about ", room.reachable_estimate, " reachable cells of ", kGrid,
                 " m");
       written.push_back(dir / "scene.yaml");
