@@ -340,7 +340,7 @@ std::string encode_png(const cv::Mat3f& rgb) {
   rgb.convertTo(bytes, CV_8UC3, 255.0);
   cv::cvtColor(bytes, bgr, cv::COLOR_RGB2BGR);
   std::vector<uchar> buffer;
-  if (!cv::imencode(".png", bgr, buffer, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+  if (!cv::imencode(".png", bgr, buffer, {cv::IMWRITE_PNG_COMPRESSION, 6}))
     fail("cannot encode a texture as PNG");
   return std::string(buffer.begin(), buffer.end());
 }

@@ -34,7 +34,8 @@ cv::Mat3f books_texture(Rng& rng, int size);
 cv::Mat3f painting_texture(Rng& rng, int size);
 cv::Mat3f window_view_texture(Rng& rng, int size);
 
-// PNG bytes (maximum compression; the same image always gives the same bytes).
+// PNG bytes (zlib level 6: level 9 took three times as long for 9 % smaller files; the same
+// image always gives the same bytes).
 std::string encode_png(const cv::Mat3f& rgb);
 
 }  // namespace hernav::sim::gen
