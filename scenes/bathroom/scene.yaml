@@ -154,7 +154,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/shelf_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.829, 0.0, 1.49]  # translation [x, y, z] in metres
+    position: [0.89, 0.0, 1.49]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -162,7 +162,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/shelf_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.69, 0.0, -0.737]  # translation [x, y, z] in metres
+    position: [-1.69, 0.0, -1.013]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera

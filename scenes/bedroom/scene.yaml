@@ -3,7 +3,7 @@
 name: bedroom_01  # scene name
 category: bedroom  # room category
 floor_height: 0.0  # height of the floor (y) in metres
-start: [0.94, 0.57]  # agent start position [x, z]; the grid is laid out from it
+start: [0.63, 0.76]  # agent start position [x, z]; the grid is laid out from it
 bounds: [-2.6, -2.3, 2.6, 2.3]  # navigable area [min_x, min_z, max_x, max_z]
 light:
   direction: [-0.42, -1.0, -0.03]  # direction the light travels [x, y, z]
@@ -114,75 +114,67 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/desk.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.29, 0.0, 1.37]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [0.515, 0.0, -1.99]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/chair.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.9, 0.0, 1.195]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [0.47, 0.0, -1.597]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/dresser.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.021, 0.0, -2.037]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/mirror.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.021, 0.0, -2.285]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: false  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/plant.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.404, 0.0, -2.07]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/laundry_basket.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.365, 0.0, 2.105]  # translation [x, y, z] in metres
+    position: [2.36, 0.0, 1.016]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/bookshelf.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.268, 0.0, 2.13]  # translation [x, y, z] in metres
+  - mesh: meshes/mirror.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.585, 0.0, 1.016]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/plant.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.42, 0.0, 2.088]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/laundry_basket.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-2.405, 0.0, -2.065]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: true  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/painting_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.744, 0.0, -2.282]  # translation [x, y, z] in metres
+    position: [0.782, 0.0, -2.282]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/painting_3.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.177, 0.0, 2.282]  # translation [x, y, z] in metres
+  - mesh: meshes/shelf.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [0.605, 0.0, 2.19]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
-    collide: false  # an obstacle for the agent
+    collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/ceiling_lamp.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)

@@ -241,7 +241,7 @@ objects:  # meshes that make up the room
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/shelf_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+  - mesh: meshes/shelf.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
     position: [0.742, 0.0, -2.49]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
@@ -249,7 +249,7 @@ objects:  # meshes that make up the room
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/painting.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+  - mesh: meshes/painting_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
     position: [2.782, 0.0, 1.477]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
@@ -257,12 +257,12 @@ objects:  # meshes that make up the room
     collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/shelf_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.69, 0.0, -1.979]  # translation [x, y, z] in metres
+  - mesh: meshes/painting_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-2.782, 0.0, 0.375]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
+    collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/ceiling_lamp.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)

@@ -286,15 +286,14 @@ Model mirror(const Palette& p, double w, double h, double bottom) {
   return m;
 }
 
-Model wall_shelf(Rng& rng, const Palette& p, double w, double y) {
+Model wall_shelf(Rng& rng, const Palette& p, double w, double y, bool books) {
   Model m("shelf");
   const double d = 0.22;
   m.box(p.wood, B(-w / 2, y - 0.025, -d / 2, w / 2, y, d / 2));
   for (const double s : {-1.0, 1.0}) m.box(p.metal, B(s * (w / 2 - 0.1) - 0.01, y - 0.15, -d / 2, s * (w / 2 - 0.1) + 0.01, y - 0.025, -d / 2 + 0.02));
-  // Jars and a row of books on it.
   double x = -w / 2 + 0.05;
   while (x < w / 2 - 0.12) {
-    if (rng.chance(0.5)) {
+    if (!books || rng.chance(0.5)) {
       const double r = draw(rng, 0.03, 0.06), h = draw(rng, 0.08, 0.25);
       const Material& jar = p.books[rng.below(p.books.size())];
       m.cylinder(jar, x + r, 0.0, y, y + h, r, r * 0.85, 10);
@@ -551,7 +550,8 @@ Model desk(Rng& rng, const Palette& p, double w, double d) {
   }
   double y = h;
   const double bx = left ? w / 2 - 0.3 : -w / 2 + 0.1;
-  for (int k = 0; k < 1 + static_cast<int>(rng.below(3)); ++k) {
+  const int stack = 1 + static_cast<int>(rng.below(3));
+  for (int k = 0; k < stack; ++k) {
     const double bh = draw(rng, 0.02, 0.05);
     m.box(p.books[rng.below(p.books.size())], B(bx, y, -d / 2 + 0.05, bx + 0.2, y + bh, -d / 2 + 0.3));
     y += bh;
@@ -670,7 +670,8 @@ Model shelf_unit(Rng& rng, const Palette& p) {
     if (k == shelves) break;
     // Folded towels or bottles on each shelf.
     if (rng.chance(0.6)) {
-      for (int s = 0; s < 2 + static_cast<int>(rng.below(2)); ++s)
+      const int folded = 2 + static_cast<int>(rng.below(2));
+      for (int s = 0; s < folded; ++s)
         m.box(p.towel, B(-w / 2 + 0.03, y + t / 2 + s * 0.06, -d / 2 + 0.03, w / 2 - 0.03, y + t / 2 + s * 0.06 + 0.055, d / 2 - 0.03));
     } else {
       for (int b = 0; b < 3; ++b) {

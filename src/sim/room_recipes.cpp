@@ -87,14 +87,15 @@ void add_painting(Rng& rng, RoomLayout& room, const RoomStyle& style, int k, int
 
 // Something on every wall where it fits (a painting or a shelf), so that no heading shows a
 // bare wall that looks the same from everywhere.
-void decorate_walls(Rng& rng, RoomLayout& room, const RoomStyle& style, int first_canvas, double shelf_chance) {
+void decorate_walls(Rng& rng, RoomLayout& room, const RoomStyle& style, int first_canvas, double shelf_chance,
+                    bool books) {
   int canvas = first_canvas;
   for (const int wall : kAllWalls) {
     const double half = room.wall_length(wall) / 2;
     Member m;
     if (rng.chance(shelf_chance)) {
       const double w = draw(rng, 0.6, 1.2), y = draw(rng, 1.35, 1.6);
-      m = against_back(share(wall_shelf(rng, style.palette, w, y)), 0, 0.0);
+      m = against_back(share(wall_shelf(rng, style.palette, w, y, books)), 0, 0.0);
     } else {
       m = fitting(make_painting(rng, style, canvas++, 1.1, 1.1));
     }
@@ -187,7 +188,7 @@ void living_room(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceil
   const int plants = 1 + static_cast<int>(rng.below(2));
   for (int k = 0; k < plants; ++k) add_plant(rng, room, style, 1.0);
   add_painting(rng, room, style, 0, sofa_wall, sofa_s, sofa_w - 0.3, 1.15);
-  decorate_walls(rng, room, style, 1, 0.3);
+  decorate_walls(rng, room, style, 1, 0.3, true);
   add_ceiling_lamp(rng, room, style, ceiling);
 }
 
@@ -347,7 +348,7 @@ void kitchen(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling)
   }
   if (rng.chance(0.5)) room.place_on_some_wall(rng, {backed(share(pantry(rng, p, draw(rng, 0.5, 0.8))), 0.6)}, kAllWalls, 20);
   if (rng.chance(0.6)) add_plant(rng, room, style, 0.9);
-  decorate_walls(rng, room, style, 0, 0.5);
+  decorate_walls(rng, room, style, 0, 0.5, false);
   add_ceiling_lamp(rng, room, style, ceiling);
 }
 
@@ -409,7 +410,7 @@ void bedroom(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling)
   if (rng.chance(0.6)) add_plant(rng, room, style, 1.0);
   if (rng.chance(0.5)) room.place_on_some_wall(rng, {backed(share(laundry_basket(rng, p)), 0.2, 0.0, 0.05)}, kAllWalls, 20, true);
   if (rng.chance(0.4)) room.place_on_some_wall(rng, {backed(share(bookshelf(rng, p, draw(rng, 0.6, 1.0))), 0.5)}, kAllWalls, 20);
-  decorate_walls(rng, room, style, 1, 0.25);
+  decorate_walls(rng, room, style, 1, 0.25, true);
   add_ceiling_lamp(rng, room, style, ceiling);
 }
 
@@ -453,7 +454,7 @@ void bathroom(Rng& rng, RoomLayout& room, const RoomStyle& style, double ceiling
   if (rng.chance(0.7)) room.place_on_some_wall(rng, {backed(share(shelf_unit(rng, p)), 0.4)}, kAllWalls, 20);
   if (rng.chance(0.6)) room.place_on_some_wall(rng, {backed(share(trash_bin(rng, p)), 0.2, 0.0, 0.03)}, kAllWalls, 20, true);
   if (rng.chance(0.3)) add_plant(rng, room, style, 0.6);
-  decorate_walls(rng, room, style, 0, 0.5);
+  decorate_walls(rng, room, style, 0, 0.5, false);
   add_ceiling_lamp(rng, room, style, ceiling);
 }
 

@@ -43,7 +43,8 @@ Model painting(Rng& rng, const Palette& p, const Material& canvas, double width,
 Model window(Rng& rng, const Palette& p, const Material& view, double width, double height, double sill);
 Model door(Rng& rng, const Palette& p);
 Model mirror(const Palette& p, double width, double height, double bottom);
-Model wall_shelf(Rng& rng, const Palette& p, double width, double height);
+// A shelf on brackets with jars on it, and rows of books when `books`.
+Model wall_shelf(Rng& rng, const Palette& p, double width, double height, bool books);
 Model ceiling_lamp(Rng& rng, const Palette& p, double ceiling);
 
 // Kitchen. Base units are 0.62 m deep and 0.91 m high.
