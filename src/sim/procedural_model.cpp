@@ -98,8 +98,10 @@ void Model::cylinder(const Material& material, double cx, double cz, double y0, 
         b.uvs.push_back({static_cast<float>(a * r_mid), static_cast<float>(top ? y1 : y0)});
       }
     }
-    // first: k bottom, +1: k top, +2: k+1 bottom, +3: k+1 top
-    for (const std::uint32_t i : {0u, 2u, 3u, 0u, 3u, 1u}) b.indices.push_back(first + i);
+    // first: k bottom, +1: k top, +2: k+1 bottom, +3: k+1 top. A cone's point makes one of the
+    // two triangles empty: leave it out.
+    if (r_bottom > 0) b.indices.insert(b.indices.end(), {first, first + 2, first + 3});
+    if (r_top > 0) b.indices.insert(b.indices.end(), {first, first + 3, first + 1});
   }
   auto cap = [&](double r, double y, bool up) {
     if (r <= 0) return;

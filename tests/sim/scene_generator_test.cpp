@@ -85,6 +85,17 @@ Aabb import_mesh(const SceneObjectFile& object) {
       const fs::path image = fs::path(object.mesh.value).parent_path() / texture.C_Str();
       EXPECT_TRUE(fs::is_regular_file(image)) << object.mesh.value << " names a missing texture " << image;
     }
+    // Triangles run counter-clockwise seen from outside: their winding agrees with the normals
+    // (a renderer may cull back faces).
+    int against = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const unsigned* i = mesh->mFaces[f].mIndices;
+      const aiVector3D cross = (mesh->mVertices[i[1]] - mesh->mVertices[i[0]]) ^ (mesh->mVertices[i[2]] - mesh->mVertices[i[0]]);
+      if (cross.Length() < 1e-8f || !mesh->HasNormals()) continue;
+      const aiVector3D n = mesh->mNormals[i[0]] + mesh->mNormals[i[1]] + mesh->mNormals[i[2]];
+      against += (cross * n) <= 0.0f;
+    }
+    EXPECT_EQ(against, 0) << object.mesh.value << ": triangles wound against their normals";
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
       const double x = c * p.x + s * p.z + object.position[0], z = -s * p.x + c * p.z + object.position[2];
