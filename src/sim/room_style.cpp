@@ -76,7 +76,7 @@ RoomStyle make_style(const std::string& category, Rng& rng) {
     const int planks = 5 + static_cast<int>(rng.below(4));
     s.floor = textured(s, "floor", planks_texture(rng, size, wood, planks));
   }
-  s.ceiling = textured(s, "ceiling", paint_texture(rng, 64, random_hsv(rng, 30, 60, 0, 0.06, 0.93, 0.93), 0.02));
+  s.ceiling = textured(s, "ceiling", paint_texture(rng, size, random_hsv(rng, 30, 60, 0, 0.06, 0.93, 0.93), 0.02));
   s.skirting = plain("skirting", rng.chance(0.6) ? hsv(0, 0, 0.92) : wood_colour(rng));
 
   // Walls: hues a quarter turn apart; one or two walls patterned (tiled in bathrooms).
@@ -131,7 +131,7 @@ RoomStyle make_style(const std::string& category, Rng& rng) {
     p.books.push_back(plain("book_" + std::to_string(b), random_hsv(rng, 0, 360, 0.3, 0.8, 0.3, 0.85)));
   s.mat = plain("bath_mat", random_hsv(rng, 0, 360, 0.2, 0.5, 0.5, 0.8));
   for (int k = 1; k <= 5; ++k) s.canvases.push_back(textured(s, "painting_" + std::to_string(k), painting_texture(rng, size)));
-  for (int k = 1; k <= 2; ++k) s.views.push_back(textured(s, "view_" + std::to_string(k), window_view_texture(rng, 64)));
+  for (int k = 1; k <= 2; ++k) s.views.push_back(textured(s, "view_" + std::to_string(k), window_view_texture(rng, size)));
   return s;
 }
 
