@@ -42,6 +42,8 @@ int run_cli(int argc, const char* const* argv) {
   add_render_command(app);
   add_map_command(app);
   add_gen_scenes_command(app);
+  add_collect_command(app);
+  add_train_ae_command(app);
   add_bench_command(app);
 
   try {

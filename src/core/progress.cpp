@@ -39,7 +39,7 @@ void Progress::update(std::int64_t done, const std::vector<std::pair<std::string
   if (!figures.empty()) figures_ = figures;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_draw_).count();
-  if (since >= (terminal_ ? 0.2 : 10.0) || done_ >= total_) {
+  if (since >= (terminal_ ? 0.2 : 10.0) && done_ < total_) {  // finish() draws the last line
     last_draw_ = now;
     draw(false);
   }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hernav/ae/ae_config.hpp"
+#include "hernav/ae/dataset_config.hpp"
 #include "hernav/core/config_schema.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
@@ -16,6 +17,7 @@ struct Config {
   int seed = 1;
   int threads = 2;
   sim::SimConfig sim;
+  ae::DatasetConfig dataset;
   ae::AeConfig ae;
   rl::RlConfig rl;
 
@@ -26,6 +28,7 @@ struct Config {
     v.field("threads", threads, "worker threads (OpenMP); 0 = OMP_NUM_THREADS or all cores",
             config::Range{0, 256});
     v.section("sim", sim);
+    v.section("dataset", dataset);
     v.section("ae", ae);
     v.section("rl", rl);
   }

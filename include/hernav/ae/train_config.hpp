@@ -1,0 +1,32 @@
+// `ae.train`: the autoencoder's training loop (thesis §4.2, table A.1).
+#pragma once
+#include "hernav/core/config_schema.hpp"
+
+namespace hernav::ae {
+
+struct TrainConfig {
+  int iterations = 40000;
+  int batch_size = 32;
+  int eval_batch_size = 16;
+  int eval_every = 500;
+  int eval_frames = 512;  // a fixed validation subset, so every evaluation measures the same thing
+  int checkpoint_every = 500;
+  double learning_rate = 1e-3;
+  double clip_value = 1.0;  // gradients clipped to [-1, 1] (thesis)
+  bool resume = true;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("iterations", iterations, "training iterations (thesis: 40000)", config::Range{1, 1e9});
+    v.field("batch_size", batch_size, "frames per training batch (thesis: 32)", config::Range{1, 100000});
+    v.field("eval_batch_size", eval_batch_size, "frames per evaluation batch (thesis: 16)", config::Range{1, 100000});
+    v.field("eval_every", eval_every, "evaluate on the validation split every N iterations", config::Range{1, 1e9});
+    v.field("eval_frames", eval_frames, "validation frames per evaluation (a fixed subset)", config::Range{1, 1e9});
+    v.field("checkpoint_every", checkpoint_every, "write ae_latest.ckpt every N iterations", config::Range{1, 1e9});
+    v.field("learning_rate", learning_rate, "Adam step size (thesis: 1e-3)", config::Range{0.0, 1.0});
+    v.field("clip_value", clip_value, "clip gradients to [-v, v] (thesis: 1; 0: off)", config::Range{0.0, 1e6});
+    v.field("resume", resume, "continue from the run folder's ae_latest.ckpt when there is one");
+  }
+};
+
+}  // namespace hernav::ae

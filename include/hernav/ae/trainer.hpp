@@ -1,0 +1,28 @@
+// `hernav train-ae`: trains the autoencoder on the run's frame dataset. Writes into the run
+// folder ae_latest.ckpt (every checkpoint_every iterations, with the optimiser state, so an
+// interrupted run resumes), ae_best.ckpt (lowest validation loss), ae_loss.csv, ae_loss.png,
+// recon_train.png and recon_val.png.
+#pragma once
+#include <filesystem>
+
+#include "hernav/ae/ae_config.hpp"
+
+namespace hernav::ae {
+
+struct TrainSummary {
+  std::int64_t iterations = 0;
+  double final_train_loss = 0;  // mean over the last eval interval
+  double final_val_loss = 0;
+  double best_val_loss = 0;
+  double seconds = 0;
+  bool resumed = false;
+};
+
+TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::path& dataset_dir,
+                               const std::filesystem::path& run_dir, std::uint64_t seed);
+
+// The files train-ae writes.
+std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir);
+std::filesystem::path best_checkpoint(const std::filesystem::path& run_dir);
+
+}  // namespace hernav::ae

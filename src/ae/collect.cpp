@@ -1,0 +1,120 @@
+#include "hernav/ae/collect.hpp"
+
+#include <fstream>
+
+#include "hernav/ae/frame_dataset.hpp"
+#include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
+#include "hernav/core/log.hpp"
+#include "hernav/core/progress.hpp"
+#include "hernav/core/rng.hpp"
+#include "hernav/sim/env.hpp"
+#include "hernav/sim/scene_generator.hpp"
+
+namespace hernav::ae {
+namespace {
+
+// Generated rooms: the first train_per_category of each category train, the next val ones validate.
+void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& folder, std::vector<std::string>& train,
+                   std::vector<std::string>& val) {
+  const int per_category = g.train_per_category + g.val_per_category;
+  if (per_category == 0) return;
+  for (const auto& category : g.categories) {
+    sim::GeneratorOptions options;
+    options.category = category;
+    options.count = per_category;
+    options.seed = static_cast<std::uint64_t>(g.seed);
+    options.out = folder;
+    options.force = true;
+    const auto paths = sim::generate_scenes(options);
+    for (int i = 0; i < per_category; ++i)
+      (i < g.train_per_category ? train : val).push_back(paths[static_cast<std::size_t>(i)].string());
+  }
+}
+
+// Random-policy rollouts in one scene until `frames` frames are taken; each step's view counts.
+void roll_out(const std::string& scene_path, int scene_index, int frames, const sim::SimConfig& sim, Rng& rng,
+              FrameDataset& out, Progress& progress, std::int64_t& done) {
+  sim::SimConfig config = sim;
+  config.scenes = {config::Path{scene_path}};
+  config.pose_cache = false;  // each frame is used once
+  sim::Env env(config);
+  env.reset(rng);
+  for (int k = 0; k < frames; ++k) {
+    const auto& o = env.observation();
+    out.add(scene_index, o.pose, o.heading, o.position.cast<float>(), env.frame().rgb);
+    const auto result = env.step(static_cast<sim::Action>(rng.below(static_cast<std::uint64_t>(env.action_count()))));
+    if (result.over()) env.reset(rng);
+    progress.update(++done);
+  }
+}
+
+void write_manifest(const std::filesystem::path& file, const FrameDataset& train, const FrameDataset& val) {
+  std::string text = "index,split,scene,x,z,heading\n";
+  const auto rows = [&](const FrameDataset& d, const char* split) {
+    for (std::size_t i = 0; i < d.size(); ++i)
+      text += cat(i, ",", split, ",", d.scenes[static_cast<std::size_t>(d.scene[i])], ",", d.position[i].x(), ",",
+                  d.position[i].y(), ",", d.heading[i], "\n");
+  };
+  rows(train, "train");
+  rows(val, "val");
+  write_file_atomic(file, text);
+}
+
+}  // namespace
+
+std::filesystem::path dataset_dir(const DatasetConfig& dataset, const std::filesystem::path& run_dir) {
+  return dataset.path.empty() ? run_dir / "dataset" : dataset.path.path();
+}
+
+CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, const std::filesystem::path& run_dir,
+                       std::uint64_t seed) {
+  const std::filesystem::path dir = dataset_dir(dataset, run_dir);
+  if (std::filesystem::exists(split_file(dir, "train")) && !dataset.overwrite)
+    fail(dir.string(), ": a dataset is already there; set dataset.overwrite=true (or --force) to replace it");
+  const std::filesystem::path staging = dir.string() + ".partial";
+  std::filesystem::remove_all(staging);
+  make_directories(staging);
+
+  std::vector<std::string> train, val;
+  if (dataset.include_sim_scenes)
+    for (const auto& s : sim.scenes) train.push_back(s.value);
+  for (const auto& s : dataset.train_scenes) train.push_back(s.value);
+  for (const auto& s : dataset.val_scenes) val.push_back(s.value);
+  // Generated rooms live in the dataset folder, so the dataset says what it was made from.
+  add_generated(dataset.generated, staging / "scenes", train, val);
+  if (train.empty()) fail("dataset: no training scenes (dataset.train_scenes, sim.scenes or dataset.generated)");
+  if (val.empty()) fail("dataset: no validation scenes (dataset.val_scenes or dataset.generated.val_per_category)");
+  for (const auto& v : val)
+    for (const auto& t : train)
+      if (v == t) fail("dataset: ", v, " is in both the training and the validation split");
+
+  FrameDataset train_set, val_set;
+  for (FrameDataset* d : {&train_set, &val_set}) d->width = sim.camera.width, d->height = sim.camera.height;
+  const auto total = static_cast<std::int64_t>((train.size() + val.size()) * static_cast<std::size_t>(dataset.frames_per_scene));
+  Progress progress("collect", total);
+  std::int64_t done = 0;
+  Rng rng(seed);
+  for (const auto& [names, set] : {std::pair{&train, &train_set}, std::pair{&val, &val_set}}) {
+    for (std::size_t i = 0; i < names->size(); ++i) {
+      // Paths inside the staging folder are recorded as they will be after the rename.
+      std::string recorded = (*names)[i];
+      if (recorded.rfind(staging.string(), 0) == 0) recorded = dir.string() + recorded.substr(staging.string().size());
+      set->scenes.push_back(recorded);
+      Rng scene_rng(rng.split());
+      roll_out((*names)[i], static_cast<int>(i), dataset.frames_per_scene, sim, scene_rng, *set, progress, done);
+    }
+  }
+  progress.finish();
+  train_set.save(split_file(staging, "train"));
+  val_set.save(split_file(staging, "val"));
+  write_manifest(staging / "manifest.csv", train_set, val_set);
+
+  std::filesystem::remove_all(dir);
+  std::error_code ec;
+  std::filesystem::rename(staging, dir, ec);
+  if (ec) fail(dir.string(), ": cannot move the collected dataset into place: ", ec.message());
+  return {dir, train_set.size(), val_set.size(), train.size(), val.size()};
+}
+
+}  // namespace hernav::ae

@@ -1,0 +1,34 @@
+// `hernav train-ae [config.yaml]`: trains the autoencoder on the run's dataset.
+#include "hernav/ae/collect.hpp"
+#include "hernav/ae/trainer.hpp"
+#include "hernav/app/cli.hpp"
+#include "hernav/app/run_dir.hpp"
+#include "hernav/core/log.hpp"
+#include "hernav/core/threads.hpp"
+
+namespace hernav::app {
+
+void add_train_ae_command(CLI::App& app) {
+  struct Options {
+    ConfigOptions config;
+    bool restart = false;
+  };
+  auto options = std::make_shared<Options>();
+  auto* command = app.add_subcommand("train-ae", "train the convolutional autoencoder on the collected frames");
+  add_config_options(*command, options->config, /*with_run_dir=*/true);
+  command->add_flag("--restart", options->restart, "start from scratch even if the run folder has ae_latest.ckpt");
+  command->callback([options] {
+    Config config = options->config.load();
+    if (options->restart) config.ae.train.resume = false;
+    const int threads = set_thread_count(config.threads);
+    const auto run = prepare_run_dir(config);
+    log::info("train-ae: ", config.ae.train.iterations, " iterations at ", config.ae.model.resolution, "x",
+              config.ae.model.resolution, ", ", threads, " threads");
+    const auto s = ae::train_autoencoder(config.ae, ae::dataset_dir(config.dataset, run), run,
+                                         static_cast<std::uint64_t>(config.seed));
+    log::info("train-ae: training loss ", s.final_train_loss, ", validation loss ", s.final_val_loss, " (best ",
+              s.best_val_loss, "), ", s.seconds, " s; outputs in ", run.string());
+  });
+}
+
+}  // namespace hernav::app
