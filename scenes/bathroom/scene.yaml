@@ -3,7 +3,7 @@
 name: bathroom_01  # scene name
 category: bathroom  # room category
 floor_height: 0.0  # height of the floor (y) in metres
-start: [0.33, 0.18]  # agent start position [x, z]; the grid is laid out from it
+start: [-0.03, 0.36]  # agent start position [x, z]; the grid is laid out from it
 bounds: [-1.8, -1.6, 1.8, 1.6]  # navigable area [min_x, min_z, max_x, max_z]
 light:
   direction: [-0.0, -1.0, 0.44]  # direction the light travels [x, y, z]
@@ -57,56 +57,56 @@ objects:  # meshes that make up the room
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/window.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.169, 0.0, 1.54]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+  - mesh: meshes/door.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-0.087, 0.0, -1.558]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/bathtub.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.408, 0.0, 0.823]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [1.4, 0.0, -0.82]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/bath_mat.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.735, 0.0, 0.983]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [0.72, 0.0, -0.81]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/toilet.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.142, 0.0, -1.255]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [-1.455, 0.0, -0.17]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/vanity.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.043, 0.0, -1.35]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [1.543, 0.0, 0.927]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/mirror.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.043, 0.0, -1.585]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [1.785, 0.0, 0.927]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/towel_rack.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.414, 0.0, 1.545]  # translation [x, y, z] in metres
+    position: [0.016, 0.0, 1.545]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -114,15 +114,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/wall_cabinet.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.295, 0.0, -1.5]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/radiator.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.75, 0.0, -1.216]  # translation [x, y, z] in metres
+    position: [-1.7, 0.0, 0.641]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -130,39 +122,39 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/laundry_basket.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.59, 0.0, 1.41]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [-1.585, 0.0, 1.405]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/shelf_unit.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.628, 0.0, -0.733]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/plant.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.598, 0.0, -1.358]  # translation [x, y, z] in metres
+  - mesh: meshes/painting_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [0.804, 0.0, -1.583]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
+    collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/shelf_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.89, 0.0, 1.49]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [1.69, 0.0, 0.019]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/painting_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [1.197, 0.0, 1.583]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/shelf_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.69, 0.0, -1.013]  # translation [x, y, z] in metres
+    position: [-1.69, 0.0, -0.578]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera

@@ -3,7 +3,7 @@
 name: bedroom_01  # scene name
 category: bedroom  # room category
 floor_height: 0.0  # height of the floor (y) in metres
-start: [0.63, 0.76]  # agent start position [x, z]; the grid is laid out from it
+start: [-0.88, 0.27]  # agent start position [x, z]; the grid is laid out from it
 bounds: [-2.6, -2.3, 2.6, 2.3]  # navigable area [min_x, min_z, max_x, max_z]
 light:
   direction: [-0.42, -1.0, -0.03]  # direction the light travels [x, y, z]
@@ -57,8 +57,24 @@ objects:  # meshes that make up the room
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/window.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.54, 0.0, 1.149]  # translation [x, y, z] in metres
+  - mesh: meshes/door.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-0.851, 0.0, 2.258]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/window_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [0.07, 0.0, -2.24]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/window_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-2.54, 0.0, 0.183]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -66,55 +82,71 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/bed.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.575, 0.0, -0.681]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/nightstand.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.368, 0.0, -1.406]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/table_lamp.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.368, 0.0, -1.406]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/rug.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.277, 0.0, -0.681]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: false  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/painting_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.174, 0.0, 2.282]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: false  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/wardrobe.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.283, 0.0, -1.487]  # translation [x, y, z] in metres
+    position: [1.545, 0.0, -0.101]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/nightstand.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.38, 0.0, -1.186]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: true  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/table_lamp.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.38, 0.0, -1.186]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: true  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/nightstand.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.38, 0.0, 0.984]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: true  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/table_lamp.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.38, 0.0, 0.984]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: true  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/rug.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [1.238, 0.0, -0.101]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/painting_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.583, 0.0, -0.101]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/wardrobe.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-2.295, 0.0, -1.412]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: true  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/desk.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.515, 0.0, -1.99]  # translation [x, y, z] in metres
+    position: [-0.429, 0.0, -2.0]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -122,7 +154,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/chair.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.47, 0.0, -1.597]  # translation [x, y, z] in metres
+    position: [-0.394, 0.0, -1.622]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -130,31 +162,23 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/dresser.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.36, 0.0, 1.016]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [-2.355, 0.0, 1.531]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/mirror.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.585, 0.0, 1.016]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [-2.585, 0.0, 1.531]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/plant.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.42, 0.0, 2.088]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/laundry_basket.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.405, 0.0, -2.065]  # translation [x, y, z] in metres
+  - mesh: meshes/floor_lamp.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.355, 0.0, -2.015]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -162,19 +186,27 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/painting_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.782, 0.0, -2.282]  # translation [x, y, z] in metres
+    position: [1.831, 0.0, -2.282]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/shelf.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.605, 0.0, 2.19]  # translation [x, y, z] in metres
+  - mesh: meshes/painting_3.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [2.583, 0.0, 1.085]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/painting_4.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [1.669, 0.0, 2.282]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
+    collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/ceiling_lamp.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)

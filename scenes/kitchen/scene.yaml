@@ -3,7 +3,7 @@
 name: kitchen_01  # scene name
 category: kitchen  # room category
 floor_height: 0.0  # height of the floor (y) in metres
-start: [0.78, 0.57]  # agent start position [x, z]; the grid is laid out from it
+start: [-1.69, 0.82]  # agent start position [x, z]; the grid is laid out from it
 bounds: [-2.8, -2.6, 2.8, 2.6]  # navigable area [min_x, min_z, max_x, max_z]
 light:
   direction: [-0.2, -1.0, -0.23]  # direction the light travels [x, y, z]
@@ -57,8 +57,16 @@ objects:  # meshes that make up the room
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/door.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [1.617, 0.0, -2.558]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/counter_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.033, 0.0, 2.28]  # translation [x, y, z] in metres
+    position: [0.565, 0.0, 2.28]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -66,7 +74,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/stove.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.555, 0.0, 2.275]  # translation [x, y, z] in metres
+    position: [0.09, 0.0, 2.275]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -74,7 +82,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/counter_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.075, 0.0, 2.28]  # translation [x, y, z] in metres
+    position: [-0.452, 0.0, 2.28]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -82,7 +90,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/sink_unit.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.817, 0.0, 2.28]  # translation [x, y, z] in metres
+    position: [-1.11, 0.0, 2.28]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -90,7 +98,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/counter_3.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.68, 0.0, 2.28]  # translation [x, y, z] in metres
+    position: [-1.817, 0.0, 2.28]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -98,7 +106,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/fridge.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.46, 0.0, 2.24]  # translation [x, y, z] in metres
+    position: [-2.45, 0.0, 2.24]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -106,7 +114,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/upper_cabinet_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.033, 0.0, 2.41]  # translation [x, y, z] in metres
+    position: [0.565, 0.0, 2.41]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -114,7 +122,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/range_hood.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.555, 0.0, 2.34]  # translation [x, y, z] in metres
+    position: [0.09, 0.0, 2.34]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -122,15 +130,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/upper_cabinet_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.075, 0.0, 2.41]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/upper_cabinet_3.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.68, 0.0, 2.41]  # translation [x, y, z] in metres
+    position: [-1.11, 0.0, 2.41]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -138,7 +138,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/counter_4.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.48, 0.0, 0.583]  # translation [x, y, z] in metres
+    position: [2.48, 0.0, 0.358]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -146,7 +146,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/counter_5.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.48, 0.0, 1.12]  # translation [x, y, z] in metres
+    position: [2.48, 0.0, 0.965]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -161,48 +161,48 @@ objects:  # meshes that make up the room
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/upper_cabinet_4.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.61, 0.0, 0.583]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+  - mesh: meshes/window_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-2.74, 0.0, -0.207]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
+    collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/window.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.74, 0.0, -0.721]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+  - mesh: meshes/window_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-0.253, 0.0, -2.54]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: false  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/island.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.048, 0.0, -0.274]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [-0.52, 0.0, -0.701]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/stool.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.463, 0.0, -0.644]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [-0.145, 0.0, -0.369]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/stool.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-1.463, 0.0, 0.096]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    position: [-0.145, 0.0, -1.032]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/dining_table.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.675, 0.0, -1.624]  # translation [x, y, z] in metres
+    position: [1.699, 0.0, -0.601]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -210,7 +210,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/chair.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [1.145, 0.0, -1.624]  # translation [x, y, z] in metres
+    position: [1.159, 0.0, -0.601]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -218,7 +218,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/chair.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.205, 0.0, -1.624]  # translation [x, y, z] in metres
+    position: [2.239, 0.0, -0.601]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -226,23 +226,23 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/trash_bin.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.635, 0.0, -2.455]  # translation [x, y, z] in metres
-    rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
-    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
-    render: true  # drawn by the camera
-    collide: true  # an obstacle for the agent
-    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
-    texture: ""  # optional image replacing the mesh's diffuse texture
-  - mesh: meshes/pantry.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-0.984, 0.0, -2.28]  # translation [x, y, z] in metres
+    position: [2.63, 0.0, -2.41]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
     collide: true  # an obstacle for the agent
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/plant.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-2.551, 0.0, -2.39]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: true  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/shelf.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [0.742, 0.0, -2.49]  # translation [x, y, z] in metres
+    position: [-1.341, 0.0, -2.49]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 0.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -250,7 +250,7 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/painting_1.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [2.782, 0.0, 1.477]  # translation [x, y, z] in metres
+    position: [2.782, 0.0, -0.473]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 270.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera
@@ -258,7 +258,15 @@ objects:  # meshes that make up the room
     color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
     texture: ""  # optional image replacing the mesh's diffuse texture
   - mesh: meshes/painting_2.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
-    position: [-2.782, 0.0, 0.375]  # translation [x, y, z] in metres
+    position: [1.459, 0.0, 2.583]  # translation [x, y, z] in metres
+    rotation_deg: [0.0, 180.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
+    scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
+    render: true  # drawn by the camera
+    collide: false  # an obstacle for the agent
+    color: []  # optional [r, g, b] in 0..1 replacing the mesh's diffuse colour
+    texture: ""  # optional image replacing the mesh's diffuse texture
+  - mesh: meshes/painting_3.obj  # mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)
+    position: [-2.782, 0.0, -1.552]  # translation [x, y, z] in metres
     rotation_deg: [0.0, 90.0, 0.0]  # Euler angles [x, y, z] in degrees, applied x then y then z
     scale: [1.0, 1.0, 1.0]  # scale [x, y, z]
     render: true  # drawn by the camera

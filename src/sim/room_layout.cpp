@@ -13,6 +13,9 @@ constexpr double kAgentHeight = 1.0;
 // Cell size of the planning grid used for connectivity and the start.
 constexpr double kPlanCell = 0.06;
 constexpr double kEps = 1e-6;
+// Positions are rounded to the millimetre, which can push a piece flush with a wall half a
+// millimetre into it: allow that much.
+constexpr double kWallTolerance = 0.002;
 
 // Turns (x, z) by q quarter turns: the scene file's rotation about y by 90q degrees.
 void turn(int q, double x, double z, double& ox, double& oz) {
@@ -109,13 +112,13 @@ std::vector<Placement> RoomLayout::realise(const Group& group, double ox, double
     double dx, dz;
     turn(q, m.x, m.z, dx, dz);
     p.x = round_mm(ox + dx);
-    p.y = m.y;
+    p.y = round_mm(m.y);
     p.z = round_mm(oz + dz);
     p.quarter_turns = ((q + m.quarter_turns) % 4 + 4) % 4;
     p.collide = m.collide;
     p.floor_cover = m.floor_cover;
     Box3 local = m.model->bounds();
-    local.y0 += m.y, local.y1 += m.y;
+    local.y0 += p.y, local.y1 += p.y;
     p.box = place_box(local, p.quarter_turns, p.x, p.z);
     Box3 grown = local;
     grown.x0 -= m.side, grown.x1 += m.side, grown.z0 -= m.back, grown.z1 += m.front;
@@ -128,8 +131,8 @@ std::vector<Placement> RoomLayout::realise(const Group& group, double ox, double
 bool RoomLayout::fits(const std::vector<Placement>& candidate) const {
   for (const Placement& c : candidate) {
     const Box3& b = c.box;
-    if (b.x0 < -width_ / 2 - kEps || b.x1 > width_ / 2 + kEps || b.z0 < -depth_ / 2 - kEps ||
-        b.z1 > depth_ / 2 + kEps || b.y1 > height_ + kEps)
+    if (b.x0 < -width_ / 2 - kWallTolerance || b.x1 > width_ / 2 + kWallTolerance ||
+        b.z0 < -depth_ / 2 - kWallTolerance || b.z1 > depth_ / 2 + kWallTolerance || b.y1 > height_ + kEps)
       return false;
     for (const Placement& e : placements_) {
       if (c.floor_cover || e.floor_cover) {
