@@ -160,6 +160,7 @@ void check_scene(const fs::path& path, const std::string& category) {
   EXPECT_TRUE(floor && ceiling);
   EXPECT_EQ(walls, 4);
   EXPECT_GE(kinds.size(), 8u);
+  EXPECT_TRUE(kinds.count("door")) << "every room has a door";
   EXPECT_GE(clearance, 0.4 - 1e-6) << "start too close to an obstacle";
 }
 
