@@ -171,10 +171,15 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   std::vector<cv::Mat> images = scene.textures;
   images.push_back(cv::Mat(1, 1, CV_8UC3, cv::Scalar(255, 255, 255)));
   for (const auto& image : images) {
+    // assimp gives texture coordinates with v = 0 at the image's bottom (OpenGL's convention),
+    // while the first row OpenGL takes is v = 0: upload the rows bottom first (into a new buffer:
+    // the scene's images are shared).
+    cv::Mat rows;
+    cv::flip(image, rows, 0);
     GLuint texture = 0;
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.cols, image.rows, 0, GL_RGB, GL_UNSIGNED_BYTE, image.ptr());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, rows.cols, rows.rows, 0, GL_RGB, GL_UNSIGNED_BYTE, rows.ptr());
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
