@@ -44,6 +44,8 @@ int run_cli(int argc, const char* const* argv) {
   add_gen_scenes_command(app);
   add_collect_command(app);
   add_train_ae_command(app);
+  add_train_command(app);
+  add_eval_command(app);
   add_bench_command(app);
 
   try {

@@ -30,6 +30,8 @@ void add_map_command(CLI::App& app);
 void add_gen_scenes_command(CLI::App& app);
 void add_collect_command(CLI::App& app);
 void add_train_ae_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 
 // `hernav bench <what>`: each benchmark adds itself to the bench command.

@@ -59,6 +59,7 @@ class Env {
   int action_count() const { return action_count_; }
   int scene_count() const { return static_cast<int>(worlds_.size()); }
   const SceneWorld& world(int scene) const { return *worlds_[static_cast<std::size_t>(scene)]; }
+  const std::vector<std::shared_ptr<const SceneWorld>>& worlds() const { return worlds_; }
   const Observation& observation() const { return observation_; }
   const SimConfig& config() const { return config_; }
   bool reached(double distance) const;

@@ -1,0 +1,27 @@
+// The frozen encoder the agent sees through: an autoencoder checkpoint's encoder half and its
+// normaliser, mapping RGB8 frames to latent codes.
+#pragma once
+#include <filesystem>
+#include <memory>
+
+#include "hernav/ae/autoencoder.hpp"
+#include "hernav/ae/normalizer.hpp"
+
+namespace hernav::ae {
+
+class FrozenEncoder {
+ public:
+  // Loads `checkpoint`, which must match `model` (the config's ae.model).
+  FrozenEncoder(const std::filesystem::path& checkpoint, const ModelConfig& model);
+
+  int latent_size() const { return model_->config().latent; }
+  // Encodes frames (RGB8, width x height, resized as needed) into `out`: frames.size() x latent.
+  void encode(const std::vector<const std::uint8_t*>& frames, int width, int height, float* out);
+
+ private:
+  std::unique_ptr<Autoencoder<float>> model_;
+  Normalizer normalizer_;
+  nn::Tensor<float> input_;
+};
+
+}  // namespace hernav::ae

@@ -1,0 +1,35 @@
+// agent_latest.ckpt: everything a training run needs to continue exactly where it stopped.
+#pragma once
+#include <string>
+
+#include "hernav/core/rng.hpp"
+#include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/drqn_network.hpp"
+#include "hernav/rl/epsilon.hpp"
+#include "hernav/rl/latent_cache.hpp"
+#include "hernav/rl/replay.hpp"
+#include "hernav/rl/training_log.hpp"
+
+namespace hernav::rl {
+
+struct AgentState {
+  DoubleQLearner& learner;
+  SequenceReplay& replay;
+  EpsilonSchedule& epsilon;
+  Rng& rng;
+  TrainingLog& log;
+  LatentScaler& scaler;
+};
+
+void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, const std::string& inputs, int episode,
+                      const AgentState& state);
+// Restores the state; returns the episode to continue from. An Error naming `file` when the
+// checkpoint was made for another network.
+int load_agent_state(const nn::Checkpoint& c, const std::string& file, const NetworkConfig& network, AgentState& state);
+
+// Only the online network and the latent scaler (evaluation).
+void load_agent_network(const nn::Checkpoint& c, const std::string& file, DrqnNetwork& online, LatentScaler& scaler);
+
+std::string network_description(const NetworkConfig& network);
+
+}  // namespace hernav::rl

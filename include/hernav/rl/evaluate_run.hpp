@@ -1,0 +1,31 @@
+// `hernav eval`: greedy episodes of a trained agent (the run's latest checkpoint by default),
+// on its own scenes or others it never saw, with metrics and figures written into the run folder.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hernav/ae/model_config.hpp"
+#include "hernav/rl/evaluation.hpp"
+#include "hernav/rl/rl_config.hpp"
+#include "hernav/sim/sim_config.hpp"
+
+namespace hernav::rl {
+
+struct EvalRequest {
+  std::filesystem::path checkpoint;          // empty: <run_dir>/agent_latest.ckpt
+  std::vector<std::filesystem::path> scenes;  // empty: rl.eval.scenes, else sim.scenes
+  int episodes = 0;                           // 0: rl.eval.episodes
+  std::filesystem::path output;               // figures and eval.json; empty: <run_dir>/eval
+};
+
+struct EvalResult {
+  EvalMetrics metrics;
+  std::vector<EpisodeOutcome> outcomes;
+  std::filesystem::path output;
+};
+
+EvalResult evaluate_run(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,
+                        const std::filesystem::path& run_dir, const EvalRequest& request);
+
+}  // namespace hernav::rl

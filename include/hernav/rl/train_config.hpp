@@ -1,0 +1,51 @@
+// `rl.train` and `rl.eval`: the agent's training loop (thesis algorithm 5) and its evaluation.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "hernav/core/config_schema.hpp"
+
+namespace hernav::rl {
+
+struct TrainLoopConfig {
+  int episodes = 15000;
+  int updates_per_episode = 40;
+  int warmup_transitions = 1000;  // no updates until the replay holds this many
+  int eval_every = 4000;          // greedy evaluation every N episodes
+  int eval_episodes = 100;
+  int checkpoint_every = 100;     // episodes between checkpoints (and train.csv flushes)
+  config::Path encoder;           // empty: the run folder's ae_best.ckpt
+  bool normalize_latents = true;  // standardise each latent dimension over the training poses
+  bool resume = true;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("episodes", episodes, "training episodes (thesis: 15000)", config::Range{1, 1e9});
+    v.field("updates_per_episode", updates_per_episode, "gradient updates after each episode (thesis: 40)",
+            config::Range{0, 1e6});
+    v.field("warmup_transitions", warmup_transitions, "transitions in the replay before updates start",
+            config::Range{0, 1e9});
+    v.field("eval_every", eval_every, "greedy evaluation every N episodes (thesis: 4000)", config::Range{1, 1e9});
+    v.field("eval_episodes", eval_episodes, "episodes per evaluation (thesis: 100)", config::Range{1, 1e7});
+    v.field("checkpoint_every", checkpoint_every, "episodes between checkpoints", config::Range{1, 1e9});
+    v.field("encoder", encoder, "autoencoder checkpoint (empty: <run_dir>/ae_best.ckpt)");
+    v.field("normalize_latents", normalize_latents, "standardise latent codes per dimension (over training poses)");
+    v.field("resume", resume, "continue from <run_dir>/agent_latest.ckpt when there is one");
+  }
+};
+
+struct EvalConfig {
+  int episodes = 100;
+  std::vector<config::Path> scenes;  // empty: sim.scenes
+  int seed = 12345;                  // evaluation episodes are the same for every checkpoint
+
+  template <class V>
+  void visit(V& v) {
+    v.field("episodes", episodes, "greedy episodes", config::Range{1, 1e7});
+    v.field("scenes", scenes, "scenes to evaluate on (empty: sim.scenes)");
+    v.field("seed", seed, "seed of the evaluation episodes (the same set for every checkpoint)",
+            config::Range{0, 2147483647});
+  }
+};
+
+}  // namespace hernav::rl

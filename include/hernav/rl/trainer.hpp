@@ -1,0 +1,37 @@
+// `hernav train`: the DRQN agent with hindsight replay (thesis algorithms 5 and 6) on the frozen
+// encoder's codes. Writes into the run folder agent_latest.ckpt (networks, target, optimiser, ε,
+// RNG, episode counter, the replay and its HER state: a run resumes from it, after kill -9 too),
+// train.csv (one row per episode), eval.csv (one row per evaluation) and the figures.
+#pragma once
+#include <filesystem>
+
+#include "hernav/ae/model_config.hpp"
+#include "hernav/rl/evaluation.hpp"
+#include "hernav/rl/rl_config.hpp"
+#include "hernav/sim/sim_config.hpp"
+
+namespace hernav::rl {
+
+struct AgentTrainSummary {
+  int episodes = 0;
+  int start_episode = 0;
+  double seconds = 0;
+  double episodes_per_s = 0;
+  double updates_per_s = 0;  // over the whole loop: environment, replay and updates together
+  std::int64_t updates = 0;
+  EvalMetrics last_eval;
+};
+
+// Stops after `stop_after` episodes of this call when > 0 (benchmarks, tests of resuming).
+AgentTrainSummary train_agent(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,
+                              const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after = 0);
+
+std::filesystem::path agent_checkpoint(const std::filesystem::path& run_dir);
+
+// The network sizes the config implies: the code from ae.model.latent, the position when
+// rl.inputs says so, the goal, and one-hot actions of the action set.
+NetworkConfig network_for(const RlConfig& rl, const ae::ModelConfig& ae_model, int actions);
+ObservationLayout layout_for(const NetworkConfig& network);
+TaskRules rules_for(const sim::SimConfig& sim, const RlConfig& rl);
+
+}  // namespace hernav::rl

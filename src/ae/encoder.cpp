@@ -1,0 +1,23 @@
+#include "hernav/ae/encoder.hpp"
+
+#include <algorithm>
+
+#include "hernav/ae/ae_checkpoint.hpp"
+#include "hernav/core/error.hpp"
+
+namespace hernav::ae {
+
+FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint, const ModelConfig& model)
+    : model_(std::make_unique<Autoencoder<float>>(model)) {
+  if (!std::filesystem::exists(checkpoint))
+    fail(checkpoint.string(), ": autoencoder checkpoint not found (run `hernav train-ae` first)");
+  normalizer_ = get_model(nn::Checkpoint::load(checkpoint), checkpoint.string(), *model_);
+}
+
+void FrozenEncoder::encode(const std::vector<const std::uint8_t*>& frames, int width, int height, float* out) {
+  normalizer_.to_input(frames, width, height, model_->config().resolution, input_);
+  const nn::Tensor<float>& z = model_->encode(input_);
+  std::copy_n(z.data(), z.size(), out);
+}
+
+}  // namespace hernav::ae

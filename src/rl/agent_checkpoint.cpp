@@ -1,0 +1,75 @@
+#include "hernav/rl/agent_checkpoint.hpp"
+
+#include "hernav/core/error.hpp"
+
+namespace hernav::rl {
+
+std::string network_description(const NetworkConfig& n) {
+  return cat("latent ", n.latent, ", position ", n.position, ", goal ", n.goal, ", actions ", n.actions, ", lstm ",
+             n.lstm_units, ", fc ", n.fc_units);
+}
+
+namespace {
+
+void check_network(const nn::Checkpoint& c, const std::string& file, const NetworkConfig& network) {
+  if (!c.has("agent.network")) fail(file, ": not an agent checkpoint");
+  const std::string stored = c.get_text("agent.network"), wanted = network_description(network);
+  if (stored != wanted) fail(file, ": made for another network (checkpoint: ", stored, "; config: ", wanted, ")");
+}
+
+void put_scaler(nn::Checkpoint& c, const LatentScaler& s) {
+  c.put_array<float>("latents.mean", s.mean, {static_cast<std::int64_t>(s.mean.size())});
+  c.put_array<float>("latents.std", s.stddev, {static_cast<std::int64_t>(s.stddev.size())});
+}
+
+void get_scaler(const nn::Checkpoint& c, LatentScaler& s) {
+  const auto n = static_cast<std::size_t>(c.get("latents.mean").shape.at(0));
+  s.mean.resize(n);
+  s.stddev.resize(n);
+  c.read_array<float>("latents.mean", s.mean);
+  c.read_array<float>("latents.std", s.stddev);
+}
+
+}  // namespace
+
+void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, const std::string& inputs, int episode,
+                      const AgentState& s) {
+  c.put_text("agent.network", network_description(network));
+  c.put_text("agent.inputs", inputs);
+  c.put_int("episode", episode);
+  nn::put_params(c, "online.", s.learner.online().params());
+  nn::put_params(c, "target.", s.learner.target().params());
+  auto& adam = s.learner.optimizer();
+  c.put_array<float>("adam.m", adam.first_moment(), {static_cast<std::int64_t>(adam.first_moment().size())});
+  c.put_array<float>("adam.v", adam.second_moment(), {static_cast<std::int64_t>(adam.second_moment().size())});
+  c.put_int("adam.t", adam.steps());
+  c.put_text("epsilon", cat(s.epsilon.value()));
+  c.put_text("rng", s.rng.save_state());
+  s.replay.save(c, "replay.");
+  s.log.save(c);
+  put_scaler(c, s.scaler);
+}
+
+int load_agent_state(const nn::Checkpoint& c, const std::string& file, const NetworkConfig& network, AgentState& s) {
+  check_network(c, file, network);
+  nn::get_params(c, "online.", s.learner.online().params());
+  nn::get_params(c, "target.", s.learner.target().params());
+  auto& adam = s.learner.optimizer();
+  c.read_array<float>("adam.m", adam.first_moment());
+  c.read_array<float>("adam.v", adam.second_moment());
+  adam.set_steps(c.get_int("adam.t"));
+  s.epsilon.set(std::stod(c.get_text("epsilon")));
+  s.rng.load_state(c.get_text("rng"));
+  s.replay.load(c, "replay.");
+  s.log.load(c);
+  get_scaler(c, s.scaler);
+  return static_cast<int>(c.get_int("episode"));
+}
+
+void load_agent_network(const nn::Checkpoint& c, const std::string& file, DrqnNetwork& online, LatentScaler& scaler) {
+  check_network(c, file, online.config());
+  nn::get_params(c, "online.", online.params());
+  get_scaler(c, scaler);
+}
+
+}  // namespace hernav::rl
