@@ -1,18 +1,47 @@
-# hernav's default preset: small and fast, for a laptop's CPU.
+# hernav's default preset: small and fast, for a laptop's CPU. The whole pipeline
+# (collect -> train-ae -> train -> eval) is sized to finish in about 20 minutes on 2 cores.
 # Paths are relative to this file; run_dir is relative to the folder you run hernav from.
+# `hernav config show` lists every key with its default and meaning.
 run_dir: runs/default
 seed: 1
 threads: 2
 sim:
-  scenes: [../scenes/living_room/scene.yaml]
+  scenes: [../scenes/living_room/scene.yaml]  # thesis scale: about 781 reachable cells
   grid_size: 0.18
-  agent_radius: 0.15
   success_distance: 0.36
   max_steps: 200
-  collision_ends_episode: true
   actions: core
-  pose_cache: true
-  camera:
-    width: 256
-    height: 256
-    fov_deg: 90
+  collision_ends_episode: false   # hernav variant: a blocked move fails and costs (see rl.reward)
+  camera: {width: 64, height: 64}
+dataset:
+  frames_per_scene: 160
+  include_sim_scenes: true
+  generated: {train_per_category: 5, val_per_category: 2, seed: 7}
+ae:
+  model:
+    resolution: 64
+    latent: 128
+    bottleneck_channels: 16
+    encoder_widths: [8, 16, 32, 64, 64, 64]
+    encoder_strides: [2, 2, 2, 2, 1, 1]
+    decoder_widths: [64, 64, 32, 16, 8, 3]
+    decoder_strides: [2, 2, 2, 2, 1, 1]
+  train:
+    iterations: 1500
+    eval_every: 100
+    checkpoint_every: 250
+rl:
+  inputs: images_and_positions
+  network: {lstm_units: 128, fc_units: 256}
+  reward: {kind: shaped, collision: -1.0}
+  her: {enabled: true, strategy: future, k: 4}
+  epsilon: {n: 150, decay_per: episode}
+  replay: {capacity: 200000, sequence_length: 8, batch_size: 32}
+  train:
+    episodes: 1500
+    updates_per_episode: 20
+    warmup_transitions: 2000
+    eval_every: 250
+    eval_episodes: 100
+    checkpoint_every: 50
+  eval: {episodes: 100}

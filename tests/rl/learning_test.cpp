@@ -1,0 +1,47 @@
+// Learning tests: small runs that must actually learn. The thesis's sparse agents failed (6-8 %);
+// here sparse reward with HER must reach 80 % where the same run without HER stays far below, and
+// an agent that sees only images (no position) must still reach 60 %.
+#include <gtest/gtest.h>
+
+#include "hernav/rl/evaluate_run.hpp"
+#include "hernav/rl/trainer.hpp"
+#include "rl_test_support.hpp"
+
+namespace hernav {
+namespace {
+
+double greedy_success(test::TinyAgentSetup& s) {
+  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 5);
+  rl::EvalRequest request;
+  return rl::evaluate_run(s.sim, s.ae_model, s.rl, s.run_dir, request).metrics.success_rate;
+}
+
+TEST(Learning, SparseRewardLearnsWithHerAndNotWithout) {
+  test::TinyAgentSetup with_her("her");
+  with_her.rl.reward.kind = "sparse";
+  with_her.rl.her = {true, "future", 4};
+  with_her.rl.train.episodes = 300;
+  const double her = greedy_success(with_her);
+
+  test::TinyAgentSetup without("noher");
+  without.rl.reward.kind = "sparse";
+  without.rl.her.enabled = false;
+  without.rl.train.episodes = 300;
+  const double plain = greedy_success(without);
+  std::printf("sparse reward: greedy success %.2f with HER, %.2f without\n", her, plain);
+  EXPECT_GE(her, 0.80);
+  EXPECT_LE(plain, her - 0.3);
+}
+
+TEST(Learning, ImagesOnlyAgentFindsItsWay) {
+  test::TinyAgentSetup s("images");
+  s.rl.inputs = "images_only";
+  s.rl.reward.kind = "shaped";
+  s.rl.train.episodes = 300;
+  const double success = greedy_success(s);
+  std::printf("images only: greedy success %.2f\n", success);
+  EXPECT_GE(success, 0.60);
+}
+
+}  // namespace
+}  // namespace hernav
