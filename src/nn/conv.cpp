@@ -41,6 +41,48 @@ void reduce_grads(std::vector<ConvScratch<T>>& scratch, int used, T* dst, std::s
   }
 }
 
+// How a batch is cut into GEMMs: several whole images stacked into one matrix when images are
+// small (so the product has enough rows to be efficient), else row tiles of one image. A group's
+// images and tiles always belong to one thread (col2im scatters across tile edges).
+struct Plan {
+  int group = 1;  // images per GEMM
+  int rows = 1;   // small-side rows per tile
+  int groups = 0;
+};
+
+Plan make_plan(const ConvGeometry& g, int images, int scalar_bytes) {
+  Plan plan;
+  const long per_image = static_cast<long>(g.taps()) * g.out_pixels() * scalar_bytes;
+  const int threads = std::max(1, omp_get_max_threads());
+  if (per_image <= conv_tile_bytes()) {
+    const int share = (images + threads - 1) / threads;
+    plan.group = static_cast<int>(std::clamp<long>(conv_tile_bytes() / std::max(per_image, 1L), 1, std::max(share, 1)));
+    plan.rows = g.out_height;
+  } else {
+    plan.rows = g.tile_rows(scalar_bytes);
+  }
+  plan.groups = (images + plan.group - 1) / plan.group;
+  return plan;
+}
+
+// Rows [offset, offset + p) of each of `channels` planes of `count` images (image_size apart) into
+// a (count * p x channels) column-major matrix, and back.
+template <class T>
+void gather(const T* images, std::size_t image_size, std::size_t plane, std::size_t offset, long p, int count,
+            int channels, T* out) {
+  const long ld = count * p;
+  for (int k = 0; k < count; ++k)
+    for (int c = 0; c < channels; ++c)
+      std::copy_n(images + k * image_size + c * plane + offset, p, out + c * ld + k * p);
+}
+template <class T>
+void scatter(const T* in, std::size_t image_size, std::size_t plane, std::size_t offset, long p, int count,
+             int channels, T* images) {
+  const long ld = count * p;
+  for (int k = 0; k < count; ++k)
+    for (int c = 0; c < channels; ++c) std::copy_n(in + c * ld + k * p, p, images + k * image_size + c * plane + offset);
+}
+
 // Parallel regions only where there is work enough to pay for waking the other threads.
 bool worth_threads(int images, double flops) { return images > 1 && flops > 2e6; }
 
@@ -92,25 +134,38 @@ Tensor<T>& Conv2d<T>::forward(const Tensor<T>& x) {
   y_.resize(output_shape(x.shape()));
   input_ = &x;
   const ConvGeometry g = geometry(x.shape());
-  const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels(), rows = g.tile_rows(sizeof(T));
+  const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
+  const Plan plan = make_plan(g, n_images, sizeof(T));
   const std::size_t in_size = static_cast<std::size_t>(in_) * g.height * g.width;
+  const std::size_t out_size = static_cast<std::size_t>(out_) * pixels;
   const Eigen::Map<const Mat<T>> w(params_.value(weight_), taps, out_);
   const Eigen::Map<const Vec<T>> b(params_.value(bias_), out_);
   prepare(scratch_);
 #pragma omp parallel if (worth_threads(n_images, forward_flops(x.shape())))
   {
     auto& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-    ensure(s.columns, static_cast<std::size_t>(rows) * g.out_width * taps);
+    const std::size_t max_rows = static_cast<std::size_t>(plan.group) * plan.rows * g.out_width;
+    ensure(s.columns, max_rows * taps);
+    ensure(s.staging, max_rows * out_);
 #pragma omp for schedule(static)
-    for (int n = 0; n < n_images; ++n) {
-      T* y = y_.data() + static_cast<std::size_t>(n) * out_ * pixels;
-      for (int r0 = 0; r0 < g.out_height; r0 += rows) {
-        const int r1 = std::min(r0 + rows, g.out_height), p = (r1 - r0) * g.out_width;
-        im2col(x.data() + n * in_size, g, r0, r1, s.columns.data());
-        const Eigen::Map<const Mat<T>> cols(s.columns.data(), p, taps);
-        Strided<T> out(y + static_cast<std::size_t>(r0) * g.out_width, p, out_, Eigen::OuterStride<>(pixels));
-        out.noalias() = cols * w;
-        out.rowwise() += b.transpose();
+    for (int group = 0; group < plan.groups; ++group) {
+      const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
+      for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
+        const int r1 = std::min(r0 + plan.rows, g.out_height);
+        const long p = static_cast<long>(r1 - r0) * g.out_width, ld = count * p;
+        for (int k = 0; k < count; ++k) im2col(x.data() + (n0 + k) * in_size, g, r0, r1, s.columns.data() + k * p, ld);
+        const Eigen::Map<const Mat<T>> cols(s.columns.data(), ld, taps);
+        T* y = y_.data() + n0 * out_size;
+        if (count == 1) {
+          Strided<T> out(y + static_cast<std::size_t>(r0) * g.out_width, p, out_, Eigen::OuterStride<>(pixels));
+          out.noalias() = cols * w;
+          out.rowwise() += b.transpose();
+        } else {
+          Eigen::Map<Mat<T>> out(s.staging.data(), ld, out_);
+          out.noalias() = cols * w;
+          out.rowwise() += b.transpose();
+          scatter(s.staging.data(), out_size, pixels, 0, p, count, out_, y);
+        }
       }
     }
   }
@@ -122,12 +177,14 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
   const Tensor<T>& x = *input_;
   if (dy.shape() != y_.shape()) fail("conv2d: gradient shape ", dy.shape().str(), " != output ", y_.shape().str());
   const ConvGeometry g = geometry(x.shape());
-  const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels(), rows = g.tile_rows(sizeof(T));
+  const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
+  const Plan plan = make_plan(g, n_images, sizeof(T));
   const std::size_t in_size = static_cast<std::size_t>(in_) * g.height * g.width;
+  const std::size_t out_size = static_cast<std::size_t>(out_) * pixels;
   const std::size_t n_grads = weight_.size + bias_.size;
   const Eigen::Map<const Mat<T>> w(params_.value(weight_), taps, out_);
   if (need_input_grad)
-    dx_.resize(x.shape());  // zeroed image by image below, by the thread that owns it
+    dx_.resize(x.shape());  // zeroed group by group below, by the thread that owns it
   else
     dx_.resize({});
   prepare(scratch_);
@@ -137,27 +194,35 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
     auto& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp single
     used = omp_get_num_threads();
-    const std::size_t tile = static_cast<std::size_t>(rows) * g.out_width * taps;
-    ensure(s.columns, 2 * tile);
+    const std::size_t max_rows = static_cast<std::size_t>(plan.group) * plan.rows * g.out_width;
+    ensure(s.columns, 2 * max_rows * taps);
+    ensure(s.staging, max_rows * out_);
     ensure(s.grads, n_grads);
     std::fill_n(s.grads.data(), n_grads, T(0));
     Eigen::Map<Mat<T>> gw(s.grads.data(), taps, out_);
     Eigen::Map<Vec<T>> gb(s.grads.data() + weight_.size, out_);
+    T* dcols_data = s.columns.data() + max_rows * taps;
 #pragma omp for schedule(static)
-    for (int n = 0; n < n_images; ++n) {
-      const T* d = dy.data() + static_cast<std::size_t>(n) * out_ * pixels;
-      if (need_input_grad) std::fill_n(dx_.data() + n * in_size, in_size, T(0));
-      for (int r0 = 0; r0 < g.out_height; r0 += rows) {
-        const int r1 = std::min(r0 + rows, g.out_height), p = (r1 - r0) * g.out_width;
-        im2col(x.data() + n * in_size, g, r0, r1, s.columns.data());
-        const Eigen::Map<const Mat<T>> cols(s.columns.data(), p, taps);
-        const ConstStrided<T> dout(d + static_cast<std::size_t>(r0) * g.out_width, p, out_, Eigen::OuterStride<>(pixels));
+    for (int group = 0; group < plan.groups; ++group) {
+      const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
+      if (need_input_grad) std::fill_n(dx_.data() + n0 * in_size, count * in_size, T(0));
+      const T* d = dy.data() + n0 * out_size;
+      for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
+        const int r1 = std::min(r0 + plan.rows, g.out_height);
+        const long p = static_cast<long>(r1 - r0) * g.out_width, ld = count * p;
+        const std::size_t offset = static_cast<std::size_t>(r0) * g.out_width;
+        for (int k = 0; k < count; ++k) im2col(x.data() + (n0 + k) * in_size, g, r0, r1, s.columns.data() + k * p, ld);
+        const Eigen::Map<const Mat<T>> cols(s.columns.data(), ld, taps);
+        if (count > 1) gather(d, out_size, pixels, offset, p, count, out_, s.staging.data());
+        const ConstStrided<T> dout(count > 1 ? s.staging.data() : d + offset, ld, out_,
+                                   Eigen::OuterStride<>(count > 1 ? ld : pixels));
         gw.noalias() += cols.transpose() * dout;
         gb += dout.colwise().sum().transpose();
         if (need_input_grad) {
-          Eigen::Map<Mat<T>> dcols(s.columns.data() + tile, p, taps);
+          Eigen::Map<Mat<T>> dcols(dcols_data, ld, taps);
           dcols.noalias() = dout * w.transpose();
-          col2im(dcols.data(), g, r0, r1, dx_.data() + n * in_size);
+          for (int k = 0; k < count; ++k)
+            col2im(dcols_data + k * p, g, r0, r1, dx_.data() + (n0 + k) * in_size, ld);
         }
       }
     }
@@ -209,26 +274,36 @@ Tensor<T>& ConvTranspose2d<T>::forward(const Tensor<T>& x) {
   y_.resize(output_shape(x.shape()));
   input_ = &x;
   const ConvGeometry g = geometry(x.shape());
-  const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels(), rows = g.tile_rows(sizeof(T));
-  const std::size_t out_plane = static_cast<std::size_t>(g.height) * g.width;
+  const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
+  const Plan plan = make_plan(g, n_images, sizeof(T));
+  const std::size_t out_plane = static_cast<std::size_t>(g.height) * g.width, out_size = out_ * out_plane;
+  const std::size_t in_size = static_cast<std::size_t>(in_) * pixels;
   const Eigen::Map<const Mat<T>> w(params_.value(weight_), taps, in_);
   const T* b = params_.value(bias_);
   prepare(scratch_);
 #pragma omp parallel if (worth_threads(n_images, forward_flops(x.shape())))
   {
     auto& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-    ensure(s.columns, static_cast<std::size_t>(rows) * g.out_width * taps);
+    const std::size_t max_rows = static_cast<std::size_t>(plan.group) * plan.rows * g.out_width;
+    ensure(s.columns, max_rows * taps);
+    ensure(s.staging, max_rows * in_);
 #pragma omp for schedule(static)
-    for (int n = 0; n < n_images; ++n) {
-      T* y = y_.data() + static_cast<std::size_t>(n) * out_ * out_plane;
-      for (int c = 0; c < out_; ++c) std::fill_n(y + c * out_plane, out_plane, b[c]);
-      const T* xn = x.data() + static_cast<std::size_t>(n) * in_ * pixels;
-      for (int r0 = 0; r0 < g.out_height; r0 += rows) {
-        const int r1 = std::min(r0 + rows, g.out_height), p = (r1 - r0) * g.out_width;
-        const ConstStrided<T> in(xn + static_cast<std::size_t>(r0) * g.out_width, p, in_, Eigen::OuterStride<>(pixels));
-        Eigen::Map<Mat<T>> cols(s.columns.data(), p, taps);
+    for (int group = 0; group < plan.groups; ++group) {
+      const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
+      T* y = y_.data() + n0 * out_size;
+      for (int k = 0; k < count; ++k)
+        for (int c = 0; c < out_; ++c) std::fill_n(y + k * out_size + c * out_plane, out_plane, b[c]);
+      const T* xn = x.data() + n0 * in_size;
+      for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
+        const int r1 = std::min(r0 + plan.rows, g.out_height);
+        const long p = static_cast<long>(r1 - r0) * g.out_width, ld = count * p;
+        const std::size_t offset = static_cast<std::size_t>(r0) * g.out_width;
+        if (count > 1) gather(xn, in_size, pixels, offset, p, count, in_, s.staging.data());
+        const ConstStrided<T> in(count > 1 ? s.staging.data() : xn + offset, ld, in_,
+                                 Eigen::OuterStride<>(count > 1 ? ld : pixels));
+        Eigen::Map<Mat<T>> cols(s.columns.data(), ld, taps);
         cols.noalias() = in * w.transpose();
-        col2im(cols.data(), g, r0, r1, y);
+        for (int k = 0; k < count; ++k) col2im(s.columns.data() + k * p, g, r0, r1, y + k * out_size, ld);
       }
     }
   }
@@ -241,8 +316,10 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
   if (dy.shape() != y_.shape())
     fail("conv_transpose2d: gradient shape ", dy.shape().str(), " != output ", y_.shape().str());
   const ConvGeometry g = geometry(x.shape());
-  const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels(), rows = g.tile_rows(sizeof(T));
-  const std::size_t out_plane = static_cast<std::size_t>(g.height) * g.width;
+  const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
+  const Plan plan = make_plan(g, n_images, sizeof(T));
+  const std::size_t out_plane = static_cast<std::size_t>(g.height) * g.width, out_size = out_ * out_plane;
+  const std::size_t in_size = static_cast<std::size_t>(in_) * pixels;
   const std::size_t n_grads = weight_.size + bias_.size;
   const Eigen::Map<const Mat<T>> w(params_.value(weight_), taps, in_);
   if (need_input_grad)
@@ -256,27 +333,37 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
     auto& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp single
     used = omp_get_num_threads();
-    ensure(s.columns, static_cast<std::size_t>(rows) * g.out_width * taps);
+    const std::size_t max_rows = static_cast<std::size_t>(plan.group) * plan.rows * g.out_width;
+    ensure(s.columns, max_rows * taps);
+    ensure(s.staging, 2 * max_rows * in_);
     ensure(s.grads, n_grads);
     std::fill_n(s.grads.data(), n_grads, T(0));
     Eigen::Map<Mat<T>> gw(s.grads.data(), taps, in_);
     T* gb = s.grads.data() + weight_.size;
+    T* dx_staging = s.staging.data() + max_rows * in_;
 #pragma omp for schedule(static)
-    for (int n = 0; n < n_images; ++n) {
-      const T* d = dy.data() + static_cast<std::size_t>(n) * out_ * out_plane;
-      for (int c = 0; c < out_; ++c)
-        gb[c] += Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>>(d + c * out_plane, out_plane).sum();
-      const T* xn = x.data() + static_cast<std::size_t>(n) * in_ * pixels;
-      for (int r0 = 0; r0 < g.out_height; r0 += rows) {
-        const int r1 = std::min(r0 + rows, g.out_height), p = (r1 - r0) * g.out_width;
-        im2col(d, g, r0, r1, s.columns.data());
-        const Eigen::Map<const Mat<T>> dcols(s.columns.data(), p, taps);
-        const ConstStrided<T> in(xn + static_cast<std::size_t>(r0) * g.out_width, p, in_, Eigen::OuterStride<>(pixels));
+    for (int group = 0; group < plan.groups; ++group) {
+      const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
+      const T* d = dy.data() + n0 * out_size;
+      for (int k = 0; k < count; ++k)
+        for (int c = 0; c < out_; ++c)
+          gb[c] += Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>>(d + k * out_size + c * out_plane, out_plane).sum();
+      const T* xn = x.data() + n0 * in_size;
+      for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
+        const int r1 = std::min(r0 + plan.rows, g.out_height);
+        const long p = static_cast<long>(r1 - r0) * g.out_width, ld = count * p;
+        const std::size_t offset = static_cast<std::size_t>(r0) * g.out_width;
+        for (int k = 0; k < count; ++k) im2col(d + k * out_size, g, r0, r1, s.columns.data() + k * p, ld);
+        const Eigen::Map<const Mat<T>> dcols(s.columns.data(), ld, taps);
+        if (count > 1) gather(xn, in_size, pixels, offset, p, count, in_, s.staging.data());
+        const ConstStrided<T> in(count > 1 ? s.staging.data() : xn + offset, ld, in_,
+                                 Eigen::OuterStride<>(count > 1 ? ld : pixels));
         gw.noalias() += dcols.transpose() * in;
         if (need_input_grad) {
-          Strided<T> dx(dx_.data() + static_cast<std::size_t>(n) * in_ * pixels + static_cast<std::size_t>(r0) * g.out_width,
-                        p, in_, Eigen::OuterStride<>(pixels));
+          T* dxn = dx_.data() + n0 * in_size;
+          Strided<T> dx(count > 1 ? dx_staging : dxn + offset, ld, in_, Eigen::OuterStride<>(count > 1 ? ld : pixels));
           dx.noalias() = dcols * w;
+          if (count > 1) scatter(dx_staging, in_size, pixels, offset, p, count, in_, dxn);
         }
       }
     }

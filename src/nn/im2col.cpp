@@ -18,9 +18,8 @@ void valid_range(int width, int out_width, int stride, int shift, int& lo, int& 
 // Walks every (tap column, output row) pair once; `row` gets the destination row, the source
 // row (nullptr when it lies in the padding), the valid column range and the column shift.
 template <class F>
-void for_each_row(const ConvGeometry& g, int row0, int row1, F&& row) {
+void for_each_row(const ConvGeometry& g, int row0, int row1, long ld, F&& row) {
   const int k = ConvGeometry::kernel;
-  const long tile = static_cast<long>(row1 - row0) * g.out_width;
   for (int c = 0; c < g.channels; ++c)
     for (int ky = 0; ky < k; ++ky)
       for (int kx = 0; kx < k; ++kx) {
@@ -30,7 +29,7 @@ void for_each_row(const ConvGeometry& g, int row0, int row1, F&& row) {
         valid_range(g.width, g.out_width, g.stride, shift, lo, hi);
         for (int oy = row0; oy < row1; ++oy) {
           const int iy = oy * g.stride - g.pad + ky;
-          const long dst = column * tile + static_cast<long>(oy - row0) * g.out_width;
+          const long dst = column * ld + static_cast<long>(oy - row0) * g.out_width;
           const long src = iy >= 0 && iy < g.height ? (static_cast<long>(c) * g.height + iy) * g.width : -1;
           row(dst, src, lo, hi, shift);
         }
@@ -55,9 +54,9 @@ int ConvGeometry::tile_rows(int scalar_bytes) const {
 }
 
 template <class T>
-void im2col(const T* image, const ConvGeometry& g, int row0, int row1, T* columns) {
+void im2col(const T* image, const ConvGeometry& g, int row0, int row1, T* columns, long ld) {
   const int s = g.stride, wo = g.out_width;
-  for_each_row(g, row0, row1, [&](long dst, long src, int lo, int hi, int shift) {
+  for_each_row(g, row0, row1, ld, [&](long dst, long src, int lo, int hi, int shift) {
     T* d = columns + dst;
     if (src < 0) {
       std::fill(d, d + wo, T(0));
@@ -74,9 +73,9 @@ void im2col(const T* image, const ConvGeometry& g, int row0, int row1, T* column
 }
 
 template <class T>
-void col2im(const T* columns, const ConvGeometry& g, int row0, int row1, T* image) {
+void col2im(const T* columns, const ConvGeometry& g, int row0, int row1, T* image, long ld) {
   const int s = g.stride;
-  for_each_row(g, row0, row1, [&](long dst, long src, int lo, int hi, int shift) {
+  for_each_row(g, row0, row1, ld, [&](long dst, long src, int lo, int hi, int shift) {
     if (src < 0) return;
     const T* d = columns + dst;
     T* out = image + src + shift;
@@ -87,9 +86,9 @@ void col2im(const T* columns, const ConvGeometry& g, int row0, int row1, T* imag
   });
 }
 
-template void im2col(const float*, const ConvGeometry&, int, int, float*);
-template void im2col(const double*, const ConvGeometry&, int, int, double*);
-template void col2im(const float*, const ConvGeometry&, int, int, float*);
-template void col2im(const double*, const ConvGeometry&, int, int, double*);
+template void im2col(const float*, const ConvGeometry&, int, int, float*, long);
+template void im2col(const double*, const ConvGeometry&, int, int, double*, long);
+template void col2im(const float*, const ConvGeometry&, int, int, float*, long);
+template void col2im(const double*, const ConvGeometry&, int, int, double*, long);
 
 }  // namespace hernav::nn

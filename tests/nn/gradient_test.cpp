@@ -293,6 +293,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"conv2d_stride1", layer_case<Conv2d>({2, 3, 5, 6}, 3, 4, 1)},
         Case{"conv2d_stride2_odd", layer_case<Conv2d>({2, 3, 7, 6}, 3, 4, 2)},
         Case{"conv2d_stride2_tiled", layer_case<Conv2d>({2, 2, 9, 8}, 2, 3, 2), 300},
+        Case{"conv2d_grouped_images", layer_case<Conv2d>({7, 3, 4, 4}, 3, 2, 1)},
+        Case{"conv_transpose2d_grouped_images", layer_case<ConvTranspose2d>({7, 2, 3, 3}, 2, 3, 2)},
         Case{"conv_transpose2d_stride1", layer_case<ConvTranspose2d>({2, 3, 5, 4}, 3, 2, 1)},
         Case{"conv_transpose2d_stride2", layer_case<ConvTranspose2d>({2, 3, 4, 3}, 3, 2, 2)},
         Case{"conv_transpose2d_stride2_tiled", layer_case<ConvTranspose2d>({2, 2, 5, 4}, 2, 3, 2), 300},

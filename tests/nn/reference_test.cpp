@@ -101,7 +101,8 @@ TEST_P(ConvReference, ConvTranspose2dMatchesScatter) {
 INSTANTIATE_TEST_SUITE_P(Shapes, ConvReference,
                          ::testing::Values(ConvShape{2, 3, 8, 8, 4, 1, 0}, ConvShape{3, 4, 9, 7, 5, 2, 0},
                                            ConvShape{2, 3, 16, 12, 2, 2, 0},
-                                           ConvShape{2, 5, 11, 10, 3, 1, 400}, ConvShape{2, 2, 10, 9, 3, 2, 300}));
+                                           ConvShape{2, 5, 11, 10, 3, 1, 400}, ConvShape{2, 2, 10, 9, 3, 2, 300}, ConvShape{9, 3, 4, 5, 4, 2, 0},
+                                           ConvShape{8, 4, 3, 3, 2, 1, 0}));
 
 // torch.nn.LSTM's equations, gate order i, f, g, o, one step at a time.
 TEST(LstmReference, MatchesTorchEquations) {

@@ -1,6 +1,7 @@
-// 3x3 convolutions with padding 1, lowered to Eigen GEMMs by im2col in L2-sized tiles, OpenMP
-// over the batch. Conv2d has torch's weight layout (out, in, 3, 3); ConvTranspose2d has torch's
-// (in, out, 3, 3) and, for stride 2, output_padding 1, so it doubles the size exactly (8 -> 16).
+// 3x3 convolutions with padding 1, lowered to Eigen GEMMs by im2col in L2-sized tiles (row tiles
+// of large images, groups of small images stacked into one GEMM), OpenMP over the batch.
+// Conv2d has torch's weight layout (out, in, 3, 3); ConvTranspose2d has torch's (in, out, 3, 3)
+// and, for stride 2, output_padding 1, so it doubles the size exactly (8 -> 16).
 // Both cache a pointer to their forward input: keep it alive until backward.
 #pragma once
 #include <string>
@@ -17,6 +18,7 @@ namespace hernav::nn {
 template <class T>
 struct ConvScratch {
   std::vector<T, Eigen::aligned_allocator<T>> columns;
+  std::vector<T, Eigen::aligned_allocator<T>> staging;  // a group's images gathered into one matrix
   std::vector<T, Eigen::aligned_allocator<T>> grads;  // this thread's weight and bias gradients
 };
 

@@ -29,8 +29,8 @@ void set_conv_tile_bytes(long bytes);
 int conv_out_size(int size, int stride, int pad);
 
 template <class T>
-void im2col(const T* image, const ConvGeometry& g, int row0, int row1, T* columns);
+void im2col(const T* image, const ConvGeometry& g, int row0, int row1, T* columns, long ld);
 template <class T>
-void col2im(const T* columns, const ConvGeometry& g, int row0, int row1, T* image);
+void col2im(const T* columns, const ConvGeometry& g, int row0, int row1, T* image, long ld);
 
 }  // namespace hernav::nn
