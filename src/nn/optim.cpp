@@ -1,7 +1,13 @@
+// GCC 12 reports a false "maybe uninitialized" inside Eigen's AVX-512 code (_mm256_undefined_ps);
+// the pragma must precede the Eigen headers.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include "hernav/nn/optim.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include <omp.h>
 
 #include "hernav/core/error.hpp"
 
@@ -21,16 +27,18 @@ void Adam<T>::step(std::span<T> params, std::span<const T> grads) {
   const T b1 = static_cast<T>(config_.beta1), b2 = static_cast<T>(config_.beta2);
   const T step = static_cast<T>(config_.learning_rate / c1), inv_c2 = static_cast<T>(1.0 / std::sqrt(c2));
   const T eps = static_cast<T>(config_.epsilon);
-  T* p = params.data();
-  const T* g = grads.data();
-  T* m = m_.data();
-  T* v = v_.data();
   const long n = static_cast<long>(m_.size());
-#pragma omp parallel for simd schedule(static) if (n > 1 << 16)
-  for (long i = 0; i < n; ++i) {
-    m[i] = b1 * m[i] + (T(1) - b1) * g[i];
-    v[i] = b2 * v[i] + (T(1) - b2) * g[i] * g[i];
-    p[i] -= step * m[i] / (std::sqrt(v[i]) * inv_c2 + eps);
+  using A = Eigen::Array<T, Eigen::Dynamic, 1>;
+  // Eigen's array expressions vectorise the sqrt and division (a plain loop needs -fno-math-errno).
+#pragma omp parallel if (n > 1 << 16)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const long chunk = (n + nt - 1) / nt / 16 * 16 + 16, lo = std::min(n, t * chunk), len = std::min(n, lo + chunk) - lo;
+    Eigen::Map<A> p(params.data() + lo, len), m(m_.data() + lo, len), v(v_.data() + lo, len);
+    const Eigen::Map<const A> g(grads.data() + lo, len);
+    m = b1 * m + (T(1) - b1) * g;
+    v = b2 * v + (T(1) - b2) * g.square();
+    p -= step * m / (v.sqrt() * inv_c2 + eps);
   }
 }
 
@@ -54,8 +62,10 @@ double clip_by_global_norm(std::span<T> grads, double max_norm) {
 template <class T>
 void polyak_update(std::span<T> target, std::span<const T> online, double tau) {
   if (target.size() != online.size()) fail("polyak: networks differ in size");
-  const T a = static_cast<T>(tau), keep = static_cast<T>(1.0 - tau);
-  for (std::size_t i = 0; i < target.size(); ++i) target[i] = keep * target[i] + a * online[i];
+  using A = Eigen::Array<T, Eigen::Dynamic, 1>;
+  const auto n = static_cast<Eigen::Index>(target.size());
+  Eigen::Map<A>(target.data(), n) = static_cast<T>(1.0 - tau) * Eigen::Map<A>(target.data(), n) +
+                                    static_cast<T>(tau) * Eigen::Map<const A>(online.data(), n);
 }
 
 template class Adam<float>;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "hernav/nn/loss.hpp"
 
 namespace hernav::rl {
@@ -86,9 +88,19 @@ UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
   const nn::Tensor<float>* h0 = batch.h0.size() ? &batch.h0 : nullptr;
   const nn::Tensor<float>* c0 = batch.c0.size() ? &batch.c0 : nullptr;
 
-  // Target first: its output buffer is its own, the online one must survive until backward.
-  const nn::Tensor<float>& qt = target_.forward(batch.inputs, h0, c0);
-  const nn::Tensor<float>& q = online_.forward(batch.inputs, h0, c0);
+  // The two forward passes are independent: on two threads each runs serially, which beats
+  // splitting every one of their small per-step GEMMs.
+  const nn::Tensor<float>* q_ptr = nullptr;
+  const nn::Tensor<float>* qt_ptr = nullptr;
+#pragma omp parallel sections num_threads(2) if (omp_get_max_threads() > 1)
+  {
+#pragma omp section
+    qt_ptr = &target_.forward(batch.inputs, h0, c0);
+#pragma omp section
+    q_ptr = &online_.forward(batch.inputs, h0, c0);
+  }
+  const nn::Tensor<float>& q = *q_ptr;
+  const nn::Tensor<float>& qt = *qt_ptr;
   const std::size_t next = static_cast<std::size_t>(b) * na;  // offset of step 1
   y_.resize(n), taken_.resize(n), grad_.resize(n);
   q_targets(std::span<const float>(q.data() + next, n * na), std::span<const float>(qt.data() + next, n * na), na,
