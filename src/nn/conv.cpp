@@ -54,9 +54,15 @@ Plan make_plan(const ConvGeometry& g, int images, int scalar_bytes) {
   Plan plan;
   const long per_image = static_cast<long>(g.taps()) * g.out_pixels() * scalar_bytes;
   const int threads = std::max(1, omp_get_max_threads());
-  if (per_image <= conv_tile_bytes()) {
-    const int share = (images + threads - 1) / threads;
-    plan.group = static_cast<int>(std::clamp<long>(conv_tile_bytes() / std::max(per_image, 1L), 1, std::max(share, 1)));
+  // Below ~256 GEMM rows Eigen's 48-row kernel runs mostly empty: rather overflow the tile budget.
+  const long min_rows = 256;
+  if (per_image <= conv_tile_bytes() || g.out_pixels() < min_rows) {
+    // At least two groups per thread, handed out dynamically: a thread that the OS preempts (this
+    // machine is shared) then delays the batch by one group, not by half of it.
+    const int share = (images + 2 * threads - 1) / (2 * threads);
+    const long by_budget = conv_tile_bytes() / std::max(per_image, 1L);
+    const long by_rows = (min_rows + g.out_pixels() - 1) / g.out_pixels();
+    plan.group = static_cast<int>(std::clamp<long>(std::max(by_budget, by_rows), 1, std::max(share, 1)));
     plan.rows = g.out_height;
   } else {
     plan.rows = g.tile_rows(scalar_bytes);
@@ -147,7 +153,7 @@ Tensor<T>& Conv2d<T>::forward(const Tensor<T>& x) {
     const std::size_t max_rows = static_cast<std::size_t>(plan.group) * plan.rows * g.out_width;
     ensure(s.columns, max_rows * taps);
     ensure(s.staging, max_rows * out_);
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
     for (int group = 0; group < plan.groups; ++group) {
       const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
       for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
@@ -202,7 +208,7 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
     Eigen::Map<Mat<T>> gw(s.grads.data(), taps, out_);
     Eigen::Map<Vec<T>> gb(s.grads.data() + weight_.size, out_);
     T* dcols_data = s.columns.data() + max_rows * taps;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
     for (int group = 0; group < plan.groups; ++group) {
       const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
       if (need_input_grad) std::fill_n(dx_.data() + n0 * in_size, count * in_size, T(0));
@@ -287,7 +293,7 @@ Tensor<T>& ConvTranspose2d<T>::forward(const Tensor<T>& x) {
     const std::size_t max_rows = static_cast<std::size_t>(plan.group) * plan.rows * g.out_width;
     ensure(s.columns, max_rows * taps);
     ensure(s.staging, max_rows * in_);
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
     for (int group = 0; group < plan.groups; ++group) {
       const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
       T* y = y_.data() + n0 * out_size;
@@ -341,7 +347,7 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
     Eigen::Map<Mat<T>> gw(s.grads.data(), taps, in_);
     T* gb = s.grads.data() + weight_.size;
     T* dx_staging = s.staging.data() + max_rows * in_;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
     for (int group = 0; group < plan.groups; ++group) {
       const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
       const T* d = dy.data() + n0 * out_size;
