@@ -244,6 +244,21 @@ void get_params(const Checkpoint& checkpoint, const std::string& prefix, Params<
   }
 }
 
+template <class T>
+void put_adam(Checkpoint& checkpoint, const std::string& prefix, Adam<T>& adam) {
+  checkpoint.put_array<T>(prefix + "m", adam.first_moment());
+  checkpoint.put_array<T>(prefix + "v", adam.second_moment());
+  checkpoint.put_int(prefix + "steps", adam.steps());
+}
+
+template <class T>
+void get_adam(const Checkpoint& checkpoint, const std::string& prefix, Adam<T>& adam) {
+  const std::vector<std::int64_t> shape{static_cast<std::int64_t>(adam.first_moment().size())};
+  checkpoint.read_array(prefix + "m", adam.first_moment(), &shape);
+  checkpoint.read_array(prefix + "v", adam.second_moment(), &shape);
+  adam.set_steps(checkpoint.get_int(prefix + "steps"));
+}
+
 #define HERNAV_CHECKPOINT_TYPE(T)                                                                         \
   template void Checkpoint::put_array(const std::string&, std::span<const T>, std::vector<std::int64_t>); \
   template void Checkpoint::read_array(const std::string&, std::span<T>, const std::vector<std::int64_t>*) const;
@@ -258,5 +273,9 @@ template void put_params(Checkpoint&, const std::string&, const Params<float>&);
 template void put_params(Checkpoint&, const std::string&, const Params<double>&);
 template void get_params(const Checkpoint&, const std::string&, Params<float>&);
 template void get_params(const Checkpoint&, const std::string&, Params<double>&);
+template void put_adam(Checkpoint&, const std::string&, Adam<float>&);
+template void put_adam(Checkpoint&, const std::string&, Adam<double>&);
+template void get_adam(const Checkpoint&, const std::string&, Adam<float>&);
+template void get_adam(const Checkpoint&, const std::string&, Adam<double>&);
 
 }  // namespace hernav::nn

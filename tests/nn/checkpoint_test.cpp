@@ -83,6 +83,28 @@ TEST_F(CheckpointFile, RoundTripsBitExactly) {
   EXPECT_FALSE(fs::exists(path_.string() + ".tmp" + std::to_string(::getpid())));  // atomic write cleaned up
 }
 
+// Training resumes exactly: parameters and Adam state restored, the next step is bit-identical.
+TEST_F(CheckpointFile, ResumedTrainingStepIsBitIdentical) {
+  ae::Autoencoder<float> a(small_model(), 5), b(small_model(), 6);
+  Adam<float> adam_a(a.params().size()), adam_b(b.params().size());
+  Tensor<float> x({2, 3, 32, 32});
+  Rng rng(3);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.uniform());
+  a.train_step(x, adam_a, 1.0);
+  Checkpoint ck;
+  put_params(ck, "ae.", a.params());
+  put_adam(ck, "adam.", adam_a);
+  ck.save(path_);
+  const Checkpoint back = Checkpoint::load(path_);
+  get_params(back, "ae.", b.params());
+  get_adam(back, "adam.", adam_b);
+  EXPECT_EQ(adam_b.steps(), 1);
+  a.train_step(x, adam_a, 1.0);
+  b.train_step(x, adam_b, 1.0);
+  EXPECT_EQ(std::memcmp(a.params().values().data(), b.params().values().data(), a.params().size() * sizeof(float)),
+            0);
+}
+
 TEST_F(CheckpointFile, WrongMagic) {
   std::string bytes = write_model();
   bytes[0] = 'X';

@@ -138,5 +138,25 @@ TEST(LstmReference, MatchesTorchEquations) {
   }
 }
 
+// Acting runs the LSTM one step at a time, carrying final_h / final_c: it must equal one pass.
+TEST(LstmReference, StepByStepEqualsOneSequence) {
+  Rng rng(4);
+  Params<float> params;
+  const int steps = 6, batch = 3, in = 5, hidden = 7;
+  Lstm<float> lstm(params, "lstm", in, hidden);
+  lstm.init(rng);
+  const Tensor<float> x = random_tensor({steps, batch, in}, rng);
+  const Tensor<float> whole = lstm.forward(x);
+  Tensor<float> h({batch, hidden}), c({batch, hidden}), xt({1, batch, in});
+  h.zero(), c.zero();
+  for (int t = 0; t < steps; ++t) {
+    std::copy_n(x.data() + t * batch * in, batch * in, xt.data());
+    const Tensor<float>& out = lstm.forward(xt, &h, &c);
+    for (int i = 0; i < batch * hidden; ++i) EXPECT_NEAR(out[i], whole[t * batch * hidden + i], 1e-6);
+    h = lstm.final_h();
+    c = lstm.final_c();
+  }
+}
+
 }  // namespace
 }  // namespace hernav::nn

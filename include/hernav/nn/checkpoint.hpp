@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "hernav/nn/optim.hpp"
 #include "hernav/nn/params.hpp"
 
 namespace hernav::nn {
@@ -78,5 +79,11 @@ void put_params(Checkpoint& checkpoint, const std::string& prefix, const Params<
 // Loads them back; every tensor the network has must be there with its dtype and shape.
 template <class T>
 void get_params(const Checkpoint& checkpoint, const std::string& prefix, Params<T>& params);
+
+// Adam's state: prefix + "m", "v" (shaped like the parameter buffer) and "steps".
+template <class T>
+void put_adam(Checkpoint& checkpoint, const std::string& prefix, Adam<T>& adam);
+template <class T>
+void get_adam(const Checkpoint& checkpoint, const std::string& prefix, Adam<T>& adam);
 
 }  // namespace hernav::nn
