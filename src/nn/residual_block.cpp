@@ -48,18 +48,17 @@ template <class T, template <class> class Layer>
 Tensor<T>& ResidualBlock<T, Layer>::backward(const Tensor<T>& dy) {
   Tensor<T>& d_b = c3_.backward(dy);
   act_.backward(c2_.forward_output(), d_b);
-  const Tensor<T>& d_conv = c2_.backward(d_b);
-  // dL/da = through c2 + through the skip, then through the LeakyReLU, in one pass.
-  d_a_.resize(dy.shape());
+  // dL/da = through c2 + through the skip, then through the LeakyReLU, in one pass, written over
+  // c2's input gradient (dead once read) to keep one feature map less per block.
+  Tensor<T>& d_a = c2_.backward(d_b);
   const T* a = c1_.forward_output().data();
-  const T* through_c2 = d_conv.data();
   const T* skip = dy.data();
-  T* d = d_a_.data();
+  T* d = d_a.data();
   const T slope = act_.slope;
   const long n = static_cast<long>(dy.size());
 #pragma omp parallel for simd schedule(static) if (n > 1 << 16)
-  for (long i = 0; i < n; ++i) d[i] = (a[i] > T(0) ? T(1) : slope) * (through_c2[i] + skip[i]);
-  return c1_.backward(d_a_);
+  for (long i = 0; i < n; ++i) d[i] = (a[i] > T(0) ? T(1) : slope) * (d[i] + skip[i]);
+  return c1_.backward(d_a);
 }
 
 template class ResidualBlock<float, Conv2d>;

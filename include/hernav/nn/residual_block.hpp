@@ -27,7 +27,6 @@ class ResidualBlock {
  private:
   Layer<T> c1_, c2_, c3_;
   LeakyRelu<T> act_;
-  Tensor<T> d_a_;  // dL/da: through the skip plus through c2
 };
 
 template <class T>
