@@ -66,6 +66,8 @@ void im2col(const T* image, const ConvGeometry& g, int row0, int row1, T* column
     std::fill(d, d + lo, T(0));
     if (s == 1)
       for (int ox = lo; ox < hi; ++ox) d[ox] = in[ox];
+    else if (s == 2)  // a constant stride lets the compiler vectorise the gather
+      for (int ox = lo; ox < hi; ++ox) d[ox] = in[ox * 2];
     else
       for (int ox = lo; ox < hi; ++ox) d[ox] = in[ox * s];
     std::fill(d + hi, d + wo, T(0));
@@ -81,6 +83,8 @@ void col2im(const T* columns, const ConvGeometry& g, int row0, int row1, T* imag
     T* out = image + src + shift;
     if (s == 1)
       for (int ox = lo; ox < hi; ++ox) out[ox] += d[ox];
+    else if (s == 2)
+      for (int ox = lo; ox < hi; ++ox) out[ox * 2] += d[ox];
     else
       for (int ox = lo; ox < hi; ++ox) out[ox * s] += d[ox];
   });
