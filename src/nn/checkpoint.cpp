@@ -146,24 +146,30 @@ std::string Checkpoint::get_text(const std::string& name) const {
 }
 
 std::string Checkpoint::serialize() const {
-  std::string payload;
+  // The payload is written straight after a placeholder header (no second copy of a large
+  // replay buffer), then the header is filled in.
+  std::size_t total = header_size;
+  for (const auto& e : entries_) total += 4 + e.name.size() + 4 + 8 * e.shape.size() + 8 + e.bytes.size();
+  std::string out(header_size, '\0');
+  out.reserve(total);
   for (const auto& e : entries_) {
-    append(payload, static_cast<std::uint32_t>(e.name.size()));
-    payload += e.name;
-    append(payload, static_cast<std::uint8_t>(e.dtype));
-    append(payload, static_cast<std::uint8_t>(e.shape.size()));
-    append(payload, std::uint16_t{0});
-    for (const auto d : e.shape) append(payload, static_cast<std::uint64_t>(d));
-    append(payload, static_cast<std::uint64_t>(e.bytes.size()));
-    payload += e.bytes;
+    append(out, static_cast<std::uint32_t>(e.name.size()));
+    out += e.name;
+    append(out, static_cast<std::uint8_t>(e.dtype));
+    append(out, static_cast<std::uint8_t>(e.shape.size()));
+    append(out, std::uint16_t{0});
+    for (const auto d : e.shape) append(out, static_cast<std::uint64_t>(d));
+    append(out, static_cast<std::uint64_t>(e.bytes.size()));
+    out += e.bytes;
   }
-  std::string out(magic, sizeof magic);
-  append(out, format_version);
-  append(out, static_cast<std::uint32_t>(entries_.size()));
-  append(out, static_cast<std::uint64_t>(payload.size()));
-  append(out, crc32_of(payload.data(), payload.size()));
-  append(out, std::uint32_t{0});
-  return out + payload;
+  std::string header(magic, sizeof magic);
+  append(header, format_version);
+  append(header, static_cast<std::uint32_t>(entries_.size()));
+  append(header, static_cast<std::uint64_t>(out.size() - header_size));
+  append(header, crc32_of(out.data() + header_size, out.size() - header_size));
+  append(header, std::uint32_t{0});
+  out.replace(0, header_size, header);
+  return out;
 }
 
 Checkpoint Checkpoint::parse(std::string_view bytes, const std::string& source) {
