@@ -101,7 +101,8 @@ TEST_P(ConvReference, ConvTranspose2dMatchesScatter) {
 INSTANTIATE_TEST_SUITE_P(Shapes, ConvReference,
                          ::testing::Values(ConvShape{2, 3, 8, 8, 4, 1, 0}, ConvShape{3, 4, 9, 7, 5, 2, 0},
                                            ConvShape{2, 3, 16, 12, 2, 2, 0},
-                                           ConvShape{2, 5, 11, 10, 3, 1, 400}, ConvShape{2, 2, 10, 9, 3, 2, 300}));
+                                           ConvShape{2, 5, 11, 10, 3, 1, 400}, ConvShape{2, 2, 10, 9, 3, 2, 300}, ConvShape{9, 3, 4, 5, 4, 2, 0},
+                                           ConvShape{8, 4, 3, 3, 2, 1, 0}));
 
 // torch.nn.LSTM's equations, gate order i, f, g, o, one step at a time.
 TEST(LstmReference, MatchesTorchEquations) {
@@ -134,6 +135,26 @@ TEST(LstmReference, MatchesTorchEquations) {
       }
     }
     for (int j = 0; j < hidden; ++j) EXPECT_NEAR(lstm.final_c()[b * hidden + j], c[j], 1e-5);
+  }
+}
+
+// Acting runs the LSTM one step at a time, carrying final_h / final_c: it must equal one pass.
+TEST(LstmReference, StepByStepEqualsOneSequence) {
+  Rng rng(4);
+  Params<float> params;
+  const int steps = 6, batch = 3, in = 5, hidden = 7;
+  Lstm<float> lstm(params, "lstm", in, hidden);
+  lstm.init(rng);
+  const Tensor<float> x = random_tensor({steps, batch, in}, rng);
+  const Tensor<float> whole = lstm.forward(x);
+  Tensor<float> h({batch, hidden}), c({batch, hidden}), xt({1, batch, in});
+  h.zero(), c.zero();
+  for (int t = 0; t < steps; ++t) {
+    std::copy_n(x.data() + t * batch * in, batch * in, xt.data());
+    const Tensor<float>& out = lstm.forward(xt, &h, &c);
+    for (int i = 0; i < batch * hidden; ++i) EXPECT_NEAR(out[i], whole[t * batch * hidden + i], 1e-6);
+    h = lstm.final_h();
+    c = lstm.final_c();
   }
 }
 
