@@ -5,6 +5,7 @@ category: bedroom  # room category
 floor_height: 0.0  # height of the floor (y) in metres
 start: [-0.88, 0.27]  # agent start position [x, z]; the grid is laid out from it
 bounds: [-2.6, -2.3, 2.6, 2.3]  # navigable area [min_x, min_z, max_x, max_z]
+cull_back_faces: true  # skip triangles seen from behind (faster; only for closed meshes wound outwards, as the generator writes)
 light:
   direction: [-0.42, -1.0, -0.03]  # direction the light travels [x, y, z]
   ambient: 0.33  # ambient share of the light

@@ -5,6 +5,7 @@ category: kitchen  # room category
 floor_height: 0.0  # height of the floor (y) in metres
 start: [-1.69, 0.82]  # agent start position [x, z]; the grid is laid out from it
 bounds: [-2.8, -2.6, 2.8, 2.6]  # navigable area [min_x, min_z, max_x, max_z]
+cull_back_faces: true  # skip triangles seen from behind (faster; only for closed meshes wound outwards, as the generator writes)
 light:
   direction: [-0.2, -1.0, -0.23]  # direction the light travels [x, y, z]
   ambient: 0.32  # ambient share of the light

@@ -5,6 +5,7 @@ category: living_room  # room category
 floor_height: 0.0  # height of the floor (y) in metres
 start: [-1.12, -0.72]  # agent start position [x, z]; the grid is laid out from it
 bounds: [-3.2, -2.8, 3.2, 2.8]  # navigable area [min_x, min_z, max_x, max_z]
+cull_back_faces: true  # skip triangles seen from behind (faster; only for closed meshes wound outwards, as the generator writes)
 light:
   direction: [-0.39, -1.0, -0.06]  # direction the light travels [x, y, z]
   ambient: 0.39  # ambient share of the light

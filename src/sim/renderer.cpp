@@ -82,6 +82,7 @@ struct Renderer::Gl {
   Eigen::Vector3f light_direction;
   float ambient = 0.35f;
   float floor_height = 0.0f;
+  bool cull = false;
   std::vector<std::uint8_t> rgba;
 };
 
@@ -107,6 +108,7 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   g.light_direction = scene.light_direction;
   g.ambient = scene.ambient;
   g.floor_height = scene.floor_height;
+  g.cull = scene.cull_back_faces;
   g.rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
 
   g.program = glCreateProgram();
@@ -243,7 +245,14 @@ void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
   glViewport(0, 0, width_, height_);
   glEnable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
+  if (g.cull) {
+    // The projection flips y, which turns counter-clockwise front faces clockwise on screen.
+    glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CW);
+    glCullFace(GL_BACK);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
   glClearColor(0.55f, 0.6f, 0.65f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glUseProgram(g.program);

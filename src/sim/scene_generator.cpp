@@ -143,6 +143,7 @@ GeneratedRoom generate_room(const std::string& category, std::uint64_t seed, int
 
   scene.name = name.empty() ? room_name(category, index, 1) : name;
   scene.category = category;
+  scene.cull_back_faces = true;  // every part is a closed box or cylinder wound outwards
   scene.floor_height = 0.0;
   scene.start = {sx, sz};
   scene.bounds = {-room.width / 2, -room.depth / 2, room.width / 2, room.depth / 2};

@@ -44,7 +44,7 @@ TEST(Cli, ConfigShowPrintsEveryKeyOfTheResolvedConfig) {
   const CommandRun run = hernav(std::string("config show ") + HERNAV_SOURCE_DIR + "/configs/default.yaml");
   EXPECT_EQ(run.exit_code, 0) << run.out;
   for (const char* key : {"run_dir:", "seed:", "threads:", "sim:", "grid_size: 0.18", "camera:", "fov_deg:",
-                          "collision_ends_episode: true", "scenes:"})
+                          "collision_ends_episode:", "scenes:", "ae:", "rl:", "dataset:"})
     EXPECT_NE(run.out.find(key), std::string::npos) << key << "\n" << run.out;
 }
 

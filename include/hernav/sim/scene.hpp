@@ -36,6 +36,7 @@ struct Scene {
   Eigen::Vector4d bounds{0, 0, 0, 0};       // min_x, min_z, max_x, max_z
   Eigen::Vector3f light_direction{0.3f, -1.0f, 0.2f};
   float ambient = 0.35f;
+  bool cull_back_faces = false;
   std::vector<Material> materials;
   std::vector<cv::Mat> textures;  // RGB8
   std::vector<MeshPart> parts;

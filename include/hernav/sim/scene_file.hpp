@@ -6,6 +6,7 @@
 //   floor_height: 0.0                  # y of the floor, metres
 //   start: [0.0, 0.0]                  # agent start (x, z); the grid is laid out from here
 //   bounds: [-2.5, -2.5, 2.5, 2.5]     # navigable area: min_x, min_z, max_x, max_z
+//   cull_back_faces: false             # true only for closed, outward-wound meshes (faster)
 //   light: {direction: [0.3, -1.0, 0.2], ambient: 0.35}
 //   objects:
 //     - mesh: meshes/table.obj         # anything assimp reads; relative to this file
@@ -68,6 +69,7 @@ struct SceneFile {
   double floor_height = 0.0;
   std::vector<double> start{0.0, 0.0};
   std::vector<double> bounds;  // empty: the bounding box of the colliding geometry
+  bool cull_back_faces = false;  // true only when every mesh is closed and wound outwards
   LightFile light;
   std::vector<SceneObjectFile> objects;
 
@@ -79,6 +81,8 @@ struct SceneFile {
     v.field("floor_height", floor_height, "height of the floor (y) in metres");
     v.field("start", start, "agent start position [x, z]; the grid is laid out from it", config::Size{2});
     v.field("bounds", bounds, "navigable area [min_x, min_z, max_x, max_z]");
+    v.field("cull_back_faces", cull_back_faces,
+            "skip triangles seen from behind (faster; only for closed meshes wound outwards, as the generator writes)");
     v.section("light", light);
     v.list("objects", objects, "meshes that make up the room");
   }
