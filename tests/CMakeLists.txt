@@ -5,7 +5,9 @@ if(NOT GTest_FOUND)
 endif()
 include(GoogleTest)
 
-foreach(module core sim nn ae rl report app)
+# `learning` holds the small runs that must learn: slower, so labelled `slow` as well (CI's
+# sanitizer pass skips them with -LE slow).
+foreach(module core sim nn ae rl report app learning)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
   if(module_tests)
     add_executable(test_${module} ${module_tests})
@@ -16,6 +18,10 @@ foreach(module core sim nn ae rl report app)
       HERNAV_BINARY="$<TARGET_FILE:hernav>"
       HERNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(test_${module} hernav)
-    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${module})
+    set(labels ${module})
+    if(module STREQUAL "learning")
+      list(APPEND labels slow)
+    endif()
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${labels}" TIMEOUT 600)
   endif()
 endforeach()

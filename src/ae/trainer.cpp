@@ -141,7 +141,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     start = c.get_int("iteration");
     rng.load_state(c.get_text("rng"));
     history = get_history(c);
-    best_val = c.has("best_val") ? std::stod(c.get_text("best_val")) : INFINITY;
+    c.read_array<double>("best_val", std::span<double>(&best_val, 1));
     summary.resumed = true;
     log::info("train-ae: resuming from ", latest.string(), " at iteration ", start);
   }
@@ -154,7 +154,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     c.put_int("adam.t", adam.steps());
     c.put_int("iteration", iteration);
     c.put_text("rng", rng.save_state());
-    c.put_text("best_val", cat(best_val));
+    c.put_array<double>("best_val", std::span<const double>(&best_val, 1), {1});
     put_history(c, history);
     c.save(latest);
     write_loss_files(history, run_dir);

@@ -208,7 +208,9 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
     Eigen::Map<Mat<T>> gw(s.grads.data(), taps, out_);
     Eigen::Map<Vec<T>> gb(s.grads.data() + weight_.size, out_);
     T* dcols_data = s.columns.data() + max_rows * taps;
-#pragma omp for schedule(dynamic, 1)
+    // Static: a thread sums the weight gradients of the same images every call, so runs with the
+    // same thread count add them in the same order and are bit-reproducible (resume, MPI ranks).
+#pragma omp for schedule(static)
     for (int group = 0; group < plan.groups; ++group) {
       const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
       if (need_input_grad) std::fill_n(dx_.data() + n0 * in_size, count * in_size, T(0));
@@ -347,7 +349,7 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
     Eigen::Map<Mat<T>> gw(s.grads.data(), taps, in_);
     T* gb = s.grads.data() + weight_.size;
     T* dx_staging = s.staging.data() + max_rows * in_;
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
     for (int group = 0; group < plan.groups; ++group) {
       const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
       const T* d = dy.data() + n0 * out_size;

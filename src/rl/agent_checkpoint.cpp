@@ -43,7 +43,8 @@ void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, const std
   c.put_array<float>("adam.m", adam.first_moment(), {static_cast<std::int64_t>(adam.first_moment().size())});
   c.put_array<float>("adam.v", adam.second_moment(), {static_cast<std::int64_t>(adam.second_moment().size())});
   c.put_int("adam.t", adam.steps());
-  c.put_text("epsilon", cat(s.epsilon.value()));
+  const double epsilon = s.epsilon.value();  // binary: text would round it
+  c.put_array<double>("epsilon", std::span<const double>(&epsilon, 1), {1});
   c.put_text("rng", s.rng.save_state());
   s.replay.save(c, "replay.");
   s.log.save(c);
@@ -58,7 +59,9 @@ int load_agent_state(const nn::Checkpoint& c, const std::string& file, const Net
   c.read_array<float>("adam.m", adam.first_moment());
   c.read_array<float>("adam.v", adam.second_moment());
   adam.set_steps(c.get_int("adam.t"));
-  s.epsilon.set(std::stod(c.get_text("epsilon")));
+  double epsilon = 0;
+  c.read_array<double>("epsilon", std::span<double>(&epsilon, 1));
+  s.epsilon.set(epsilon);
   s.rng.load_state(c.get_text("rng"));
   s.replay.load(c, "replay.");
   s.log.load(c);

@@ -5,7 +5,7 @@
 
 #include "hernav/rl/evaluate_run.hpp"
 #include "hernav/rl/trainer.hpp"
-#include "rl_test_support.hpp"
+#include "../rl/rl_test_support.hpp"
 
 namespace hernav {
 namespace {
@@ -17,13 +17,16 @@ double greedy_success(test::TinyAgentSetup& s) {
 }
 
 TEST(Learning, SparseRewardLearnsWithHerAndNotWithout) {
+  // Few updates per episode: enough for HER's relabelled successes, too few for the rare real ones.
   test::TinyAgentSetup with_her("her");
+  with_her.rl.train.updates_per_episode = 8;
   with_her.rl.reward.kind = "sparse";
   with_her.rl.her = {true, "future", 4};
   with_her.rl.train.episodes = 300;
   const double her = greedy_success(with_her);
 
   test::TinyAgentSetup without("noher");
+  without.rl.train.updates_per_episode = 8;
   without.rl.reward.kind = "sparse";
   without.rl.her.enabled = false;
   without.rl.train.episodes = 300;

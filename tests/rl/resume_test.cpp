@@ -1,0 +1,46 @@
+// A training run interrupted and resumed from its checkpoint makes exactly the updates an
+// uninterrupted run makes: same networks, optimiser, replay, ε and random streams.
+#include <gtest/gtest.h>
+
+#include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/trainer.hpp"
+#include "rl_test_support.hpp"
+
+namespace hernav {
+namespace {
+
+TEST(AgentResume, ContinuesWithTheSameNextUpdates) {
+  test::TinyAgentSetup straight("straight"), resumed("resumed");
+  for (auto* s : {&straight, &resumed}) {
+    s->rl.train.episodes = 8;
+    s->rl.train.warmup_transitions = 50;
+    s->rl.train.updates_per_episode = 4;
+    s->rl.her.strategy = "future";
+  }
+  rl::train_agent(straight.sim, straight.ae_model, straight.rl, straight.run_dir, 9);
+  const auto first = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9, /*stop_after=*/5);
+  EXPECT_EQ(first.episodes, 5);
+  const auto second = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9);
+  EXPECT_EQ(second.start_episode, 5);
+  EXPECT_EQ(second.episodes, 8);
+
+  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
+  const auto b = nn::Checkpoint::load(rl::agent_checkpoint(resumed.run_dir));
+  EXPECT_EQ(a.get_int("episode"), 8);
+  EXPECT_EQ(b.get_int("episode"), 8);
+  for (const char* name : {"online.lstm.w_ih", "target.out.weight", "adam.m", "replay.steps", "log.loss"}) {
+    if (!a.has(name)) continue;
+    EXPECT_TRUE(a.get(name).bytes == b.get(name).bytes) << name;
+  }
+  EXPECT_EQ(a.get_text("rng"), b.get_text("rng"));
+  int compared = 0;
+  for (const auto& entry : a.entries()) {
+    ASSERT_TRUE(b.has(entry.name)) << entry.name;
+    EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name;
+    ++compared;
+  }
+  EXPECT_GT(compared, 20);
+}
+
+}  // namespace
+}  // namespace hernav
