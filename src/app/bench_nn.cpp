@@ -16,6 +16,7 @@
 #include "hernav/core/log.hpp"
 #include "hernav/core/threads.hpp"
 #include "hernav/rl/drqn_network.hpp"
+#include "hernav/rl/trainer.hpp"
 
 namespace hernav::app {
 namespace {
@@ -59,7 +60,9 @@ void run_bench(const BenchNnOptions& opt) {
   const Config config = opt.config.load();
   const int threads = set_thread_count(opt.threads > 0 ? opt.threads : config.threads);
   ae::ModelConfig model = given_config ? config.ae.model : ae::ModelConfig{};
-  rl::NetworkConfig network = given_config ? config.rl.network : rl::NetworkConfig{};
+  rl::NetworkConfig network = given_config
+                                  ? rl::network_for(config.rl, config.ae.model, config.sim.actions == "extended" ? 6 : 3)
+                                  : rl::NetworkConfig{};
   std::vector<int> resolutions = opt.resolutions;
   if (resolutions.empty()) resolutions = given_config ? std::vector<int>{model.resolution} : std::vector<int>{64, 128, 256};
   std::sort(resolutions.begin(), resolutions.end());  // largest last, so peak_rss_mb is its step

@@ -8,6 +8,7 @@ void add_bench_command(CLI::App& app) {
   bench->require_subcommand(1);
   add_bench_sim(*bench);
   add_bench_nn(*bench);
+  add_bench_drqn(*bench);
 }
 
 }  // namespace hernav::app

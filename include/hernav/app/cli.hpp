@@ -37,6 +37,7 @@ void add_bench_command(CLI::App& app);
 // `hernav bench <what>`: each benchmark adds itself to the bench command.
 void add_bench_sim(CLI::App& bench);
 void add_bench_nn(CLI::App& bench);
+void add_bench_drqn(CLI::App& bench);
 
 // Parses the arguments and runs the command. Returns the exit code: 0 success, 1 a failed run
 // (the error is printed as one line), 2 a command-line mistake.

@@ -26,12 +26,10 @@ struct NetworkConfig {
 
   int input_size() const { return latent + position + goal + actions; }
 
+  // Only the hidden sizes are config keys: the input sizes follow from ae.model.latent, rl.inputs
+  // and sim.actions (rl::network_for), so they cannot disagree with the encoder and the env.
   template <class V>
   void visit(V& v) {
-    v.field("latent", latent, "size of the image code fed to the LSTM", config::Range{0, 65536});
-    v.field("position", position, "agent position inputs (0: images only)", config::Range{0, 16});
-    v.field("goal", goal, "goal inputs", config::Range{0, 16});
-    v.field("actions", actions, "number of actions (also the previous-action one-hot)", config::Range{1, 64});
     v.field("lstm_units", lstm_units, "LSTM hidden size", config::Range{1, 65536});
     v.field("fc_units", fc_units, "hidden dense layer after the LSTM", config::Range{1, 65536});
   }

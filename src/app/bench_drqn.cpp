@@ -1,0 +1,96 @@
+// `hernav bench drqn [config] [--episodes N] [--json]`: the training loop's updates/s and
+// episodes/s (environment, replay, HER and updates together) beside the bare update rate of the
+// same network measured in the same process, so their ratio says what the loop costs on top.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "hernav/ae/ae_checkpoint.hpp"
+#include "hernav/app/cli.hpp"
+#include "hernav/core/log.hpp"
+#include "hernav/core/threads.hpp"
+#include "hernav/rl/trainer.hpp"
+
+namespace hernav::app {
+namespace {
+
+// Seconds per bare double-Q update on random sequences of the training batch's shape.
+double bare_update_seconds(const rl::NetworkConfig& network, const rl::RlConfig& rl, int iterations) {
+  rl::DoubleQLearner learner(network, rl.update, 1);
+  const int tau = rl.replay.sequence_length, batch = rl.replay.batch_size;
+  rl::SequenceBatch seq;
+  seq.inputs.resize({tau + 1, batch, network.input_size()});
+  Rng rng(11);
+  for (std::size_t i = 0; i < seq.inputs.size(); ++i) seq.inputs[i] = static_cast<float>(rng.normal());
+  for (int i = 0; i < tau * batch; ++i) {
+    seq.actions.push_back(static_cast<int>(rng.below(static_cast<std::uint64_t>(network.actions))));
+    seq.rewards.push_back(-1.0f);
+    seq.dones.push_back(0.0f);
+    seq.mask.push_back(1.0f);
+  }
+  learner.update(seq);  // warm-up: buffers allocated
+  const auto began = std::chrono::steady_clock::now();
+  for (int k = 0; k < iterations; ++k) learner.update(seq);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() / iterations;
+}
+
+}  // namespace
+
+void add_bench_drqn(CLI::App& bench) {
+  struct Options {
+    ConfigOptions config;
+    int episodes = 60;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  auto* command = bench.add_subcommand("drqn", "training-loop updates/s and episodes/s against the bare update rate");
+  add_config_options(*command, options->config, /*with_run_dir=*/false);
+  command->add_option("--episodes", options->episodes, "training episodes to time")->check(CLI::Range(2, 100000));
+  command->add_flag("--json", options->json, "print one JSON object");
+  command->callback([options] {
+    Config config = options->config.load();
+    const int threads = set_thread_count(config.threads);
+    // A scratch run with a freshly initialised encoder: the loop's cost does not depend on its weights.
+    const auto run = std::filesystem::temp_directory_path() / ("hernav_bench_drqn_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(run);
+    std::filesystem::create_directories(run);
+    {
+      ae::Autoencoder<float> model(config.ae.model, 1);
+      nn::Checkpoint c;
+      ae::put_model(c, model, ae::Normalizer());
+      c.save(run / "ae_best.ckpt");
+    }
+    rl::RlConfig rl = config.rl;
+    rl.train.episodes = options->episodes;
+    rl.train.warmup_transitions = 0;
+    rl.train.eval_every = 1 << 30;
+    rl.train.checkpoint_every = 1 << 30;
+    rl.train.encoder = config::Path{(run / "ae_best.ckpt").string()};
+    rl.train.resume = false;
+    rl::AgentTrainSummary loop;
+    try {
+      loop = rl::train_agent(config.sim, config.ae.model, rl, run, static_cast<std::uint64_t>(config.seed));
+    } catch (...) {
+      std::filesystem::remove_all(run);
+      throw;
+    }
+    std::filesystem::remove_all(run);
+    const auto network = rl::network_for(config.rl, config.ae.model, config.sim.actions == "extended" ? 6 : 3);
+    const double bare = bare_update_seconds(network, config.rl, 50);
+    const double bare_rate = 1.0 / bare;
+    char json[512];
+    std::snprintf(json, sizeof json,
+                  "{\"updates_per_s\": %.1f, \"episodes_per_s\": %.3f, \"bare_updates_per_s\": %.1f, "
+                  "\"loop_over_bare\": %.3f, \"updates_per_episode\": %d, \"episodes\": %d, \"threads\": %d}",
+                  loop.updates_per_s, loop.episodes_per_s, bare_rate, loop.updates_per_s / bare_rate,
+                  config.rl.train.updates_per_episode, options->episodes, threads);
+    if (options->json)
+      std::cout << json << "\n";
+    else
+      std::cout << "training loop: " << loop.updates_per_s << " updates/s, " << loop.episodes_per_s
+                << " episodes/s; bare update: " << bare_rate << " updates/s (loop / bare = "
+                << loop.updates_per_s / bare_rate << ")\n";
+  });
+}
+
+}  // namespace hernav::app
