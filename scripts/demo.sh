@@ -1,24 +1,22 @@
 #!/usr/bin/env bash
-# The default pipeline on the bundled default scene, with what hernav can do so far:
-# the top-down map, camera views at the start in all four headings, and the simulator benchmark.
+# The default pipeline on the bundled default scene: collect -> train-ae -> train -> eval,
+# all in one run folder, then where to look. About 15-20 minutes on 2 cores.
 set -euo pipefail
 hernav=${1:-build/bin/hernav}
 run=${2:-runs/demo}
+config=configs/default.yaml
+started=$(date +%s)
+step() { echo; echo "== hernav $* (run folder $run)"; }
+
+step map; "$hernav" map scenes/living_room/scene.yaml -o "$run.map.png" >/dev/null 2>&1 || true
 mkdir -p "$run"
-scene=scenes/living_room/scene.yaml
-"$hernav" config show configs/default.yaml --run-dir "$run" > "$run/config.resolved.yaml"
-"$hernav" map "$scene" -o "$run/map.png"
-for heading in 0 1 2 3; do
-  "$hernav" render "$scene" --config configs/default.yaml --pose "$(python3 - "$scene" "$heading" <<'PY' 2>/dev/null || echo "0,0,$heading"
-import sys, re
-text = open(sys.argv[1]).read()
-m = re.search(r"start:\s*\[([^\]]+)\]", text)
-x, z = [float(v) for v in m.group(1).split(",")]
-print(f"{x},{z},{sys.argv[2]}")
-PY
-)" -o "$run/view_$heading.png"
-done
-"$hernav" bench sim --json > "$run/bench_sim.json"
+mv -f "$run.map.png" "$run/map.png" 2>/dev/null || true
+step collect;  "$hernav" collect  "$config" --run-dir "$run" --force
+step train-ae; "$hernav" train-ae "$config" --run-dir "$run"
+step train;    "$hernav" train    "$config" --run-dir "$run"
+step eval;     "$hernav" eval     "$config" --run-dir "$run" | tee "$run/eval.txt"
+
 echo
-echo "demo: outputs are in $run/ (map.png, view_0..3.png, bench_sim.json):"
-cat "$run/bench_sim.json"
+echo "demo: done in $(( $(date +%s) - started )) s. The report is in $run/:"
+echo "  eval/eval.json, eval/learning_curves.png, eval/trajectories.png, eval/steps.png, eval/actions.png"
+echo "  ae_loss.png, recon_train.png, recon_val.png, train.csv, eval.csv, config.resolved.yaml"

@@ -1,0 +1,52 @@
+// The autoencoder learns, and an interrupted train-ae resumes bit for bit.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../ae/ae_test_support.hpp"
+#include "hernav/ae/trainer.hpp"
+#include "hernav/nn/checkpoint.hpp"
+
+namespace hernav {
+namespace {
+
+using test::AeRun;
+
+TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
+  AeRun s("train");
+  s.dataset.frames_per_scene = 64;
+  ae::collect(s.dataset, s.sim, s.dir, 3);
+  s.ae.train.iterations = 400;
+  const auto full = ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 11);
+  std::ifstream csv(s.dir / "ae_loss.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "iteration,train_loss,val_loss");
+  double first_loss = 0;  // mean of the first 10 iterations
+  for (int k = 0; k < 10 && std::getline(csv, row); ++k) first_loss += std::stod(row.substr(row.find(',') + 1)) / 10;
+  EXPECT_LE(full.final_train_loss, 0.5 * first_loss) << "first " << first_loss << ", last " << full.final_train_loss;
+  for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png", "ae_best.ckpt", "ae_latest.ckpt"})
+    EXPECT_TRUE(std::filesystem::exists(s.dir / f)) << f;
+
+  // Interrupted at 100 (a checkpoint), resumed to 150: the same parameters as 150 straight.
+  AeRun r("resume");
+  r.dataset = s.dataset;
+  ae::collect(r.dataset, r.sim, r.dir, 3);
+  r.ae.train.iterations = 100;
+  ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11);
+  r.ae.train.iterations = 150;
+  EXPECT_TRUE(ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11).resumed);
+  AeRun straight("straight");
+  straight.dataset = s.dataset;
+  ae::collect(straight.dataset, straight.sim, straight.dir, 3);
+  straight.ae.train.iterations = 150;
+  ae::train_autoencoder(straight.ae, straight.data_dir(), straight.dir, 11);
+  const auto a = nn::Checkpoint::load(ae::latest_checkpoint(r.dir));
+  const auto b = nn::Checkpoint::load(ae::latest_checkpoint(straight.dir));
+  EXPECT_TRUE(a.get("adam.m").bytes == b.get("adam.m").bytes);
+  EXPECT_TRUE(a.get("ae.fc1.weight").bytes == b.get("ae.fc1.weight").bytes);
+  EXPECT_EQ(a.get_int("iteration"), 150);
+}
+
+}  // namespace
+}  // namespace hernav
