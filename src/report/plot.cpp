@@ -78,6 +78,11 @@ void draw_axes(cv::Mat& image, const Frame& f, const std::string& title, const s
 }
 
 void draw_legend(cv::Mat& image, const Frame& f, const std::vector<std::pair<std::string, cv::Scalar>>& entries) {
+  // A white box, so the legend stays readable over the curves.
+  const int box_x = f.area.x + f.area.width - 176;
+  cv::rectangle(image, cv::Rect(box_x, f.area.y + 4, 172, 18 * static_cast<int>(entries.size()) + 6),
+                cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::rectangle(image, cv::Rect(box_x, f.area.y + 4, 172, 18 * static_cast<int>(entries.size()) + 6), kGrid, 1);
   int y = f.area.y + 16;
   for (const auto& [name, color] : entries) {
     const int x = f.area.x + f.area.width - 170;
