@@ -38,7 +38,7 @@ ae:
 rl:
   inputs: images_and_positions
   network: {lstm_units: 256, fc_units: 512}
-  update: {gamma: 0.98, learning_rate: 0.001, target: target_max}
+  update: {gamma: 0.98, learning_rate: 0.001, target: target_max, target_update: copy, copy_every: 1000}
   reward: {kind: shaped, collision: -1.0}
   her: {enabled: true, strategy: thesis, k: 4}
   epsilon: {start: 1.0, floor: 0.01, n: 1000, decay_per: episode}

@@ -43,6 +43,7 @@ void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, const std
   c.put_array<float>("adam.m", adam.first_moment(), {static_cast<std::int64_t>(adam.first_moment().size())});
   c.put_array<float>("adam.v", adam.second_moment(), {static_cast<std::int64_t>(adam.second_moment().size())});
   c.put_int("adam.t", adam.steps());
+  c.put_int("learner.updates", s.learner.updates());
   const double epsilon = s.epsilon.value();  // binary: text would round it
   c.put_array<double>("epsilon", std::span<const double>(&epsilon, 1), {1});
   c.put_text("rng", s.rng.save_state());
@@ -59,6 +60,7 @@ int load_agent_state(const nn::Checkpoint& c, const std::string& file, const Net
   c.read_array<float>("adam.m", adam.first_moment());
   c.read_array<float>("adam.v", adam.second_moment());
   adam.set_steps(c.get_int("adam.t"));
+  s.learner.set_updates(c.get_int("learner.updates"));
   double epsilon = 0;
   c.read_array<double>("epsilon", std::span<double>(&epsilon, 1));
   s.epsilon.set(epsilon);

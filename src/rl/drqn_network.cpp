@@ -127,7 +127,12 @@ UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
   if (config_.clip_value > 0) nn::clip_by_value(params.grads(), static_cast<float>(config_.clip_value));
   stats.grad_norm = config_.clip_norm > 0 ? nn::clip_by_global_norm(params.grads(), config_.clip_norm) : 0.0;
   adam_.step(params.values(), params.grads());
-  nn::polyak_update(target_.params().values(), std::span<const float>(params.values()), config_.polyak);
+  ++updates_;
+  if (config_.target_update == "copy") {
+    if (updates_ % config_.copy_every == 0) target_.params().copy_values_from(params);
+  } else {
+    nn::polyak_update(target_.params().values(), std::span<const float>(params.values()), config_.polyak);
+  }
   stats.flops = 2 * online_.forward_flops(tau + 1, b) + online_.backward_flops(tau, b);
   return stats;
 }

@@ -37,6 +37,7 @@ std::vector<SequenceSample> SequenceReplay::sample(Rng& rng) const {
     const Episode& e = episodes_[static_cast<std::size_t>(s.episode)];
     const int last_start = std::max(0, e.length() - config_.sequence_length);
     s.start = static_cast<int>(rng.below(static_cast<std::uint64_t>(last_start + 1)));
+    s.window_start = std::max(0, s.start - config_.burn_in);
     s.goal = e.goal;
     if (relabel_now && rng.chance(relabel_probability)) {
       s.goal = relabelled_goal(strategy_, e, s.start, rng);
@@ -48,10 +49,11 @@ std::vector<SequenceSample> SequenceReplay::sample(Rng& rng) const {
 
 void SequenceReplay::targets(const SequenceSample& sample, float* rewards, float* dones, float* mask) const {
   const Episode& e = episodes_[static_cast<std::size_t>(sample.episode)];
-  const int tau = config_.sequence_length;
+  const int length = config_.window();
   bool ended = false;
-  for (int i = 0; i < tau; ++i) {
-    const int t = sample.start + i;
+  int last = -1;
+  for (int i = 0; i < length; ++i) {
+    const int t = sample.window_start + i;
     rewards[i] = dones[i] = mask[i] = 0.0f;
     if (ended || t >= e.length()) continue;
     const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
@@ -60,14 +62,19 @@ void SequenceReplay::targets(const SequenceSample& sample, float* rewards, float
     rewards[i] = static_cast<float>(reward(rules_.reward, d_t, d_next, step.collided, rules_.success_distance));
     const bool done = within(d_next, rules_.success_distance) || (step.collided && rules_.collision_terminal);
     dones[i] = done ? 1.0f : 0.0f;
-    mask[i] = 1.0f;
+    // Burn-in steps (before the sequence's start) warm the LSTM up but carry no loss.
+    const bool in_loss = t >= sample.start && t < sample.start + config_.sequence_length;
+    mask[i] = in_loss ? 1.0f : 0.0f;
+    if (in_loss) last = i;
     ended = done;  // nothing after a true end belongs to this goal's episode
   }
+  if (config_.loss_steps == "last")
+    for (int i = 0; i < length; ++i) mask[i] = i == last ? 1.0f : 0.0f;
 }
 
 void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const ObservationLayout& layout,
                           const LatentTable& latents, SequenceBatch& batch) const {
-  const int tau = config_.sequence_length;
+  const int tau = config_.window();
   const int b_count = static_cast<int>(samples.size());
   const int width = layout.size();
   batch.inputs.resize({tau + 1, b_count, width});
@@ -86,12 +93,12 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const Obse
       batch.rewards[k] = rewards[static_cast<std::size_t>(i)];
       batch.dones[k] = dones[static_cast<std::size_t>(i)];
       batch.mask[k] = mask[static_cast<std::size_t>(i)];
-      const int t = s.start + i;
+      const int t = s.window_start + i;
       if (t < e.length()) batch.actions[k] = e.steps[static_cast<std::size_t>(t)].action;
     }
-    // Observations o_start .. o_{start+tau}; o_t for t = length is the state after the last step.
+    // Observations o_w .. o_{w+window}; o_t for t = length is the state after the last step.
     for (int i = 0; i <= tau; ++i) {
-      const int t = s.start + i;
+      const int t = s.window_start + i;
       if (t > e.length()) break;
       float* out = batch.inputs.data() + (static_cast<std::size_t>(i) * static_cast<std::size_t>(b_count) + static_cast<std::size_t>(b)) * static_cast<std::size_t>(width);
       if (t < e.length()) {

@@ -113,7 +113,9 @@ TEST(Replay, RewardsAndEndsAreRecomputedWithTheRewardFunction) {
   Rng rng(4);
   replay.add(walk(1, 12), rng);
   // Goal at x = 0.18 * 5 = 0.90: step t reaches it (within 0.36) once next x >= 0.54, i.e. t = 2.
-  SequenceSample s{0, 0, {0.90f, 0.0f}, true};
+  SequenceSample s;
+  s.goal = {0.90f, 0.0f};
+  s.relabelled = true;
   float rewards[8], dones[8], mask[8];
   replay.targets(s, rewards, dones, mask);
   const auto& e = replay.episode(0);
@@ -126,6 +128,49 @@ TEST(Replay, RewardsAndEndsAreRecomputedWithTheRewardFunction) {
   EXPECT_EQ(dones[2], 1.0f);
   EXPECT_EQ(rewards[2], 0.0f);
   EXPECT_EQ(mask[3], 0.0f);  // after the true end nothing counts
+}
+
+TEST(Replay, BurnInStepsWarmUpWithoutLoss) {
+  Fixture f;
+  f.config.burn_in = 3;
+  f.config.sequence_length = 4;
+  SequenceReplay replay(f.config, f.her, f.rules);
+  Rng rng(10);
+  replay.add(walk(1, 30), rng);
+  ObservationLayout layout{2, false, 3};
+  SequenceBatch batch;
+  const auto samples = replay.sample(rng);
+  replay.fill(samples, layout, pose_revealing_table(2000, 2), batch);
+  ASSERT_EQ(batch.steps(), 7);
+  for (int b = 0; b < batch.batch(); ++b) {
+    const auto& s = samples[std::size_t(b)];
+    EXPECT_EQ(s.window_start, std::max(0, s.start - 3));
+    for (int i = 0; i < 7; ++i) {
+      const int t = s.window_start + i;
+      const bool in_loss = t >= s.start && t < s.start + 4;
+      EXPECT_EQ(batch.mask[std::size_t(i * batch.batch() + b)], in_loss ? 1.0f : 0.0f) << "t " << t;
+    }
+    // The LSTM sees the window from its first step.
+    EXPECT_EQ(batch.inputs.data()[std::size_t(b) * layout.size()], float(1000 + s.window_start));
+  }
+}
+
+TEST(Replay, LossOnTheLastStepOnly) {
+  Fixture f;
+  f.config.loss_steps = "last";
+  SequenceReplay replay(f.config, f.her, f.rules);
+  Rng rng(11);
+  replay.add(walk(1, 20), rng);
+  replay.add(walk(2, 3), rng);
+  for (const auto& s : replay.sample(rng)) {
+    float rewards[8], dones[8], mask[8];
+    replay.targets(s, rewards, dones, mask);
+    int ones = 0, at = -1;
+    for (int i = 0; i < 8; ++i)
+      if (mask[i] > 0) ++ones, at = i;
+    EXPECT_EQ(ones, 1);
+    EXPECT_EQ(at, std::min(7, replay.episode(s.episode).length() - 1 - s.start));
+  }
 }
 
 TEST(Her, EveryStrategyRelabelsWithReachedPositions) {

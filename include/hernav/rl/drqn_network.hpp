@@ -39,7 +39,9 @@ struct NetworkConfig {
 struct UpdateConfig {
   double gamma = 0.98;
   double learning_rate = 1e-3;
+  std::string target_update = "polyak";  // polyak: blend after every update; copy: hard copy every copy_every
   double polyak = 0.05;               // target <- (1 - polyak) target + polyak online, every update
+  int copy_every = 1000;              // updates between hard copies (the thesis's C)
   std::string loss = "mse";           // mse | huber
   double huber_delta = 1.0;
   std::string target = "double";      // double: Q_target(o', argmax Q_online(o')); target_max: max Q_target(o')
@@ -50,8 +52,12 @@ struct UpdateConfig {
   void visit(V& v) {
     v.field("gamma", gamma, "discount", config::Range{0.0, 1.0});
     v.field("learning_rate", learning_rate, "Adam step size", config::Range{0.0, 1.0});
+    v.field("target_update", target_update, "polyak (blend every update) or copy (hard copy every copy_every updates)",
+            config::OneOf{"polyak", "copy"});
     v.field("polyak", polyak, "fraction of the online network mixed into the target per update",
             config::Range{0.0, 1.0});
+    v.field("copy_every", copy_every, "updates between hard copies of the online network into the target (the thesis's C)",
+            config::Range{1, 1e9});
     v.field("loss", loss, "TD loss", config::OneOf{"mse", "huber"});
     v.field("huber_delta", huber_delta, "Huber loss threshold", config::Range{1e-6, 1e6});
     v.field("target", target, "double (double DQN) or target_max (the thesis's max over the target network)",
@@ -129,6 +135,9 @@ class DoubleQLearner {
   DrqnNetwork& online() { return online_; }
   DrqnNetwork& target() { return target_; }
   nn::Adam<float>& optimizer() { return adam_; }
+  // Updates made so far (hard target copies count them; checkpoints keep them).
+  std::int64_t updates() const { return updates_; }
+  void set_updates(std::int64_t n) { updates_ = n; }
   const UpdateConfig& config() const { return config_; }
 
  private:
@@ -137,6 +146,7 @@ class DoubleQLearner {
   nn::Adam<float> adam_;
   nn::Tensor<float> q_target_, dq_;
   std::vector<float> taken_, y_, grad_;
+  std::int64_t updates_ = 0;
 };
 
 }  // namespace hernav::rl

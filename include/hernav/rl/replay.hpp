@@ -21,12 +21,20 @@ struct ReplayConfig {
   int capacity = 200000;    // transitions; the oldest episodes go first
   int sequence_length = 8;  // tau
   int batch_size = 32;
+  int burn_in = 0;                 // R2D2-style: steps before the sequence that only warm the LSTM up
+  std::string loss_steps = "all";  // all tau steps, or only the last (eq. 3.5)
+
+  int window() const { return burn_in + sequence_length; }
 
   template <class V>
   void visit(V& v) {
     v.field("capacity", capacity, "transitions kept (oldest episodes are dropped)", config::Range{1, 1000000000});
     v.field("sequence_length", sequence_length, "tau: steps per replayed sequence", config::Range{1, 10000});
     v.field("batch_size", batch_size, "sequences per update", config::Range{1, 100000});
+    v.field("burn_in", burn_in, "steps before each sequence that warm the LSTM up and carry no loss (R2D2)",
+            config::Range{0, 10000});
+    v.field("loss_steps", loss_steps, "which steps of a sequence the TD loss covers: all, or last (eq. 3.5)",
+            config::OneOf{"all", "last"});
   }
 };
 
@@ -37,10 +45,12 @@ struct TaskRules {
   RewardConfig reward;
 };
 
-// One sampled sequence: which episode, from which step, towards which goal.
+// One sampled sequence: which episode, from which step, towards which goal. The LSTM starts at
+// window_start (start minus the burn-in, where the episode allows); the loss starts at start.
 struct SequenceSample {
   int episode = 0;
   int start = 0;
+  int window_start = 0;
   Eigen::Vector2f goal{0, 0};
   bool relabelled = false;
 };
@@ -56,9 +66,9 @@ class SequenceReplay {
   const Episode& episode(int i) const { return episodes_[static_cast<std::size_t>(i)]; }
 
   std::vector<SequenceSample> sample(Rng& rng) const;
-  // Rewards, true ends and the mask of one sequence (tau entries each).
+  // Rewards, true ends and the mask of one sequence (window() entries each).
   void targets(const SequenceSample& sample, float* rewards, float* dones, float* mask) const;
-  // The batch for these samples: observations of tau + 1 steps, actions, rewards, ends, mask.
+  // The batch for these samples: observations of window() + 1 steps, actions, rewards, ends, mask.
   void fill(const std::vector<SequenceSample>& samples, const ObservationLayout& layout, const LatentTable& latents,
             SequenceBatch& batch) const;
 
