@@ -33,7 +33,7 @@ int Agent::act(const sim::Observation& o, double epsilon, Rng& rng) {
 }
 
 EpisodeOutcome run_episode(sim::Env& env, Agent& agent, double epsilon, Rng& rng, const TaskRules& rules,
-                           Episode* lived, const std::function<void()>& after_step) {
+                           Episode* lived, const std::function<void()>& after_step, bool store_state) {
   const sim::Observation start = env.observation();
   EpisodeOutcome out;
   out.scene = start.scene;
@@ -51,6 +51,10 @@ EpisodeOutcome run_episode(sim::Env& env, Agent& agent, double epsilon, Rng& rng
   const double grid = env.world(start.scene).grid->grid_size();
   for (;;) {
     const sim::Observation o = env.observation();
+    if (lived && store_state) {
+      lived->h.insert(lived->h.end(), agent.h().data(), agent.h().data() + agent.h().size());
+      lived->c.insert(lived->c.end(), agent.c().data(), agent.c().data() + agent.c().size());
+    }
     const int action = agent.act(o, epsilon, rng);
     const sim::StepResult r = env.step(static_cast<sim::Action>(action));
     out.actions.push_back(action);

@@ -35,8 +35,16 @@ std::vector<Episode> thesis_copies(const Episode& episode, int k, double success
     copy.first_previous_action = episode.first_previous_action;
     copy.relabelled = true;
     copy.goal = relabelled_goal(HerStrategy::episode, episode, 0, rng);
+    const std::size_t hidden = episode.h.empty() ? 0 : episode.h.size() / episode.steps.size();
     for (const auto& step : episode.steps) {
+      const std::size_t t = copy.steps.size();
       copy.steps.push_back(step);
+      if (hidden) {  // the lived LSTM state travels with the copy
+        copy.h.insert(copy.h.end(), episode.h.begin() + static_cast<std::ptrdiff_t>(t * hidden),
+                      episode.h.begin() + static_cast<std::ptrdiff_t>((t + 1) * hidden));
+        copy.c.insert(copy.c.end(), episode.c.begin() + static_cast<std::ptrdiff_t>(t * hidden),
+                      episode.c.begin() + static_cast<std::ptrdiff_t>((t + 1) * hidden));
+      }
       if (within((step.next_position - copy.goal).norm(), success_distance)) break;
     }
     copies.push_back(std::move(copy));

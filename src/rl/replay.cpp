@@ -112,6 +112,20 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const Obse
   }
   batch.h0 = nn::Tensor<float>();
   batch.c0 = nn::Tensor<float>();
+  if (!config_.stored_state) return;
+  // The state the agent had before each sequence's first step (R2D2's stored state).
+  const Episode& first = episodes_[static_cast<std::size_t>(samples.front().episode)];
+  if (first.h.empty()) fail("replay: rl.replay.stored_state is on but the episodes carry no LSTM state");
+  const std::size_t hidden = first.h.size() / static_cast<std::size_t>(first.length());
+  batch.h0.resize({b_count, static_cast<int>(hidden)});
+  batch.c0.resize({b_count, static_cast<int>(hidden)});
+  for (int b = 0; b < b_count; ++b) {
+    const SequenceSample& s = samples[static_cast<std::size_t>(b)];
+    const Episode& e = episodes_[static_cast<std::size_t>(s.episode)];
+    const std::size_t at = static_cast<std::size_t>(s.window_start) * hidden;
+    std::copy_n(e.h.data() + at, hidden, batch.h0.data() + static_cast<std::size_t>(b) * hidden);
+    std::copy_n(e.c.data() + at, hidden, batch.c0.data() + static_cast<std::size_t>(b) * hidden);
+  }
 }
 
 void SequenceReplay::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
@@ -132,6 +146,12 @@ void SequenceReplay::save(nn::Checkpoint& checkpoint, const std::string& prefix)
   checkpoint.put_array<float>(prefix + "goals", goals, {n, 2});
   checkpoint.put_array<std::int32_t>(prefix + "steps", steps, {m, 4});
   checkpoint.put_array<float>(prefix + "positions", positions, {m, 4});
+  if (config_.stored_state) {
+    std::vector<float> h, c;
+    for (const auto& e : episodes_) h.insert(h.end(), e.h.begin(), e.h.end()), c.insert(c.end(), e.c.begin(), e.c.end());
+    checkpoint.put_array<float>(prefix + "state.h", h, {static_cast<std::int64_t>(h.size())});
+    checkpoint.put_array<float>(prefix + "state.c", c, {static_cast<std::int64_t>(c.size())});
+  }
 }
 
 void SequenceReplay::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
@@ -171,6 +191,21 @@ void SequenceReplay::load(const nn::Checkpoint& checkpoint, const std::string& p
     episodes_.push_back(std::move(e));
   }
   if (at != m) fail("checkpoint: replay has ", m - at, " steps that belong to no episode");
+  if (config_.stored_state && m > 0) {
+    const auto total = static_cast<std::size_t>(checkpoint.get(prefix + "state.h").shape.at(0));
+    if (total % m != 0) fail("checkpoint: replay states do not divide into its steps");
+    const std::size_t hidden = total / m;
+    std::vector<float> h(total), c(total);
+    checkpoint.read_array<float>(prefix + "state.h", h);
+    checkpoint.read_array<float>(prefix + "state.c", c);
+    std::size_t offset = 0;
+    for (auto& e : episodes_) {
+      const std::size_t count = static_cast<std::size_t>(e.length()) * hidden;
+      e.h.assign(h.begin() + static_cast<std::ptrdiff_t>(offset), h.begin() + static_cast<std::ptrdiff_t>(offset + count));
+      e.c.assign(c.begin() + static_cast<std::ptrdiff_t>(offset), c.begin() + static_cast<std::ptrdiff_t>(offset + count));
+      offset += count;
+    }
+  }
 }
 
 }  // namespace hernav::rl

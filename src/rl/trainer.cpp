@@ -103,7 +103,8 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     env.reset(rng);
     Episode lived;
     const EpisodeOutcome outcome =
-        run_episode(env, actor, epsilon.value(), rng, rules, &lived, [&] { epsilon.after_step(); });
+        run_episode(env, actor, epsilon.value(), rng, rules, &lived, [&] { epsilon.after_step(); },
+                    rl.replay.stored_state);
     replay.add(lived, rng);
     double loss_sum = 0;
     int loss_count = 0;

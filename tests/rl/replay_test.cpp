@@ -260,3 +260,37 @@ TEST(Replay, CheckpointRoundTripKeepsEveryEpisode) {
 
 }  // namespace
 }  // namespace hernav::rl
+
+namespace hernav::rl {
+namespace {
+
+TEST(Replay, StoredStateStartsSequencesFromTheLivedState) {
+  ReplayConfig config;
+  config.sequence_length = 4;
+  config.batch_size = 16;
+  config.stored_state = true;
+  SequenceReplay replay(config, HerConfig{false, "future", 4}, TaskRules{});
+  Episode e = walk(1, 12);
+  const int hidden = 3;
+  for (int t = 0; t < 12; ++t)
+    for (int k = 0; k < hidden; ++k) e.h.push_back(float(100 * t + k)), e.c.push_back(float(-100 * t - k));
+  Rng rng(12);
+  replay.add(e, rng);
+  SequenceBatch batch;
+  const auto samples = replay.sample(rng);
+  replay.fill(samples, ObservationLayout{2, false, 3}, pose_revealing_table(2000, 2), batch);
+  ASSERT_EQ(batch.h0.dim(1), hidden);
+  for (int b = 0; b < 16; ++b) {
+    const int t = samples[std::size_t(b)].window_start;
+    EXPECT_EQ(batch.h0[std::size_t(b * hidden + 1)], float(100 * t + 1));
+    EXPECT_EQ(batch.c0[std::size_t(b * hidden + 2)], float(-100 * t - 2));
+  }
+  nn::Checkpoint c;
+  replay.save(c, "r.");
+  SequenceReplay back(config, HerConfig{false, "future", 4}, TaskRules{});
+  back.load(nn::Checkpoint::parse(c.serialize(), "test"), "r.");
+  EXPECT_EQ(back.episode(0).h, replay.episode(0).h);
+}
+
+}  // namespace
+}  // namespace hernav::rl

@@ -23,6 +23,9 @@ class Agent {
   // returns a random action with probability ε, else the greedy one.
   int act(const sim::Observation& observation, double epsilon, Rng& rng);
   const std::vector<float>& q_values() const { return q_; }
+  // The LSTM state the next act() starts from.
+  const nn::Tensor<float>& h() const { return h_; }
+  const nn::Tensor<float>& c() const { return c_; }
 
  private:
   DrqnNetwork& network_;
@@ -48,8 +51,9 @@ struct EpisodeOutcome {
   double path_m = 0;          // metres actually moved
 };
 
-// Runs one episode from the env's current reset; fills `lived` (for the replay) when given.
+// Runs one episode from the env's current reset; fills `lived` (for the replay) when given, with
+// the LSTM state before each step when `store_state`.
 EpisodeOutcome run_episode(sim::Env& env, Agent& agent, double epsilon, Rng& rng, const TaskRules& rules,
-                           Episode* lived, const std::function<void()>& after_step = {});
+                           Episode* lived, const std::function<void()>& after_step = {}, bool store_state = false);
 
 }  // namespace hernav::rl

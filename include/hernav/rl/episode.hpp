@@ -23,6 +23,8 @@ struct Episode {
   std::int32_t first_previous_action = 0;  // the random "previous action" of the first step (algorithm 5)
   bool relabelled = false;                 // a stored HER copy (the thesis's strategy)
   std::vector<EpisodeStep> steps;
+  // With stored recurrent state (R2D2): the LSTM's (h, c) before each step, hidden floats each.
+  std::vector<float> h, c;
 
   int length() const { return static_cast<int>(steps.size()); }
   int previous_action(int t) const { return t == 0 ? first_previous_action : steps[static_cast<std::size_t>(t - 1)].action; }

@@ -23,6 +23,7 @@ struct ReplayConfig {
   int batch_size = 32;
   int burn_in = 0;                 // R2D2-style: steps before the sequence that only warm the LSTM up
   std::string loss_steps = "all";  // all tau steps, or only the last (eq. 3.5)
+  bool stored_state = false;       // start sequences from the LSTM state lived, not zeros (R2D2)
 
   int window() const { return burn_in + sequence_length; }
 
@@ -35,6 +36,8 @@ struct ReplayConfig {
             config::Range{0, 10000});
     v.field("loss_steps", loss_steps, "which steps of a sequence the TD loss covers: all, or last (eq. 3.5)",
             config::OneOf{"all", "last"});
+    v.field("stored_state", stored_state,
+            "start each sequence from the LSTM state the agent had there (R2D2), not from zeros");
   }
 };
 
