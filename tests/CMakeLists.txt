@@ -5,8 +5,8 @@ if(NOT GTest_FOUND)
 endif()
 include(GoogleTest)
 
-# `learning` holds the small runs that must learn: slower, so labelled `slow` as well (CI's
-# sanitizer pass skips them with -LE slow).
+# `learning` holds the small runs that must learn: the slowest, so CI's sanitizer pass leaves them
+# out (ctest -LE learning).
 foreach(module core sim nn ae rl report app learning)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
   if(module_tests)
@@ -18,10 +18,6 @@ foreach(module core sim nn ae rl report app learning)
       HERNAV_BINARY="$<TARGET_FILE:hernav>"
       HERNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(test_${module} hernav)
-    set(labels ${module})
-    if(module STREQUAL "learning")
-      list(APPEND labels slow)
-    endif()
-    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${labels}" TIMEOUT 600)
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${module} TIMEOUT 600)
   endif()
 endforeach()

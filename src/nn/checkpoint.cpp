@@ -129,7 +129,7 @@ void Checkpoint::read_array(const std::string& name, std::span<T> out, const std
          shape ? shape_str(*shape) : shape_str({static_cast<std::int64_t>(out.size())}));
   if (e.bytes.size() != out.size_bytes())
     fail(source_, ": entry '", name, "' holds ", e.bytes.size(), " bytes, expected ", out.size_bytes());
-  std::memcpy(out.data(), e.bytes.data(), e.bytes.size());
+  if (!e.bytes.empty()) std::memcpy(out.data(), e.bytes.data(), e.bytes.size());  // an empty span may be null
 }
 
 std::int64_t Checkpoint::get_int(const std::string& name) const {
