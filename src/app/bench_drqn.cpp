@@ -18,16 +18,7 @@ namespace {
 double bare_update_seconds(const rl::NetworkConfig& network, const rl::RlConfig& rl, int iterations) {
   rl::DoubleQLearner learner(network, rl.update, 1);
   const int tau = rl.replay.sequence_length, batch = rl.replay.batch_size;
-  rl::SequenceBatch seq;
-  seq.inputs.resize({tau + 1, batch, network.input_size()});
-  Rng rng(11);
-  for (std::size_t i = 0; i < seq.inputs.size(); ++i) seq.inputs[i] = static_cast<float>(rng.normal());
-  for (int i = 0; i < tau * batch; ++i) {
-    seq.actions.push_back(static_cast<int>(rng.below(static_cast<std::uint64_t>(network.actions))));
-    seq.rewards.push_back(-1.0f);
-    seq.dones.push_back(0.0f);
-    seq.mask.push_back(1.0f);
-  }
+  const rl::SequenceBatch seq = rl::random_sequence_batch(network, tau, batch, 11);
   learner.update(seq);  // warm-up: buffers allocated
   const auto began = std::chrono::steady_clock::now();
   for (int k = 0; k < iterations; ++k) learner.update(seq);

@@ -90,17 +90,7 @@ void run_bench(const BenchNnOptions& opt) {
   rl::UpdateConfig update = given_config ? config.rl.update : rl::UpdateConfig{};
   rl::DoubleQLearner learner(network, update, 1);
   const int tau = 8;
-  rl::SequenceBatch seq;
-  seq.inputs.resize({tau + 1, batch, network.input_size()});
-  Rng rng(11);
-  for (std::size_t i = 0; i < seq.inputs.size(); ++i) seq.inputs[i] = static_cast<float>(rng.normal());
-  const std::size_t n = static_cast<std::size_t>(tau) * batch;
-  for (std::size_t i = 0; i < n; ++i) {
-    seq.actions.push_back(static_cast<int>(rng.below(static_cast<std::uint64_t>(network.actions))));
-    seq.rewards.push_back(static_cast<float>(rng.normal()));
-    seq.dones.push_back(0.0f);
-    seq.mask.push_back(1.0f);
-  }
+  const rl::SequenceBatch seq = rl::random_sequence_batch(network, tau, batch, 11);
   double update_flops = 0;
   const double drqn_s = median_seconds(opt.drqn_iters, [&] { update_flops = learner.update(seq).flops; });
   const double drqn_gflops = update_flops / drqn_s * 1e-9;

@@ -48,6 +48,21 @@ double DrqnNetwork::backward_flops(int steps, int batch) const {
   return lstm + 4.0 * rows * (config_.lstm_units * config_.fc_units + config_.fc_units * config_.actions);
 }
 
+SequenceBatch random_sequence_batch(const NetworkConfig& network, int tau, int batch, std::uint64_t seed) {
+  SequenceBatch seq;
+  seq.inputs.resize({tau + 1, batch, network.input_size()});
+  Rng rng(seed);
+  for (std::size_t i = 0; i < seq.inputs.size(); ++i) seq.inputs[i] = static_cast<float>(rng.normal());
+  const std::size_t n = static_cast<std::size_t>(tau) * static_cast<std::size_t>(batch);
+  for (std::size_t i = 0; i < n; ++i) {
+    seq.actions.push_back(static_cast<int>(rng.below(static_cast<std::uint64_t>(network.actions))));
+    seq.rewards.push_back(static_cast<float>(rng.normal()));
+    seq.dones.push_back(0.0f);
+    seq.mask.push_back(1.0f);
+  }
+  return seq;
+}
+
 TargetRule target_rule(const std::string& name) {
   if (name == "double") return TargetRule::double_q;
   if (name == "target_max") return TargetRule::target_max;

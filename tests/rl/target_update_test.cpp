@@ -8,20 +8,6 @@
 namespace hernav::rl {
 namespace {
 
-SequenceBatch random_batch(const NetworkConfig& n, int tau, int b) {
-  SequenceBatch batch;
-  batch.inputs.resize({tau + 1, b, n.input_size()});
-  Rng rng(4);
-  for (std::size_t i = 0; i < batch.inputs.size(); ++i) batch.inputs[i] = float(rng.normal());
-  for (int i = 0; i < tau * b; ++i) {
-    batch.actions.push_back(int(rng.below(std::uint64_t(n.actions))));
-    batch.rewards.push_back(-1.0f);
-    batch.dones.push_back(0.0f);
-    batch.mask.push_back(1.0f);
-  }
-  return batch;
-}
-
 bool same(std::span<const float> a, std::span<const float> b) { return std::equal(a.begin(), a.end(), b.begin()); }
 
 TEST(TargetUpdate, HardCopyEveryCUpdates) {
@@ -31,7 +17,7 @@ TEST(TargetUpdate, HardCopyEveryCUpdates) {
   u.target_update = "copy";
   u.copy_every = 3;
   DoubleQLearner learner(n, u, 1);
-  const auto batch = random_batch(n, 4, 5);
+  const auto batch = random_sequence_batch(n, 4, 5, 4);
   learner.update(batch);
   learner.update(batch);
   EXPECT_FALSE(same(learner.target().params().values(), learner.online().params().values()));
@@ -48,7 +34,7 @@ TEST(TargetUpdate, PolyakBlendsEveryUpdate) {
   UpdateConfig u;
   u.polyak = 1.0;  // a blend of 1 is a copy after every update
   DoubleQLearner learner(n, u, 1);
-  learner.update(random_batch(n, 4, 5));
+  learner.update(random_sequence_batch(n, 4, 5, 4));
   EXPECT_TRUE(same(learner.target().params().values(), learner.online().params().values()));
 }
 

@@ -107,6 +107,10 @@ struct SequenceBatch {
   int batch() const { return inputs.shape().rank() == 3 ? inputs.dim(1) : 0; }
 };
 
+// Random sequences of the given shape (inputs and rewards normal, random actions, no ends, all
+// steps counted): what the benchmarks and tests time or exercise the update with.
+SequenceBatch random_sequence_batch(const NetworkConfig& network, int tau, int batch, std::uint64_t seed);
+
 enum class TargetRule { double_q, target_max };
 TargetRule target_rule(const std::string& name);  // "double" | "target_max"
 
