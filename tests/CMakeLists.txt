@@ -7,7 +7,7 @@ include(GoogleTest)
 
 # `learning` holds the small runs that must learn: the slowest, so CI's sanitizer pass leaves them
 # out (ctest -LE learning).
-foreach(module core sim nn ae rl report app learning)
+foreach(module core sim nn ae rl report exp app learning)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
   if(module_tests)
     add_executable(test_${module} ${module_tests})

@@ -46,6 +46,7 @@ int run_cli(int argc, const char* const* argv) {
   add_train_ae_command(app);
   add_train_command(app);
   add_eval_command(app);
+  add_experiment_command(app);
   add_bench_command(app);
 
   try {

@@ -32,6 +32,7 @@ void add_collect_command(CLI::App& app);
 void add_train_ae_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 
 // `hernav bench <what>`: each benchmark adds itself to the bench command.

@@ -1,0 +1,99 @@
+# The thesis's table A.4 (and §4.5.1's HER-off agent), a HER ablation and generalisation to unseen
+# scenes, on hernav's fast default preset. `hernav experiment configs/table-a4.yaml` runs it all
+# (resumable: run it again after an interruption), then writes runs/table-a4/report/.
+# docs/experiments.md explains every key; docs/results/table-a4/ holds the report of a real run.
+base: default.yaml
+run_dir: runs/table-a4
+seeds: 3
+# One dataset and one autoencoder for every run: 20 generated training rooms and 10 held-out rooms
+# per category (thesis §4.1), plus the default living room the table's agents train in.
+shared:
+  - dataset.generated.train_per_category=20
+  - dataset.generated.val_per_category=10
+rules:
+  # The thesis's rules: a collision ends the episode at -1; HER copies whole episodes (algorithm 6).
+  thesis: [sim.collision_ends_episode=true, rl.her.strategy=thesis]
+  # hernav's variant: a blocked move fails and costs -1 but the episode goes on (AI2-THOR's rule),
+  # so a collision no longer pays better than walking; HER relabels each sampled sequence (future).
+  hernav: [sim.collision_ends_episode=false, rl.her.strategy=future]
+configs:
+  - name: shaped-images
+    row: "1"
+    description: shaped reward, HER, images only
+    set: [rl.reward.kind=shaped, rl.inputs=images_only]
+    thesis_success: 0.50
+    target: 0.90
+  - name: shaped-positions
+    row: "2"
+    description: shaped reward, HER, images and positions
+    set: [rl.reward.kind=shaped, rl.inputs=images_and_positions]
+    evaluate: [train, held-out]   # also the single-scene baseline of the generalisation section
+    thesis_success: 0.72
+    target: 0.95
+  - name: sparse-images
+    row: "3"
+    description: sparse reward, HER, images only
+    set: [rl.reward.kind=sparse, rl.inputs=images_only]
+    thesis_success: 0.06
+    target: 0.70
+  - name: sparse-positions
+    row: "4"
+    description: sparse reward, HER, images and positions
+    set: [rl.reward.kind=sparse, rl.inputs=images_and_positions]
+    thesis_success: 0.08
+    target: 0.80
+  - name: shaped-extended
+    row: "5"
+    description: shaped reward, HER, images and positions, extended actions (6)
+    set: [rl.reward.kind=shaped, rl.inputs=images_and_positions, sim.actions=extended]
+    thesis_success: 0.63
+    target: 0.95
+  - name: shaped-no-her
+    row: "6"
+    description: shaped reward, no HER, images and positions
+    set: [rl.reward.kind=shaped, rl.inputs=images_and_positions, rl.her.enabled=false]
+    thesis_success: 0.85
+
+  # HER ablation: sparse reward, images and positions, hernav's collision rule; the `set` keys come
+  # after the rules' keys, so each strategy below replaces the rules' one.
+  - name: her-off
+    group: her-ablation
+    description: sparse reward without HER
+    rules: [hernav]
+    seeds: 1
+    set: [rl.reward.kind=sparse, rl.her.enabled=false, rl.train.eval_every=100, rl.train.eval_episodes=50]
+  - name: her-thesis
+    group: her-ablation
+    description: the thesis's episode copies (algorithm 6)
+    rules: [hernav]
+    seeds: 1
+    set: [rl.reward.kind=sparse, rl.her.strategy=thesis, rl.train.eval_every=100, rl.train.eval_episodes=50]
+  - name: her-final
+    group: her-ablation
+    description: final, one goal per sequence
+    rules: [hernav]
+    seeds: 1
+    set: [rl.reward.kind=sparse, rl.her.strategy=final, rl.train.eval_every=100, rl.train.eval_episodes=50]
+  - name: her-episode
+    group: her-ablation
+    description: episode, one goal per sequence
+    rules: [hernav]
+    seeds: 1
+    set: [rl.reward.kind=sparse, rl.her.strategy=episode, rl.train.eval_every=100, rl.train.eval_episodes=50]
+  - name: her-future
+    group: her-ablation
+    description: future (k = 4), one goal per sequence
+    rules: [hernav]
+    seeds: 1
+    set: [rl.reward.kind=sparse, rl.her.strategy=future, rl.train.eval_every=100, rl.train.eval_episodes=50]
+
+  # Generalisation (the thesis's future work): train on the 81 training rooms, evaluate on the 40
+  # held-out ones, against the single-scene agent of row 2 evaluated on the same rooms.
+  - name: multi-scene
+    group: generalisation
+    description: shaped reward, HER, images and positions, trained on every training room
+    rules: [hernav]
+    train_scenes: dataset
+    set: [rl.reward.kind=shaped, rl.inputs=images_and_positions, sim.pose_cache=false, rl.train.episodes=3000]
+    evaluate: [held-out]
+    target: 0.50

@@ -1,0 +1,52 @@
+// `hernav experiment`: runs every configuration of an experiment file under each of its rules for
+// each seed, on one shared dataset and autoencoder, then writes the report. Each run lives in its
+// own folder and is skipped once its result.json exists; an interrupted run resumes from its
+// checkpoint, so calling the command again continues where it stopped.
+//
+//   <run_dir>/shared/                       dataset and autoencoder (collect + train-ae)
+//   <run_dir>/runs/<name>/<rules>/seed-<s>/  one training run, its evaluations and result.json
+//   <run_dir>/report/                        results.json, report.md, figures
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hernav/app/config.hpp"
+#include "hernav/exp/experiment_config.hpp"
+
+namespace hernav::exp {
+
+struct PlannedRun {
+  std::size_t entry = 0;  // index into ExperimentConfig::configs
+  std::string rules;      // thesis | hernav
+  int seed = 1;
+  std::filesystem::path folder;
+};
+
+struct ExperimentOptions {
+  std::vector<std::string> only;  // run just these configurations (empty: all)
+  bool report_only = false;       // write the report from the finished runs, run nothing
+  std::string command_line;       // recorded in results.json
+  std::string revision;           // the source revision, recorded in results.json
+};
+
+struct ExperimentSummary {
+  std::filesystem::path report_dir;
+  int runs = 0;           // runs the experiment has
+  int finished = 0;       // runs with a result
+  int ran_now = 0;        // runs finished by this call
+  double seconds = 0;     // this call
+};
+
+std::vector<PlannedRun> plan_runs(const ExperimentConfig& experiment, const std::filesystem::path& root);
+
+// The config of one run (shared keys, then the rules' keys, then the configuration's own keys),
+// with the run folder, seed, shared dataset and encoder filled in.
+app::Config run_config(const ExperimentConfig& experiment, const PlannedRun& run, const std::filesystem::path& root);
+
+ExperimentSummary run_experiment(const ExperimentConfig& experiment, const ExperimentOptions& options);
+
+// The run's result file (present once it has trained and been evaluated).
+std::filesystem::path result_file(const PlannedRun& run);
+
+}  // namespace hernav::exp

@@ -1,0 +1,78 @@
+// An experiment file (`hernav experiment configs/table-a4.yaml`): a base preset, the two sets of
+// task rules, and a list of configurations, each a name and the config keys it changes. Every
+// configuration runs under each of its rules for each seed; docs/experiments.md describes the file.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "hernav/core/config_schema.hpp"
+
+namespace hernav::exp {
+
+// The keys that make a run follow the thesis's rules or hernav's variant (--set syntax).
+struct RulesConfig {
+  std::vector<std::string> thesis;
+  std::vector<std::string> hernav;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("thesis", thesis, "keys of the thesis's rules (collision ends the episode, the thesis's HER)");
+    v.field("hernav", hernav, "keys of hernav's variant (the collision incentive removed, the best HER strategy)");
+  }
+};
+
+struct ExperimentEntry {
+  std::string name;
+  std::string group = "table";     // table | her-ablation | generalisation: the report section
+  std::string row;                 // the thesis's row label, shown in the table
+  std::string description;
+  std::vector<std::string> rules{"thesis", "hernav"};
+  int seeds = 0;                   // 0: the experiment's seeds
+  std::vector<std::string> set;    // config keys of this configuration (--set syntax)
+  std::string train_scenes = "config";           // config: sim.scenes; dataset: the dataset's training split
+  std::vector<std::string> evaluate{"train"};    // train: the scenes it trained on; held-out: the dataset's validation split
+  double thesis_success = -1;      // the thesis's validation success, -1 when it has none
+  double target = -1;              // hernav's target for the first evaluation, -1 when none
+
+  template <class V>
+  void visit(V& v) {
+    v.field("name", name, "configuration name (a folder name: letters, digits, '-', '_')");
+    v.field("group", group, "report section", config::OneOf{"table", "her-ablation", "generalisation"});
+    v.field("row", row, "row label of the thesis's table (may be empty)");
+    v.field("description", description, "one line for the report");
+    v.field("rules", rules, "rules to run it under: thesis, hernav or both");
+    v.field("seeds", seeds, "seeds (0: the experiment's seeds)", config::Range{0, 1000});
+    v.field("set", set, "config keys of this configuration, as with --set");
+    v.field("train_scenes", train_scenes, "config (sim.scenes) or dataset (the dataset's training scenes)",
+            config::OneOf{"config", "dataset"});
+    v.field("evaluate", evaluate, "evaluation sets, the first is the headline: train, held-out");
+    v.field("thesis_success", thesis_success, "the thesis's validation success in [0, 1] (-1: none)",
+            config::Range{-1.0, 1.0});
+    v.field("target", target, "hernav's target for the first evaluation in [0, 1] (-1: none)", config::Range{-1.0, 1.0});
+  }
+};
+
+struct ExperimentConfig {
+  config::Path base;               // the preset every run starts from
+  std::string run_dir = "runs/experiment";  // relative to the current folder
+  int seeds = 3;                   // seeds 1 .. seeds
+  std::vector<std::string> shared; // keys for every run and for the shared dataset and autoencoder
+  RulesConfig rules;
+  std::vector<ExperimentEntry> configs;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("base", base, "the preset every run starts from (relative to this file)");
+    v.field("run_dir", run_dir, "experiment folder (relative to the current folder)");
+    v.field("seeds", seeds, "seeds per configuration (1 .. seeds)", config::Range{1, 1000});
+    v.field("shared", shared, "config keys for every run, the dataset and the autoencoder (--set syntax)");
+    v.section("rules", rules);
+    v.list("configs", configs, "the configurations to run");
+  }
+};
+
+// Reads and checks an experiment file: names unique and usable as folders, rules known,
+// evaluation sets known. Errors name the file and key.
+ExperimentConfig load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+}  // namespace hernav::exp

@@ -1,0 +1,207 @@
+#include "hernav/exp/experiment.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <optional>
+
+#include "hernav/ae/collect.hpp"
+#include "hernav/ae/frame_dataset.hpp"
+#include "hernav/ae/trainer.hpp"
+#include "hernav/app/run_dir.hpp"
+#include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
+#include "hernav/core/log.hpp"
+#include "hernav/core/progress.hpp"
+#include "hernav/core/threads.hpp"
+#include "hernav/exp/report.hpp"
+#include "hernav/rl/evaluate_run.hpp"
+#include "hernav/rl/trainer.hpp"
+
+namespace hernav::exp {
+namespace {
+
+using clock = std::chrono::steady_clock;
+
+std::filesystem::path experiment_root(const ExperimentConfig& e) {
+  return std::filesystem::absolute(e.run_dir).lexically_normal();
+}
+
+// The base preset with the shared keys: the dataset and autoencoder every run uses.
+app::Config shared_config(const ExperimentConfig& e, const std::filesystem::path& root) {
+  app::Config c = app::load_config(e.base.value, e.shared);
+  c.run_dir = (root / "shared").string();
+  if (c.dataset.path.empty()) c.dataset.path = config::Path{(root / "shared" / "dataset").string()};
+  return c;
+}
+
+std::vector<std::string> split_scenes(const std::filesystem::path& dataset, const std::string& split) {
+  return ae::FrameDataset::load(ae::split_file(dataset, split)).scenes;
+}
+
+std::vector<config::Path> as_paths(const std::vector<std::string>& files) {
+  std::vector<config::Path> paths;
+  for (const auto& f : files) paths.push_back(config::Path{f});
+  return paths;
+}
+
+// Collects the dataset unless it is there, then trains (or resumes, or finds finished) the autoencoder.
+void prepare_shared(const ExperimentConfig& e, const std::filesystem::path& root) {
+  app::Config c = shared_config(e, root);
+  const auto run = app::prepare_run_dir(c);
+  const auto dataset = ae::dataset_dir(c.dataset, run);
+  if (!std::filesystem::exists(ae::split_file(dataset, "train"))) {
+    log::info("experiment: collecting the shared dataset into ", dataset.string());
+    ae::collect(c.dataset, c.sim, run, static_cast<std::uint64_t>(c.seed));
+  }
+  log::info("experiment: shared autoencoder in ", run.string());
+  ae::train_autoencoder(c.ae, dataset, run, static_cast<std::uint64_t>(c.seed));
+}
+
+// The dataset's split scenes, read once per call and only when a configuration needs them.
+class SharedScenes {
+ public:
+  explicit SharedScenes(std::filesystem::path dataset) : dataset_(std::move(dataset)) {}
+  const std::vector<std::string>& get(const std::string& split) {
+    auto& cached = split == "train" ? train_ : val_;
+    if (!cached) cached = split_scenes(dataset_, split);
+    return *cached;
+  }
+
+ private:
+  std::filesystem::path dataset_;
+  std::optional<std::vector<std::string>> train_, val_;
+};
+
+// Trains one run (resuming it when it was interrupted), evaluates it on each of its sets and
+// writes result.json last, so a run with a result is complete.
+void execute_run(const ExperimentConfig& e, const PlannedRun& run, const std::filesystem::path& root,
+                 SharedScenes& scenes) {
+  const ExperimentEntry& entry = e.configs[run.entry];
+  const auto began = clock::now();
+  app::Config c = run_config(e, run, root);
+  if (entry.train_scenes == "dataset") c.sim.scenes = as_paths(scenes.get("train"));
+  const auto folder = app::prepare_run_dir(c);
+  set_thread_count(c.threads);
+  const auto trained = rl::train_agent(c.sim, c.ae.model, c.rl, folder, static_cast<std::uint64_t>(c.seed));
+
+  std::string evals;
+  for (const auto& set : entry.evaluate) {
+    rl::EvalRequest request;
+    sim::SimConfig sim = c.sim;
+    if (set == "held-out") {
+      for (const auto& s : scenes.get("val")) request.scenes.emplace_back(s);
+      sim.pose_cache = false;  // only the codes are kept; many scenes' frames would fill memory
+    } else {
+      for (const auto& s : c.sim.scenes) request.scenes.push_back(s.path());
+    }
+    request.output = folder / ("eval-" + set);
+    const auto evaluated = rl::evaluate_run(sim, c.ae.model, c.rl, folder, request);
+    evals += cat(evals.empty() ? "" : ", ", "\"", set, "\": ", rl::metrics_json(evaluated.metrics));
+    log::info("experiment: ", entry.name, " (", run.rules, ", seed ", run.seed, ") on ", set, ": success ",
+              evaluated.metrics.success_rate, ", SPL ", evaluated.metrics.spl);
+  }
+  const double seconds = std::chrono::duration<double>(clock::now() - began).count();
+  write_file_atomic(result_file(run),
+                    cat("{\"name\": \"", entry.name, "\", \"rules\": \"", run.rules, "\", \"seed\": ", run.seed,
+                        ", \"episodes\": ", trained.episodes, ", \"train_scenes\": ", c.sim.scenes.size(),
+                        ", \"seconds\": ", seconds, ", \"evals\": {", evals, "}}\n"));
+}
+
+// One line per call in calls.csv, so the report can state the experiment's whole run time.
+void record_call(const std::filesystem::path& root, std::time_t started, double seconds, int ran) {
+  const auto file = root / "calls.csv";
+  std::string text = std::filesystem::exists(file) ? read_file(file) : "started_unix,seconds,runs_finished\n";
+  text += cat(static_cast<long long>(started), ",", seconds, ",", ran, "\n");
+  write_file_atomic(file, text);
+}
+
+}  // namespace
+
+std::filesystem::path result_file(const PlannedRun& run) { return run.folder / "result.json"; }
+
+std::vector<PlannedRun> plan_runs(const ExperimentConfig& e, const std::filesystem::path& root) {
+  std::vector<PlannedRun> runs;
+  for (std::size_t i = 0; i < e.configs.size(); ++i) {
+    const ExperimentEntry& entry = e.configs[i];
+    const int seeds = entry.seeds > 0 ? entry.seeds : e.seeds;
+    for (const auto& rules : entry.rules)
+      for (int seed = 1; seed <= seeds; ++seed)
+        runs.push_back({i, rules, seed, root / "runs" / entry.name / rules / cat("seed-", seed)});
+  }
+  return runs;
+}
+
+app::Config run_config(const ExperimentConfig& e, const PlannedRun& run, const std::filesystem::path& root) {
+  const ExperimentEntry& entry = e.configs[run.entry];
+  std::vector<std::string> keys = e.shared;
+  const auto& rules = run.rules == "thesis" ? e.rules.thesis : e.rules.hernav;
+  keys.insert(keys.end(), rules.begin(), rules.end());
+  keys.insert(keys.end(), entry.set.begin(), entry.set.end());
+  keys.push_back(cat("seed=", run.seed));
+  app::Config c;
+  try {
+    c = app::load_config(e.base.value, keys);
+  } catch (const Error& error) {
+    fail("experiment: configuration '", entry.name, "' (", run.rules, " rules): ", error.what());
+  }
+  const app::Config shared = shared_config(e, root);
+  c.run_dir = run.folder.string();
+  c.dataset.path = shared.dataset.path;
+  c.rl.train.encoder = config::Path{ae::best_checkpoint(shared.run_dir).string()};
+  return c;
+}
+
+ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOptions& options) {
+  const auto began = clock::now();
+  const std::time_t started = std::time(nullptr);
+  const auto root = experiment_root(e);
+  const auto runs = plan_runs(e, root);
+  for (const auto& name : options.only) {
+    bool known = false;
+    for (const auto& entry : e.configs) known = known || entry.name == name;
+    if (!known) fail("experiment: --only ", name, ": no configuration of that name");
+  }
+  // Every run's config is checked before hours are spent on the first.
+  for (const auto& run : runs) run_config(e, run, root);
+
+  ExperimentSummary summary;
+  summary.runs = static_cast<int>(runs.size());
+  make_directories(root);
+  if (!options.report_only) {
+    int ran = 0;
+    try {
+      prepare_shared(e, root);
+      SharedScenes scenes(ae::dataset_dir(shared_config(e, root).dataset, root / "shared"));
+      int done = 0;
+      for (const auto& run : runs) done += std::filesystem::exists(result_file(run));
+      Progress progress("experiment", summary.runs, done);
+      // Seed 1 of every configuration first, so an experiment cut short still covers every row.
+      std::vector<PlannedRun> order = runs;
+      std::stable_sort(order.begin(), order.end(), [](const PlannedRun& a, const PlannedRun& b) { return a.seed < b.seed; });
+      for (const auto& run : order) {
+        const auto& entry = e.configs[run.entry];
+        const bool selected = options.only.empty() ||
+                              std::find(options.only.begin(), options.only.end(), entry.name) != options.only.end();
+        if (!selected || std::filesystem::exists(result_file(run))) continue;
+        log::info("experiment: run ", done + 1, " of ", summary.runs, ": ", entry.name, ", ", run.rules, " rules, seed ",
+                  run.seed);
+        execute_run(e, run, root, scenes);
+        ++ran;
+        progress.update(++done);
+      }
+      progress.finish();
+    } catch (...) {
+      record_call(root, started, std::chrono::duration<double>(clock::now() - began).count(), ran);
+      throw;
+    }
+    summary.ran_now = ran;
+    record_call(root, started, std::chrono::duration<double>(clock::now() - began).count(), ran);
+  }
+  for (const auto& run : runs) summary.finished += std::filesystem::exists(result_file(run));
+  summary.report_dir = write_report(e, runs, root, options);
+  summary.seconds = std::chrono::duration<double>(clock::now() - began).count();
+  return summary;
+}
+
+}  // namespace hernav::exp

@@ -1,0 +1,44 @@
+#include "hernav/exp/experiment_config.hpp"
+
+#include <set>
+
+#include "hernav/core/error.hpp"
+
+namespace hernav::exp {
+namespace {
+
+bool usable_as_folder(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (const char ch : name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_')) return false;
+  return true;
+}
+
+}  // namespace
+
+ExperimentConfig load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  const auto document = config::Document::load(file, overrides);
+  ExperimentConfig e;
+  document.read_into(e);
+  const std::string where = file.string();
+  if (e.base.empty()) fail(where, ": base: name the preset every run starts from (e.g. base: default.yaml)");
+  if (!std::filesystem::is_regular_file(e.base.path())) fail(where, ": base: ", e.base.value, ": file not found");
+  if (e.configs.empty()) fail(where, ": configs: the experiment lists no configuration");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < e.configs.size(); ++i) {
+    const ExperimentEntry& c = e.configs[i];
+    const std::string key = cat(where, ": configs[", i, "]");
+    if (!usable_as_folder(c.name))
+      fail(key, ".name: '", c.name, "' must be 1-64 letters, digits, '-' or '_' (it names a folder)");
+    if (!names.insert(c.name).second) fail(key, ".name: '", c.name, "' appears twice");
+    if (c.rules.empty()) fail(key, ".rules: run it under at least one of thesis, hernav");
+    for (const auto& r : c.rules)
+      if (r != "thesis" && r != "hernav") fail(key, ".rules: '", r, "' is not one of thesis, hernav");
+    if (c.evaluate.empty()) fail(key, ".evaluate: name at least one evaluation set (train, held-out)");
+    for (const auto& s : c.evaluate)
+      if (s != "train" && s != "held-out") fail(key, ".evaluate: '", s, "' is not one of train, held-out");
+  }
+  return e;
+}
+
+}  // namespace hernav::exp

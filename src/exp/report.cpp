@@ -1,0 +1,427 @@
+#include "hernav/exp/report.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <sstream>
+
+#include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
+#include "hernav/report/plot.hpp"
+
+namespace hernav::exp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The metrics aggregated over seeds (the keys of `hernav eval --json`).
+const std::vector<std::string> kMetrics{"success_rate", "collision_rate", "timeout_rate", "spl", "f1", "mean_steps_success"};
+// The figures of each configuration the report shows (written by `hernav eval` into eval-<set>/).
+const std::vector<std::string> kFigures{"learning_curves", "loss", "steps", "trajectories", "actions"};
+
+struct RunResult {
+  int seed = 0;
+  double seconds = 0;
+  int episodes = 0;
+  int train_scenes = 0;
+  std::map<std::string, std::map<std::string, double>> evals;  // set -> metric -> value (NaN: null)
+};
+
+// One configuration under one set of rules, over its seeds.
+struct Cell {
+  const ExperimentEntry* entry = nullptr;
+  std::string rules;
+  std::vector<PlannedRun> runs;
+  std::vector<RunResult> results;  // the finished runs
+
+  const std::string& headline() const { return entry->evaluate.front(); }
+  std::vector<double> values(const std::string& set, const std::string& metric) const {
+    std::vector<double> v;
+    for (const auto& r : results)
+      if (auto s = r.evals.find(set); s != r.evals.end())
+        if (auto m = s->second.find(metric); m != s->second.end() && std::isfinite(m->second)) v.push_back(m->second);
+    return v;
+  }
+};
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return NAN;
+  double s = 0;
+  for (const double x : v) s += x;
+  return s / double(v.size());
+}
+
+// Sample standard deviation (0 for one value).
+double spread(const std::vector<double>& v) {
+  if (v.size() < 2) return v.empty() ? NAN : 0.0;
+  const double m = mean(v);
+  double s = 0;
+  for (const double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / double(v.size() - 1));
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    if (static_cast<unsigned char>(ch) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", ch);
+      out += buffer;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string percent(double v) {
+  if (!std::isfinite(v)) return "–";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.0f %%", 100 * v);
+  return buffer;
+}
+
+std::string percent_spread(const std::vector<double>& v) {
+  if (v.empty()) return "not run";
+  char buffer[64];
+  if (v.size() == 1)
+    std::snprintf(buffer, sizeof buffer, "%.0f %%", 100 * v[0]);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.1f ± %.1f %%", 100 * mean(v), 100 * spread(v));
+  return buffer;
+}
+
+std::string duration(double seconds) {
+  const long s = std::lround(seconds);
+  if (s < 60) return cat(s, " s");
+  if (s < 3600) return cat(s / 60, " min ", s % 60, " s");
+  return cat(s / 3600, " h ", (s % 3600) / 60, " min");
+}
+
+RunResult read_result(const fs::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());  // JSON is YAML
+  } catch (const YAML::Exception& e) {
+    fail(file.string(), ": cannot read the run's result: ", e.what());
+  }
+  RunResult r;
+  r.seed = root["seed"].as<int>(0);
+  r.seconds = root["seconds"].as<double>(0);
+  r.episodes = root["episodes"].as<int>(0);
+  r.train_scenes = root["train_scenes"].as<int>(0);
+  for (const auto& set : root["evals"]) {
+    auto& metrics = r.evals[set.first.as<std::string>()];
+    for (const auto& m : set.second)
+      if (m.second.IsScalar()) metrics[m.first.as<std::string>()] = m.second.IsNull() ? NAN : m.second.as<double>(NAN);
+      else if (m.second.IsNull()) metrics[m.first.as<std::string>()] = NAN;
+  }
+  return r;
+}
+
+std::vector<Cell> gather(const ExperimentConfig& e, const std::vector<PlannedRun>& runs) {
+  std::vector<Cell> cells;
+  for (const auto& run : runs) {
+    const ExperimentEntry* entry = &e.configs[run.entry];
+    if (cells.empty() || cells.back().entry != entry || cells.back().rules != run.rules)
+      cells.push_back({entry, run.rules, {}, {}});
+    cells.back().runs.push_back(run);
+    if (fs::exists(result_file(run))) cells.back().results.push_back(read_result(result_file(run)));
+  }
+  return cells;
+}
+
+const Cell* find_cell(const std::vector<Cell>& cells, const ExperimentEntry& entry, const std::string& rules) {
+  for (const auto& c : cells)
+    if (c.entry == &entry && c.rules == rules) return &c;
+  return nullptr;
+}
+
+double total_run_time(const fs::path& root, int& calls) {
+  calls = 0;
+  const fs::path file = root / "calls.csv";
+  if (!fs::exists(file)) return 0;
+  std::istringstream in(read_file(file));
+  std::string line;
+  std::getline(in, line);  // header
+  double seconds = 0;
+  while (std::getline(in, line)) {
+    const auto a = line.find(','), b = line.find(',', a + 1);
+    if (a == std::string::npos || b == std::string::npos) continue;
+    seconds += std::atof(line.substr(a + 1, b - a - 1).c_str());
+    ++calls;
+  }
+  return seconds;
+}
+
+// (episode, greedy success) of a run's eval.csv.
+std::vector<std::pair<double, double>> eval_curve(const fs::path& folder) {
+  std::vector<std::pair<double, double>> curve;
+  const fs::path file = folder / "eval.csv";
+  if (!fs::exists(file)) return curve;
+  std::istringstream in(read_file(file));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const auto a = line.find(','), b = line.find(',', a + 1);
+    if (a == std::string::npos) continue;
+    curve.emplace_back(std::atof(line.substr(0, a).c_str()), std::atof(line.substr(a + 1, b - a - 1).c_str()));
+  }
+  return curve;
+}
+
+std::string cell_json(const Cell& c) {
+  const ExperimentEntry& e = *c.entry;
+  const auto headline = c.values(c.headline(), "success_rate");
+  std::string target_met = "null";
+  if (e.target >= 0 && c.rules == "hernav" && !headline.empty()) target_met = mean(headline) >= e.target ? "true" : "false";
+  std::string means, spreads;
+  for (const auto& set : e.evaluate) {
+    std::string m, s;
+    for (const auto& key : kMetrics) {
+      const auto v = c.values(set, key);
+      m += cat(m.empty() ? "" : ", ", quoted(key), ": ", number(mean(v)));
+      s += cat(s.empty() ? "" : ", ", quoted(key), ": ", number(spread(v)));
+    }
+    means += cat(means.empty() ? "" : ", ", quoted(set), ": {", m, "}");
+    spreads += cat(spreads.empty() ? "" : ", ", quoted(set), ": {", s, "}");
+  }
+  std::string runs;
+  for (const auto& r : c.results) {
+    std::string evals;
+    for (const auto& [set, metrics] : r.evals) {
+      std::string m;
+      for (const auto& [key, value] : metrics) m += cat(m.empty() ? "" : ", ", quoted(key), ": ", number(value));
+      evals += cat(evals.empty() ? "" : ", ", quoted(set), ": {", m, "}");
+    }
+    runs += cat(runs.empty() ? "" : ",\n      ", "{\"seed\": ", r.seed, ", \"episodes\": ", r.episodes,
+                ", \"train_scenes\": ", r.train_scenes, ", \"seconds\": ", number(r.seconds), ", \"evals\": {", evals, "}}");
+  }
+  return cat("    {\"name\": ", quoted(e.name), ", \"rules\": ", quoted(c.rules), ", \"group\": ", quoted(e.group),
+             ", \"row\": ", quoted(e.row), ", \"description\": ", quoted(e.description),
+             ",\n     \"headline_set\": ", quoted(c.headline()), ", \"val_success_mean\": ", number(mean(headline)),
+             ", \"val_success_std\": ", number(spread(headline)), ", \"seeds_planned\": ", c.runs.size(),
+             ", \"seeds_finished\": ", c.results.size(),
+             ", \"thesis_success\": ", e.thesis_success >= 0 ? number(e.thesis_success) : "null",
+             ", \"target\": ", e.target >= 0 ? number(e.target) : "null", ", \"target_met\": ", target_met,
+             ",\n     \"mean\": {", means, "},\n     \"std\": {", spreads, "},\n     \"runs\": [\n      ", runs, "]}");
+}
+
+std::string verdict(const Cell* c) {
+  if (!c || c->entry->target < 0) return "";
+  const auto v = c->values(c->headline(), "success_rate");
+  if (v.empty()) return "not run";
+  const double m = mean(v);
+  if (m >= c->entry->target) return "met";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "missed by %.1f points", 100 * (c->entry->target - m));
+  return buffer;
+}
+
+// Copies the first finished seed's figures into the report, returning their report-relative paths.
+std::vector<std::string> copy_figures(const Cell& c, const fs::path& report) {
+  std::vector<std::string> copied;
+  for (const auto& run : c.runs) {
+    if (!fs::exists(result_file(run))) continue;
+    const fs::path from = run.folder / ("eval-" + c.headline());
+    const fs::path to_dir = report / "figures" / (c.entry->name + "-" + c.rules);
+    make_directories(to_dir);
+    for (const auto& f : kFigures) {
+      const fs::path png = from / (f + ".png");
+      if (!fs::exists(png)) continue;
+      fs::copy_file(png, to_dir / png.filename(), fs::copy_options::overwrite_existing);
+      copied.push_back((fs::path("figures") / to_dir.filename() / png.filename()).string());
+    }
+    break;
+  }
+  return copied;
+}
+
+void plot_ablation(const std::vector<Cell>& cells, const fs::path& png) {
+  report::LinePlot plot;
+  plot.title = "HER ablation: greedy success over training (mean over seeds)";
+  plot.x_label = "episode";
+  plot.y_label = "greedy success";
+  plot.y_min = 0;
+  plot.y_max = 1;
+  for (const auto& c : cells) {
+    if (c.entry->group != "her-ablation") continue;
+    std::map<double, std::vector<double>> by_episode;
+    for (const auto& run : c.runs)
+      if (fs::exists(result_file(run)))
+        for (const auto& [episode, success] : eval_curve(run.folder)) by_episode[episode].push_back(success);
+    report::Series s;
+    s.name = c.entry->name + " (" + c.rules + ")";
+    s.color = report::palette(static_cast<int>(plot.series.size()));
+    for (const auto& [episode, values] : by_episode) s.x.push_back(episode), s.y.push_back(mean(values));
+    if (!s.x.empty()) plot.series.push_back(std::move(s));
+  }
+  if (!plot.series.empty()) plot.save(png);
+}
+
+std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, const fs::path& root,
+                     const fs::path& report, const ExperimentOptions& options, double run_time, int calls, int finished,
+                     int planned) {
+  std::ostringstream md;
+  md << "# hernav experiment report\n\n";
+  md << "- Command: `" << options.command_line << "`\n";
+  md << "- Source revision: `" << options.revision << "`\n";
+  md << "- Base preset: `" << fs::path(e.base.value).filename().string() << "`";
+  if (!e.shared.empty()) {
+    md << ", with";
+    for (const auto& k : e.shared) md << " `" << k << "`";
+  }
+  md << "\n- Seeds per configuration: " << e.seeds << "; runs finished: " << finished << " of " << planned << "\n";
+  md << "- Run time: " << duration(run_time) << " over " << calls << " call(s) of the command\n";
+  md << "- Rules: **thesis** =";
+  for (const auto& k : e.rules.thesis) md << " `" << k << "`";
+  md << "; **hernav** =";
+  for (const auto& k : e.rules.hernav) md << " `" << k << "`";
+  md << ". Evaluation always follows the thesis's protocol: greedy episodes, a collision fails the episode.\n\n";
+
+  const auto section = [&](const std::string& group) {
+    std::vector<const ExperimentEntry*> entries;
+    for (const auto& entry : e.configs)
+      if (entry.group == group) entries.push_back(&entry);
+    return entries;
+  };
+
+  if (const auto table = section("table"); !table.empty()) {
+    md << "## Table A.4: validation success\n\n"
+       << "Success over the greedy evaluation episodes, mean ± sample standard deviation over seeds.\n\n"
+       << "| row | configuration | thesis | hernav, thesis rules | hernav, hernav rules | target (hernav rules) |\n"
+       << "|---|---|---|---|---|---|\n";
+    for (const auto* entry : table) {
+      const Cell* t = find_cell(cells, *entry, "thesis");
+      const Cell* h = find_cell(cells, *entry, "hernav");
+      md << "| " << entry->row << " | " << entry->name << (entry->description.empty() ? "" : ": " + entry->description)
+         << " | " << (entry->thesis_success >= 0 ? percent(entry->thesis_success) : "–") << " | "
+         << (t ? percent_spread(t->values(t->headline(), "success_rate")) : "–") << " | "
+         << (h ? percent_spread(h->values(h->headline(), "success_rate")) : "–") << " | "
+         << (entry->target >= 0 ? "≥ " + percent(entry->target) + " " + verdict(h) : "–") << " |\n";
+    }
+    md << "\n";
+  }
+
+  md << "## Every metric\n\nMeans over seeds on each configuration's first evaluation set.\n\n"
+     << "| configuration | rules | set | seeds | success | collisions | time-outs | SPL | F1 | steps of successes | "
+        "minutes per run |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : cells) {
+    double minutes = 0;
+    for (const auto& r : c.results) minutes += r.seconds / 60.0;
+    if (!c.results.empty()) minutes /= double(c.results.size());
+    char m[32];
+    std::snprintf(m, sizeof m, "%.1f", minutes);
+    const double steps_mean = mean(c.values(c.headline(), "mean_steps_success"));
+    char steps[32] = "–";
+    if (std::isfinite(steps_mean)) std::snprintf(steps, sizeof steps, "%.1f", steps_mean);
+    char spl[32], f1[32];
+    std::snprintf(spl, sizeof spl, "%.2f", mean(c.values(c.headline(), "spl")));
+    std::snprintf(f1, sizeof f1, "%.2f", mean(c.values(c.headline(), "f1")));
+    md << "| " << c.entry->name << " | " << c.rules << " | " << c.headline() << " | " << c.results.size() << "/"
+       << c.runs.size() << " | " << percent(mean(c.values(c.headline(), "success_rate"))) << " | "
+       << percent(mean(c.values(c.headline(), "collision_rate"))) << " | "
+       << percent(mean(c.values(c.headline(), "timeout_rate"))) << " | " << spl << " | " << f1 << " | " << steps
+       << " | " << m << " |\n";
+  }
+  md << "\n";
+
+  if (const auto ablation = section("her-ablation"); !ablation.empty()) {
+    md << "## HER ablation\n\n";
+    if (fs::exists(report / "her_ablation.png")) md << "![HER ablation](her_ablation.png)\n\n";
+    md << "| configuration | rules | final greedy success |\n|---|---|---|\n";
+    for (const auto* entry : ablation)
+      for (const auto& rules : entry->rules)
+        if (const Cell* c = find_cell(cells, *entry, rules))
+          md << "| " << entry->name << (entry->description.empty() ? "" : ": " + entry->description) << " | " << rules
+             << " | " << percent_spread(c->values(c->headline(), "success_rate")) << " |\n";
+    md << "\n";
+  }
+
+  // Every configuration evaluated on held-out scenes, the generalisation entries first.
+  std::vector<const Cell*> held_out;
+  for (const auto& c : cells)
+    for (const auto& set : c.entry->evaluate)
+      if (set == "held-out") held_out.push_back(&c);
+  if (!held_out.empty()) {
+    md << "## Generalisation to unseen scenes\n\n"
+       << "Greedy success on the dataset's held-out scenes (never seen by the agent or the autoencoder). "
+          "The thesis's single-scene agent reached 2 % (1 success in 50).\n\n"
+       << "| configuration | rules | training scenes | held-out success | held-out SPL | target |\n|---|---|---|---|---|---|\n";
+    for (const Cell* c : held_out) {
+      int scenes = c->results.empty() ? 0 : c->results.front().train_scenes;
+      char spl[32];
+      std::snprintf(spl, sizeof spl, "%.2f", mean(c->values("held-out", "spl")));
+      const bool headline = c->headline() == "held-out";
+      md << "| " << c->entry->name << " | " << c->rules << " | " << scenes << " | "
+         << percent_spread(c->values("held-out", "success_rate")) << " | " << spl << " | "
+         << (headline && c->entry->target >= 0 ? "≥ " + percent(c->entry->target) + " " + verdict(c) : "–") << " |\n";
+    }
+    md << "\n";
+  }
+
+  md << "## Figures\n\nFrom each configuration's first finished seed: learning curves, loss, steps per evaluation "
+        "episode, trajectories on the map and action usage.\n\n";
+  for (const auto& c : cells) {
+    const auto figures = copy_figures(c, report);
+    if (figures.empty()) continue;
+    md << "### " << c.entry->name << " (" << c.rules << " rules, " << c.headline() << ")\n\n";
+    for (const auto& f : figures) md << "![" << fs::path(f).stem().string() << "](" << f << ") ";
+    md << "\n\n";
+  }
+  const fs::path shared = root / "shared";
+  if (fs::exists(shared / "ae_loss.png")) {
+    make_directories(report / "figures" / "autoencoder");
+    md << "### Shared autoencoder\n\n";
+    for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png"})
+      if (fs::exists(shared / f)) {
+        fs::copy_file(shared / f, report / "figures" / "autoencoder" / f, fs::copy_options::overwrite_existing);
+        md << "![" << f << "](figures/autoencoder/" << f << ") ";
+      }
+    md << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
+fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& runs, const fs::path& root,
+                      const ExperimentOptions& options) {
+  const fs::path report = root / "report";
+  make_directories(report);
+  const auto cells = gather(e, runs);
+  int calls = 0;
+  const double run_time = total_run_time(root, calls);
+  int finished = 0;
+  for (const auto& c : cells) finished += static_cast<int>(c.results.size());
+
+  plot_ablation(cells, report / "her_ablation.png");
+  std::string configs;
+  for (const auto& c : cells) configs += cat(configs.empty() ? "" : ",\n", cell_json(c));
+  char when[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::string shared;
+  for (const auto& k : e.shared) shared += cat(shared.empty() ? "" : ", ", quoted(k));
+  write_file_atomic(report / "results.json",
+                    cat("{\n  \"command\": ", quoted(options.command_line), ",\n  \"revision\": ", quoted(options.revision),
+                        ",\n  \"written\": ", quoted(when), ",\n  \"base\": ", quoted(e.base.value), ",\n  \"shared\": [",
+                        shared, "],\n  \"seeds\": ", e.seeds, ",\n  \"runs_planned\": ", runs.size(),
+                        ",\n  \"runs_finished\": ", finished, ",\n  \"run_time_s\": ", number(run_time),
+                        ",\n  \"calls\": ", calls, ",\n  \"configs\": [\n", configs, "\n  ]\n}\n"));
+  write_file_atomic(report / "report.md",
+                    markdown(e, cells, root, report, options, run_time, calls, finished, static_cast<int>(runs.size())));
+  return report;
+}
+
+}  // namespace hernav::exp
