@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "hernav/ae/ae_checkpoint.hpp"
+#include "hernav/ae/augment.hpp"
 #include "hernav/ae/frame_dataset.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
@@ -168,6 +169,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   for (std::int64_t it = start; it < tc.iterations; ++it) {
     for (auto& i : batch) i = rng.below(train.size());
     normalizer.to_input(frames_at(train, batch), train.width, train.height, config.model.resolution, x);
+    augment_batch(x, tc.augment, rng);
     const double loss = model.train_step(x, adam, tc.clip_value);
     if (!std::isfinite(loss)) fail("train-ae: the loss became ", loss, " at iteration ", it + 1, " (try a smaller ae.train.learning_rate)");
     double val_loss = NAN;

@@ -1,5 +1,6 @@
 // `ae.train`: the autoencoder's training loop (thesis §4.2, table A.1).
 #pragma once
+#include "hernav/ae/augment.hpp"
 #include "hernav/core/config_schema.hpp"
 
 namespace hernav::ae {
@@ -14,6 +15,7 @@ struct TrainConfig {
   double learning_rate = 1e-3;
   double clip_value = 1.0;  // gradients clipped to [-1, 1] (thesis)
   bool resume = true;
+  AugmentConfig augment;  // off by default, as in the thesis
 
   template <class V>
   void visit(V& v) {
@@ -26,6 +28,7 @@ struct TrainConfig {
     v.field("learning_rate", learning_rate, "Adam step size (thesis: 1e-3)", config::Range{0.0, 1.0});
     v.field("clip_value", clip_value, "clip gradients to [-v, v] (thesis: 1; 0: off)", config::Range{0.0, 1e6});
     v.field("resume", resume, "continue from the run folder's ae_latest.ckpt when there is one");
+    v.section("augment", augment);
   }
 };
 
