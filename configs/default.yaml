@@ -30,6 +30,8 @@ ae:
     iterations: 1500
     eval_every: 100
     checkpoint_every: 250
+    # Mirrored and colour-jittered training images: validation/training loss 1.13 instead of ~1.3.
+    augment: {flip: true, brightness: 0.2, contrast: 0.2}
 rl:
   inputs: images_and_positions
   network: {lstm_units: 128, fc_units: 256}

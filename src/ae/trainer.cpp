@@ -194,6 +194,15 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     log::info("train-ae: already trained for ", start, " iterations (", latest.string(), ")");
     write_loss_files(history, run_dir);
   }
+  // Training batches are augmented and the model changes while they are measured: compare the
+  // splits with the final model, on fixed subsets of the same size, the same way.
+  summary.final_train_eval_loss =
+      evaluate(model, normalizer, train, spread(train.size(), static_cast<std::size_t>(tc.eval_frames)), tc.eval_batch_size);
+  summary.final_val_eval_loss = evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
+  write_file_atomic(run_dir / "ae_summary.json",
+                    cat("{\"iteration\": ", std::max<std::int64_t>(start, tc.iterations), ", \"train_loss\": ",
+                        summary.final_train_eval_loss, ", \"val_loss\": ", summary.final_val_eval_loss,
+                        ", \"val_over_train\": ", summary.final_val_eval_loss / summary.final_train_eval_loss, "}\n"));
   save_reconstructions(model, normalizer, train, run_dir / "recon_train.png");
   save_reconstructions(model, normalizer, val, run_dir / "recon_val.png");
 

@@ -26,7 +26,8 @@ void add_train_ae_command(CLI::App& app) {
               config.ae.model.resolution, ", ", threads, " threads");
     const auto s = ae::train_autoencoder(config.ae, ae::dataset_dir(config.dataset, run), run,
                                          static_cast<std::uint64_t>(config.seed));
-    log::info("train-ae: training loss ", s.final_train_loss, ", validation loss ", s.final_val_loss, " (best ",
+    log::info("train-ae: final model on fixed subsets: training loss ", s.final_train_eval_loss, ", validation loss ",
+              s.final_val_eval_loss, " (ratio ", s.final_val_eval_loss / s.final_train_eval_loss, "; best validation ",
               s.best_val_loss, "), ", s.seconds, " s; outputs in ", run.string());
   });
 }

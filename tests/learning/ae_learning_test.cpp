@@ -25,12 +25,18 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   double first_loss = 0;  // mean of the first 10 iterations
   for (int k = 0; k < 10 && std::getline(csv, row); ++k) first_loss += std::stod(row.substr(row.find(',') + 1)) / 10;
   EXPECT_LE(full.final_train_loss, 0.5 * first_loss) << "first " << first_loss << ", last " << full.final_train_loss;
-  for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png", "ae_best.ckpt", "ae_latest.ckpt"})
+  // The final model measured on a fixed training subset learned as much, and the summary says so.
+  EXPECT_LE(full.final_train_eval_loss, 0.5 * first_loss);
+  EXPECT_GT(full.final_val_eval_loss, 0.0);
+  for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png", "ae_best.ckpt", "ae_latest.ckpt", "ae_summary.json"})
     EXPECT_TRUE(std::filesystem::exists(s.dir / f)) << f;
 
-  // Interrupted at 100 (a checkpoint), resumed to 150: the same parameters as 150 straight.
+  // Interrupted at 100 (a checkpoint), resumed to 150: the same parameters as 150 straight, with
+  // the augmentation's random draws continuing from the saved generator.
   AeRun r("resume");
   r.dataset = s.dataset;
+  r.ae.train.augment.flip = true;
+  r.ae.train.augment.brightness = 0.2;
   ae::collect(r.dataset, r.sim, r.dir, 3);
   r.ae.train.iterations = 100;
   ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11);
@@ -38,6 +44,7 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   EXPECT_TRUE(ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11).resumed);
   AeRun straight("straight");
   straight.dataset = s.dataset;
+  straight.ae.train.augment = r.ae.train.augment;
   ae::collect(straight.dataset, straight.sim, straight.dir, 3);
   straight.ae.train.iterations = 150;
   ae::train_autoencoder(straight.ae, straight.data_dir(), straight.dir, 11);

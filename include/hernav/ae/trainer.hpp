@@ -1,7 +1,7 @@
 // `hernav train-ae`: trains the autoencoder on the run's frame dataset. Writes into the run
 // folder ae_latest.ckpt (every checkpoint_every iterations, with the optimiser state, so an
 // interrupted run resumes), ae_best.ckpt (lowest validation loss), ae_loss.csv, ae_loss.png,
-// recon_train.png and recon_val.png.
+// recon_train.png, recon_val.png and ae_summary.json (final losses of both splits).
 #pragma once
 #include <filesystem>
 
@@ -13,6 +13,10 @@ struct TrainSummary {
   std::int64_t iterations = 0;
   double final_train_loss = 0;  // mean over the last eval interval
   double final_val_loss = 0;
+  // The final model measured the same way on both splits (fixed subsets, no augmentation): what the
+  // validation/training ratio compares. Also written to ae_summary.json.
+  double final_train_eval_loss = 0;
+  double final_val_eval_loss = 0;
   double best_val_loss = 0;
   double seconds = 0;
   bool resumed = false;
