@@ -1,4 +1,22 @@
-// The hernav executable: everything lives in the library; this only hands over the arguments.
-#include "hernav/app/cli.hpp"
+// The hernav executable: everything lives in the library; this only hands over the arguments,
+// inside an MPI session when mpirun or srun started the process (docs/scaling.md).
+#include <cstdio>
+#include <exception>
+#include <optional>
 
-int main(int argc, char** argv) { return hernav::app::run_cli(argc, argv); }
+#include "hernav/app/cli.hpp"
+#include "hernav/core/mpi.hpp"
+
+int main(int argc, char** argv) {
+  std::optional<hernav::mpi::Session> mpi;
+  try {
+    mpi.emplace(&argc, &argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hernav: error: %s\n", e.what());
+    return 1;
+  }
+  const int code = hernav::app::run_cli(argc, argv);
+  // A failure on one rank would leave the others waiting in a collective: end them all.
+  if (code != 0 && hernav::mpi::active()) hernav::mpi::abort(code);
+  return code;
+}

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "hernav/core/log.hpp"
+#include "hernav/core/mpi.hpp"
 
 namespace hernav {
 namespace {
@@ -51,7 +52,7 @@ void Progress::finish() {
 }
 
 void Progress::draw(bool final_line) {
-  if (log::level() < log::Level::info) return;
+  if (log::level() < log::Level::info || mpi::rank() != 0) return;  // under MPI rank 0 alone draws
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - began_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done_ - start_) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : NAN;

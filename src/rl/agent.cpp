@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <omp.h>
+
+#include "hernav/core/error.hpp"
+
 namespace hernav::rl {
 
 Agent::Agent(DrqnNetwork& network, const ObservationLayout& layout, const LatentTable& latents)
@@ -32,23 +36,56 @@ int Agent::act(const sim::Observation& o, double epsilon, Rng& rng) {
   return action;
 }
 
-EpisodeOutcome run_episode(sim::Env& env, Agent& agent, double epsilon, Rng& rng, const TaskRules& rules,
-                           Episode* lived, const std::function<void()>& after_step, bool store_state) {
-  const sim::Observation start = env.observation();
-  EpisodeOutcome out;
+namespace {
+
+// The outcome's and the lived episode's start, from the env's current reset.
+void begin_records(const sim::Env& env, int first_previous, EpisodeOutcome& out, Episode* lived) {
+  const sim::Observation& start = env.observation();
   out.scene = start.scene;
   out.start_pose = start.pose;
   out.goal_cell = start.goal_cell;
   out.poses.push_back(start.pose);
-  const int first_previous = static_cast<int>(rng.below(static_cast<std::uint64_t>(env.action_count())));
-  agent.begin_episode(first_previous);
   if (lived) {
     *lived = Episode();
     lived->scene = start.scene;
     lived->goal = start.goal.cast<float>();
     lived->first_previous_action = first_previous;
   }
-  const double grid = env.world(start.scene).grid->grid_size();
+}
+
+// One step's share of the outcome and the lived episode; ends the outcome when the step did.
+void record_step(const sim::Env& env, const TaskRules& rules, const sim::Observation& o, int action,
+                 const sim::StepResult& r, EpisodeOutcome& out, Episode* lived) {
+  out.actions.push_back(action);
+  out.poses.push_back(r.observation.pose);
+  out.episode_return += reward(rules.reward, r.previous_distance, r.observation.distance, r.collided, rules.success_distance);
+  if (r.observation.cell != o.cell) out.path_m += env.world(o.scene).grid->grid_size();
+  out.collision = out.collision || r.collided;
+  if (lived) {
+    EpisodeStep step;
+    step.pose = o.pose;
+    step.next_pose = r.observation.pose;
+    step.action = static_cast<std::uint8_t>(action);
+    step.collided = r.collided;
+    step.position = o.position.cast<float>();
+    step.next_position = r.observation.position.cast<float>();
+    lived->steps.push_back(step);
+  }
+  if (r.over()) {
+    out.success = r.reached;
+    out.timeout = r.timed_out;
+    out.steps = r.steps;
+  }
+}
+
+}  // namespace
+
+EpisodeOutcome run_episode(sim::Env& env, Agent& agent, double epsilon, Rng& rng, const TaskRules& rules,
+                           Episode* lived, const std::function<void()>& after_step, bool store_state) {
+  EpisodeOutcome out;
+  const int first_previous = static_cast<int>(rng.below(static_cast<std::uint64_t>(env.action_count())));
+  agent.begin_episode(first_previous);
+  begin_records(env, first_previous, out, lived);
   for (;;) {
     const sim::Observation o = env.observation();
     if (lived && store_state) {
@@ -57,29 +94,102 @@ EpisodeOutcome run_episode(sim::Env& env, Agent& agent, double epsilon, Rng& rng
     }
     const int action = agent.act(o, epsilon, rng);
     const sim::StepResult r = env.step(static_cast<sim::Action>(action));
-    out.actions.push_back(action);
-    out.poses.push_back(r.observation.pose);
-    out.episode_return += reward(rules.reward, r.previous_distance, r.observation.distance, r.collided, rules.success_distance);
-    if (r.observation.cell != o.cell) out.path_m += grid;
-    out.collision = out.collision || r.collided;
-    if (lived) {
-      EpisodeStep step;
-      step.pose = o.pose;
-      step.next_pose = r.observation.pose;
-      step.action = static_cast<std::uint8_t>(action);
-      step.collided = r.collided;
-      step.position = o.position.cast<float>();
-      step.next_position = r.observation.position.cast<float>();
-      lived->steps.push_back(step);
-    }
+    record_step(env, rules, o, action, r, out, lived);
     if (after_step) after_step();
-    if (r.over()) {
-      out.success = r.reached;
-      out.timeout = r.timed_out;
-      out.steps = r.steps;
-      return out;
+    if (r.over()) return out;
+  }
+}
+
+BatchAgent::BatchAgent(DrqnNetwork& network, const ObservationLayout& layout, const LatentTable& latents, int count)
+    : network_(network),
+      layout_(layout),
+      latents_(latents),
+      count_(count),
+      hidden_(network.config().lstm_units),
+      previous_action_(static_cast<std::size_t>(count), 0) {
+  x_.resize({1, count, layout.size()});
+  x_.zero();
+  h_.resize({count, hidden_});
+  c_.resize({count, hidden_});
+  h_.zero();
+  c_.zero();
+}
+
+void BatchAgent::begin_episode(int row, int previous_action) {
+  std::fill_n(h_.data() + static_cast<std::size_t>(row) * hidden_, hidden_, 0.0f);
+  std::fill_n(c_.data() + static_cast<std::size_t>(row) * hidden_, hidden_, 0.0f);
+  previous_action_[static_cast<std::size_t>(row)] = previous_action;
+}
+
+void BatchAgent::observe(int row, const sim::Observation& o) {
+  write_observation(layout_, latents_.code(o.scene, o.pose), o.position.cast<float>(), o.goal.cast<float>(),
+                    previous_action_[static_cast<std::size_t>(row)],
+                    x_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(layout_.size()));
+}
+
+void BatchAgent::forward() {
+  const nn::Tensor<float>& q = network_.forward(x_, &h_, &c_);
+  std::copy_n(network_.lstm().final_h().data(), h_.size(), h_.data());
+  std::copy_n(network_.lstm().final_c().data(), c_.size(), c_.data());
+  q_.resize(q.shape());
+  std::copy_n(q.data(), q.size(), q_.data());
+}
+
+int BatchAgent::choose(int row, double epsilon, Rng& rng) {
+  const float* q = q_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(layout_.actions);
+  int action = static_cast<int>(std::max_element(q, q + layout_.actions) - q);
+  if (epsilon > 0 && rng.chance(epsilon)) action = static_cast<int>(rng.below(static_cast<std::uint64_t>(layout_.actions)));
+  previous_action_[static_cast<std::size_t>(row)] = action;
+  return action;
+}
+
+std::vector<EpisodeOutcome> run_episodes(std::vector<std::unique_ptr<sim::Env>>& envs, int count, BatchAgent& agent, double epsilon,
+                                         std::vector<Rng>& rngs, const TaskRules& rules, std::vector<Episode>* lived,
+                                         bool store_state) {
+  if (count > agent.count() || count > static_cast<int>(envs.size()) || count > static_cast<int>(rngs.size()))
+    fail("run_episodes: ", count, " episodes need as many envs, agent rows and random streams");
+  std::vector<EpisodeOutcome> out(static_cast<std::size_t>(count));
+  if (lived) lived->assign(static_cast<std::size_t>(count), Episode());
+  std::vector<char> running(static_cast<std::size_t>(count), 1);
+  const auto index = [](int i) { return static_cast<std::size_t>(i); };
+  for (int i = 0; i < count; ++i) {
+    const int first_previous = static_cast<int>(rngs[index(i)].below(static_cast<std::uint64_t>(envs[index(i)]->action_count())));
+    agent.begin_episode(i, first_previous);
+    begin_records(*envs[index(i)], first_previous, out[index(i)], lived ? &(*lived)[index(i)] : nullptr);
+  }
+  // With the pose cache a step's per-env work (input row, choice, grid step, records) is about
+  // a microsecond, less than handing it to another thread costs; on a shared 2-core machine 4
+  // threaded envs collected 5 episodes/s against 1,400 on one thread (docs/scaling.md). So the
+  // worker threads take the per-env work only from kThreadedEnvs envs up.
+  constexpr int kThreadedEnvs = 16;
+  const int threads = count >= kThreadedEnvs ? std::max(1, std::min(count, omp_get_max_threads())) : 1;
+  int left = count;
+  while (left > 0) {
+    // Finished envs keep their row (batch N throughout); its outputs are ignored.
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+    for (int i = 0; i < count; ++i)
+      if (running[index(i)]) agent.observe(i, envs[index(i)]->observation());
+    agent.forward();
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(- : left) if (threads > 1)
+    for (int i = 0; i < count; ++i) {
+      if (!running[index(i)]) continue;
+      sim::Env& env = *envs[index(i)];
+      Episode* episode = lived ? &(*lived)[index(i)] : nullptr;
+      if (episode && store_state) {
+        episode->h.insert(episode->h.end(), agent.h(i), agent.h(i) + agent.hidden());
+        episode->c.insert(episode->c.end(), agent.c(i), agent.c(i) + agent.hidden());
+      }
+      const sim::Observation o = env.observation();
+      const int action = agent.choose(i, epsilon, rngs[index(i)]);
+      const sim::StepResult r = env.step(static_cast<sim::Action>(action));
+      record_step(env, rules, o, action, r, out[index(i)], episode);
+      if (r.over()) {
+        running[index(i)] = 0;
+        --left;
+      }
     }
   }
+  return out;
 }
 
 }  // namespace hernav::rl

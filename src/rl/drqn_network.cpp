@@ -139,6 +139,7 @@ UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
   auto& params = online_.params();
   params.zero_grad();
   online_.backward(dq_, tau);
+  if (gradient_hook_) gradient_hook_(params.grads());
   if (config_.clip_value > 0) nn::clip_by_value(params.grads(), static_cast<float>(config_.clip_value));
   stats.grad_norm = config_.clip_norm > 0 ? nn::clip_by_global_norm(params.grads(), config_.clip_norm) : 0.0;
   adam_.step(params.values(), params.grads());

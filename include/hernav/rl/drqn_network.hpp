@@ -3,6 +3,7 @@
 // and the double-Q update on a batch of replayed sequences.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -143,9 +144,13 @@ class DoubleQLearner {
   std::int64_t updates() const { return updates_; }
   void set_updates(std::int64_t n) { updates_ = n; }
   const UpdateConfig& config() const { return config_; }
+  // Runs on the raw gradients between back-propagation and clipping. Data-parallel training
+  // averages them across MPI ranks here, so every rank clips and steps the same numbers.
+  void set_gradient_hook(std::function<void(std::span<float>)> hook) { gradient_hook_ = std::move(hook); }
 
  private:
   UpdateConfig config_;
+  std::function<void(std::span<float>)> gradient_hook_;
   DrqnNetwork online_, target_;
   nn::Adam<float> adam_;
   nn::Tensor<float> q_target_, dq_;

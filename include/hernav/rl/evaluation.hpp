@@ -31,8 +31,11 @@ EvalMetrics summarize(const std::vector<EpisodeOutcome>& outcomes, const std::ve
 
 // `episodes` greedy episodes drawn from `seed` (the same set for every call), under the thesis's
 // protocol whatever rules the env was made with.
+// With parts > 1 only episodes k with k % parts == part are run (the others are drawn and
+// skipped, so each keeps its start, goal and random streams): the MPI ranks' shares.
 std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int episodes, std::uint64_t seed,
-                                            const TaskRules& rules, std::vector<double>* shortest_m = nullptr);
+                                            const TaskRules& rules, std::vector<double>* shortest_m = nullptr,
+                                            int part = 0, int parts = 1);
 
 // The metrics as one JSON object (the keys `hernav eval --json` prints).
 std::string metrics_json(const EvalMetrics& m);

@@ -10,6 +10,7 @@ namespace hernav::rl {
 struct TrainLoopConfig {
   int episodes = 15000;
   int updates_per_episode = 40;
+  int envs = 1;                   // environments stepped together (docs/scaling.md)
   int warmup_transitions = 1000;  // no updates until the replay holds this many
   int eval_every = 4000;          // greedy evaluation every N episodes
   int eval_episodes = 100;
@@ -23,6 +24,11 @@ struct TrainLoopConfig {
     v.field("episodes", episodes, "training episodes (thesis: 15000)", config::Range{1, 1e9});
     v.field("updates_per_episode", updates_per_episode, "gradient updates after each episode (thesis: 40)",
             config::Range{0, 1e6});
+    v.field("envs", envs,
+            "environments stepped in parallel on worker threads, actions from one batched forward pass; "
+            "after each round of envs episodes, updates_per_episode updates of envs x batch_size sequences "
+            "(docs/scaling.md)",
+            config::Range{1, 1024});
     v.field("warmup_transitions", warmup_transitions, "transitions in the replay before updates start",
             config::Range{0, 1e9});
     v.field("eval_every", eval_every, "greedy evaluation every N episodes (thesis: 4000)", config::Range{1, 1e9});

@@ -2,6 +2,8 @@
 // encoder's codes. Writes into the run folder agent_latest.ckpt (networks, target, optimiser, ε,
 // RNG, episode counter, the replay and its HER state: a run resumes from it, after kill -9 too),
 // train.csv (one row per episode), eval.csv (one row per evaluation) and the figures.
+// rl.train.envs > 1 steps that many environments together; under mpirun every rank trains its
+// own episodes and the ranks average their gradients (docs/scaling.md).
 #pragma once
 #include <filesystem>
 
@@ -27,6 +29,8 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim, const ae::ModelConfig& 
                               const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after = 0);
 
 std::filesystem::path agent_checkpoint(const std::filesystem::path& run_dir);
+// Where MPI rank r > 0 keeps its own state (replay, RNG) to resume from: agent_latest.rank<r>.ckpt.
+std::filesystem::path agent_rank_checkpoint(const std::filesystem::path& run_dir, int rank);
 
 // The network sizes the config implies: the code from ae.model.latent, the position when
 // rl.inputs says so, the goal, and one-hot actions of the action set.
