@@ -39,6 +39,21 @@ TEST(Learning, SparseRewardLearnsWithHerAndNotWithout) {
   EXPECT_LE(plain, her - 0.25);  // far below: deterministic runs gave 0.93 vs 0.61
 }
 
+TEST(Learning, TwoParallelEnvsLearnWithHer) {
+  // rl.train.envs: 2 makes half the updates, each on twice the sequences: twice the episodes
+  // give the single-env test's update count (docs/scaling.md).
+  test::TinyAgentSetup s("envs2");
+  s.sim.max_steps = 20;
+  s.rl.train.updates_per_episode = 16;
+  s.rl.reward.kind = "sparse";
+  s.rl.her = {true, "future", 4};
+  s.rl.train.envs = 2;
+  s.rl.train.episodes = 600;
+  const double success = greedy_success(s);
+  std::printf("sparse reward, 2 envs: greedy success %.2f\n", success);
+  EXPECT_GE(success, 0.80);
+}
+
 TEST(Learning, ImagesOnlyAgentFindsItsWay) {
   test::TinyAgentSetup s("images");
   s.rl.inputs = "images_only";

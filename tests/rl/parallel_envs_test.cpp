@@ -1,0 +1,165 @@
+// rl.train.envs: one env is exactly algorithm 5's loop as it was; several envs make valid
+// episodes, resume exactly at a round's end, and give the same run whatever the threads; and a
+// greedy evaluation split in parts (the MPI ranks' shares) equals the unsplit one.
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/agent.hpp"
+#include "hernav/rl/epsilon.hpp"
+#include "hernav/rl/evaluation.hpp"
+#include "hernav/rl/latent_cache.hpp"
+#include "hernav/rl/trainer.hpp"
+#include "rl_test_support.hpp"
+
+namespace hernav {
+namespace {
+
+TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
+  // The loop train_agent ran before rl.train.envs existed, written out: its parameters after
+  // the same episodes must be the trainer's, bit for bit (same random streams, same updates).
+  test::TinyAgentSetup s("envs_one");
+  s.rl.train.episodes = 12;
+  s.rl.train.warmup_transitions = 50;
+  s.rl.train.updates_per_episode = 3;
+  s.rl.epsilon.decay_per = "step";
+  const std::uint64_t seed = 4;
+  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, seed);
+
+  sim::Env env(s.sim);
+  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model, env.action_count());
+  const rl::ObservationLayout layout = rl::layout_for(network);
+  const rl::TaskRules rules = rl::rules_for(s.sim, s.rl);
+  rl::DoubleQLearner learner(network, s.rl.update, seed);
+  rl::SequenceReplay replay(s.rl.replay, s.rl.her, rules);
+  rl::EpsilonSchedule epsilon(s.rl.epsilon);
+  Rng rng(seed ^ 0xa9e47);
+  ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt", s.ae_model);
+  rl::LatentTable latents(network.latent);
+  rl::encode_all_poses(env, encoder, latents);
+  rl::LatentScaler::fit(latents, latents.scenes()).apply(latents);
+  rl::Agent actor(learner.online(), layout, latents);
+  rl::SequenceBatch batch;
+  for (int episode = 0; episode < s.rl.train.episodes; ++episode) {
+    env.reset(rng);
+    rl::Episode lived;
+    rl::run_episode(env, actor, epsilon.value(), rng, rules, &lived, [&] { epsilon.after_step(); });
+    replay.add(lived, rng);
+    if (replay.transitions() >= static_cast<std::size_t>(s.rl.train.warmup_transitions))
+      for (int u = 0; u < s.rl.train.updates_per_episode; ++u) {
+        replay.fill(replay.sample(rng), layout, latents, batch);
+        learner.update(batch);
+      }
+    epsilon.after_episode();
+  }
+  ASSERT_GT(learner.updates(), 0);
+
+  const auto c = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
+  EXPECT_EQ(c.get_int("learner.updates"), learner.updates());
+  rl::DrqnNetwork trained(network, 99);
+  nn::get_params(c, "online.", trained.params());
+  const auto a = trained.params().values(), b = learner.online().params().values();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin()));
+  EXPECT_EQ(c.get_text("rng"), rng.save_state());
+}
+
+TEST(ParallelEnvs, SeveralEnvsMakeValidEpisodesAndBatchedUpdates) {
+  test::TinyAgentSetup s("envs_three");
+  s.rl.train.episodes = 10;  // rounds of 3, 3, 3 and 1
+  s.rl.train.envs = 3;
+  s.rl.train.warmup_transitions = 0;
+  s.rl.train.updates_per_episode = 2;
+  const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 3);
+  EXPECT_EQ(summary.episodes, 10);
+  EXPECT_EQ(summary.updates, 4 * 2);  // updates_per_episode after each round
+  const auto c = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
+  std::vector<std::int32_t> numbers(10), steps(10);
+  c.read_array<std::int32_t>("log.episode", numbers);
+  c.read_array<std::int32_t>("log.steps", steps);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(numbers[static_cast<std::size_t>(i)], i + 1);
+    EXPECT_GE(steps[static_cast<std::size_t>(i)], 1);
+    EXPECT_LE(steps[static_cast<std::size_t>(i)], s.sim.max_steps);
+  }
+  // Every step of every env reached the replay (future HER stores no copies).
+  rl::SequenceReplay replay(s.rl.replay, s.rl.her, rl::rules_for(s.sim, s.rl));
+  replay.load(c, "replay.");
+  EXPECT_EQ(replay.episode_count(), 10u);
+  EXPECT_EQ(replay.transitions(), static_cast<std::size_t>(std::accumulate(steps.begin(), steps.end(), 0)));
+  // The three envs of a round start from different places.
+  EXPECT_FALSE(replay.episode(0).steps[0].pose == replay.episode(1).steps[0].pose &&
+               replay.episode(1).steps[0].pose == replay.episode(2).steps[0].pose);
+}
+
+TEST(ParallelEnvs, ResumesExactlyAtTheEndOfARound) {
+  test::TinyAgentSetup straight("envs_straight"), resumed("envs_resumed");
+  for (auto* s : {&straight, &resumed}) {
+    s->rl.train.episodes = 8;
+    s->rl.train.envs = 2;
+    s->rl.train.warmup_transitions = 50;
+    s->rl.train.updates_per_episode = 3;
+  }
+  rl::train_agent(straight.sim, straight.ae_model, straight.rl, straight.run_dir, 9);
+  rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9, /*stop_after=*/4);
+  EXPECT_EQ(rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9).start_episode, 4);
+  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
+  const auto b = nn::Checkpoint::load(rl::agent_checkpoint(resumed.run_dir));
+  for (const auto& entry : a.entries()) {
+    ASSERT_TRUE(b.has(entry.name)) << entry.name;
+    EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name;
+  }
+}
+
+TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
+  // 16 envs: the per-env work runs on worker threads; each env's own stream keeps it repeatable.
+  test::TinyAgentSetup first("envs_threads_a"), second("envs_threads_b");
+  for (auto* s : {&first, &second}) {
+    s->rl.train.episodes = 32;
+    s->rl.train.envs = 16;
+    s->rl.train.warmup_transitions = 0;
+    s->rl.train.updates_per_episode = 1;
+    s->rl.replay.stored_state = true;
+    rl::train_agent(s->sim, s->ae_model, s->rl, s->run_dir, 2);
+  }
+  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(first.run_dir));
+  const auto b = nn::Checkpoint::load(rl::agent_checkpoint(second.run_dir));
+  for (const auto& entry : a.entries()) {
+    ASSERT_TRUE(b.has(entry.name)) << entry.name;
+    EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name;
+  }
+  std::vector<std::int32_t> steps(32);
+  a.read_array<std::int32_t>("log.steps", steps);
+  for (const int n : steps) EXPECT_TRUE(n >= 1 && n <= first.sim.max_steps) << n;
+}
+
+TEST(ParallelEnvs, SplitEvaluationEqualsTheUnsplitOne) {
+  test::TinyAgentSetup s("envs_eval");
+  sim::SimConfig config = s.sim;
+  config.collision_ends_episode = true;
+  sim::Env env(config);
+  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model, env.action_count());
+  rl::DrqnNetwork net(network, 6);
+  ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt", s.ae_model);
+  rl::LatentTable latents(network.latent);
+  rl::encode_all_poses(env, encoder, latents);
+  rl::Agent agent(net, rl::layout_for(network), latents);
+  const rl::TaskRules rules = rl::rules_for(config, s.rl);
+  std::vector<double> shortest, shortest0, shortest1;
+  const auto whole = rl::evaluate_greedy(env, agent, 9, 77, rules, &shortest);
+  const auto part0 = rl::evaluate_greedy(env, agent, 9, 77, rules, &shortest0, 0, 2);
+  const auto part1 = rl::evaluate_greedy(env, agent, 9, 77, rules, &shortest1, 1, 2);
+  ASSERT_EQ(part0.size(), 5u);
+  ASSERT_EQ(part1.size(), 4u);
+  for (std::size_t k = 0; k < whole.size(); ++k) {
+    const auto& p = k % 2 ? part1[k / 2] : part0[k / 2];
+    EXPECT_EQ(p.start_pose, whole[k].start_pose) << k;
+    EXPECT_EQ(p.goal_cell, whole[k].goal_cell) << k;
+    EXPECT_EQ(p.actions, whole[k].actions) << k;
+    EXPECT_EQ(k % 2 ? shortest1[k / 2] : shortest0[k / 2], shortest[k]) << k;
+  }
+}
+
+}  // namespace
+}  // namespace hernav
