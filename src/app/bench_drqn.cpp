@@ -1,6 +1,8 @@
-// `hernav bench drqn [config] [--episodes N] [--json]`: the training loop's updates/s and
-// episodes/s (environment, replay, HER and updates together) beside the bare update rate of the
-// same network measured in the same process, so their ratio says what the loop costs on top.
+// `hernav bench drqn [config] [--episodes N] [--compare-envs] [--json]`: the training loop's
+// updates/s and episodes/s (environment, replay, HER and updates together) beside the bare update
+// rate of the same network measured in the same process, so their ratio says what the loop costs
+// on top. --compare-envs times rl.train.envs 1 and 2 back to back. Under mpirun every rank
+// trains and rank 0 reports the episodes of all ranks per second (docs/scaling.md).
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +10,7 @@
 #include "hernav/ae/ae_checkpoint.hpp"
 #include "hernav/app/cli.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/mpi.hpp"
 #include "hernav/core/threads.hpp"
 #include "hernav/rl/trainer.hpp"
 
@@ -25,6 +28,37 @@ double bare_update_seconds(const rl::NetworkConfig& network, const rl::RlConfig&
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() / iterations;
 }
 
+// The training loop on a scratch run with a freshly initialised encoder (the loop's cost does not
+// depend on its weights), with `envs` environments.
+rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs) {
+  const auto run = std::filesystem::temp_directory_path() / ("hernav_bench_drqn_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(run);
+  std::filesystem::create_directories(run);
+  {
+    ae::Autoencoder<float> model(config.ae.model, 1);
+    nn::Checkpoint c;
+    ae::put_model(c, model, ae::Normalizer());
+    c.save(run / "ae_best.ckpt");
+  }
+  rl::RlConfig rl = config.rl;
+  rl.train.episodes = episodes;
+  rl.train.envs = envs;
+  rl.train.warmup_transitions = 0;
+  rl.train.eval_every = 1 << 30;
+  rl.train.checkpoint_every = 1 << 30;
+  rl.train.encoder = config::Path{(run / "ae_best.ckpt").string()};
+  rl.train.resume = false;
+  rl::AgentTrainSummary loop;
+  try {
+    loop = rl::train_agent(config.sim, config.ae.model, rl, run, static_cast<std::uint64_t>(config.seed));
+  } catch (...) {
+    std::filesystem::remove_all(run);
+    throw;
+  }
+  std::filesystem::remove_all(run);
+  return loop;
+}
+
 }  // namespace
 
 void add_bench_drqn(CLI::App& bench) {
@@ -32,55 +66,63 @@ void add_bench_drqn(CLI::App& bench) {
     ConfigOptions config;
     int episodes = 60;
     bool json = false;
+    bool compare_envs = false;
   };
   auto options = std::make_shared<Options>();
   auto* command = bench.add_subcommand("drqn", "training-loop updates/s and episodes/s against the bare update rate");
   add_config_options(*command, options->config, /*with_run_dir=*/false);
   command->add_option("--episodes", options->episodes, "training episodes to time")->check(CLI::Range(2, 100000));
   command->add_flag("--json", options->json, "print one JSON object");
+  command->add_flag("--compare-envs", options->compare_envs,
+                    "time rl.train.envs 1 and 2 back to back and print the ratio of their episodes/s");
   command->callback([options] {
     Config config = options->config.load();
     const int threads = set_thread_count(config.threads);
-    // A scratch run with a freshly initialised encoder: the loop's cost does not depend on its weights.
-    const auto run = std::filesystem::temp_directory_path() / ("hernav_bench_drqn_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(run);
-    std::filesystem::create_directories(run);
-    {
-      ae::Autoencoder<float> model(config.ae.model, 1);
-      nn::Checkpoint c;
-      ae::put_model(c, model, ae::Normalizer());
-      c.save(run / "ae_best.ckpt");
+    const int ranks = mpi::size();
+    // Sequences of replay behind every update: envs x batch_size on each rank.
+    const auto sequences_per_s = [&](const rl::AgentTrainSummary& s, int envs) {
+      return s.updates_per_s * envs * config.rl.replay.batch_size * ranks;
+    };
+    if (options->compare_envs) {
+      const rl::AgentTrainSummary one = time_loop(config, options->episodes, 1);
+      const rl::AgentTrainSummary two = time_loop(config, options->episodes, 2);
+      if (mpi::rank() != 0) return;
+      char json[512];
+      std::snprintf(json, sizeof json,
+                    "{\"episodes_per_s_envs1\": %.3f, \"episodes_per_s_envs2\": %.3f, \"envs2_over_envs1\": %.3f, "
+                    "\"updates_per_s_envs1\": %.1f, \"updates_per_s_envs2\": %.1f, \"sequences_per_s_envs1\": %.0f, "
+                    "\"sequences_per_s_envs2\": %.0f, \"updates_per_episode\": %d, \"episodes\": %d, "
+                    "\"threads\": %d, \"ranks\": %d}",
+                    one.episodes_per_s, two.episodes_per_s, two.episodes_per_s / one.episodes_per_s, one.updates_per_s,
+                    two.updates_per_s, sequences_per_s(one, 1), sequences_per_s(two, 2),
+                    config.rl.train.updates_per_episode, options->episodes, threads, ranks);
+      if (options->json)
+        std::cout << json << "\n";
+      else
+        std::cout << "envs 1: " << one.episodes_per_s << " episodes/s; envs 2: " << two.episodes_per_s
+                  << " episodes/s (envs 2 / envs 1 = " << two.episodes_per_s / one.episodes_per_s << ")\n";
+      return;
     }
-    rl::RlConfig rl = config.rl;
-    rl.train.episodes = options->episodes;
-    rl.train.warmup_transitions = 0;
-    rl.train.eval_every = 1 << 30;
-    rl.train.checkpoint_every = 1 << 30;
-    rl.train.encoder = config::Path{(run / "ae_best.ckpt").string()};
-    rl.train.resume = false;
-    rl::AgentTrainSummary loop;
-    try {
-      loop = rl::train_agent(config.sim, config.ae.model, rl, run, static_cast<std::uint64_t>(config.seed));
-    } catch (...) {
-      std::filesystem::remove_all(run);
-      throw;
-    }
-    std::filesystem::remove_all(run);
+    const int envs = config.rl.train.envs;
+    const rl::AgentTrainSummary loop = time_loop(config, options->episodes, envs);
     const auto network = rl::network_for(config.rl, config.ae.model, config.sim.actions == "extended" ? 6 : 3);
     const double bare = bare_update_seconds(network, config.rl, 50);
     const double bare_rate = 1.0 / bare;
+    if (mpi::rank() != 0) return;  // every rank trained; rank 0 reports all of them
     char json[512];
     std::snprintf(json, sizeof json,
                   "{\"updates_per_s\": %.1f, \"episodes_per_s\": %.3f, \"bare_updates_per_s\": %.1f, "
-                  "\"loop_over_bare\": %.3f, \"updates_per_episode\": %d, \"episodes\": %d, \"threads\": %d}",
+                  "\"loop_over_bare\": %.3f, \"sequences_per_s\": %.0f, \"updates_per_episode\": %d, "
+                  "\"episodes\": %d, \"envs\": %d, \"threads\": %d, \"ranks\": %d}",
                   loop.updates_per_s, loop.episodes_per_s, bare_rate, loop.updates_per_s / bare_rate,
-                  config.rl.train.updates_per_episode, options->episodes, threads);
+                  sequences_per_s(loop, envs), config.rl.train.updates_per_episode, options->episodes, envs, threads,
+                  ranks);
     if (options->json)
       std::cout << json << "\n";
     else
       std::cout << "training loop: " << loop.updates_per_s << " updates/s, " << loop.episodes_per_s
-                << " episodes/s; bare update: " << bare_rate << " updates/s (loop / bare = "
-                << loop.updates_per_s / bare_rate << ")\n";
+                << " episodes/s (" << ranks << " rank(s), " << envs << " env(s) each); bare update: " << bare_rate
+                << " updates/s (loop / bare = " << loop.updates_per_s / bare_rate << ")\n";
   });
 }
 
