@@ -7,9 +7,13 @@ run_dir: runs/table-a4
 seeds: 3
 # One dataset and one autoencoder for every run: 20 generated training rooms and 10 held-out rooms
 # per category (thesis §4.1), plus the default living room the table's agents train in.
+# With 81 training rooms the autoencoder needs no augmentation (the default preset's 21 do).
 shared:
   - dataset.generated.train_per_category=20
   - dataset.generated.val_per_category=10
+  - ae.train.augment.flip=false
+  - ae.train.augment.brightness=0
+  - ae.train.augment.contrast=0
 rules:
   # The thesis's rules: a collision ends the episode at -1; HER copies whole episodes (algorithm 6).
   thesis: [sim.collision_ends_episode=true, rl.her.strategy=thesis]
