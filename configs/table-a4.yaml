@@ -14,6 +14,9 @@ shared:
   - ae.train.augment.flip=false
   - ae.train.augment.brightness=0
   - ae.train.augment.contrast=0
+  # One thread per run: on a shared or small machine two runs side by side (`--only`, see
+  # docs/experiments.md) use the cores better than two OpenMP threads in one run.
+  - threads=1
 rules:
   # The thesis's rules: a collision ends the episode at -1; HER copies whole episodes (algorithm 6).
   thesis: [sim.collision_ends_episode=true, rl.her.strategy=thesis]
