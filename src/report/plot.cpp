@@ -28,6 +28,25 @@ struct Frame {
   }
 };
 
+// Ticks of a log axis spanning 10^lo .. 10^hi: round values (0.2, 0.3, ...) within a decade or
+// so, 1-2-5 steps per decade beyond, so the labels read like the data rather than 10^(k/5).
+std::vector<double> log_ticks(double lo, double hi) {
+  const double a = std::pow(10.0, lo), b = std::pow(10.0, hi);
+  std::vector<double> ticks;
+  if (hi - lo <= 1.2) {
+    for (const double t : nice_ticks(a, b))
+      if (t > 0) ticks.push_back(t);
+    if (ticks.size() >= 2) return ticks;
+    ticks.clear();
+  }
+  for (int k = static_cast<int>(std::floor(lo)); k <= static_cast<int>(std::ceil(hi)); ++k)
+    for (const double m : {1.0, 2.0, 5.0}) {
+      const double t = m * std::pow(10.0, k);
+      if (t >= a && t <= b) ticks.push_back(t);
+    }
+  return ticks;
+}
+
 std::string format_tick(double v) {
   char buffer[32];
   if (v != 0 && (std::abs(v) >= 1e5 || std::abs(v) < 1e-3))
@@ -54,8 +73,7 @@ void draw_axes(cv::Mat& image, const Frame& f, const std::string& title, const s
       cv::line(image, {int(p.x), f.area.y}, {int(p.x), f.area.y + f.area.height}, kGrid, 1);
       put_text(image, format_tick(x), {int(p.x), f.area.y + f.area.height + 18}, 0.4, true);
     }
-  for (const double ty : nice_ticks(f.y0, f.y1)) {
-    const double y = f.log_y ? std::pow(10.0, ty) : ty;
+  for (const double y : f.log_y ? log_ticks(f.y0, f.y1) : nice_ticks(f.y0, f.y1)) {
     const cv::Point2d p = f.to_pixel(f.x0, y);
     cv::line(image, {f.area.x, int(p.y)}, {f.area.x + f.area.width, int(p.y)}, kGrid, 1);
     int baseline = 0;
