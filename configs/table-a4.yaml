@@ -3,6 +3,13 @@
 # (resumable: run it again after an interruption), then writes runs/table-a4/report/.
 # docs/experiments.md explains every key; docs/results/table-a4/ holds the report of a real run.
 base: default.yaml
+notes: >-
+  The thesis's sizes (256x256 frames, table A.3, 15,000 episodes x 40 updates) cost about 30 hours
+  per configuration on a 2-core CPU, so this run uses hernav's default preset: 64x64 frames, a
+  128-d latent, LSTM 128 and dense 256, 1,500 episodes x 20 updates (3,000 for the multi-scene
+  agent), epsilon decaying per episode with n = 150. Every run is evaluated on 100 greedy episodes
+  of the thesis's protocol (a collision fails the episode). For the thesis's sizes, set
+  `base: thesis.yaml`.
 run_dir: runs/table-a4
 seeds: 3
 # One dataset and one autoencoder for every run: 20 generated training rooms and 10 held-out rooms

@@ -274,6 +274,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
                      int planned) {
   std::ostringstream md;
   md << "# hernav experiment report\n\n";
+  if (!e.notes.empty()) md << e.notes << "\n\n";
   md << "- Command: `" << options.command_line << "`\n";
   md << "- Source revision: `" << options.revision << "`\n";
   md << "- Base preset: `" << fs::path(e.base.value).filename().string() << "`";

@@ -66,6 +66,7 @@ class ExperimentTest : public ::testing::Test {
     std::ofstream(dir_ / "two.yaml") << "base: tiny.yaml\n"
                                         "run_dir: " << (dir_ / "experiment").string() << "\n"
                                         "seeds: 1\n"
+                                        "notes: A tiny run of the test suite.\n"
                                         "rules:\n"
                                         "  thesis: [sim.collision_ends_episode=true, rl.her.strategy=thesis]\n"
                                         "  hernav: [sim.collision_ends_episode=false, rl.her.strategy=future]\n"
@@ -117,6 +118,7 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
   EXPECT_EQ(ours, 2);
 
   const std::string report = slurp(root / "report" / "report.md");
+  EXPECT_NE(report.find("A tiny run of the test suite."), std::string::npos) << report;
   EXPECT_NE(report.find("| 1 | shaped"), std::string::npos) << report;
   EXPECT_NE(report.find("72 %"), std::string::npos) << report;  // the thesis's column
   EXPECT_NE(report.find("Generalisation"), std::string::npos) << report;

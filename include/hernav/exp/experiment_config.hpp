@@ -59,10 +59,12 @@ struct ExperimentConfig {
   std::vector<std::string> shared; // keys for every run and for the shared dataset and autoencoder
   RulesConfig rules;
   std::vector<ExperimentEntry> configs;
+  std::string notes;               // a paragraph for the top of the report (the budget, the preset)
 
   template <class V>
   void visit(V& v) {
     v.field("base", base, "the preset every run starts from (relative to this file)");
+    v.field("notes", notes, "a paragraph for the top of report.md");
     v.field("run_dir", run_dir, "experiment folder (relative to the current folder)");
     v.field("seeds", seeds, "seeds per configuration (1 .. seeds)", config::Range{1, 1000});
     v.field("shared", shared, "config keys for every run, the dataset and the autoencoder (--set syntax)");
