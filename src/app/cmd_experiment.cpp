@@ -4,7 +4,9 @@
 #include <iostream>
 
 #include "hernav/app/cli.hpp"
+#include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/mpi.hpp"
 #include "hernav/exp/experiment.hpp"
 
 namespace hernav::app {
@@ -44,6 +46,8 @@ void add_experiment_command(CLI::App& app) {
   command->add_flag("--report-only", options->report_only, "rebuild the report from the finished runs, run nothing");
   command->add_flag("--list", options->list, "print the planned runs and whether each is finished, run nothing");
   command->callback([options] {
+    // Ranks would each run every configuration into the same folders.
+    if (mpi::active()) fail("experiment: run it without mpirun (it runs its configurations one after another)");
     exp::ExperimentConfig experiment = exp::load_experiment(options->file, options->overrides);
     if (!options->run_dir.empty()) experiment.run_dir = options->run_dir;
     if (options->list) {

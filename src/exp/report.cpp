@@ -147,21 +147,34 @@ const Cell* find_cell(const std::vector<Cell>& cells, const ExperimentEntry& ent
   return nullptr;
 }
 
-double total_run_time(const fs::path& root, int& calls) {
-  calls = 0;
+// The calls of the command (calls.csv): their summed wall time, and the time from the first
+// call's start to the last one's end (smaller than the sum when calls ran side by side).
+struct RunTime {
+  int calls = 0;
+  double summed_s = 0;
+  double elapsed_s = 0;
+};
+
+RunTime run_time(const fs::path& root) {
+  RunTime t;
   const fs::path file = root / "calls.csv";
-  if (!fs::exists(file)) return 0;
+  if (!fs::exists(file)) return t;
   std::istringstream in(read_file(file));
   std::string line;
   std::getline(in, line);  // header
-  double seconds = 0;
+  double first = INFINITY, last = -INFINITY;
   while (std::getline(in, line)) {
     const auto a = line.find(','), b = line.find(',', a + 1);
     if (a == std::string::npos || b == std::string::npos) continue;
-    seconds += std::atof(line.substr(a + 1, b - a - 1).c_str());
-    ++calls;
+    const double started = std::atof(line.substr(0, a).c_str());
+    const double seconds = std::atof(line.substr(a + 1, b - a - 1).c_str());
+    t.summed_s += seconds;
+    first = std::min(first, started);
+    last = std::max(last, started + seconds);
+    ++t.calls;
   }
-  return seconds;
+  if (t.calls > 0) t.elapsed_s = last - first;
+  return t;
 }
 
 // (episode, greedy success) of a run's eval.csv.
@@ -270,7 +283,7 @@ void plot_ablation(const std::vector<Cell>& cells, const fs::path& png) {
 }
 
 std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, const fs::path& root,
-                     const fs::path& report, const ExperimentOptions& options, double run_time, int calls, int finished,
+                     const fs::path& report, const ExperimentOptions& options, const RunTime& time, int finished,
                      int planned) {
   std::ostringstream md;
   md << "# hernav experiment report\n\n";
@@ -283,7 +296,8 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     for (const auto& k : e.shared) md << " `" << k << "`";
   }
   md << "\n- Seeds per configuration: " << e.seeds << "; runs finished: " << finished << " of " << planned << "\n";
-  md << "- Run time: " << duration(run_time) << " over " << calls << " call(s) of the command\n";
+  md << "- Run time: " << duration(time.summed_s) << " summed over " << time.calls << " call(s) of the command; "
+     << duration(time.elapsed_s) << " from the first call's start to the last one's end\n";
   md << "- Rules: **thesis** =";
   for (const auto& k : e.rules.thesis) md << " `" << k << "`";
   md << "; **hernav** =";
@@ -401,8 +415,7 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
   const fs::path report = root / "report";
   make_directories(report);
   const auto cells = gather(e, runs);
-  int calls = 0;
-  const double run_time = total_run_time(root, calls);
+  const RunTime time = run_time(root);
   int finished = 0;
   for (const auto& c : cells) finished += static_cast<int>(c.results.size());
 
@@ -418,10 +431,10 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
                     cat("{\n  \"command\": ", quoted(options.command_line), ",\n  \"revision\": ", quoted(options.revision),
                         ",\n  \"written\": ", quoted(when), ",\n  \"base\": ", quoted(e.base.value), ",\n  \"shared\": [",
                         shared, "],\n  \"seeds\": ", e.seeds, ",\n  \"runs_planned\": ", runs.size(),
-                        ",\n  \"runs_finished\": ", finished, ",\n  \"run_time_s\": ", number(run_time),
-                        ",\n  \"calls\": ", calls, ",\n  \"configs\": [\n", configs, "\n  ]\n}\n"));
+                        ",\n  \"runs_finished\": ", finished, ",\n  \"run_time_s\": ", number(time.summed_s),
+                        ",\n  \"elapsed_s\": ", number(time.elapsed_s), ",\n  \"calls\": ", time.calls, ",\n  \"configs\": [\n", configs, "\n  ]\n}\n"));
   write_file_atomic(report / "report.md",
-                    markdown(e, cells, root, report, options, run_time, calls, finished, static_cast<int>(runs.size())));
+                    markdown(e, cells, root, report, options, time, finished, static_cast<int>(runs.size())));
   return report;
 }
 
