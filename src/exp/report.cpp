@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <cmath>
 #include <ctime>
 #include <map>
@@ -252,7 +254,10 @@ std::vector<std::string> copy_figures(const Cell& c, const fs::path& report) {
     for (const auto& f : kFigures) {
       const fs::path png = from / (f + ".png");
       if (!fs::exists(png)) continue;
-      fs::copy_file(png, to_dir / png.filename(), fs::copy_options::overwrite_existing);
+      // Re-encoded at full compression: the report folder is meant to be committed.
+      const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
+      if (image.empty()) fail(png.string(), ": cannot read the figure");
+      report::write_png(to_dir / png.filename(), image);
       copied.push_back((fs::path("figures") / to_dir.filename() / png.filename()).string());
     }
     break;
@@ -400,7 +405,9 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     md << "### Shared autoencoder\n\n";
     for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png"})
       if (fs::exists(shared / f)) {
-        fs::copy_file(shared / f, report / "figures" / "autoencoder" / f, fs::copy_options::overwrite_existing);
+        const cv::Mat image = cv::imread((shared / f).string(), cv::IMREAD_COLOR);
+        if (image.empty()) fail((shared / f).string(), ": cannot read the figure");
+        report::write_png(report / "figures" / "autoencoder" / f, image);
         md << "![" << f << "](figures/autoencoder/" << f << ") ";
       }
     md << "\n";

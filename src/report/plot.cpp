@@ -134,7 +134,8 @@ cv::Scalar palette(int i) {
 }
 
 void write_png(const std::filesystem::path& png, const cv::Mat& image) {
-  if (!cv::imwrite(png.string(), image)) fail(png.string(), ": cannot write PNG");
+  // Full compression: figures are small and often committed (docs/results/), so bytes matter more than time.
+  if (!cv::imwrite(png.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 9})) fail(png.string(), ": cannot write PNG");
 }
 
 cv::Mat LinePlot::draw() const {
