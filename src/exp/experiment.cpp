@@ -75,11 +75,9 @@ class SharedScenes {
 
 // Trains one run (resuming it when it was interrupted), evaluates it on each of its sets and
 // writes result.json last, so a run with a result is complete.
-void execute_run(const ExperimentConfig& e, const PlannedRun& run, const std::filesystem::path& root,
-                 SharedScenes& scenes) {
+void execute_run(const ExperimentConfig& e, const PlannedRun& run, app::Config c, SharedScenes& scenes) {
   const ExperimentEntry& entry = e.configs[run.entry];
   const auto began = clock::now();
-  app::Config c = run_config(e, run, root);
   if (entry.train_scenes == "dataset") c.sim.scenes = as_paths(scenes.get("train"));
   const auto folder = app::prepare_run_dir(c);
   set_thread_count(c.threads);
@@ -162,8 +160,10 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
     for (const auto& entry : e.configs) known = known || entry.name == name;
     if (!known) fail("experiment: --only ", name, ": no configuration of that name");
   }
-  // Every run's config is checked before hours are spent on the first.
-  for (const auto& run : runs) run_config(e, run, root);
+  // Every run's config is read (and so checked) now, before hours are spent on the first, and
+  // kept: editing the preset while the experiment runs does not change this call's runs.
+  std::vector<app::Config> configs;
+  for (const auto& run : runs) configs.push_back(run_config(e, run, root));
 
   ExperimentSummary summary;
   summary.runs = static_cast<int>(runs.size());
@@ -177,16 +177,18 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
       for (const auto& run : runs) done += std::filesystem::exists(result_file(run));
       Progress progress("experiment", summary.runs, done);
       // Seed 1 of every configuration first, so an experiment cut short still covers every row.
-      std::vector<PlannedRun> order = runs;
-      std::stable_sort(order.begin(), order.end(), [](const PlannedRun& a, const PlannedRun& b) { return a.seed < b.seed; });
-      for (const auto& run : order) {
+      std::vector<std::size_t> order(runs.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return runs[a].seed < runs[b].seed; });
+      for (const std::size_t index : order) {
+        const PlannedRun& run = runs[index];
         const auto& entry = e.configs[run.entry];
         const bool selected = options.only.empty() ||
                               std::find(options.only.begin(), options.only.end(), entry.name) != options.only.end();
         if (!selected || std::filesystem::exists(result_file(run))) continue;
         log::info("experiment: run ", done + 1, " of ", summary.runs, ": ", entry.name, ", ", run.rules, " rules, seed ",
                   run.seed);
-        execute_run(e, run, root, scenes);
+        execute_run(e, run, configs[index], scenes);
         ++ran;
         progress.update(++done);
       }
