@@ -198,7 +198,10 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   // splits with the final model, on fixed subsets of the same size, the same way.
   summary.final_train_eval_loss =
       evaluate(model, normalizer, train, spread(train.size(), static_cast<std::size_t>(tc.eval_frames)), tc.eval_batch_size);
-  summary.final_val_eval_loss = evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
+  // The validation split was measured at the last iteration unless the run stopped between evaluations.
+  const bool measured = !history.val.empty() && std::isfinite(history.val.back());
+  summary.final_val_eval_loss =
+      measured ? history.val.back() : evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
   write_file_atomic(run_dir / "ae_summary.json",
                     cat("{\"iteration\": ", std::max<std::int64_t>(start, tc.iterations), ", \"train_loss\": ",
                         summary.final_train_eval_loss, ", \"val_loss\": ", summary.final_val_eval_loss,

@@ -11,6 +11,7 @@
 #include "hernav/app/run_dir.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/core/json_text.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
 #include "hernav/core/threads.hpp"
@@ -95,15 +96,16 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, app::Config c
     }
     request.output = folder / ("eval-" + set);
     const auto evaluated = rl::evaluate_run(sim, c.ae.model, c.rl, folder, request);
-    evals += cat(evals.empty() ? "" : ", ", "\"", set, "\": ", rl::metrics_json(evaluated.metrics));
+    evals += cat(evals.empty() ? "" : ", ", json_string(set), ": ", rl::metrics_json(evaluated.metrics));
     log::info("experiment: ", entry.name, " (", run.rules, ", seed ", run.seed, ") on ", set, ": success ",
               evaluated.metrics.success_rate, ", SPL ", evaluated.metrics.spl);
   }
   const double seconds = std::chrono::duration<double>(clock::now() - began).count();
   write_file_atomic(result_file(run),
-                    cat("{\"name\": \"", entry.name, "\", \"rules\": \"", run.rules, "\", \"seed\": ", run.seed,
-                        ", \"episodes\": ", trained.episodes, ", \"train_scenes\": ", c.sim.scenes.size(),
-                        ", \"seconds\": ", seconds, ", \"evals\": {", evals, "}}\n"));
+                    cat("{\"name\": ", json_string(entry.name), ", \"rules\": ", json_string(run.rules),
+                        ", \"seed\": ", run.seed, ", \"episodes\": ", trained.episodes,
+                        ", \"train_scenes\": ", c.sim.scenes.size(), ", \"seconds\": ", json_number(seconds),
+                        ", \"evals\": {", evals, "}}\n"));
 }
 
 // One line per call in calls.csv, so the report can state the experiment's whole run time.

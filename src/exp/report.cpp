@@ -11,6 +11,7 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/core/json_text.hpp"
 #include "hernav/report/plot.hpp"
 
 namespace hernav::exp {
@@ -64,28 +65,6 @@ double spread(const std::vector<double>& v) {
   return std::sqrt(s / double(v.size() - 1));
 }
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    if (static_cast<unsigned char>(ch) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", ch);
-      out += buffer;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
 std::string percent(double v) {
   if (!std::isfinite(v)) return "–";
   char buffer[32];
@@ -125,8 +104,8 @@ RunResult read_result(const fs::path& file) {
   for (const auto& set : root["evals"]) {
     auto& metrics = r.evals[set.first.as<std::string>()];
     for (const auto& m : set.second)
-      if (m.second.IsScalar()) metrics[m.first.as<std::string>()] = m.second.IsNull() ? NAN : m.second.as<double>(NAN);
-      else if (m.second.IsNull()) metrics[m.first.as<std::string>()] = NAN;
+      if (m.second.IsScalar() || m.second.IsNull())  // lists (action counts) are not aggregated
+        metrics[m.first.as<std::string>()] = m.second.IsScalar() ? m.second.as<double>(NAN) : NAN;
   }
   return r;
 }
@@ -205,30 +184,30 @@ std::string cell_json(const Cell& c) {
     std::string m, s;
     for (const auto& key : kMetrics) {
       const auto v = c.values(set, key);
-      m += cat(m.empty() ? "" : ", ", quoted(key), ": ", number(mean(v)));
-      s += cat(s.empty() ? "" : ", ", quoted(key), ": ", number(spread(v)));
+      m += cat(m.empty() ? "" : ", ", json_string(key), ": ", json_number(mean(v)));
+      s += cat(s.empty() ? "" : ", ", json_string(key), ": ", json_number(spread(v)));
     }
-    means += cat(means.empty() ? "" : ", ", quoted(set), ": {", m, "}");
-    spreads += cat(spreads.empty() ? "" : ", ", quoted(set), ": {", s, "}");
+    means += cat(means.empty() ? "" : ", ", json_string(set), ": {", m, "}");
+    spreads += cat(spreads.empty() ? "" : ", ", json_string(set), ": {", s, "}");
   }
   std::string runs;
   for (const auto& r : c.results) {
     std::string evals;
     for (const auto& [set, metrics] : r.evals) {
       std::string m;
-      for (const auto& [key, value] : metrics) m += cat(m.empty() ? "" : ", ", quoted(key), ": ", number(value));
-      evals += cat(evals.empty() ? "" : ", ", quoted(set), ": {", m, "}");
+      for (const auto& [key, value] : metrics) m += cat(m.empty() ? "" : ", ", json_string(key), ": ", json_number(value));
+      evals += cat(evals.empty() ? "" : ", ", json_string(set), ": {", m, "}");
     }
     runs += cat(runs.empty() ? "" : ",\n      ", "{\"seed\": ", r.seed, ", \"episodes\": ", r.episodes,
-                ", \"train_scenes\": ", r.train_scenes, ", \"seconds\": ", number(r.seconds), ", \"evals\": {", evals, "}}");
+                ", \"train_scenes\": ", r.train_scenes, ", \"seconds\": ", json_number(r.seconds), ", \"evals\": {", evals, "}}");
   }
-  return cat("    {\"name\": ", quoted(e.name), ", \"rules\": ", quoted(c.rules), ", \"group\": ", quoted(e.group),
-             ", \"row\": ", quoted(e.row), ", \"description\": ", quoted(e.description),
-             ",\n     \"headline_set\": ", quoted(c.headline()), ", \"val_success_mean\": ", number(mean(headline)),
-             ", \"val_success_std\": ", number(spread(headline)), ", \"seeds_planned\": ", c.runs.size(),
+  return cat("    {\"name\": ", json_string(e.name), ", \"rules\": ", json_string(c.rules), ", \"group\": ", json_string(e.group),
+             ", \"row\": ", json_string(e.row), ", \"description\": ", json_string(e.description),
+             ",\n     \"headline_set\": ", json_string(c.headline()), ", \"val_success_mean\": ", json_number(mean(headline)),
+             ", \"val_success_std\": ", json_number(spread(headline)), ", \"seeds_planned\": ", c.runs.size(),
              ", \"seeds_finished\": ", c.results.size(),
-             ", \"thesis_success\": ", e.thesis_success >= 0 ? number(e.thesis_success) : "null",
-             ", \"target\": ", e.target >= 0 ? number(e.target) : "null", ", \"target_met\": ", target_met,
+             ", \"thesis_success\": ", e.thesis_success >= 0 ? json_number(e.thesis_success) : "null",
+             ", \"target\": ", e.target >= 0 ? json_number(e.target) : "null", ", \"target_met\": ", target_met,
              ",\n     \"mean\": {", means, "},\n     \"std\": {", spreads, "},\n     \"runs\": [\n      ", runs, "]}");
 }
 
@@ -433,13 +412,13 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
   const std::time_t now = std::time(nullptr);
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   std::string shared;
-  for (const auto& k : e.shared) shared += cat(shared.empty() ? "" : ", ", quoted(k));
+  for (const auto& k : e.shared) shared += cat(shared.empty() ? "" : ", ", json_string(k));
   write_file_atomic(report / "results.json",
-                    cat("{\n  \"command\": ", quoted(options.command_line), ",\n  \"revision\": ", quoted(options.revision),
-                        ",\n  \"written\": ", quoted(when), ",\n  \"base\": ", quoted(e.base.value), ",\n  \"shared\": [",
+                    cat("{\n  \"command\": ", json_string(options.command_line), ",\n  \"revision\": ", json_string(options.revision),
+                        ",\n  \"written\": ", json_string(when), ",\n  \"base\": ", json_string(e.base.value), ",\n  \"shared\": [",
                         shared, "],\n  \"seeds\": ", e.seeds, ",\n  \"runs_planned\": ", runs.size(),
-                        ",\n  \"runs_finished\": ", finished, ",\n  \"run_time_s\": ", number(time.summed_s),
-                        ",\n  \"elapsed_s\": ", number(time.elapsed_s), ",\n  \"calls\": ", time.calls, ",\n  \"configs\": [\n", configs, "\n  ]\n}\n"));
+                        ",\n  \"runs_finished\": ", finished, ",\n  \"run_time_s\": ", json_number(time.summed_s),
+                        ",\n  \"elapsed_s\": ", json_number(time.elapsed_s), ",\n  \"calls\": ", time.calls, ",\n  \"configs\": [\n", configs, "\n  ]\n}\n"));
   write_file_atomic(report / "report.md",
                     markdown(e, cells, root, report, options, time, finished, static_cast<int>(runs.size())));
   return report;

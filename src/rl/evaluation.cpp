@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <deque>
 #include <numeric>
 
 #include "hernav/core/error.hpp"
+#include "hernav/core/json_text.hpp"
 
 namespace hernav::rl {
 
@@ -94,20 +94,14 @@ std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int epi
 }
 
 std::string metrics_json(const EvalMetrics& m) {
-  const auto number = [](double v) {
-    if (!std::isfinite(v)) return std::string("null");
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return std::string(buffer);
-  };
   std::string counts;
   for (const int c : m.action_counts) counts += (counts.empty() ? "" : ", ") + std::to_string(c);
-  return "{\"episodes\": " + std::to_string(m.episodes) + ", \"success_rate\": " + number(m.success_rate) +
-         ", \"collision_rate\": " + number(m.collision_rate) + ", \"timeout_rate\": " + number(m.timeout_rate) +
-         ", \"success_failure_ratio\": " + (m.success_failure_ratio ? number(*m.success_failure_ratio) : "null") +
-         ", \"mean_steps_success\": " + number(m.mean_steps_success) +
-         ", \"median_steps_success\": " + number(m.median_steps_success) + ", \"spl\": " + number(m.spl) +
-         ", \"f1\": " + number(m.f1) + ", \"action_counts\": [" + counts + "]}";
+  return "{\"episodes\": " + std::to_string(m.episodes) + ", \"success_rate\": " + json_number(m.success_rate) +
+         ", \"collision_rate\": " + json_number(m.collision_rate) + ", \"timeout_rate\": " + json_number(m.timeout_rate) +
+         ", \"success_failure_ratio\": " + (m.success_failure_ratio ? json_number(*m.success_failure_ratio) : "null") +
+         ", \"mean_steps_success\": " + json_number(m.mean_steps_success) +
+         ", \"median_steps_success\": " + json_number(m.median_steps_success) + ", \"spl\": " + json_number(m.spl) +
+         ", \"f1\": " + json_number(m.f1) + ", \"action_counts\": [" + counts + "]}";
 }
 
 }  // namespace hernav::rl

@@ -1,30 +1,16 @@
 // The hernav command line as a user meets it: exit codes, one-line errors, config show.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "hernav_command.hpp"
+
 namespace {
 
-struct CommandRun {
-  int exit_code;
-  std::string out;  // stdout and stderr together
-};
-
-CommandRun hernav(const std::string& args) {
-  const std::string command = std::string(HERNAV_BINARY) + " " + args + " 2>&1";
-  CommandRun run{-1, ""};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.out += buffer.data();
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using hernav::test::CommandRun;
+using hernav::test::hernav;
 
 std::string write_config(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / ("hernav_cli_" + std::to_string(::getpid()));

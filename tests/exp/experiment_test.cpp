@@ -3,32 +3,19 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "../app/hernav_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code;
-  std::string out;
-};
-
-CommandRun hernav(const std::string& args) {
-  CommandRun run{-1, ""};
-  FILE* pipe = popen((std::string(HERNAV_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.out += buffer.data();
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using hernav::test::CommandRun;
+using hernav::test::hernav;
 
 std::string slurp(const fs::path& file) {
   std::ifstream in(file);

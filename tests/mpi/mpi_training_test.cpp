@@ -3,6 +3,7 @@
 // split across ranks gives the metrics of an unsplit one.
 #include <gtest/gtest.h>
 
+#include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/mpi.hpp"
 #include "hernav/nn/checkpoint.hpp"
@@ -67,13 +68,7 @@ TEST(MpiTraining, ResumesWithTheSameNextUpdates) {
   const auto second = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9);
   EXPECT_EQ(second.start_episode, 4);
   const nn::Checkpoint a = own_checkpoint(straight), b = own_checkpoint(resumed);
-  int compared = 0;
-  for (const auto& entry : a.entries()) {
-    ASSERT_TRUE(b.has(entry.name)) << entry.name;
-    EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name << " on rank " << mpi::rank();
-    ++compared;
-  }
-  EXPECT_GT(compared, 20);
+  EXPECT_GT(test::expect_identical_checkpoints(a, b, cat(" on rank ", mpi::rank())), 20);
 }
 
 }  // namespace

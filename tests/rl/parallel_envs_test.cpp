@@ -106,10 +106,7 @@ TEST(ParallelEnvs, ResumesExactlyAtTheEndOfARound) {
   EXPECT_EQ(rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9).start_episode, 4);
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
   const auto b = nn::Checkpoint::load(rl::agent_checkpoint(resumed.run_dir));
-  for (const auto& entry : a.entries()) {
-    ASSERT_TRUE(b.has(entry.name)) << entry.name;
-    EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name;
-  }
+  test::expect_identical_checkpoints(a, b);
 }
 
 TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
@@ -125,10 +122,7 @@ TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
   }
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(first.run_dir));
   const auto b = nn::Checkpoint::load(rl::agent_checkpoint(second.run_dir));
-  for (const auto& entry : a.entries()) {
-    ASSERT_TRUE(b.has(entry.name)) << entry.name;
-    EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name;
-  }
+  test::expect_identical_checkpoints(a, b);
   std::vector<std::int32_t> steps(32);
   a.read_array<std::int32_t>("log.steps", steps);
   for (const int n : steps) EXPECT_TRUE(n >= 1 && n <= first.sim.max_steps) << n;

@@ -33,13 +33,7 @@ TEST(AgentResume, ContinuesWithTheSameNextUpdates) {
     EXPECT_TRUE(a.get(name).bytes == b.get(name).bytes) << name;
   }
   EXPECT_EQ(a.get_text("rng"), b.get_text("rng"));
-  int compared = 0;
-  for (const auto& entry : a.entries()) {
-    ASSERT_TRUE(b.has(entry.name)) << entry.name;
-    EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name;
-    ++compared;
-  }
-  EXPECT_GT(compared, 20);
+  EXPECT_GT(test::expect_identical_checkpoints(a, b), 20);
 }
 
 }  // namespace

@@ -2,9 +2,13 @@
 // autoencoder checkpoint (randomly initialised: a random convolutional projection of the frame,
 // which is enough for this room), and a small recurrent Q-network.
 #pragma once
+#include <gtest/gtest.h>
+
 #include <filesystem>
+#include <string>
 
 #include "hernav/ae/ae_checkpoint.hpp"
+#include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
 
@@ -51,5 +55,20 @@ struct TinyAgentSetup {
   }
   ~TinyAgentSetup() { std::filesystem::remove_all(run_dir); }
 };
+
+// Expects every entry of `a` in `b` with the same bytes (two runs that must be bit-identical);
+// returns how many entries were compared. `where` is added to each failure (e.g. the MPI rank).
+inline int expect_identical_checkpoints(const nn::Checkpoint& a, const nn::Checkpoint& b, const std::string& where = "") {
+  int compared = 0;
+  for (const auto& entry : a.entries()) {
+    if (!b.has(entry.name)) {
+      ADD_FAILURE() << entry.name << " is missing from the second checkpoint" << where;
+      continue;
+    }
+    EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name << where;
+    ++compared;
+  }
+  return compared;
+}
 
 }  // namespace hernav::test

@@ -1,0 +1,29 @@
+// Runs the hernav binary as a user would, for the tests of the command line: its exit code and
+// everything it printed (stdout and stderr together).
+#pragma once
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace hernav::test {
+
+struct CommandRun {
+  int exit_code;
+  std::string out;  // stdout and stderr together
+};
+
+inline CommandRun hernav(const std::string& args) {
+  const std::string command = std::string(HERNAV_BINARY) + " " + args + " 2>&1";
+  CommandRun run{-1, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.out += buffer.data();
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+}  // namespace hernav::test
