@@ -1,11 +1,12 @@
 // `hernav bench drqn [config] [--episodes N] [--compare-envs] [--json]`: the training loop's
 // updates/s and episodes/s (environment, replay, HER and updates together) beside the bare update
 // rate of the same network measured in the same process, so their ratio says what the loop costs
-// on top. --compare-envs times rl.train.envs 1 and 2 back to back. Under mpirun every rank
+// on top. --compare-envs times rl.train.envs 1, then 2 with each update_batch, back to back. Under mpirun every rank
 // trains and rank 0 reports the episodes of all ranks per second (docs/scaling.md).
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "hernav/ae/ae_checkpoint.hpp"
 #include "hernav/app/cli.hpp"
@@ -17,10 +18,11 @@
 namespace hernav::app {
 namespace {
 
-// Seconds per bare double-Q update on random sequences of the training batch's shape.
-double bare_update_seconds(const rl::NetworkConfig& network, const rl::RlConfig& rl, int iterations) {
+// Seconds per bare double-Q update on random sequences of the loop's update shape (`batch`
+// sequences: batch_size, times envs with update_batch: scaled).
+double bare_update_seconds(const rl::NetworkConfig& network, const rl::RlConfig& rl, int batch, int iterations) {
   rl::DoubleQLearner learner(network, rl.update, 1);
-  const int tau = rl.replay.sequence_length, batch = rl.replay.batch_size;
+  const int tau = rl.replay.sequence_length;
   const rl::SequenceBatch seq = rl::random_sequence_batch(network, tau, batch, 11);
   learner.update(seq);  // warm-up: buffers allocated
   const auto began = std::chrono::steady_clock::now();
@@ -30,7 +32,7 @@ double bare_update_seconds(const rl::NetworkConfig& network, const rl::RlConfig&
 
 // The training loop on a scratch run with a freshly initialised encoder (the loop's cost does not
 // depend on its weights), with `envs` environments.
-rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs) {
+rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs, const std::string& update_batch) {
   const auto run = std::filesystem::temp_directory_path() / ("hernav_bench_drqn_" + std::to_string(::getpid()));
   std::filesystem::remove_all(run);
   std::filesystem::create_directories(run);
@@ -43,6 +45,7 @@ rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs) {
   rl::RlConfig rl = config.rl;
   rl.train.episodes = episodes;
   rl.train.envs = envs;
+  rl.train.update_batch = update_batch;
   rl.train.warmup_transitions = 0;
   rl.train.eval_every = 1 << 30;
   rl.train.checkpoint_every = 1 << 30;
@@ -74,49 +77,55 @@ void add_bench_drqn(CLI::App& bench) {
   command->add_option("--episodes", options->episodes, "training episodes to time")->check(CLI::Range(2, 100000));
   command->add_flag("--json", options->json, "print one JSON object");
   command->add_flag("--compare-envs", options->compare_envs,
-                    "time rl.train.envs 1 and 2 back to back and print the ratio of their episodes/s");
+                    "time rl.train.envs 1, then 2 with update_batch scaled and fixed, back to back, and print the ratios of their episodes/s");
   command->callback([options] {
     Config config = options->config.load();
     const int threads = set_thread_count(config.threads);
     const int ranks = mpi::size();
-    // Sequences of replay behind every update: envs x batch_size on each rank.
-    const auto sequences_per_s = [&](const rl::AgentTrainSummary& s, int envs) {
-      return s.updates_per_s * envs * config.rl.replay.batch_size * ranks;
+    // Replayed sequences per second over all ranks (each rank's updates take the same number).
+    const auto sequences_per_s = [&](const rl::AgentTrainSummary& s) {
+      return s.updates > 0 ? s.updates_per_s * double(s.sequences) / double(s.updates) * ranks : 0.0;
     };
     if (options->compare_envs) {
-      const rl::AgentTrainSummary one = time_loop(config, options->episodes, 1);
-      const rl::AgentTrainSummary two = time_loop(config, options->episodes, 2);
+      const rl::AgentTrainSummary one = time_loop(config, options->episodes, 1, "scaled");
+      const rl::AgentTrainSummary scaled = time_loop(config, options->episodes, 2, "scaled");
+      const rl::AgentTrainSummary fixed = time_loop(config, options->episodes, 2, "fixed");
       if (mpi::rank() != 0) return;
-      char json[512];
+      char json[768];
       std::snprintf(json, sizeof json,
-                    "{\"episodes_per_s_envs1\": %.3f, \"episodes_per_s_envs2\": %.3f, \"envs2_over_envs1\": %.3f, "
-                    "\"updates_per_s_envs1\": %.1f, \"updates_per_s_envs2\": %.1f, \"sequences_per_s_envs1\": %.0f, "
-                    "\"sequences_per_s_envs2\": %.0f, \"updates_per_episode\": %d, \"episodes\": %d, "
-                    "\"threads\": %d, \"ranks\": %d}",
-                    one.episodes_per_s, two.episodes_per_s, two.episodes_per_s / one.episodes_per_s, one.updates_per_s,
-                    two.updates_per_s, sequences_per_s(one, 1), sequences_per_s(two, 2),
-                    config.rl.train.updates_per_episode, options->episodes, threads, ranks);
+                    "{\"episodes_per_s_envs1\": %.3f, \"episodes_per_s_envs2_scaled\": %.3f, "
+                    "\"episodes_per_s_envs2_fixed\": %.3f, \"envs2_scaled_over_envs1\": %.3f, "
+                    "\"envs2_fixed_over_envs1\": %.3f, \"sequences_per_s_envs1\": %.0f, "
+                    "\"sequences_per_s_envs2_scaled\": %.0f, \"sequences_per_s_envs2_fixed\": %.0f, "
+                    "\"updates_per_episode\": %d, \"episodes\": %d, \"threads\": %d, \"ranks\": %d}",
+                    one.episodes_per_s, scaled.episodes_per_s, fixed.episodes_per_s,
+                    scaled.episodes_per_s / one.episodes_per_s, fixed.episodes_per_s / one.episodes_per_s,
+                    sequences_per_s(one), sequences_per_s(scaled), sequences_per_s(fixed), config.rl.train.updates_per_episode, options->episodes, threads,
+                    ranks);
       if (options->json)
         std::cout << json << "\n";
       else
-        std::cout << "envs 1: " << one.episodes_per_s << " episodes/s; envs 2: " << two.episodes_per_s
-                  << " episodes/s (envs 2 / envs 1 = " << two.episodes_per_s / one.episodes_per_s << ")\n";
+        std::cout << "envs 1: " << one.episodes_per_s << " episodes/s; envs 2, update_batch scaled: "
+                  << scaled.episodes_per_s << " (" << scaled.episodes_per_s / one.episodes_per_s
+                  << "x); envs 2, update_batch fixed: " << fixed.episodes_per_s << " ("
+                  << fixed.episodes_per_s / one.episodes_per_s << "x, half the replayed sequences per episode)\n";
       return;
     }
     const int envs = config.rl.train.envs;
-    const rl::AgentTrainSummary loop = time_loop(config, options->episodes, envs);
+    const rl::AgentTrainSummary loop = time_loop(config, options->episodes, envs, config.rl.train.update_batch);
     const auto network = rl::network_for(config.rl, config.ae.model, config.sim.actions == "extended" ? 6 : 3);
-    const double bare = bare_update_seconds(network, config.rl, 50);
+    const int batch = config.rl.replay.batch_size * (config.rl.train.update_batch == "fixed" ? 1 : envs);
+    const double bare = bare_update_seconds(network, config.rl, batch, 50);
     const double bare_rate = 1.0 / bare;
     if (mpi::rank() != 0) return;  // every rank trained; rank 0 reports all of them
     char json[512];
     std::snprintf(json, sizeof json,
                   "{\"updates_per_s\": %.1f, \"episodes_per_s\": %.3f, \"bare_updates_per_s\": %.1f, "
                   "\"loop_over_bare\": %.3f, \"sequences_per_s\": %.0f, \"updates_per_episode\": %d, "
-                  "\"episodes\": %d, \"envs\": %d, \"threads\": %d, \"ranks\": %d}",
+                  "\"episodes\": %d, \"envs\": %d, \"update_batch\": \"%s\", \"threads\": %d, \"ranks\": %d}",
                   loop.updates_per_s, loop.episodes_per_s, bare_rate, loop.updates_per_s / bare_rate,
-                  sequences_per_s(loop, envs), config.rl.train.updates_per_episode, options->episodes, envs, threads,
-                  ranks);
+                  sequences_per_s(loop), config.rl.train.updates_per_episode, options->episodes, envs,
+                  config.rl.train.update_batch.c_str(), threads, ranks);
     if (options->json)
       std::cout << json << "\n";
     else

@@ -194,7 +194,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
   const int end_episode = stop_after > 0 ? std::min(tc.episodes, start_episode + stop_after) : tc.episodes;
   Progress progress("train", tc.episodes, start_episode);
   std::deque<int> recent;  // successes of the last 100 episodes
-  std::int64_t updates = 0;
+  std::int64_t updates = 0, sequences = 0;
   AgentTrainSummary summary;
   summary.start_episode = start_episode;
   mpi::barrier();  // the ranks' loops are timed from the same moment
@@ -205,8 +205,10 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
   // stays put during a round and decays after it by every rank's steps.
   const bool decay_inside = envs == 1 && ranks == 1;
   // A round: `envs` episodes on every rank (fewer in the last), then updates_per_episode updates,
-  // each on envs x batch_size sequences per rank, the ranks' gradients averaged. With one env
-  // and one rank a round is one episode and its updates: the loop of algorithm 5.
+  // each on envs x batch_size sequences per rank (batch_size with update_batch: fixed), the
+  // ranks' gradients averaged. With one env and one rank a round is one episode and its updates:
+  // the loop of algorithm 5.
+  const int batches_per_update = tc.update_batch == "fixed" ? 1 : envs;  // replay samples of batch_size
   int episode = start_episode;
   while (episode < end_episode) {
     const int round = std::min(envs * ranks, end_episode - episode);
@@ -237,17 +239,18 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     double loss[2] = {0, 0};  // sum, count
     if (ready > 0)
       for (int u = 0; u < tc.updates_per_episode; ++u) {
-        if (envs == 1) {
+        if (batches_per_update == 1) {
           replay.fill(replay.sample(rng), layout, latents, batch);
         } else {
           samples.clear();
-          for (int i = 0; i < envs; ++i) {
+          for (int i = 0; i < batches_per_update; ++i) {
             const auto part = replay.sample(rng);
             samples.insert(samples.end(), part.begin(), part.end());
           }
           replay.fill(samples, layout, latents, batch);
         }
         const UpdateStats stats = learner.update(batch);
+        sequences += batch.batch();
         loss[0] += stats.loss;
         loss[1] += 1;
         ++updates;
@@ -285,6 +288,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
   const double loop_s = std::chrono::duration<double>(clock::now() - loop_began).count();
   summary.episodes = end_episode;
   summary.updates = updates;
+  summary.sequences = sequences;
   summary.seconds = std::chrono::duration<double>(clock::now() - began).count();
   summary.episodes_per_s = loop_s > 0 ? (end_episode - start_episode) / loop_s : 0;
   summary.updates_per_s = loop_s > 0 ? double(updates) / loop_s : 0;

@@ -54,6 +54,23 @@ TEST(Learning, TwoParallelEnvsLearnWithHer) {
   EXPECT_GE(success, 0.80);
 }
 
+TEST(Learning, TwoParallelEnvsWithAFixedUpdateBatchLearn) {
+  // update_batch: fixed keeps batch_size sequences per update, so 600 episodes in rounds of 2
+  // make the single-env test's updates on the same batches, with each episode replayed half as
+  // much: the setting that buys episodes/s (docs/scaling.md) must still learn.
+  test::TinyAgentSetup s("envs2_fixed");
+  s.sim.max_steps = 20;
+  s.rl.train.updates_per_episode = 16;
+  s.rl.reward.kind = "sparse";
+  s.rl.her = {true, "future", 4};
+  s.rl.train.envs = 2;
+  s.rl.train.update_batch = "fixed";
+  s.rl.train.episodes = 600;
+  const double success = greedy_success(s);
+  std::printf("sparse reward, 2 envs, fixed update batch: greedy success %.2f\n", success);
+  EXPECT_GE(success, 0.80);
+}
+
 TEST(Learning, ImagesOnlyAgentFindsItsWay) {
   test::TinyAgentSetup s("images");
   s.rl.inputs = "images_only";

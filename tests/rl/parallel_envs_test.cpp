@@ -74,6 +74,7 @@ TEST(ParallelEnvs, SeveralEnvsMakeValidEpisodesAndBatchedUpdates) {
   const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 3);
   EXPECT_EQ(summary.episodes, 10);
   EXPECT_EQ(summary.updates, 4 * 2);  // updates_per_episode after each round
+  EXPECT_EQ(summary.sequences, summary.updates * 3 * s.rl.replay.batch_size);  // update_batch: scaled
   const auto c = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
   std::vector<std::int32_t> numbers(10), steps(10);
   c.read_array<std::int32_t>("log.episode", numbers);
@@ -91,6 +92,21 @@ TEST(ParallelEnvs, SeveralEnvsMakeValidEpisodesAndBatchedUpdates) {
   // The three envs of a round start from different places.
   EXPECT_FALSE(replay.episode(0).steps[0].pose == replay.episode(1).steps[0].pose &&
                replay.episode(1).steps[0].pose == replay.episode(2).steps[0].pose);
+}
+
+TEST(ParallelEnvs, FixedUpdateBatchKeepsTheBatchSize) {
+  // update_batch: fixed (OpenAI baselines' parallel rollouts): as many updates per round, each
+  // on batch_size sequences whatever envs, so each episode replays a third of what it does above.
+  test::TinyAgentSetup s("envs_fixed");
+  s.rl.train.episodes = 10;
+  s.rl.train.envs = 3;
+  s.rl.train.update_batch = "fixed";
+  s.rl.train.warmup_transitions = 0;
+  s.rl.train.updates_per_episode = 2;
+  const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 3);
+  EXPECT_EQ(summary.episodes, 10);
+  EXPECT_EQ(summary.updates, 4 * 2);
+  EXPECT_EQ(summary.sequences, summary.updates * s.rl.replay.batch_size);
 }
 
 TEST(ParallelEnvs, ResumesExactlyAtTheEndOfARound) {

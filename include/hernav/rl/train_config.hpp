@@ -11,6 +11,7 @@ struct TrainLoopConfig {
   int episodes = 15000;
   int updates_per_episode = 40;
   int envs = 1;                   // environments stepped together (docs/scaling.md)
+  std::string update_batch = "scaled";  // sequences per update with envs > 1: envs x batch_size, or batch_size
   int warmup_transitions = 1000;  // no updates until the replay holds this many
   int eval_every = 4000;          // greedy evaluation every N episodes
   int eval_episodes = 100;
@@ -26,9 +27,14 @@ struct TrainLoopConfig {
             config::Range{0, 1e6});
     v.field("envs", envs,
             "environments stepped in parallel on worker threads, actions from one batched forward pass; "
-            "after each round of envs episodes, updates_per_episode updates of envs x batch_size sequences "
-            "(docs/scaling.md)",
+            "after each round of envs episodes, updates_per_episode updates (of update_batch sequences; "
+            "docs/scaling.md)",
             config::Range{1, 1024});
+    v.field("update_batch", update_batch,
+            "sequences per update when envs > 1: scaled = envs x batch_size (each episode replays as many "
+            "sequences as with one env), fixed = batch_size (OpenAI baselines' HER with parallel rollouts: "
+            "each episode replays 1/envs as many and costs about 1/envs the time; docs/scaling.md)",
+            config::OneOf{"scaled", "fixed"});
     v.field("warmup_transitions", warmup_transitions, "transitions in the replay before updates start",
             config::Range{0, 1e9});
     v.field("eval_every", eval_every, "greedy evaluation every N episodes (thesis: 4000)", config::Range{1, 1e9});

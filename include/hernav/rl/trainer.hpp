@@ -21,6 +21,7 @@ struct AgentTrainSummary {
   double episodes_per_s = 0;
   double updates_per_s = 0;  // over the whole loop: environment, replay and updates together
   std::int64_t updates = 0;
+  std::int64_t sequences = 0;  // replayed sequences behind those updates, on this rank
   EvalMetrics last_eval;
 };
 
