@@ -1,5 +1,6 @@
 #include "hernav/rl/figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <opencv2/imgproc.hpp>
@@ -11,6 +12,57 @@ namespace hernav::rl {
 namespace {
 
 const cv::Scalar kSuccess(60, 160, 60), kCollision(50, 50, 210), kTimeout(40, 160, 230);
+
+constexpr std::size_t kTrajectoryScenes = 4;  // maps drawn side by side in trajectories.png
+
+// One scene's top-down map with up to `count` of its evaluation episodes drawn (start dot, goal
+// star, the path coloured by outcome), titled with the scene's index when there are several.
+cv::Mat draw_trajectories(const sim::SceneWorld& world, int scene, const std::vector<EpisodeOutcome>& outcomes,
+                          double agent_height, int count, bool titled) {
+  sim::TopDownMap map = sim::draw_top_down_map(world, agent_height, 60.0);
+  int drawn = 0;
+  for (const auto& o : outcomes) {
+    if (o.scene != scene || drawn >= count || o.poses.empty()) continue;
+    const cv::Scalar color = o.success ? kSuccess : o.collision ? kCollision : kTimeout;
+    std::vector<cv::Point> line;
+    for (const int pose : o.poses) {
+      const cv::Point2f p = map.projection.to_pixel(world.grid->position(sim::NavGrid::pose_cell(pose)));
+      line.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
+    }
+    cv::polylines(map.image, line, false, color, 2, cv::LINE_AA);
+    cv::circle(map.image, line.front(), 5, cv::Scalar(200, 90, 30), cv::FILLED, cv::LINE_AA);
+    const cv::Point2f goal = map.projection.to_pixel(world.grid->position(o.goal_cell));
+    cv::drawMarker(map.image, goal, cv::Scalar(20, 20, 20), cv::MARKER_STAR, 14, 2, cv::LINE_AA);
+    ++drawn;
+  }
+  if (!titled) return map.image;
+  cv::Mat tile;
+  cv::copyMakeBorder(map.image, tile, 22, 0, 0, 0, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+  cv::putText(tile, "scene " + std::to_string(scene) + " (" + std::to_string(drawn) + " episodes)", {6, 16},
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
+  return tile;
+}
+
+// The tiles in a row (padded to the tallest), over a two-line legend that fits the narrowest row.
+cv::Mat side_by_side_with_legend(const std::vector<cv::Mat>& tiles) {
+  int height = 0;
+  for (const auto& t : tiles) height = std::max(height, t.rows);
+  std::vector<cv::Mat> row;
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    cv::Mat padded;
+    cv::copyMakeBorder(tiles[i], padded, 0, height - tiles[i].rows, 0, i + 1 < tiles.size() ? 8 : 0,
+                       cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+    row.push_back(padded);
+  }
+  cv::Mat image;
+  cv::hconcat(row, image);
+  const char* lines[] = {"start: blue dot, goal: star", "path: green success, red collision, orange time-out"};
+  cv::copyMakeBorder(image, image, 0, 40, 0, 0, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+  for (int k = 0; k < 2; ++k)
+    cv::putText(image, lines[k], {6, image.rows - 26 + 18 * k}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(30, 30, 30),
+                1, cv::LINE_AA);
+  return image;
+}
 
 std::vector<double> rolling_mean(const std::vector<double>& v, std::size_t window) {
   std::vector<double> out;
@@ -94,28 +146,18 @@ void plot_evaluation(const std::vector<EpisodeOutcome>& outcomes, const EvalMetr
     actions.bars.push_back({a < 6 ? names[a] : std::to_string(a), double(metrics.action_counts[a]), report::palette(int(a))});
   actions.save(folder / "actions.png");
 
-  // Trajectories of the first episodes in the first scene, on its map.
-  if (worlds.empty() || outcomes.empty()) return;
-  const sim::SceneWorld& world = *worlds[0];
-  sim::TopDownMap map = sim::draw_top_down_map(world, agent_height, 60.0);
-  int drawn = 0;
-  for (const auto& o : outcomes) {
-    if (o.scene != 0 || drawn >= trajectories) continue;
-    const cv::Scalar color = o.success ? kSuccess : o.collision ? kCollision : kTimeout;
-    std::vector<cv::Point> line;
-    for (const int pose : o.poses) {
-      const cv::Point2f p = map.projection.to_pixel(world.grid->position(sim::NavGrid::pose_cell(pose)));
-      line.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
-    }
-    cv::polylines(map.image, line, false, color, 2, cv::LINE_AA);
-    cv::circle(map.image, line.front(), 5, cv::Scalar(200, 90, 30), cv::FILLED, cv::LINE_AA);
-    const cv::Point2f goal = map.projection.to_pixel(world.grid->position(o.goal_cell));
-    cv::drawMarker(map.image, goal, cv::Scalar(20, 20, 20), cv::MARKER_STAR, 14, 2, cv::LINE_AA);
-    ++drawn;
-  }
-  cv::putText(map.image, "start: blue dot, goal: star; green success, red collision, orange time-out",
-              {8, map.image.rows - 4}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
-  report::write_png(folder / "trajectories.png", map.image);
+  // Trajectories on the maps of the first scenes the evaluation visited, side by side.
+  std::vector<int> scenes;
+  for (const auto& o : outcomes)
+    if (std::find(scenes.begin(), scenes.end(), o.scene) == scenes.end() && scenes.size() < kTrajectoryScenes &&
+        o.scene >= 0 && o.scene < int(worlds.size()))
+      scenes.push_back(o.scene);
+  if (scenes.empty()) return;
+  const int per_scene = std::max(3, (trajectories + int(scenes.size()) - 1) / int(scenes.size()));
+  std::vector<cv::Mat> tiles;
+  for (const int scene : scenes) tiles.push_back(draw_trajectories(*worlds[std::size_t(scene)], scene, outcomes,
+                                                                   agent_height, per_scene, scenes.size() > 1));
+  report::write_png(folder / "trajectories.png", side_by_side_with_legend(tiles));
 }
 
 }  // namespace hernav::rl
