@@ -1,8 +1,9 @@
 // `hernav bench drqn [config] [--episodes N] [--compare-envs] [--json]`: the training loop's
 // updates/s and episodes/s (environment, replay, HER and updates together) beside the bare update
 // rate of the same network measured in the same process, so their ratio says what the loop costs
-// on top. --compare-envs times rl.train.envs 1, then 2 with each update_batch, back to back. Under mpirun every rank
-// trains and rank 0 reports the episodes of all ranks per second (docs/scaling.md).
+// on top. --compare-envs times rl.train.envs 1, then 2 with each update_batch, back to back.
+// Under mpirun every rank trains and rank 0 reports the episodes of all ranks per second
+// (docs/scaling.md).
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -77,7 +78,8 @@ void add_bench_drqn(CLI::App& bench) {
   command->add_option("--episodes", options->episodes, "training episodes to time")->check(CLI::Range(2, 100000));
   command->add_flag("--json", options->json, "print one JSON object");
   command->add_flag("--compare-envs", options->compare_envs,
-                    "time rl.train.envs 1, then 2 with update_batch scaled and fixed, back to back, and print the ratios of their episodes/s");
+                    "time rl.train.envs 1, then 2 with update_batch scaled and fixed, back to back, and print "
+                    "the ratios of their episodes/s");
   command->callback([options] {
     Config config = options->config.load();
     const int threads = set_thread_count(config.threads);
@@ -100,8 +102,8 @@ void add_bench_drqn(CLI::App& bench) {
                     "\"updates_per_episode\": %d, \"episodes\": %d, \"threads\": %d, \"ranks\": %d}",
                     one.episodes_per_s, scaled.episodes_per_s, fixed.episodes_per_s,
                     scaled.episodes_per_s / one.episodes_per_s, fixed.episodes_per_s / one.episodes_per_s,
-                    sequences_per_s(one), sequences_per_s(scaled), sequences_per_s(fixed), config.rl.train.updates_per_episode, options->episodes, threads,
-                    ranks);
+                    sequences_per_s(one), sequences_per_s(scaled), sequences_per_s(fixed),
+                    config.rl.train.updates_per_episode, options->episodes, threads, ranks);
       if (options->json)
         std::cout << json << "\n";
       else

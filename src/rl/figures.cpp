@@ -43,7 +43,7 @@ cv::Mat draw_trajectories(const sim::SceneWorld& world, int scene, const std::ve
   return tile;
 }
 
-// The tiles in a row (padded to the tallest), over a two-line legend that fits the narrowest row.
+// The tiles in a row (padded to the tallest) over a two-line legend, short enough for one map.
 cv::Mat side_by_side_with_legend(const std::vector<cv::Mat>& tiles) {
   int height = 0;
   for (const auto& t : tiles) height = std::max(height, t.rows);
