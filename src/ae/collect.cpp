@@ -19,6 +19,8 @@ void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& 
                    std::vector<std::string>& val) {
   const int per_category = g.train_per_category + g.val_per_category;
   if (per_category == 0) return;
+  Progress progress("generate rooms", std::int64_t(g.categories.size()) * per_category);
+  std::int64_t done = 0;
   for (const auto& category : g.categories) {
     sim::GeneratorOptions options;
     options.category = category;
@@ -26,10 +28,13 @@ void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& 
     options.seed = static_cast<std::uint64_t>(g.seed);
     options.out = folder;
     options.force = true;
+    options.log_each_room = false;
     const auto paths = sim::generate_scenes(options);
+    progress.update(done += per_category);
     for (int i = 0; i < per_category; ++i)
       (i < g.train_per_category ? train : val).push_back(paths[static_cast<std::size_t>(i)].string());
   }
+  progress.finish();
 }
 
 // Random-policy rollouts in one scene until `frames` frames are taken; each step's view counts.

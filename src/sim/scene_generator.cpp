@@ -210,9 +210,10 @@ std::vector<std::filesystem::path> generate_scenes(const GeneratorOptions& o) {
         if (path == "scene.yaml") write_file_atomic(dir / path, bytes);
       SceneFile check;
       config::Document::load(dir / "scene.yaml", {}).read_into(check);
-      log::info(name, ": ", room.width, " x ", room.depth, " x ", room.height, " m, ", room.scene.objects.size(), " objects (", room.kinds,
-                " kinds), ", room.triangles, " triangles, about ", room.reachable_estimate, " reachable cells of ", kGrid,
-                " m");
+      if (o.log_each_room)
+        log::info(name, ": ", room.width, " x ", room.depth, " x ", room.height, " m, ", room.scene.objects.size(),
+                  " objects (", room.kinds, " kinds), ", room.triangles, " triangles, about ", room.reachable_estimate,
+                  " reachable cells of ", kGrid, " m");
       written.push_back(dir / "scene.yaml");
     }
   return written;

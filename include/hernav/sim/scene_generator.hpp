@@ -21,6 +21,7 @@ struct GeneratorOptions {
   double width = 0.0;         // room size in metres (x and z); 0: drawn from the category's range
   double depth = 0.0;
   bool flat = false;          // write the single room straight into `out` (bundled scenes)
+  bool log_each_room = true;  // one line per room (gen-scenes); collect shows a progress bar instead
 };
 
 // The categories the generator knows, in the order `all` writes them.
