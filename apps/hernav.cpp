@@ -5,9 +5,11 @@
 #include <optional>
 
 #include "hernav/app/cli.hpp"
+#include "hernav/core/float_mode.hpp"
 #include "hernav/core/mpi.hpp"
 
 int main(int argc, char** argv) {
+  hernav::flush_subnormals_to_zero();  // why: include/hernav/core/float_mode.hpp
   std::optional<hernav::mpi::Session> mpi;
   try {
     mpi.emplace(&argc, &argv);
