@@ -1,5 +1,6 @@
 #include "hernav/ae/collect.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include "hernav/ae/frame_dataset.hpp"
@@ -21,16 +22,20 @@ void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& 
   if (per_category == 0) return;
   Progress progress("generate rooms", std::int64_t(g.categories.size()) * per_category);
   std::int64_t done = 0;
+  const auto& known = sim::generator_categories();
   for (const auto& category : g.categories) {
+    // One category per entry ("all" would make four times the rooms this split expects).
+    if (std::find(known.begin(), known.end(), category) == known.end())
+      fail("dataset.generated.categories: unknown category '", category, "' (expected kitchen, living_room, bedroom ",
+           "or bathroom)");
     sim::GeneratorOptions options;
     options.category = category;
     options.count = per_category;
     options.seed = static_cast<std::uint64_t>(g.seed);
     options.out = folder;
     options.force = true;
-    options.log_each_room = false;
+    options.room_written = [&] { progress.update(++done); };
     const auto paths = sim::generate_scenes(options);
-    progress.update(done += per_category);
     for (int i = 0; i < per_category; ++i)
       (i < g.train_per_category ? train : val).push_back(paths[static_cast<std::size_t>(i)].string());
   }

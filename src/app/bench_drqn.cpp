@@ -32,7 +32,7 @@ double bare_update_seconds(const rl::NetworkConfig& network, const rl::RlConfig&
 }
 
 // The training loop on a scratch run with a freshly initialised encoder (the loop's cost does not
-// depend on its weights), with `envs` environments.
+// depend on its weights), with `envs` environments and the given rl.train.update_batch.
 rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs, const std::string& update_batch) {
   const auto run = std::filesystem::temp_directory_path() / ("hernav_bench_drqn_" + std::to_string(::getpid()));
   std::filesystem::remove_all(run);

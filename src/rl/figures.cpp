@@ -43,7 +43,8 @@ cv::Mat draw_trajectories(const sim::SceneWorld& world, int scene, const std::ve
   return tile;
 }
 
-// The tiles in a row (padded to the tallest) over a two-line legend, short enough for one map.
+// The tiles in a row (padded to the tallest) over a two-line legend, the image widened to the
+// legend where one small room's map is narrower.
 cv::Mat side_by_side_with_legend(const std::vector<cv::Mat>& tiles) {
   int height = 0;
   for (const auto& t : tiles) height = std::max(height, t.rows);
@@ -57,10 +58,17 @@ cv::Mat side_by_side_with_legend(const std::vector<cv::Mat>& tiles) {
   cv::Mat image;
   cv::hconcat(row, image);
   const char* lines[] = {"start: blue dot, goal: star", "path: green success, red collision, orange time-out"};
-  cv::copyMakeBorder(image, image, 0, 40, 0, 0, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+  constexpr double kScale = 0.42;
+  int legend_width = 0;
+  for (const char* line : lines) {
+    int baseline = 0;
+    legend_width = std::max(legend_width, cv::getTextSize(line, cv::FONT_HERSHEY_SIMPLEX, kScale, 1, &baseline).width);
+  }
+  const int widen = std::max(0, 6 + legend_width + 6 - image.cols);
+  cv::copyMakeBorder(image, image, 0, 40, 0, widen, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
   for (int k = 0; k < 2; ++k)
-    cv::putText(image, lines[k], {6, image.rows - 26 + 18 * k}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(30, 30, 30),
-                1, cv::LINE_AA);
+    cv::putText(image, lines[k], {6, image.rows - 26 + 18 * k}, cv::FONT_HERSHEY_SIMPLEX, kScale,
+                cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
   return image;
 }
 

@@ -210,7 +210,9 @@ std::vector<std::filesystem::path> generate_scenes(const GeneratorOptions& o) {
         if (path == "scene.yaml") write_file_atomic(dir / path, bytes);
       SceneFile check;
       config::Document::load(dir / "scene.yaml", {}).read_into(check);
-      if (o.log_each_room)
+      if (o.room_written)
+        o.room_written();
+      else
         log::info(name, ": ", room.width, " x ", room.depth, " x ", room.height, " m, ", room.scene.objects.size(),
                   " objects (", room.kinds, " kinds), ", room.triangles, " triangles, about ", room.reachable_estimate,
                   " reachable cells of ", kGrid, " m");

@@ -1,13 +1,12 @@
 // Subnormal floats are flushed to zero on the main thread, on OpenMP's workers and on threads
-// started later (the mode every test program and hernav's main() set: core/float_mode.hpp).
+// started later: the mode this program started in (tests/support/float_mode_init.cpp, as
+// hernav's main() does: core/float_mode.hpp), not one this test sets.
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <omp.h>
 #include <thread>
 #include <vector>
-
-#include "hernav/core/float_mode.hpp"
 
 namespace hernav {
 namespace {
@@ -22,12 +21,11 @@ bool flushes() {
 }
 
 TEST(FloatMode, SubnormalsAreFlushedOnEveryThread) {
-  flush_subnormals_to_zero();
   EXPECT_TRUE(flushes());
-  std::vector<int> worker_flushes(static_cast<std::size_t>(omp_get_max_threads()), -1);
+  std::vector<int> worker_flushes(static_cast<std::size_t>(omp_get_max_threads()), 0);
 #pragma omp parallel
   worker_flushes[static_cast<std::size_t>(omp_get_thread_num())] = flushes() ? 1 : 0;
-  for (const int f : worker_flushes) EXPECT_NE(f, 0);
+  for (const int f : worker_flushes) EXPECT_EQ(f, 1);
   bool later = false;
   std::thread([&] { later = flushes(); }).join();
   EXPECT_TRUE(later);

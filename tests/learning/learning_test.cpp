@@ -56,8 +56,8 @@ TEST(Learning, TwoParallelEnvsLearnWithHer) {
 
 TEST(Learning, TwoParallelEnvsWithAFixedUpdateBatchLearn) {
   // update_batch: fixed keeps batch_size sequences per update, so 600 episodes in rounds of 2
-  // make the single-env test's updates on the same batches, with each episode replayed half as
-  // much: the setting that buys episodes/s (docs/scaling.md) must still learn.
+  // make as many updates of the same batch size as the single-env test's 300, each episode
+  // replayed half as much: the setting that buys episodes/s (docs/scaling.md) must still learn.
   test::TinyAgentSetup s("envs2_fixed");
   s.sim.max_steps = 20;
   s.rl.train.updates_per_episode = 16;

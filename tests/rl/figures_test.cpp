@@ -1,5 +1,6 @@
 // trajectories.png: one map when the evaluation stayed in one scene, the maps of several scenes
-// side by side when it visited several, each with its own episodes drawn.
+// side by side when it visited several, each with its own episodes drawn, and a legend that is
+// not cut off.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,15 +16,26 @@
 namespace hernav {
 namespace {
 
-// An episode that walks the first `cells` cells of the scene's grid and succeeds.
-rl::EpisodeOutcome walk(int scene, int cells) {
+// An episode that walks the grid's cells first .. first + cells - 1 and succeeds.
+rl::EpisodeOutcome walk(int scene, int first, int cells) {
   rl::EpisodeOutcome o;
   o.scene = scene;
-  for (int c = 0; c < cells; ++c) o.poses.push_back(sim::NavGrid::pose_index(c, 0));
-  o.goal_cell = cells - 1;
+  for (int c = first; c < first + cells; ++c) o.poses.push_back(sim::NavGrid::pose_index(c, 0));
+  o.goal_cell = first + cells - 1;
   o.steps = cells - 1;
   o.success = true;
   return o;
+}
+
+bool is_blue(const cv::Mat& image, cv::Point2f at, cv::Point offset) {
+  const cv::Vec3b p = image.at<cv::Vec3b>(int(std::lround(at.y)) + offset.y, int(std::lround(at.x)) + offset.x);
+  return p[0] > 150 && p[2] < 80;  // BGR
+}
+
+bool column_is_white(const cv::Mat& image, int column) {
+  for (int r = 0; r < image.rows; ++r)
+    if (image.at<cv::Vec3b>(r, column) != cv::Vec3b(255, 255, 255)) return false;
+  return true;
 }
 
 TEST(Figures, TrajectoriesDrawEveryVisitedSceneSideBySide) {
@@ -32,6 +44,7 @@ TEST(Figures, TrajectoriesDrawEveryVisitedSceneSideBySide) {
   const sim::Env env(s.sim);
   ASSERT_EQ(env.worlds().size(), 2u);
   const sim::TopDownMap map = sim::draw_top_down_map(*env.worlds()[0], s.sim.agent_height, 60.0);
+  const auto pixel = [&](int cell) { return map.projection.to_pixel(env.worlds()[0]->grid->position(cell)); };
   rl::EvalMetrics metrics;
   metrics.action_counts = {1, 1, 1};
   const auto read = [&](const std::vector<rl::EpisodeOutcome>& outcomes) {
@@ -39,20 +52,23 @@ TEST(Figures, TrajectoriesDrawEveryVisitedSceneSideBySide) {
     return cv::imread((s.run_dir / "trajectories.png").string(), cv::IMREAD_COLOR);
   };
 
-  const cv::Mat one = read({walk(0, 4), walk(0, 6)});
+  const cv::Mat one = read({walk(0, 0, 4), walk(0, 2, 6)});
   ASSERT_FALSE(one.empty());
-  EXPECT_EQ(one.cols, map.image.cols);
+  EXPECT_GE(one.cols, map.image.cols);       // widened where the legend is wider than the map
   EXPECT_EQ(one.rows, map.image.rows + 40);  // the legend below the map
-  // The start dot is drawn where the first pose's cell projects.
-  const cv::Point2f start = map.projection.to_pixel(env.worlds()[0]->grid->position(0));
-  const cv::Vec3b dot = one.at<cv::Vec3b>(int(std::lround(start.y)), int(std::lround(start.x)));
-  EXPECT_GT(dot[0], 150);  // blue in BGR
-  EXPECT_LT(dot[2], 80);
+  EXPECT_TRUE(is_blue(one, pixel(0), {0, 0}));  // the start dot where the first pose projects
+  EXPECT_TRUE(column_is_white(one, one.cols - 1));  // nothing runs off the right edge
 
-  const cv::Mat two = read({walk(0, 4), walk(1, 6)});
+  // Scene 0's episode starts at cell 0, scene 1's at cell 8: each tile shows its own.
+  const cv::Mat two = read({walk(0, 0, 4), walk(1, 8, 6)});
   ASSERT_FALSE(two.empty());
-  EXPECT_EQ(two.cols, 2 * map.image.cols + 8);  // two maps and the gap between them
-  EXPECT_EQ(two.rows, map.image.rows + 22 + 40);  // each titled with its scene
+  EXPECT_EQ(two.cols, std::max(2 * map.image.cols + 8, one.cols));  // two maps and the gap between them
+  EXPECT_EQ(two.rows, map.image.rows + 22 + 40);                    // each titled with its scene
+  const cv::Point first_tile{0, 22}, second_tile{map.image.cols + 8, 22};
+  EXPECT_TRUE(is_blue(two, pixel(0), first_tile));
+  EXPECT_TRUE(is_blue(two, pixel(8), second_tile));
+  EXPECT_FALSE(is_blue(two, pixel(8), first_tile));
+  EXPECT_FALSE(is_blue(two, pixel(0), second_tile));
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 // weights drift into the subnormal range (below 1.2e-38), and x86 cores take a ~100-cycle
 // micro-code assist for every operation on one. Measured on the thesis preset: updates fell from
 // 112/s to 47/s by episode 1,000 and kept falling; with subnormals flushed the same checkpoint
-// trains at 112/s again (docs/agent.md). Nothing in hernav needs numbers that small.
+// trains at 112/s again (docs/nn.md). Nothing in hernav needs numbers that small.
 #pragma once
 
 namespace hernav {

@@ -11,7 +11,7 @@ struct TrainLoopConfig {
   int episodes = 15000;
   int updates_per_episode = 40;
   int envs = 1;                   // environments stepped together (docs/scaling.md)
-  std::string update_batch = "scaled";  // sequences per update with envs > 1: envs x batch_size, or batch_size
+  std::string update_batch = "scaled";  // per update: envs x batch_size sequences, or batch_size
   int warmup_transitions = 1000;  // no updates until the replay holds this many
   int eval_every = 4000;          // greedy evaluation every N episodes
   int eval_episodes = 100;

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,7 +22,8 @@ struct GeneratorOptions {
   double width = 0.0;         // room size in metres (x and z); 0: drawn from the category's range
   double depth = 0.0;
   bool flat = false;          // write the single room straight into `out` (bundled scenes)
-  bool log_each_room = true;  // one line per room (gen-scenes); collect shows a progress bar instead
+  // Called after each room is written (collect's progress bar); when set, no line per room is logged.
+  std::function<void()> room_written;
 };
 
 // The categories the generator knows, in the order `all` writes them.
