@@ -16,23 +16,23 @@ double greedy_success(test::TinyAgentSetup& s) {
   return rl::evaluate_run(s.sim, s.ae_model, s.rl, s.run_dir, request).metrics.success_rate;
 }
 
+// The sparse-reward task of these tests: short episodes (20 steps), where random walks rarely
+// reach the goal, so only HER's relabelled successes teach much; 300 episodes.
+void use_sparse_task(test::TinyAgentSetup& s, bool her) {
+  s.sim.max_steps = 20;
+  s.rl.train.updates_per_episode = 16;
+  s.rl.reward.kind = "sparse";
+  s.rl.her = {her, "future", 4};
+  s.rl.train.episodes = 300;
+}
+
 TEST(Learning, SparseRewardLearnsWithHerAndNotWithout) {
-  // Short episodes (20 steps) : random walks rarely reach the goal, so only
-  // HER's relabelled successes teach much.
   test::TinyAgentSetup with_her("her");
-  with_her.sim.max_steps = 20;
-  with_her.rl.train.updates_per_episode = 16;
-  with_her.rl.reward.kind = "sparse";
-  with_her.rl.her = {true, "future", 4};
-  with_her.rl.train.episodes = 300;
+  use_sparse_task(with_her, true);
   const double her = greedy_success(with_her);
 
   test::TinyAgentSetup without("noher");
-  without.sim.max_steps = 20;
-  without.rl.train.updates_per_episode = 16;
-  without.rl.reward.kind = "sparse";
-  without.rl.her.enabled = false;
-  without.rl.train.episodes = 300;
+  use_sparse_task(without, false);
   const double plain = greedy_success(without);
   std::printf("sparse reward: greedy success %.2f with HER, %.2f without\n", her, plain);
   EXPECT_GE(her, 0.80);
@@ -43,10 +43,7 @@ TEST(Learning, TwoParallelEnvsLearnWithHer) {
   // rl.train.envs: 2 makes half the updates, each on twice the sequences: twice the episodes
   // give the single-env test's update count (docs/scaling.md).
   test::TinyAgentSetup s("envs2");
-  s.sim.max_steps = 20;
-  s.rl.train.updates_per_episode = 16;
-  s.rl.reward.kind = "sparse";
-  s.rl.her = {true, "future", 4};
+  use_sparse_task(s, true);
   s.rl.train.envs = 2;
   s.rl.train.episodes = 600;
   const double success = greedy_success(s);
@@ -59,10 +56,7 @@ TEST(Learning, TwoParallelEnvsWithAFixedUpdateBatchLearn) {
   // make as many updates of the same batch size as the single-env test's 300, each episode
   // replayed half as much: the setting that buys episodes/s (docs/scaling.md) must still learn.
   test::TinyAgentSetup s("envs2_fixed");
-  s.sim.max_steps = 20;
-  s.rl.train.updates_per_episode = 16;
-  s.rl.reward.kind = "sparse";
-  s.rl.her = {true, "future", 4};
+  use_sparse_task(s, true);
   s.rl.train.envs = 2;
   s.rl.train.update_batch = "fixed";
   s.rl.train.episodes = 600;
