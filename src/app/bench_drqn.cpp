@@ -116,7 +116,7 @@ void add_bench_drqn(CLI::App& bench) {
     const int envs = config.rl.train.envs;
     const rl::AgentTrainSummary loop = time_loop(config, options->episodes, envs, config.rl.train.update_batch);
     const auto network = rl::network_for(config.rl, config.ae.model, config.sim.actions == "extended" ? 6 : 3);
-    const int batch = config.rl.replay.batch_size * (config.rl.train.update_batch == "fixed" ? 1 : envs);
+    const int batch = config.rl.replay.batch_size * config.rl.train.batches_per_update();
     const double bare = bare_update_seconds(network, config.rl, batch, 50);
     const double bare_rate = 1.0 / bare;
     if (mpi::rank() != 0) return;  // every rank trained; rank 0 reports all of them

@@ -222,6 +222,14 @@ std::string verdict(const Cell* c) {
   return buffer;
 }
 
+// A figure copied into the report, re-encoded at full compression: the report folder is meant to
+// be committed.
+void copy_figure(const fs::path& from, const fs::path& to) {
+  const cv::Mat image = cv::imread(from.string(), cv::IMREAD_COLOR);
+  if (image.empty()) fail(from.string(), ": cannot read the figure");
+  report::write_png(to, image);
+}
+
 // Copies the first finished seed's figures into the report, returning their report-relative paths.
 std::vector<std::string> copy_figures(const Cell& c, const fs::path& report) {
   std::vector<std::string> copied;
@@ -233,10 +241,7 @@ std::vector<std::string> copy_figures(const Cell& c, const fs::path& report) {
     for (const auto& f : kFigures) {
       const fs::path png = from / (f + ".png");
       if (!fs::exists(png)) continue;
-      // Re-encoded at full compression: the report folder is meant to be committed.
-      const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
-      if (image.empty()) fail(png.string(), ": cannot read the figure");
-      report::write_png(to_dir / png.filename(), image);
+      copy_figure(png, to_dir / png.filename());
       copied.push_back((fs::path("figures") / to_dir.filename() / png.filename()).string());
     }
     break;
@@ -384,9 +389,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     md << "### Shared autoencoder\n\n";
     for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png"})
       if (fs::exists(shared / f)) {
-        const cv::Mat image = cv::imread((shared / f).string(), cv::IMREAD_COLOR);
-        if (image.empty()) fail((shared / f).string(), ": cannot read the figure");
-        report::write_png(report / "figures" / "autoencoder" / f, image);
+        copy_figure(shared / f, report / "figures" / "autoencoder" / f);
         md << "![" << f << "](figures/autoencoder/" << f << ") ";
       }
     md << "\n";

@@ -208,7 +208,6 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
   // each on envs x batch_size sequences per rank (batch_size with update_batch: fixed), the
   // ranks' gradients averaged. With one env and one rank a round is one episode and its updates:
   // the loop of algorithm 5.
-  const int batches_per_update = tc.update_batch == "fixed" ? 1 : envs;  // replay samples of batch_size
   int episode = start_episode;
   while (episode < end_episode) {
     const int round = std::min(envs * ranks, end_episode - episode);
@@ -239,16 +238,12 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     double loss[2] = {0, 0};  // sum, count
     if (ready > 0)
       for (int u = 0; u < tc.updates_per_episode; ++u) {
-        if (batches_per_update == 1) {
-          replay.fill(replay.sample(rng), layout, latents, batch);
-        } else {
-          samples.clear();
-          for (int i = 0; i < batches_per_update; ++i) {
-            const auto part = replay.sample(rng);
-            samples.insert(samples.end(), part.begin(), part.end());
-          }
-          replay.fill(samples, layout, latents, batch);
+        samples.clear();
+        for (int i = 0; i < tc.batches_per_update(); ++i) {
+          const auto part = replay.sample(rng);
+          samples.insert(samples.end(), part.begin(), part.end());
         }
+        replay.fill(samples, layout, latents, batch);
         const UpdateStats stats = learner.update(batch);
         sequences += batch.batch();
         loss[0] += stats.loss;

@@ -20,6 +20,9 @@ struct TrainLoopConfig {
   bool normalize_latents = true;  // standardise each latent dimension over the training poses
   bool resume = true;
 
+  // Replay samples of batch_size behind each update: envs of them, or one with update_batch: fixed.
+  int batches_per_update() const { return update_batch == "fixed" ? 1 : envs; }
+
   template <class V>
   void visit(V& v) {
     v.field("episodes", episodes, "training episodes (thesis: 15000)", config::Range{1, 1e9});
