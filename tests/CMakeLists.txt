@@ -18,7 +18,11 @@ foreach(module core sim nn ae rl report exp app learning)
       HERNAV_BINARY="$<TARGET_FILE:hernav>"
       HERNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(test_${module} hernav)
-    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${module} TIMEOUT 600)
+    # `ctest -j N` runs N tests at once, so each gets one OpenMP thread: two-thread tests side by
+    # side on two cores spin at every barrier and ran 10-90x slower (a 6 s learning test took 600 s
+    # in CI). Tests that need more threads ask for them (num_threads, or a config's `threads`).
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 120
+                         PROPERTIES LABELS ${module} TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
   endif()
 endforeach()
 

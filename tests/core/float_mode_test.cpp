@@ -22,8 +22,10 @@ bool flushes() {
 
 TEST(FloatMode, SubnormalsAreFlushedOnEveryThread) {
   EXPECT_TRUE(flushes());
-  std::vector<int> worker_flushes(static_cast<std::size_t>(omp_get_max_threads()), 0);
-#pragma omp parallel
+  // Four workers whatever OMP_NUM_THREADS says (ctest sets it to 1).
+  constexpr int kWorkers = 4;
+  std::vector<int> worker_flushes(kWorkers, 0);
+#pragma omp parallel num_threads(kWorkers)
   worker_flushes[static_cast<std::size_t>(omp_get_thread_num())] = flushes() ? 1 : 0;
   for (const int f : worker_flushes) EXPECT_EQ(f, 1);
   bool later = false;
