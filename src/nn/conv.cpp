@@ -53,7 +53,9 @@ struct Plan {
 Plan make_plan(const ConvGeometry& g, int images, int scalar_bytes) {
   Plan plan;
   const long per_image = static_cast<long>(g.taps()) * g.out_pixels() * scalar_bytes;
-  const int threads = std::max(1, omp_get_max_threads());
+  // The machine's processors, not the threads now running: the cut (and so the bits of the
+  // forward pass) stays the same whatever the thread count.
+  const int threads = std::max(1, omp_get_num_procs());
   // Below ~256 GEMM rows Eigen's 48-row kernel runs mostly empty: rather overflow the tile budget.
   const long min_rows = 256;
   if (per_image <= conv_tile_bytes() || g.out_pixels() < min_rows) {

@@ -43,22 +43,26 @@ void block(bool ta, bool tb, long r0, long r1, long c0, long c1, long k, T alpha
 template <class T>
 void gemm(bool ta, bool tb, long m, long n, long k, T alpha, const T* a, long lda, const T* b, long ldb, T beta, T* c,
           long ldc) {
+  // The cut into blocks depends on the product's sizes and the machine's processor count, never
+  // on how many threads run the blocks: Eigen's blocking follows each block's shape, so another
+  // cut rounds differently, and a run must give the same bits on one thread or two.
   const double work = static_cast<double>(m) * static_cast<double>(n) * static_cast<double>(k);
-  const int threads = omp_in_parallel() || work < 2e5 ? 1 : omp_get_max_threads();
-  if (threads == 1) {
-    block(ta, tb, 0, m, 0, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
-    return;
-  }
   const bool by_rows = m >= n;
   const long len = by_rows ? m : n, quantum = by_rows ? 16 : 4;  // keep blocks SIMD-aligned
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const long chunk = ((len + nt - 1) / nt + quantum - 1) / quantum * quantum;
-    const long lo = std::min(len, t * chunk), hi = std::min(len, lo + chunk);
+  const long parts = work < 2e5 ? 1 : std::min<long>(omp_get_num_procs(), (len + quantum - 1) / quantum);
+  const long chunk = ((len + parts - 1) / parts + quantum - 1) / quantum * quantum;
+  const auto run_part = [&](long part) {
+    const long lo = std::min(len, part * chunk), hi = std::min(len, lo + chunk);
     if (by_rows) block(ta, tb, lo, hi, 0L, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
     else block(ta, tb, 0L, m, lo, hi, k, alpha, a, lda, b, ldb, beta, c, ldc);
+  };
+  const long threads = omp_in_parallel() ? 1 : std::min<long>(parts, omp_get_max_threads());
+  if (threads <= 1) {
+    for (long part = 0; part < parts; ++part) run_part(part);
+    return;
   }
+#pragma omp parallel for num_threads(static_cast<int>(threads)) schedule(static)
+  for (long part = 0; part < parts; ++part) run_part(part);
 }
 
 template void gemm(bool, bool, long, long, long, float, const float*, long, const float*, long, float, float*, long);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 #include <numeric>
+#include <omp.h>
 
 #include "hernav/ae/encoder.hpp"
 #include "hernav/core/error.hpp"
@@ -12,6 +13,7 @@
 #include "hernav/core/log.hpp"
 #include "hernav/core/mpi.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/thread_tuner.hpp"
 #include "hernav/rl/agent_checkpoint.hpp"
 #include "hernav/rl/latent_cache.hpp"
 #include "hernav/rl/training_log.hpp"
@@ -208,28 +210,40 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
   // each on envs x batch_size sequences per rank (batch_size with update_batch: fixed), the
   // ranks' gradients averaged. With one env and one rank a round is one episode and its updates:
   // the loop of algorithm 5.
+  // The thread count changes no result (nn/gemm.hpp), so it may follow the machine's load.
+  const int fixed_threads = omp_get_max_threads();
+  ThreadTuner episode_threads(fixed_threads), update_threads(fixed_threads);
+  const auto tuned = [&](ThreadTuner& tuner, auto&& work) {
+    if (tc.adapt_threads) tuner.run(work);
+    else work();
+  };
   int episode = start_episode;
   while (episode < end_episode) {
     const int round = std::min(envs * ranks, end_episode - episode);
     const int mine = round / ranks + (rank < round % ranks ? 1 : 0);
     std::vector<EpisodeOutcome> outcomes;
     std::vector<Episode> lived;
-    if (envs == 1) {
-      if (mine == 1) {
-        env.reset(rng);
-        lived.emplace_back();
-        outcomes.push_back(run_episode(env, actor, epsilon.value(), rng, rules, &lived.back(), [&] {
-          if (decay_inside) epsilon.after_step();
-        }, rl.replay.stored_state));
+    tuned(episode_threads, [&] {
+      if (envs == 1) {
+        if (mine == 1) {
+          env.reset(rng);
+          lived.emplace_back();
+          outcomes.push_back(run_episode(env, actor, epsilon.value(), rng, rules, &lived.back(), [&] {
+            if (decay_inside) epsilon.after_step();
+          }, rl.replay.stored_state));
+        }
+      } else if (mine > 0) {
+        for (int i = 0; i < mine; ++i) {
+          env_rngs[static_cast<std::size_t>(i)] = Rng(rng.split());
+          pool[static_cast<std::size_t>(i)]->reset(env_rngs[static_cast<std::size_t>(i)]);
+        }
+        outcomes = run_episodes(pool, mine, *batch_actor, epsilon.value(), env_rngs, rules, &lived,
+                                rl.replay.stored_state);
       }
-    } else if (mine > 0) {
-      for (int i = 0; i < mine; ++i) {
-        env_rngs[static_cast<std::size_t>(i)] = Rng(rng.split());
-        pool[static_cast<std::size_t>(i)]->reset(env_rngs[static_cast<std::size_t>(i)]);
-      }
-      outcomes = run_episodes(pool, mine, *batch_actor, epsilon.value(), env_rngs, rules, &lived,
-                              rl.replay.stored_state);
-    }
+      double steps = 0;
+      for (const auto& o : outcomes) steps += o.steps;
+      return steps;
+    });
     for (const Episode& e : lived) replay.add(e, rng);
 
     // Every rank updates or none does: the gradient allreduce is collective.
@@ -237,19 +251,23 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     mpi::allreduce_min(std::span<double>(&ready, 1));
     double loss[2] = {0, 0};  // sum, count
     if (ready > 0)
-      for (int u = 0; u < tc.updates_per_episode; ++u) {
-        samples.clear();
-        for (int i = 0; i < tc.batches_per_update(); ++i) {
-          const auto part = replay.sample(rng);
-          samples.insert(samples.end(), part.begin(), part.end());
+      tuned(update_threads, [&] {
+        for (int u = 0; u < tc.updates_per_episode; ++u) {
+          samples.clear();
+          for (int i = 0; i < tc.batches_per_update(); ++i) {
+            const auto part = replay.sample(rng);
+            samples.insert(samples.end(), part.begin(), part.end());
+          }
+          replay.fill(samples, layout, latents, batch);
+          const UpdateStats stats = learner.update(batch);
+          sequences += batch.batch();
+          loss[0] += stats.loss;
+          loss[1] += 1;
+          ++updates;
         }
-        replay.fill(samples, layout, latents, batch);
-        const UpdateStats stats = learner.update(batch);
-        sequences += batch.batch();
-        loss[0] += stats.loss;
-        loss[1] += 1;
-        ++updates;
-      }
+        return double(tc.updates_per_episode);
+      });
+    if (tc.adapt_threads) omp_set_num_threads(episode_threads.next());  // evaluations run like episodes
     mpi::allreduce_sum(loss);
     const double mean_loss = loss[1] > 0 ? loss[0] / loss[1] : NAN;
 
@@ -279,6 +297,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     progress.update(episode, {{"success", rate}, {"eps", epsilon.value()}, {"loss", mean_loss}});
   }
   progress.finish();
+  omp_set_num_threads(fixed_threads);
   mpi::barrier();  // episodes/s over all ranks: the loop ends when the slowest rank's does
   const double loop_s = std::chrono::duration<double>(clock::now() - loop_began).count();
   summary.episodes = end_episode;

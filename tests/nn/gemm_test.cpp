@@ -5,9 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <omp.h>
 #include <random>
 #include <vector>
+
+#include "../support/scoped_threads.hpp"
 
 namespace hernav::nn {
 namespace {
@@ -34,10 +35,10 @@ void expect_matches_triple_loop(const Case& c, bool ta, bool tb, int threads) {
   const std::vector<float> before = out;
   const float alpha = 0.5f, beta = 0.25f;
 
-  const int previous = omp_get_max_threads();
-  omp_set_num_threads(threads);
-  gemm(ta, tb, c.m, c.n, c.k, alpha, a.data(), lda, b.data(), ldb, beta, out.data(), ldc);
-  omp_set_num_threads(previous);
+  {
+    const test::ScopedThreads scoped(threads);
+    gemm(ta, tb, c.m, c.n, c.k, alpha, a.data(), lda, b.data(), ldb, beta, out.data(), ldc);
+  }
 
   for (long j = 0; j < c.n; ++j)
     for (long i = 0; i < ldc; ++i) {

@@ -11,6 +11,7 @@
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/latent_cache.hpp"
 #include "hernav/rl/trainer.hpp"
+#include "../support/scoped_threads.hpp"
 #include "rl_test_support.hpp"
 
 namespace hernav {
@@ -127,6 +128,7 @@ TEST(ParallelEnvs, ResumesExactlyAtTheEndOfARound) {
 
 TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
   // 16 envs: the per-env work runs on worker threads; each env's own stream keeps it repeatable.
+  const test::ScopedThreads threads(2);
   test::TinyAgentSetup first("envs_threads_a"), second("envs_threads_b");
   for (auto* s : {&first, &second}) {
     s->rl.train.episodes = 32;

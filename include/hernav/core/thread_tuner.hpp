@@ -1,0 +1,50 @@
+// How many OpenMP threads a repeated phase of work (the agent's updates after each episode, its
+// episodes) runs on: `most` or one, whichever timed faster. On an idle machine that is `most`.
+// When other processes keep a core busy, the threads of every small parallel region wait on a
+// descheduled partner and one thread is several times faster (docs/scaling.md: 67 against 285
+// updates/s with one busy core of two). The count not in use is timed again, for one run of the
+// phase, once `recheck_s` seconds of the phase have passed. Only for work whose results do not
+// depend on the thread count, which then stays a matter of speed.
+#pragma once
+#include <chrono>
+
+#include <omp.h>
+
+namespace hernav {
+
+class ThreadTuner {
+ public:
+  explicit ThreadTuner(int most, double recheck_s = 20.0);
+
+  // The thread count for the next run of the phase.
+  int next() const;
+  // The run of the phase on `threads` took `seconds` for `units` of work (updates, steps).
+  void record(int threads, double seconds, double units);
+
+  // Runs `work` (its `units` of work, known after it) on next()'s threads and records its time.
+  template <class Work>
+  void run(Work&& work) {
+    const int threads = next();
+    omp_set_num_threads(threads);
+    const auto began = std::chrono::steady_clock::now();
+    const double units = work();
+    record(threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(), units);
+  }
+
+  int most() const { return most_; }
+
+ private:
+  struct Timing {
+    double per_unit = -1;  // seconds per unit; < 0: not timed yet
+    double at = 0;         // the phase clock when it was timed
+  };
+  Timing& timing(int threads) { return threads == 1 ? one_ : many_; }
+  int best() const;
+
+  int most_;
+  double recheck_s_;
+  double clock_ = 0;  // seconds of the phase run so far
+  Timing one_, many_;
+};
+
+}  // namespace hernav

@@ -1,0 +1,38 @@
+// The thread count never changes a training run: the same episodes and updates on one OpenMP
+// thread and on two give the same checkpoint, bit for bit (nn/gemm.hpp cuts its blocks the same
+// way whatever the threads; the update's two forward passes run side by side or one after the
+// other). So `threads` is a speed setting only, and can change when a run resumes.
+#include <gtest/gtest.h>
+
+#include <utility>
+
+#include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/trainer.hpp"
+#include "../support/scoped_threads.hpp"
+#include "rl_test_support.hpp"
+
+namespace hernav {
+namespace {
+
+TEST(ThreadCount, TrainingGivesTheSameBitsOnOneThreadOrTwo) {
+  // One thread; two; two with rl.train.adapt_threads moving each phase between two and one.
+  test::TinyAgentSetup one("threads_one"), two("threads_two"), adapted("threads_adapted");
+  const std::pair<test::TinyAgentSetup*, int> runs[] = {{&one, 1}, {&two, 2}, {&adapted, 2}};
+  for (const auto& [s, threads] : runs) {
+    s->rl.train.episodes = 12;
+    s->rl.train.warmup_transitions = 50;
+    s->rl.train.updates_per_episode = 4;
+    s->rl.train.adapt_threads = s == &adapted;
+    const test::ScopedThreads scoped(threads);
+    rl::train_agent(s->sim, s->ae_model, s->rl, s->run_dir, 5);
+  }
+  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(one.run_dir));
+  ASSERT_GT(a.get_int("learner.updates"), 0);
+  for (const auto* s : {&two, &adapted})
+    EXPECT_GT(test::expect_identical_checkpoints(a, nn::Checkpoint::load(rl::agent_checkpoint(s->run_dir)),
+                                                 " (" + s->run_dir.filename().string() + ")"),
+              0);
+}
+
+}  // namespace
+}  // namespace hernav
