@@ -5,6 +5,7 @@
 run_dir: runs/default
 seed: 1
 threads: 2
+adapt_threads: true  # drop to one thread while that is faster (a busy machine); results are the same
 sim:
   scenes: [../scenes/living_room/scene.yaml]  # thesis scale: about 781 reachable cells
   grid_size: 0.18

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <omp.h>
 #include <opencv2/imgproc.hpp>
 
 #include "hernav/ae/ae_checkpoint.hpp"
@@ -12,6 +13,7 @@
 #include "hernav/core/files.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/thread_tuner.hpp"
 #include "hernav/nn/loss.hpp"
 #include "hernav/report/plot.hpp"
 
@@ -166,11 +168,18 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   std::vector<std::size_t> batch(static_cast<std::size_t>(tc.batch_size));
   Progress progress("train-ae", tc.iterations, start);
   double last_val = history.val.empty() ? NAN : history.val.back();
+  // No result depends on the thread count (nn/conv.cpp), so each step may follow the machine's load.
+  const int configured_threads = omp_get_max_threads();
+  ThreadTuner step_threads = phase_tuner();
   for (std::int64_t it = start; it < tc.iterations; ++it) {
-    for (auto& i : batch) i = rng.below(train.size());
-    normalizer.to_input(frames_at(train, batch), train.width, train.height, config.model.resolution, x);
-    augment_batch(x, tc.augment, rng);
-    const double loss = model.train_step(x, adam, tc.clip_value);
+    double loss = 0;
+    step_threads.run([&] {
+      for (auto& i : batch) i = rng.below(train.size());
+      normalizer.to_input(frames_at(train, batch), train.width, train.height, config.model.resolution, x);
+      augment_batch(x, tc.augment, rng);
+      loss = model.train_step(x, adam, tc.clip_value);
+      return 1.0;
+    });
     if (!std::isfinite(loss)) fail("train-ae: the loss became ", loss, " at iteration ", it + 1, " (try a smaller ae.train.learning_rate)");
     double val_loss = NAN;
     if ((it + 1) % tc.eval_every == 0 || it + 1 == tc.iterations) {
@@ -190,6 +199,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     progress.update(it + 1, {{"loss", loss}, {"val", last_val}});
   }
   progress.finish();
+  omp_set_num_threads(configured_threads);
   if (start >= tc.iterations) {
     log::info("train-ae: already trained for ", start, " iterations (", latest.string(), ")");
     write_loss_files(history, run_dir);

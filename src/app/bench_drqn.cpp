@@ -82,7 +82,7 @@ void add_bench_drqn(CLI::App& bench) {
                     "the ratios of their episodes/s");
   command->callback([options] {
     Config config = options->config.load();
-    const int threads = set_thread_count(config.threads);
+    const int threads = set_thread_count(config.threads, config.adapt_threads);
     const int ranks = mpi::size();
     // Replayed sequences per second over all ranks (each rank's updates take the same number).
     const auto sequences_per_s = [&](const rl::AgentTrainSummary& s) {
@@ -99,11 +99,13 @@ void add_bench_drqn(CLI::App& bench) {
                     "\"episodes_per_s_envs2_fixed\": %.3f, \"envs2_scaled_over_envs1\": %.3f, "
                     "\"envs2_fixed_over_envs1\": %.3f, \"sequences_per_s_envs1\": %.0f, "
                     "\"sequences_per_s_envs2_scaled\": %.0f, \"sequences_per_s_envs2_fixed\": %.0f, "
-                    "\"updates_per_episode\": %d, \"episodes\": %d, \"threads\": %d, \"ranks\": %d}",
+                    "\"updates_per_episode\": %d, \"episodes\": %d, \"threads\": %d, \"adapt_threads\": %s, "
+                    "\"ranks\": %d}",
                     one.episodes_per_s, scaled.episodes_per_s, fixed.episodes_per_s,
                     scaled.episodes_per_s / one.episodes_per_s, fixed.episodes_per_s / one.episodes_per_s,
                     sequences_per_s(one), sequences_per_s(scaled), sequences_per_s(fixed),
-                    config.rl.train.updates_per_episode, options->episodes, threads, ranks);
+                    config.rl.train.updates_per_episode, options->episodes, threads,
+                    config.adapt_threads ? "true" : "false", ranks);
       if (options->json)
         std::cout << json << "\n";
       else
@@ -124,10 +126,11 @@ void add_bench_drqn(CLI::App& bench) {
     std::snprintf(json, sizeof json,
                   "{\"updates_per_s\": %.1f, \"episodes_per_s\": %.3f, \"bare_updates_per_s\": %.1f, "
                   "\"loop_over_bare\": %.3f, \"sequences_per_s\": %.0f, \"updates_per_episode\": %d, "
-                  "\"episodes\": %d, \"envs\": %d, \"update_batch\": \"%s\", \"threads\": %d, \"ranks\": %d}",
+                  "\"episodes\": %d, \"envs\": %d, \"update_batch\": \"%s\", \"threads\": %d, "
+                  "\"adapt_threads\": %s, \"ranks\": %d}",
                   loop.updates_per_s, loop.episodes_per_s, bare_rate, loop.updates_per_s / bare_rate,
                   sequences_per_s(loop), config.rl.train.updates_per_episode, options->episodes, envs,
-                  config.rl.train.update_batch.c_str(), threads, ranks);
+                  config.rl.train.update_batch.c_str(), threads, config.adapt_threads ? "true" : "false", ranks);
     if (options->json)
       std::cout << json << "\n";
     else

@@ -19,7 +19,7 @@ void add_collect_command(CLI::App& app) {
   command->callback([options] {
     Config config = options->config.load();
     if (options->force) config.dataset.overwrite = true;
-    set_thread_count(config.threads);
+    set_thread_count(config.threads, config.adapt_threads);
     const auto run = prepare_run_dir(config);
     const auto summary = ae::collect(config.dataset, config.sim, run, static_cast<std::uint64_t>(config.seed));
     log::info("collect: ", summary.train_frames, " training frames from ", summary.train_scenes, " scenes, ",

@@ -28,7 +28,7 @@ void add_eval_command(CLI::App& app) {
   command->add_flag("--json", options->json, "print the metrics as one JSON object");
   command->callback([options] {
     const Config config = options->config.load();
-    set_thread_count(config.threads);
+    set_thread_count(config.threads, config.adapt_threads);
     rl::EvalRequest request;
     request.checkpoint = options->checkpoint;
     for (const auto& s : options->scenes) request.scenes.emplace_back(s);

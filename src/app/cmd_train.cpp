@@ -19,7 +19,7 @@ void add_train_command(CLI::App& app) {
   command->callback([options] {
     Config config = options->config.load();
     if (options->restart) config.rl.train.resume = false;
-    set_thread_count(config.threads);
+    set_thread_count(config.threads, config.adapt_threads);
     const auto run = prepare_run_dir(config);
     const auto s = rl::train_agent(config.sim, config.ae.model, config.rl, run, static_cast<std::uint64_t>(config.seed));
     log::info("train: ", s.episodes, " episodes (", s.episodes - s.start_episode, " in this call), ", s.updates,

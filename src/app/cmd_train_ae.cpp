@@ -20,7 +20,7 @@ void add_train_ae_command(CLI::App& app) {
   command->callback([options] {
     Config config = options->config.load();
     if (options->restart) config.ae.train.resume = false;
-    const int threads = set_thread_count(config.threads);
+    const int threads = set_thread_count(config.threads, config.adapt_threads);
     const auto run = prepare_run_dir(config);
     log::info("train-ae: ", config.ae.train.iterations, " iterations at ", config.ae.model.resolution, "x",
               config.ae.model.resolution, ", ", threads, " threads");

@@ -8,6 +8,8 @@ namespace {
 // One thread is chosen only when clearly faster: on an idle machine the two are far apart, and
 // a close call is better left to the threads.
 constexpr double kOneThreadMargin = 0.9;
+// A recheck waits for this many times its last run's time, at least.
+constexpr double kRecheckRuns = 50;
 // Weight of a new timing of the count in use (its runs are many; one of them may be noisy).
 constexpr double kNewTiming = 0.3;
 }  // namespace
@@ -24,7 +26,7 @@ int ThreadTuner::next() const {
   if (one_.per_unit < 0) return 1;
   const int in_use = best(), other = in_use == 1 ? most_ : 1;
   const Timing& t = other == 1 ? one_ : many_;
-  return clock_ - t.at >= recheck_s_ ? other : in_use;
+  return clock_ - t.at >= std::max(recheck_s_, kRecheckRuns * t.seconds) ? other : in_use;
 }
 
 void ThreadTuner::record(int threads, double seconds, double units) {
@@ -35,7 +37,10 @@ void ThreadTuner::record(int threads, double seconds, double units) {
   const bool in_use = one_.per_unit >= 0 && many_.per_unit >= 0 && (threads == 1 ? 1 : most_) == best();
   Timing& t = timing(threads == 1 ? 1 : most_);
   t.per_unit = in_use ? (1 - kNewTiming) * t.per_unit + kNewTiming * per_unit : per_unit;
+  t.seconds = seconds;
   t.at = clock_;
 }
+
+ThreadTuner phase_tuner() { return ThreadTuner(threads_adapt() ? omp_get_max_threads() : 1); }
 
 }  // namespace hernav

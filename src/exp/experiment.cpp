@@ -81,7 +81,7 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, app::Config c
   const auto began = clock::now();
   if (entry.train_scenes == "dataset") c.sim.scenes = as_paths(scenes.get("train"));
   const auto folder = app::prepare_run_dir(c);
-  set_thread_count(c.threads);
+  set_thread_count(c.threads, c.adapt_threads);
   const auto trained = rl::train_agent(c.sim, c.ae.model, c.rl, folder, static_cast<std::uint64_t>(c.seed));
 
   std::string evals;

@@ -32,12 +32,29 @@ void prepare(std::vector<ConvScratch<T>>& scratch) {
   if (scratch.size() < threads) scratch.resize(threads);
 }
 
-// Sums the threads' gradient accumulators into the network's gradient buffer.
+// The weight gradients are summed in fixed shares of a batch's image groups, one share per
+// processor cut like OpenMP's static schedule, and the shares added in order: the same bits on
+// any thread count, and on as many threads as processors the sums the threads would make.
+int share_count(int groups) { return std::max(1, std::min(omp_get_num_procs(), groups)); }
+
+std::pair<int, int> share_groups(int share, int shares, int groups) {
+  const int q = groups / shares, r = groups % shares;
+  const int first = share * q + std::min(share, r);
+  return {first, first + q + (share < r ? 1 : 0)};
+}
+
 template <class T>
-void reduce_grads(std::vector<ConvScratch<T>>& scratch, int used, T* dst, std::size_t n) {
-  for (int t = 0; t < used; ++t) {
-    const T* g = scratch[static_cast<std::size_t>(t)].grads.data();
-    for (std::size_t i = 0; i < n; ++i) dst[i] += g[i];
+void prepare_shares(std::vector<GradShare<T>>& shares, int count, std::size_t n) {
+  if (shares.size() < static_cast<std::size_t>(count)) shares.resize(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) ensure(shares[static_cast<std::size_t>(i)], n);
+}
+
+// Adds the shares' gradients, in order, to the network's gradient buffer.
+template <class T>
+void reduce_shares(const std::vector<GradShare<T>>& shares, int count, T* dst, std::size_t n) {
+  for (int i = 0; i < count; ++i) {
+    const T* g = shares[static_cast<std::size_t>(i)].data();
+    for (std::size_t j = 0; j < n; ++j) dst[j] += g[j];
   }
 }
 
@@ -196,48 +213,49 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
   else
     dx_.resize({});
   prepare(scratch_);
-  int used = 1;
+  const int shares = share_count(plan.groups);
+  prepare_shares(grad_shares_, shares, n_grads);
 #pragma omp parallel if (worth_threads(n_images, forward_flops(x.shape())))
   {
     auto& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp single
-    used = omp_get_num_threads();
     const std::size_t max_rows = static_cast<std::size_t>(plan.group) * plan.rows * g.out_width;
     ensure(s.columns, 2 * max_rows * taps);
     ensure(s.staging, max_rows * out_);
-    ensure(s.grads, n_grads);
-    std::fill_n(s.grads.data(), n_grads, T(0));
-    Eigen::Map<Mat<T>> gw(s.grads.data(), taps, out_);
-    Eigen::Map<Vec<T>> gb(s.grads.data() + weight_.size, out_);
     T* dcols_data = s.columns.data() + max_rows * taps;
-    // Static: a thread sums the weight gradients of the same images every call, so runs with the
-    // same thread count add them in the same order and are bit-reproducible (resume, MPI ranks).
 #pragma omp for schedule(static)
-    for (int group = 0; group < plan.groups; ++group) {
-      const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
-      if (need_input_grad) std::fill_n(dx_.data() + n0 * in_size, count * in_size, T(0));
-      const T* d = dy.data() + n0 * out_size;
-      for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
-        const int r1 = std::min(r0 + plan.rows, g.out_height);
-        const long p = static_cast<long>(r1 - r0) * g.out_width, ld = count * p;
-        const std::size_t offset = static_cast<std::size_t>(r0) * g.out_width;
-        for (int k = 0; k < count; ++k) im2col(x.data() + (n0 + k) * in_size, g, r0, r1, s.columns.data() + k * p, ld);
-        const Eigen::Map<const Mat<T>> cols(s.columns.data(), ld, taps);
-        if (count > 1) gather(d, out_size, pixels, offset, p, count, out_, s.staging.data());
-        const ConstStrided<T> dout(count > 1 ? s.staging.data() : d + offset, ld, out_,
-                                   Eigen::OuterStride<>(count > 1 ? ld : pixels));
-        gw.noalias() += cols.transpose() * dout;
-        gb += dout.colwise().sum().transpose();
-        if (need_input_grad) {
-          Eigen::Map<Mat<T>> dcols(dcols_data, ld, taps);
-          dcols.noalias() = dout * w.transpose();
+    for (int share = 0; share < shares; ++share) {
+      T* share_grads = grad_shares_[static_cast<std::size_t>(share)].data();
+      std::fill_n(share_grads, n_grads, T(0));
+      Eigen::Map<Mat<T>> gw(share_grads, taps, out_);
+      Eigen::Map<Vec<T>> gb(share_grads + weight_.size, out_);
+      const auto [first_group, last_group] = share_groups(share, shares, plan.groups);
+      for (int group = first_group; group < last_group; ++group) {
+        const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
+        if (need_input_grad) std::fill_n(dx_.data() + n0 * in_size, count * in_size, T(0));
+        const T* d = dy.data() + n0 * out_size;
+        for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
+          const int r1 = std::min(r0 + plan.rows, g.out_height);
+          const long p = static_cast<long>(r1 - r0) * g.out_width, ld = count * p;
+          const std::size_t offset = static_cast<std::size_t>(r0) * g.out_width;
           for (int k = 0; k < count; ++k)
-            col2im(dcols_data + k * p, g, r0, r1, dx_.data() + (n0 + k) * in_size, ld);
+            im2col(x.data() + (n0 + k) * in_size, g, r0, r1, s.columns.data() + k * p, ld);
+          const Eigen::Map<const Mat<T>> cols(s.columns.data(), ld, taps);
+          if (count > 1) gather(d, out_size, pixels, offset, p, count, out_, s.staging.data());
+          const ConstStrided<T> dout(count > 1 ? s.staging.data() : d + offset, ld, out_,
+                                     Eigen::OuterStride<>(count > 1 ? ld : pixels));
+          gw.noalias() += cols.transpose() * dout;
+          gb += dout.colwise().sum().transpose();
+          if (need_input_grad) {
+            Eigen::Map<Mat<T>> dcols(dcols_data, ld, taps);
+            dcols.noalias() = dout * w.transpose();
+            for (int k = 0; k < count; ++k)
+              col2im(dcols_data + k * p, g, r0, r1, dx_.data() + (n0 + k) * in_size, ld);
+          }
         }
       }
     }
   }
-  reduce_grads(scratch_, used, params_.grad(weight_), n_grads);  // weight and bias are adjacent
+  reduce_shares(grad_shares_, shares, params_.grad(weight_), n_grads);  // weight and bias are adjacent
   return dx_;
 }
 
@@ -337,48 +355,52 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
   else
     dx_.resize({});
   prepare(scratch_);
-  int used = 1;
+  const int shares = share_count(plan.groups);
+  prepare_shares(grad_shares_, shares, n_grads);
 #pragma omp parallel if (worth_threads(n_images, forward_flops(x.shape())))
   {
     auto& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-#pragma omp single
-    used = omp_get_num_threads();
     const std::size_t max_rows = static_cast<std::size_t>(plan.group) * plan.rows * g.out_width;
     ensure(s.columns, max_rows * taps);
     ensure(s.staging, 2 * max_rows * in_);
-    ensure(s.grads, n_grads);
-    std::fill_n(s.grads.data(), n_grads, T(0));
-    Eigen::Map<Mat<T>> gw(s.grads.data(), taps, in_);
-    T* gb = s.grads.data() + weight_.size;
     T* dx_staging = s.staging.data() + max_rows * in_;
 #pragma omp for schedule(static)
-    for (int group = 0; group < plan.groups; ++group) {
-      const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
-      const T* d = dy.data() + n0 * out_size;
-      for (int k = 0; k < count; ++k)
-        for (int c = 0; c < out_; ++c)
-          gb[c] += Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>>(d + k * out_size + c * out_plane, out_plane).sum();
-      const T* xn = x.data() + n0 * in_size;
-      for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
-        const int r1 = std::min(r0 + plan.rows, g.out_height);
-        const long p = static_cast<long>(r1 - r0) * g.out_width, ld = count * p;
-        const std::size_t offset = static_cast<std::size_t>(r0) * g.out_width;
-        for (int k = 0; k < count; ++k) im2col(d + k * out_size, g, r0, r1, s.columns.data() + k * p, ld);
-        const Eigen::Map<const Mat<T>> dcols(s.columns.data(), ld, taps);
-        if (count > 1) gather(xn, in_size, pixels, offset, p, count, in_, s.staging.data());
-        const ConstStrided<T> in(count > 1 ? s.staging.data() : xn + offset, ld, in_,
-                                 Eigen::OuterStride<>(count > 1 ? ld : pixels));
-        gw.noalias() += dcols.transpose() * in;
-        if (need_input_grad) {
-          T* dxn = dx_.data() + n0 * in_size;
-          Strided<T> dx(count > 1 ? dx_staging : dxn + offset, ld, in_, Eigen::OuterStride<>(count > 1 ? ld : pixels));
-          dx.noalias() = dcols * w;
-          if (count > 1) scatter(dx_staging, in_size, pixels, offset, p, count, in_, dxn);
+    for (int share = 0; share < shares; ++share) {
+      T* share_grads = grad_shares_[static_cast<std::size_t>(share)].data();
+      std::fill_n(share_grads, n_grads, T(0));
+      Eigen::Map<Mat<T>> gw(share_grads, taps, in_);
+      T* gb = share_grads + weight_.size;
+      const auto [first_group, last_group] = share_groups(share, shares, plan.groups);
+      for (int group = first_group; group < last_group; ++group) {
+        const int n0 = group * plan.group, count = std::min(plan.group, n_images - n0);
+        const T* d = dy.data() + n0 * out_size;
+        for (int k = 0; k < count; ++k)
+          for (int c = 0; c < out_; ++c)
+            gb[c] += Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>>(d + k * out_size + c * out_plane, out_plane)
+                         .sum();
+        const T* xn = x.data() + n0 * in_size;
+        for (int r0 = 0; r0 < g.out_height; r0 += plan.rows) {
+          const int r1 = std::min(r0 + plan.rows, g.out_height);
+          const long p = static_cast<long>(r1 - r0) * g.out_width, ld = count * p;
+          const std::size_t offset = static_cast<std::size_t>(r0) * g.out_width;
+          for (int k = 0; k < count; ++k) im2col(d + k * out_size, g, r0, r1, s.columns.data() + k * p, ld);
+          const Eigen::Map<const Mat<T>> dcols(s.columns.data(), ld, taps);
+          if (count > 1) gather(xn, in_size, pixels, offset, p, count, in_, s.staging.data());
+          const ConstStrided<T> in(count > 1 ? s.staging.data() : xn + offset, ld, in_,
+                                   Eigen::OuterStride<>(count > 1 ? ld : pixels));
+          gw.noalias() += dcols.transpose() * in;
+          if (need_input_grad) {
+            T* dxn = dx_.data() + n0 * in_size;
+            Strided<T> dx(count > 1 ? dx_staging : dxn + offset, ld, in_,
+                          Eigen::OuterStride<>(count > 1 ? ld : pixels));
+            dx.noalias() = dcols * w;
+            if (count > 1) scatter(dx_staging, in_size, pixels, offset, p, count, in_, dxn);
+          }
         }
       }
     }
   }
-  reduce_grads(scratch_, used, params_.grad(weight_), n_grads);
+  reduce_shares(grad_shares_, shares, params_.grad(weight_), n_grads);
   return dx_;
 }
 

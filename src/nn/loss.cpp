@@ -1,6 +1,8 @@
 #include "hernav/nn/loss.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hernav::nn {
 
@@ -47,13 +49,24 @@ double mse_loss(const Tensor<T>& prediction, const Tensor<T>& target, Tensor<T>&
   const T* t = target.data();
   T* g = grad.data();
   const T scale = T(2) / static_cast<T>(n);
-  double total = 0.0;
-#pragma omp parallel for simd reduction(+ : total) schedule(static) if (n > 1 << 16)
-  for (long i = 0; i < n; ++i) {
-    const T d = p[i] - t[i];
-    total += static_cast<double>(d) * static_cast<double>(d);
-    g[i] = scale * d;
+  // Summed in fixed chunks, the chunks added in order: the same loss on any thread count.
+  constexpr long kChunk = 1 << 16;
+  const long chunks = (n + kChunk - 1) / kChunk;
+  std::vector<double> partial(static_cast<std::size_t>(chunks), 0.0);
+#pragma omp parallel for schedule(static) if (chunks > 1)
+  for (long c = 0; c < chunks; ++c) {
+    double sum = 0.0;
+    const long hi = std::min(n, (c + 1) * kChunk);
+#pragma omp simd reduction(+ : sum)
+    for (long i = c * kChunk; i < hi; ++i) {
+      const T d = p[i] - t[i];
+      sum += static_cast<double>(d) * static_cast<double>(d);
+      g[i] = scale * d;
+    }
+    partial[static_cast<std::size_t>(c)] = sum;
   }
+  double total = 0.0;
+  for (const double sum : partial) total += sum;
   return total / static_cast<double>(n);
 }
 

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <omp.h>
 
 #include "hernav/core/error.hpp"
 
@@ -30,10 +29,13 @@ void Adam<T>::step(std::span<T> params, std::span<const T> grads) {
   const long n = static_cast<long>(m_.size());
   using A = Eigen::Array<T, Eigen::Dynamic, 1>;
   // Eigen's array expressions vectorise the sqrt and division (a plain loop needs -fno-math-errno).
-#pragma omp parallel if (n > 1 << 16)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const long chunk = (n + nt - 1) / nt / 16 * 16 + 16, lo = std::min(n, t * chunk), len = std::min(n, lo + chunk) - lo;
+  // Fixed chunks (a multiple of 16 floats): each element takes the same vector or scalar path
+  // whatever the thread count.
+  constexpr long kChunk = 1 << 15;
+  const long chunks = (n + kChunk - 1) / kChunk;
+#pragma omp parallel for schedule(static) if (n > 1 << 16)
+  for (long c = 0; c < chunks; ++c) {
+    const long lo = c * kChunk, len = std::min(n, lo + kChunk) - lo;
     Eigen::Map<A> p(params.data() + lo, len), m(m_.data() + lo, len), v(v_.data() + lo, len);
     const Eigen::Map<const A> g(grads.data() + lo, len);
     m = b1 * m + (T(1) - b1) * g;

@@ -211,19 +211,15 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
   // ranks' gradients averaged. With one env and one rank a round is one episode and its updates:
   // the loop of algorithm 5.
   // The thread count changes no result (nn/gemm.hpp), so it may follow the machine's load.
-  const int fixed_threads = omp_get_max_threads();
-  ThreadTuner episode_threads(fixed_threads), update_threads(fixed_threads);
-  const auto tuned = [&](ThreadTuner& tuner, auto&& work) {
-    if (tc.adapt_threads) tuner.run(work);
-    else work();
-  };
+  const int configured_threads = omp_get_max_threads();
+  ThreadTuner episode_threads = phase_tuner(), update_threads = phase_tuner();
   int episode = start_episode;
   while (episode < end_episode) {
     const int round = std::min(envs * ranks, end_episode - episode);
     const int mine = round / ranks + (rank < round % ranks ? 1 : 0);
     std::vector<EpisodeOutcome> outcomes;
     std::vector<Episode> lived;
-    tuned(episode_threads, [&] {
+    episode_threads.run([&] {
       if (envs == 1) {
         if (mine == 1) {
           env.reset(rng);
@@ -251,7 +247,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     mpi::allreduce_min(std::span<double>(&ready, 1));
     double loss[2] = {0, 0};  // sum, count
     if (ready > 0)
-      tuned(update_threads, [&] {
+      update_threads.run([&] {
         for (int u = 0; u < tc.updates_per_episode; ++u) {
           samples.clear();
           for (int i = 0; i < tc.batches_per_update(); ++i) {
@@ -267,7 +263,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
         }
         return double(tc.updates_per_episode);
       });
-    if (tc.adapt_threads) omp_set_num_threads(episode_threads.next());  // evaluations run like episodes
+    if (episode_threads.most() > 1) omp_set_num_threads(episode_threads.next());  // evaluations run like episodes
     mpi::allreduce_sum(loss);
     const double mean_loss = loss[1] > 0 ? loss[0] / loss[1] : NAN;
 
@@ -297,7 +293,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     progress.update(episode, {{"success", rate}, {"eps", epsilon.value()}, {"loss", mean_loss}});
   }
   progress.finish();
-  omp_set_num_threads(fixed_threads);
+  omp_set_num_threads(configured_threads);
   mpi::barrier();  // episodes/s over all ranks: the loop ends when the slowest rank's does
   const double loop_s = std::chrono::duration<double>(clock::now() - loop_began).count();
   summary.episodes = end_episode;

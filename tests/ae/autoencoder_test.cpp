@@ -2,6 +2,7 @@
 
 #include "hernav/ae/autoencoder.hpp"
 #include "hernav/app/config.hpp"
+#include "../support/scoped_threads.hpp"
 
 namespace hernav::ae {
 namespace {
@@ -50,6 +51,30 @@ TEST(Autoencoder, LearnsToReconstructAFixedBatch) {
   double last = first;
   for (int i = 0; i < 300; ++i) last = net.train_step(x, adam, 1.0);
   EXPECT_LT(last, 0.1 * first) << first << " -> " << last;
+}
+
+// The convolutions' weight gradients, the loss and Adam are summed and cut the same way on any
+// thread count (nn/conv.cpp, loss.cpp, optim.cpp): train-ae gives the same bits on one thread or
+// two. The 64-pixel default model, large enough for every threaded path.
+TEST(Autoencoder, TrainStepsGiveTheSameBitsOnOneThreadOrTwo) {
+  ModelConfig c;
+  c.resolution = 64;
+  nn::Tensor<float> x({6, 3, 64, 64});
+  Rng rng(7);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.uniform());
+  std::vector<float> params[2];
+  std::vector<double> losses[2];
+  for (const int threads : {1, 2}) {
+    const test::ScopedThreads scoped(threads);
+    Autoencoder<float> net(c, 5);
+    nn::Adam<float> adam(net.params().size(), {1e-3});
+    for (int step = 0; step < 2; ++step) losses[threads - 1].push_back(net.train_step(x, adam, 1.0));
+    const auto values = net.params().values();
+    params[threads - 1].assign(values.begin(), values.end());
+  }
+  EXPECT_EQ(losses[0], losses[1]);
+  ASSERT_EQ(params[0].size(), params[1].size());
+  EXPECT_TRUE(params[0] == params[1]);
 }
 
 TEST(ModelConfig, RejectsInconsistentSizes) {

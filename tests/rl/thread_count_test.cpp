@@ -15,15 +15,14 @@ namespace hernav {
 namespace {
 
 TEST(ThreadCount, TrainingGivesTheSameBitsOnOneThreadOrTwo) {
-  // One thread; two; two with rl.train.adapt_threads moving each phase between two and one.
+  // One thread; two; two with adapt_threads moving each phase between two and one.
   test::TinyAgentSetup one("threads_one"), two("threads_two"), adapted("threads_adapted");
   const std::pair<test::TinyAgentSetup*, int> runs[] = {{&one, 1}, {&two, 2}, {&adapted, 2}};
   for (const auto& [s, threads] : runs) {
     s->rl.train.episodes = 12;
     s->rl.train.warmup_transitions = 50;
     s->rl.train.updates_per_episode = 4;
-    s->rl.train.adapt_threads = s == &adapted;
-    const test::ScopedThreads scoped(threads);
+    const test::ScopedThreads scoped(threads, s == &adapted);
     rl::train_agent(s->sim, s->ae_model, s->rl, s->run_dir, 5);
   }
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(one.run_dir));

@@ -16,6 +16,7 @@ struct Config {
   std::string run_dir = "runs/default";  // relative to the current folder, not the config file
   int seed = 1;
   int threads = 2;
+  bool adapt_threads = true;
   sim::SimConfig sim;
   ae::DatasetConfig dataset;
   ae::AeConfig ae;
@@ -27,6 +28,10 @@ struct Config {
     v.field("seed", seed, "seed of every random stream of the run", config::Range{0, 2147483647});
     v.field("threads", threads, "worker threads (OpenMP); 0 = OMP_NUM_THREADS or all cores",
             config::Range{0, 256});
+    v.field("adapt_threads", adapt_threads,
+            "the training loops run their updates, and their episodes, on `threads` or on one thread, "
+            "whichever is timed faster now (one is, several times, while other processes keep a core busy); "
+            "no result depends on the thread count (docs/scaling.md)");
     v.section("sim", sim);
     v.section("dataset", dataset);
     v.section("ae", ae);

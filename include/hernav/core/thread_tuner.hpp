@@ -1,14 +1,17 @@
 // How many OpenMP threads a repeated phase of work (the agent's updates after each episode, its
 // episodes) runs on: `most` or one, whichever timed faster. On an idle machine that is `most`.
 // When other processes keep a core busy, the threads of every small parallel region wait on a
-// descheduled partner and one thread is several times faster (docs/scaling.md: 67 against 285
+// descheduled partner and one thread is several times faster (docs/scaling.md: 35-95 against 260
 // updates/s with one busy core of two). The count not in use is timed again, for one run of the
-// phase, once `recheck_s` seconds of the phase have passed. Only for work whose results do not
-// depend on the thread count, which then stays a matter of speed.
+// phase, once `recheck_s` seconds of the phase have passed and 50 times its last run's time (so
+// rechecks cost at most a few per cent). Only for work whose results do not depend on the
+// thread count, which then stays a matter of speed.
 #pragma once
 #include <chrono>
 
 #include <omp.h>
+
+#include "hernav/core/threads.hpp"
 
 namespace hernav {
 
@@ -21,11 +24,12 @@ class ThreadTuner {
   // The run of the phase on `threads` took `seconds` for `units` of work (updates, steps).
   void record(int threads, double seconds, double units);
 
-  // Runs `work` (its `units` of work, known after it) on next()'s threads and records its time.
+  // Runs `work` (returning its units of work) on next()'s threads and records its time. With one
+  // thread at most it leaves OpenMP's thread count alone.
   template <class Work>
   void run(Work&& work) {
     const int threads = next();
-    omp_set_num_threads(threads);
+    if (most_ > 1) omp_set_num_threads(threads);
     const auto began = std::chrono::steady_clock::now();
     const double units = work();
     record(threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(), units);
@@ -36,6 +40,7 @@ class ThreadTuner {
  private:
   struct Timing {
     double per_unit = -1;  // seconds per unit; < 0: not timed yet
+    double seconds = 0;    // of its last run
     double at = 0;         // the phase clock when it was timed
   };
   Timing& timing(int threads) { return threads == 1 ? one_ : many_; }
@@ -46,5 +51,9 @@ class ThreadTuner {
   double clock_ = 0;  // seconds of the phase run so far
   Timing one_, many_;
 };
+
+// The tuner of one phase of a training loop: between OpenMP's thread count and one when the
+// run's config allows it (core/threads.hpp), else inert.
+ThreadTuner phase_tuner();
 
 }  // namespace hernav

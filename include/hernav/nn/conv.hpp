@@ -19,8 +19,11 @@ template <class T>
 struct ConvScratch {
   std::vector<T, Eigen::aligned_allocator<T>> columns;
   std::vector<T, Eigen::aligned_allocator<T>> staging;  // a group's images gathered into one matrix
-  std::vector<T, Eigen::aligned_allocator<T>> grads;  // this thread's weight and bias gradients
 };
+
+// The weight and bias gradients of one share of a batch's image groups (conv.cpp).
+template <class T>
+using GradShare = std::vector<T, Eigen::aligned_allocator<T>>;
 
 template <class T>
 class Conv2d {
@@ -46,6 +49,7 @@ class Conv2d {
   const Tensor<T>* input_ = nullptr;
   Tensor<T> y_, dx_;
   std::vector<ConvScratch<T>> scratch_;
+  std::vector<GradShare<T>> grad_shares_;
 };
 
 template <class T>
@@ -70,6 +74,7 @@ class ConvTranspose2d {
   const Tensor<T>* input_ = nullptr;
   Tensor<T> y_, dx_;
   std::vector<ConvScratch<T>> scratch_;
+  std::vector<GradShare<T>> grad_shares_;
 };
 
 }  // namespace hernav::nn

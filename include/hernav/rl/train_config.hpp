@@ -12,7 +12,6 @@ struct TrainLoopConfig {
   int updates_per_episode = 40;
   int envs = 1;                   // environments stepped together (docs/scaling.md)
   std::string update_batch = "scaled";  // per update: envs x batch_size sequences, or batch_size
-  bool adapt_threads = true;      // each phase on `threads` or one, whichever is faster now
   int warmup_transitions = 1000;  // no updates until the replay holds this many
   int eval_every = 4000;          // greedy evaluation every N episodes
   int eval_episodes = 100;
@@ -39,10 +38,6 @@ struct TrainLoopConfig {
             "sequences as with one env), fixed = batch_size (OpenAI baselines' HER with parallel rollouts: "
             "each episode replays 1/envs as many and costs about 1/envs the time; docs/scaling.md)",
             config::OneOf{"scaled", "fixed"});
-    v.field("adapt_threads", adapt_threads,
-            "run the updates, and the episodes, on `threads` or on one thread, whichever is timed faster "
-            "(one is, several times, when other processes keep a core busy); the results do not depend on "
-            "the thread count (docs/scaling.md)");
     v.field("warmup_transitions", warmup_transitions, "transitions in the replay before updates start",
             config::Range{0, 1e9});
     v.field("eval_every", eval_every, "greedy evaluation every N episodes (thesis: 4000)", config::Range{1, 1e9});
