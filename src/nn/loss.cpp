@@ -49,10 +49,13 @@ double mse_loss(const Tensor<T>& prediction, const Tensor<T>& target, Tensor<T>&
   const T* t = target.data();
   T* g = grad.data();
   const T scale = T(2) / static_cast<T>(n);
-  // Summed in fixed chunks, the chunks added in order: the same loss on any thread count.
+  // Summed in fixed chunks, the chunks added in order: the same loss on any thread count. The
+  // partial sums are kept between calls (a training step does not allocate).
   constexpr long kChunk = 1 << 16;
   const long chunks = (n + kChunk - 1) / kChunk;
-  std::vector<double> partial(static_cast<std::size_t>(chunks), 0.0);
+  thread_local std::vector<double> kept;
+  std::vector<double>& partial = kept;  // this thread's, shared with the workers below
+  partial.assign(static_cast<std::size_t>(chunks), 0.0);
 #pragma omp parallel for schedule(static) if (chunks > 1)
   for (long c = 0; c < chunks; ++c) {
     double sum = 0.0;

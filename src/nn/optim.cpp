@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "hernav/core/error.hpp"
 
 namespace hernav::nn {

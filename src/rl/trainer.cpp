@@ -151,6 +151,13 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     AgentState state{learner, replay, epsilon, rng, history, scaler};
     start_episode = load_agent_state(c, checkpoint_file.string(), network, state);
     log::info("train: resuming from ", checkpoint_file.string(), " at episode ", start_episode);
+    // Allowed (a resumed run may be given more envs), but it is then another run.
+    const std::int64_t saved_envs = c.has("train.envs") ? c.get_int("train.envs") : envs;
+    const std::string saved_batch = c.has("train.update_batch") ? c.get_text("train.update_batch") : tc.update_batch;
+    if (saved_envs != envs || saved_batch != tc.update_batch)
+      log::warn("train: ", checkpoint_file.string(), " was written with rl.train.envs ", saved_envs,
+                " and update_batch ", saved_batch, "; this run goes on with ", envs, " and ", tc.update_batch,
+                ", so it is no longer the run an uninterrupted one would have been");
   }
   if (mpi::active()) {
     // A run killed between the ranks' checkpoint writes leaves them at different episodes.
@@ -189,6 +196,8 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     AgentState state{learner, replay, epsilon, rng, history, scaler};
     save_agent_state(c, network, rl.inputs, episode, state);
     if (ranks > 1) c.put_int("train.ranks", ranks);
+    c.put_int("train.envs", envs);
+    c.put_text("train.update_batch", tc.update_batch);
     c.save(checkpoint_file);
     if (rank == 0) history.write_csv(run_dir);
   };
@@ -210,7 +219,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
   // each on envs x batch_size sequences per rank (batch_size with update_batch: fixed), the
   // ranks' gradients averaged. With one env and one rank a round is one episode and its updates:
   // the loop of algorithm 5.
-  // The thread count changes no result (nn/gemm.hpp), so it may follow the machine's load.
+  // The thread count changes no result (docs/nn.md), so it may follow the machine's load.
   const int configured_threads = omp_get_max_threads();
   ThreadTuner episode_threads = phase_tuner(), update_threads = phase_tuner();
   int episode = start_episode;
@@ -243,7 +252,8 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     for (const Episode& e : lived) replay.add(e, rng);
 
     // Every rank updates or none does: the gradient allreduce is collective.
-    double ready = replay.episode_count() > 0 && replay.transitions() >= static_cast<std::size_t>(tc.warmup_transitions);
+    double ready =
+        replay.episode_count() > 0 && replay.transitions() >= static_cast<std::size_t>(tc.warmup_transitions);
     mpi::allreduce_min(std::span<double>(&ready, 1));
     double loss[2] = {0, 0};  // sum, count
     if (ready > 0)
@@ -263,7 +273,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
         }
         return double(tc.updates_per_episode);
       });
-    if (episode_threads.most() > 1) omp_set_num_threads(episode_threads.next());  // evaluations run like episodes
+    if (episode_threads.most() > 1) omp_set_num_threads(episode_threads.next());  // evaluations: like episodes
     mpi::allreduce_sum(loss);
     const double mean_loss = loss[1] > 0 ? loss[0] / loss[1] : NAN;
 

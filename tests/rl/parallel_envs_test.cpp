@@ -126,6 +126,34 @@ TEST(ParallelEnvs, ResumesExactlyAtTheEndOfARound) {
   test::expect_identical_checkpoints(a, b);
 }
 
+TEST(ParallelEnvs, ResumingWithOtherEnvsSaysSo) {
+  // The checkpoint records envs and update_batch; a resume that changes them goes on, and warns.
+  test::TinyAgentSetup s("envs_changed");
+  s.rl.train.episodes = 4;
+  s.rl.train.envs = 2;
+  s.rl.train.warmup_transitions = 0;
+  s.rl.train.updates_per_episode = 1;
+  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 1);
+  const auto c = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
+  EXPECT_EQ(c.get_int("train.envs"), 2);
+  EXPECT_EQ(c.get_text("train.update_batch"), "scaled");
+
+  s.rl.train.episodes = 6;  // the same envs: no warning
+  testing::internal::CaptureStderr();
+  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 1);
+  EXPECT_EQ(testing::internal::GetCapturedStderr().find("warning"), std::string::npos);
+
+  s.rl.train.episodes = 8;
+  s.rl.train.envs = 1;
+  testing::internal::CaptureStderr();
+  const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 1);
+  const std::string said = testing::internal::GetCapturedStderr();
+  EXPECT_NE(said.find("was written with rl.train.envs 2 and update_batch scaled; this run goes on with 1"),
+            std::string::npos)
+      << said;
+  EXPECT_EQ(summary.episodes, 8);
+}
+
 TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
   // 16 envs: the per-env work runs on worker threads; each env's own stream keeps it repeatable.
   const test::ScopedThreads threads(2);
