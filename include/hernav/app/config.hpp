@@ -29,9 +29,9 @@ struct Config {
     v.field("threads", threads, "worker threads (OpenMP); 0 = OMP_NUM_THREADS or all cores",
             config::Range{0, 256});
     v.field("adapt_threads", adapt_threads,
-            "the training loops run their updates, and their episodes, on `threads` or on one thread, "
-            "whichever is timed faster now (one is, several times, while other processes keep a core busy); "
-            "no result depends on the thread count (docs/scaling.md)");
+            "train and train-ae run their repeated work (updates, episodes, autoencoder steps) on `threads` "
+            "or on one thread, whichever is timed faster now (one is, several times, while other processes "
+            "keep a core busy); no result depends on the thread count (docs/scaling.md)");
     v.section("sim", sim);
     v.section("dataset", dataset);
     v.section("ae", ae);
