@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
-#include <omp.h>
 #include <opencv2/imgproc.hpp>
 
 #include "hernav/ae/ae_checkpoint.hpp"
@@ -169,7 +168,6 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   Progress progress("train-ae", tc.iterations, start);
   double last_val = history.val.empty() ? NAN : history.val.back();
   // No result depends on the thread count (nn/conv.cpp), so each step may follow the machine's load.
-  const int configured_threads = omp_get_max_threads();
   ThreadTuner step_threads = phase_tuner();
   for (std::int64_t it = start; it < tc.iterations; ++it) {
     double loss = 0;
@@ -199,7 +197,6 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     progress.update(it + 1, {{"loss", loss}, {"val", last_val}});
   }
   progress.finish();
-  omp_set_num_threads(configured_threads);
   if (start >= tc.iterations) {
     log::info("train-ae: already trained for ", start, " iterations (", latest.string(), ")");
     write_loss_files(history, run_dir);

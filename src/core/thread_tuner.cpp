@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hernav/core/threads.hpp"
+
 namespace hernav {
 
 namespace {
@@ -14,7 +16,21 @@ constexpr double kRecheckRuns = 50;
 constexpr double kNewTiming = 0.3;
 }  // namespace
 
-ThreadTuner::ThreadTuner(int most, double recheck_s) : most_(std::max(1, most)), recheck_s_(recheck_s) {}
+ThreadTuner::ThreadTuner(int most, double recheck_s)
+    : most_(std::max(1, most)), recheck_s_(recheck_s), found_(omp_get_max_threads()) {}
+
+ThreadTuner::~ThreadTuner() {
+  if (set_) omp_set_num_threads(found_);
+}
+
+int ThreadTuner::use_next() {
+  const int threads = next();
+  if (most_ > 1) {
+    omp_set_num_threads(threads);
+    set_ = true;
+  }
+  return threads;
+}
 
 int ThreadTuner::best() const {
   return one_.per_unit < kOneThreadMargin * many_.per_unit ? 1 : most_;
@@ -34,8 +50,8 @@ void ThreadTuner::record(int threads, double seconds, double units) {
   if (units <= 0 || most_ == 1) return;
   const double per_unit = seconds / units;
   // The count in use is smoothed; a recheck of the other replaces its old timing outright.
-  const bool in_use = one_.per_unit >= 0 && many_.per_unit >= 0 && (threads == 1 ? 1 : most_) == best();
-  Timing& t = timing(threads == 1 ? 1 : most_);
+  const bool in_use = one_.per_unit >= 0 && many_.per_unit >= 0 && (threads == 1) == (best() == 1);
+  Timing& t = timing(threads);
   t.per_unit = in_use ? (1 - kNewTiming) * t.per_unit + kNewTiming * per_unit : per_unit;
   t.seconds = seconds;
   t.at = clock_;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <deque>
 #include <numeric>
-#include <omp.h>
 
 #include "hernav/ae/encoder.hpp"
 #include "hernav/core/error.hpp"
@@ -220,7 +219,6 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
   // ranks' gradients averaged. With one env and one rank a round is one episode and its updates:
   // the loop of algorithm 5.
   // The thread count changes no result (docs/nn.md), so it may follow the machine's load.
-  const int configured_threads = omp_get_max_threads();
   ThreadTuner episode_threads = phase_tuner(), update_threads = phase_tuner();
   int episode = start_episode;
   while (episode < end_episode) {
@@ -273,7 +271,6 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
         }
         return double(tc.updates_per_episode);
       });
-    if (episode_threads.most() > 1) omp_set_num_threads(episode_threads.next());  // evaluations: like episodes
     mpi::allreduce_sum(loss);
     const double mean_loss = loss[1] > 0 ? loss[0] / loss[1] : NAN;
 
@@ -292,6 +289,7 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     episode += round;
 
     if (episode / tc.eval_every > before / tc.eval_every || episode == tc.episodes) {
+      episode_threads.use_next();
       summary.last_eval =
           evaluate_split(eval_env, eval_actor, tc.eval_episodes, static_cast<std::uint64_t>(rl.eval.seed), rules);
       history.add_eval(episode, summary.last_eval);
@@ -303,7 +301,6 @@ AgentTrainSummary train_agent(const sim::SimConfig& sim_config, const ae::ModelC
     progress.update(episode, {{"success", rate}, {"eps", epsilon.value()}, {"loss", mean_loss}});
   }
   progress.finish();
-  omp_set_num_threads(configured_threads);
   mpi::barrier();  // episodes/s over all ranks: the loop ends when the slowest rank's does
   const double loop_s = std::chrono::duration<double>(clock::now() - loop_began).count();
   summary.episodes = end_episode;

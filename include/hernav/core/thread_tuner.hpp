@@ -1,5 +1,5 @@
 // How many OpenMP threads a repeated phase of work (the agent's updates after each episode, its
-// episodes) runs on: `most` or one, whichever timed faster. On an idle machine that is `most`.
+// episodes, the autoencoder's steps) runs on: `most` or one, whichever timed faster. On an idle machine that is `most`.
 // When other processes keep a core busy, the threads of every small parallel region wait on a
 // descheduled partner and one thread is several times faster (docs/scaling.md: 35-95 against 260
 // updates/s with one busy core of two). The count not in use is timed again, for one run of the
@@ -11,31 +11,33 @@
 
 #include <omp.h>
 
-#include "hernav/core/threads.hpp"
-
 namespace hernav {
 
 class ThreadTuner {
  public:
   explicit ThreadTuner(int most, double recheck_s = 20.0);
+  // Leaves OpenMP's thread count as it found it.
+  ~ThreadTuner();
+  ThreadTuner(const ThreadTuner&) = delete;
+  ThreadTuner& operator=(const ThreadTuner&) = delete;
 
   // The thread count for the next run of the phase.
   int next() const;
   // The run of the phase on `threads` took `seconds` for `units` of work (updates, steps).
   void record(int threads, double seconds, double units);
 
-  // Runs `work` (returning its units of work) on next()'s threads and records its time. With one
-  // thread at most it leaves OpenMP's thread count alone.
+  // Runs `work` (returning its units of work) on next()'s threads and records its time.
   template <class Work>
   void run(Work&& work) {
-    const int threads = next();
-    if (most_ > 1) omp_set_num_threads(threads);
+    const int threads = use_next();
     const auto began = std::chrono::steady_clock::now();
     const double units = work();
     record(threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(), units);
   }
-
-  int most() const { return most_; }
+  // Sets next()'s thread count for work like the phase's that is not timed (the agent's
+  // evaluations run like its episodes) and returns it. With one thread at most it leaves
+  // OpenMP's thread count alone.
+  int use_next();
 
  private:
   struct Timing {
@@ -48,12 +50,14 @@ class ThreadTuner {
 
   int most_;
   double recheck_s_;
-  double clock_ = 0;  // seconds of the phase run so far
+  int found_;          // OpenMP's thread count when the tuner was made
+  bool set_ = false;   // whether the tuner has changed it
+  double clock_ = 0;   // seconds of the phase run so far
   Timing one_, many_;
 };
 
 // The tuner of one phase of a training loop: between OpenMP's thread count and one when the
-// run's config allows it (core/threads.hpp), else inert.
+// run's config allows it (core/threads.hpp), else inert. (Returned by value without a copy.)
 ThreadTuner phase_tuner();
 
 }  // namespace hernav
