@@ -29,23 +29,28 @@ if(HERNAV_NATIVE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
-# One static library with all the code; modules are folders, each depending only downward
-# (core <- sim, nn <- ae <- rl <- report/app). New files are picked up by the globs.
-file(GLOB_RECURSE HERNAV_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-add_library(hernav_lib STATIC ${HERNAV_SOURCES})
-set_target_properties(hernav_lib PROPERTIES OUTPUT_NAME hernav)
-target_include_directories(hernav_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_compile_definitions(hernav_lib PUBLIC
+# One library per module, each linking only the modules below it (docs/architecture.md).
+include(HernavModules)
+hernav_module(core)
+target_compile_definitions(hernav_core PUBLIC
   HERNAV_VERSION="${PROJECT_VERSION}"
   HERNAV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   EIGEN_NO_DEBUG
   EIGEN_DONT_PARALLELIZE)  # our OpenMP splits the work; see include/hernav/nn/gemm.hpp
-hernav_enable_warnings(hernav_lib)
-target_link_libraries(hernav_lib PUBLIC hernav::deps)
+target_link_libraries(hernav_core PUBLIC hernav::deps)
+hernav_module(sim      DEPS core)
+hernav_module(scenegen DEPS core sim)
+hernav_module(nn       DEPS core)
+hernav_module(report   DEPS core)
+hernav_module(ae       DEPS nn sim scenegen report)
+hernav_module(rl       DEPS nn sim ae report)
+hernav_module(pipeline DEPS core sim scenegen nn ae rl report)
+hernav_module(exp      DEPS pipeline)
+hernav_module(cli      DEPS pipeline exp)
 
 add_executable(hernav apps/hernav.cpp)
 hernav_enable_warnings(hernav)
-target_link_libraries(hernav PRIVATE hernav_lib)
+target_link_libraries(hernav PRIVATE hernav_cli)
 set_target_properties(hernav PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 if(HERNAV_TESTS)

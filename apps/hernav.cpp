@@ -4,7 +4,7 @@
 #include <exception>
 #include <optional>
 
-#include "hernav/app/cli.hpp"
+#include "hernav/cli/cli.hpp"
 #include "hernav/core/float_mode.hpp"
 #include "hernav/core/mpi.hpp"
 
@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hernav: error: %s\n", e.what());
     return 1;
   }
-  const int code = hernav::app::run_cli(argc, argv);
+  const int code = hernav::cli::run_cli(argc, argv);
   // A failure on one rank would leave the others waiting in a collective: end them all.
   if (code != 0 && hernav::mpi::active()) hernav::mpi::abort(code);
   return code;

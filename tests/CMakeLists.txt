@@ -5,14 +5,21 @@ if(NOT GTest_FOUND)
 endif()
 include(GoogleTest)
 
+# Each test program links the module it tests, or the one above it that its tests need (the
+# autoencoder's tests read the pipeline's config), and sees only what that module sees.
 # `learning` holds the small runs that must learn: the slowest, so CI's sanitizer pass leaves them
 # out (ctest -LE learning).
-foreach(module core sim nn ae rl report exp app learning)
+set(test_links core=core sim=sim scenegen=scenegen nn=ae report=report ae=pipeline rl=rl
+               pipeline=pipeline exp=exp cli=cli learning=rl)
+foreach(entry IN LISTS test_links)
+  string(REPLACE "=" ";" pair "${entry}")
+  list(GET pair 0 module)
+  list(GET pair 1 library)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")
   if(module_tests)
     add_executable(test_${module} ${module_tests} ${CMAKE_CURRENT_SOURCE_DIR}/support/float_mode_init.cpp)
     hernav_enable_warnings(test_${module})
-    target_link_libraries(test_${module} PRIVATE hernav_lib GTest::gtest_main)
+    target_link_libraries(test_${module} PRIVATE hernav_${library} GTest::gtest_main)
     target_compile_definitions(test_${module} PRIVATE
       HERNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
       HERNAV_BINARY="$<TARGET_FILE:hernav>"
@@ -25,6 +32,19 @@ foreach(module core sim nn ae rl report exp app learning)
                          PROPERTIES LABELS ${module} TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
   endif()
 endforeach()
+# The generator's parts are private to scenegen; its tests look at them.
+target_include_directories(test_scenegen PRIVATE "${PROJECT_SOURCE_DIR}/src/scenegen")
+
+# The module boundaries hold: a source of sim that includes a header of rl does not compile with
+# sim's include view, while one that includes core's does (so the failure is the boundary's). The
+# probes include only headers that need no third-party include path.
+set(probe_flags -std=c++20 -fsyntax-only -I "${CMAKE_BINARY_DIR}/include-views/sim")
+add_test(NAME architecture.sim_sees_core
+         COMMAND ${CMAKE_CXX_COMPILER} ${probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/sim_includes_core.cpp")
+add_test(NAME architecture.sim_cannot_include_rl
+         COMMAND ${CMAKE_CXX_COMPILER} ${probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/sim_includes_rl.cpp")
+set_tests_properties(architecture.sim_sees_core PROPERTIES LABELS architecture)
+set_tests_properties(architecture.sim_cannot_include_rl PROPERTIES LABELS architecture PASS_REGULAR_EXPRESSION "hernav/rl/agent.hpp: No such file or directory")
 
 # Data-parallel training under `mpirun -np 2` on this machine (label mpi; the learning run also
 # carries `learning`). Added only to an MPI build with an mpirun; otherwise skipped with a note.
@@ -35,7 +55,7 @@ if(HERNAV_HAVE_MPI AND HERNAV_MPIRUN)
   file(GLOB mpi_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp")
   add_executable(test_mpi ${mpi_tests} ${CMAKE_CURRENT_SOURCE_DIR}/support/float_mode_init.cpp)
   hernav_enable_warnings(test_mpi)
-  target_link_libraries(test_mpi PRIVATE hernav_lib GTest::gtest)
+  target_link_libraries(test_mpi PRIVATE hernav_rl GTest::gtest)
   target_compile_definitions(test_mpi PRIVATE HERNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   # Open MPI refuses to start as root without --allow-run-as-root (CI runs as root); two ranks on
   # a 2-core machine, one thread each.

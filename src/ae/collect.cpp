@@ -10,7 +10,7 @@
 #include "hernav/core/progress.hpp"
 #include "hernav/core/rng.hpp"
 #include "hernav/sim/env.hpp"
-#include "hernav/sim/scene_generator.hpp"
+#include "hernav/scenegen/scene_generator.hpp"
 
 namespace hernav::ae {
 namespace {
@@ -22,20 +22,20 @@ void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& 
   if (per_category == 0) return;
   Progress progress("generate rooms", std::int64_t(g.categories.size()) * per_category);
   std::int64_t done = 0;
-  const auto& known = sim::generator_categories();
+  const auto& known = scenegen::generator_categories();
   for (const auto& category : g.categories) {
     // One category per entry ("all" would make four times the rooms this split expects).
     if (std::find(known.begin(), known.end(), category) == known.end())
       fail("dataset.generated.categories: unknown category '", category, "' (expected kitchen, living_room, bedroom ",
            "or bathroom)");
-    sim::GeneratorOptions options;
+    scenegen::GeneratorOptions options;
     options.category = category;
     options.count = per_category;
     options.seed = static_cast<std::uint64_t>(g.seed);
     options.out = folder;
     options.force = true;
     options.room_written = [&] { progress.update(++done); };
-    const auto paths = sim::generate_scenes(options);
+    const auto paths = scenegen::generate_scenes(options);
     for (int i = 0; i < per_category; ++i)
       (i < g.train_per_category ? train : val).push_back(paths[static_cast<std::size_t>(i)].string());
   }

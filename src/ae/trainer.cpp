@@ -10,6 +10,7 @@
 #include "hernav/ae/frame_dataset.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
 #include "hernav/core/thread_tuner.hpp"
@@ -137,9 +138,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   if (tc.resume && std::filesystem::exists(latest)) {
     const nn::Checkpoint c = nn::Checkpoint::load(latest);
     normalizer = get_model(c, latest.string(), model);
-    c.read_array<float>("adam.m", adam.first_moment());
-    c.read_array<float>("adam.v", adam.second_moment());
-    adam.set_steps(c.get_int("adam.t"));
+    nn::get_adam(c, "adam.", adam);
     start = c.get_int("iteration");
     rng.load_state(c.get_text("rng"));
     history = get_history(c);
@@ -151,9 +150,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   const auto save_latest = [&](std::int64_t iteration) {
     nn::Checkpoint c;
     put_model(c, model, normalizer);
-    c.put_array<float>("adam.m", adam.first_moment(), {static_cast<std::int64_t>(adam.first_moment().size())});
-    c.put_array<float>("adam.v", adam.second_moment(), {static_cast<std::int64_t>(adam.second_moment().size())});
-    c.put_int("adam.t", adam.steps());
+    nn::put_adam(c, "adam.", adam);
     c.put_int("iteration", iteration);
     c.put_text("rng", rng.save_state());
     c.put_array<double>("best_val", std::span<const double>(&best_val, 1), {1});
@@ -209,10 +206,12 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   const bool measured = !history.val.empty() && std::isfinite(history.val.back());
   summary.final_val_eval_loss =
       measured ? history.val.back() : evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
-  write_file_atomic(run_dir / "ae_summary.json",
-                    cat("{\"iteration\": ", std::max<std::int64_t>(start, tc.iterations), ", \"train_loss\": ",
-                        summary.final_train_eval_loss, ", \"val_loss\": ", summary.final_val_eval_loss,
-                        ", \"val_over_train\": ", summary.final_val_eval_loss / summary.final_train_eval_loss, "}\n"));
+  const JsonObject ae_summary = JsonObject()
+                                    .add("iteration", std::max<std::int64_t>(start, tc.iterations))
+                                    .add("train_loss", summary.final_train_eval_loss)
+                                    .add("val_loss", summary.final_val_eval_loss)
+                                    .add("val_over_train", summary.final_val_eval_loss / summary.final_train_eval_loss);
+  write_file_atomic(run_dir / "ae_summary.json", ae_summary.str() + "\n");
   save_reconstructions(model, normalizer, train, run_dir / "recon_train.png");
   save_reconstructions(model, normalizer, val, run_dir / "recon_val.png");
 

@@ -154,14 +154,6 @@ void Reader::check(const YAML::Node& node, const std::string& key, const std::ve
   if (value.size() != size.n) error(node, key, "expected a list of ", size.n, " numbers, got ", value.size());
 }
 
-void Reader::check(const YAML::Node& node, const std::string& key, const std::string& value,
-                   const OneOf& one_of) const {
-  if (std::find(one_of.words.begin(), one_of.words.end(), value) != one_of.words.end()) return;
-  std::string list;
-  for (const auto& w : one_of.words) list += (list.empty() ? "" : ", ") + w;
-  error(node, key, "expected one of {", list, "}, got '", value, "'");
-}
-
 void Writer::write_value(const double& value) {
   // Shortest text that reads back as the same double.
   char buffer[32];

@@ -5,19 +5,15 @@
 #include <ctime>
 #include <optional>
 
-#include "hernav/ae/collect.hpp"
 #include "hernav/ae/frame_dataset.hpp"
-#include "hernav/ae/trainer.hpp"
-#include "hernav/app/run_dir.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
-#include "hernav/core/json_text.hpp"
+#include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
-#include "hernav/core/threads.hpp"
 #include "hernav/exp/report.hpp"
-#include "hernav/rl/evaluate_run.hpp"
-#include "hernav/rl/trainer.hpp"
+#include "hernav/pipeline/run_dir.hpp"
+#include "hernav/pipeline/stages.hpp"
 
 namespace hernav::exp {
 namespace {
@@ -29,8 +25,8 @@ std::filesystem::path experiment_root(const ExperimentConfig& e) {
 }
 
 // The base preset with the shared keys: the dataset and autoencoder every run uses.
-app::Config shared_config(const ExperimentConfig& e, const std::filesystem::path& root) {
-  app::Config c = app::load_config(e.base.value, e.shared);
+pipeline::Config shared_config(const ExperimentConfig& e, const std::filesystem::path& root) {
+  pipeline::Config c = pipeline::load_config(e.base.value, e.shared);
   c.run_dir = (root / "shared").string();
   if (c.dataset.path.empty()) c.dataset.path = config::Path{(root / "shared" / "dataset").string()};
   return c;
@@ -48,15 +44,15 @@ std::vector<config::Path> as_paths(const std::vector<std::string>& files) {
 
 // Collects the dataset unless it is there, then trains (or resumes, or finds finished) the autoencoder.
 void prepare_shared(const ExperimentConfig& e, const std::filesystem::path& root) {
-  app::Config c = shared_config(e, root);
-  const auto run = app::prepare_run_dir(c);
+  const pipeline::Config c = shared_config(e, root);
+  const auto run = pipeline::run_folder(c);
   const auto dataset = ae::dataset_dir(c.dataset, run);
   if (!std::filesystem::exists(ae::split_file(dataset, "train"))) {
     log::info("experiment: collecting the shared dataset into ", dataset.string());
-    ae::collect(c.dataset, c.sim, run, static_cast<std::uint64_t>(c.seed));
+    pipeline::collect(c);
   }
   log::info("experiment: shared autoencoder in ", run.string());
-  ae::train_autoencoder(c.ae, dataset, run, static_cast<std::uint64_t>(c.seed));
+  pipeline::train_ae(c);
 }
 
 // The dataset's split scenes, read once per call and only when a configuration needs them.
@@ -76,36 +72,39 @@ class SharedScenes {
 
 // Trains one run (resuming it when it was interrupted), evaluates it on each of its sets and
 // writes result.json last, so a run with a result is complete.
-void execute_run(const ExperimentConfig& e, const PlannedRun& run, app::Config c, SharedScenes& scenes) {
+void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Config c, SharedScenes& scenes) {
   const ExperimentEntry& entry = e.configs[run.entry];
   const auto began = clock::now();
-  if (entry.train_scenes == "dataset") c.sim.scenes = as_paths(scenes.get("train"));
-  const auto folder = app::prepare_run_dir(c);
-  set_thread_count(c.threads, c.adapt_threads);
-  const auto trained = rl::train_agent(c.sim, c.ae.model, c.rl, folder, static_cast<std::uint64_t>(c.seed));
+  if (entry.train_scenes == TrainScenes::dataset) c.sim.scenes = as_paths(scenes.get("train"));
+  const auto folder = pipeline::run_folder(c);
+  const auto trained = pipeline::train(c);
 
-  std::string evals;
+  JsonObject evals;
   for (const auto& set : entry.evaluate) {
     rl::EvalRequest request;
-    sim::SimConfig sim = c.sim;
+    pipeline::Config eval_config = c;
     if (set == "held-out") {
       for (const auto& s : scenes.get("val")) request.scenes.emplace_back(s);
-      sim.pose_cache = false;  // only the codes are kept; many scenes' frames would fill memory
+      eval_config.sim.pose_cache = false;  // only the codes are kept; many scenes' frames would fill memory
     } else {
       for (const auto& s : c.sim.scenes) request.scenes.push_back(s.path());
     }
     request.output = folder / ("eval-" + set);
-    const auto evaluated = rl::evaluate_run(sim, c.ae.model, c.rl, folder, request);
-    evals += cat(evals.empty() ? "" : ", ", json_string(set), ": ", rl::metrics_json(evaluated.metrics));
+    const auto evaluated = pipeline::eval(eval_config, request);
+    evals.add_raw(set, rl::metrics_json(evaluated.metrics));
     log::info("experiment: ", entry.name, " (", run.rules, ", seed ", run.seed, ") on ", set, ": success ",
               evaluated.metrics.success_rate, ", SPL ", evaluated.metrics.spl);
   }
   const double seconds = std::chrono::duration<double>(clock::now() - began).count();
-  write_file_atomic(result_file(run),
-                    cat("{\"name\": ", json_string(entry.name), ", \"rules\": ", json_string(run.rules),
-                        ", \"seed\": ", run.seed, ", \"episodes\": ", trained.episodes,
-                        ", \"train_scenes\": ", c.sim.scenes.size(), ", \"seconds\": ", json_number(seconds),
-                        ", \"evals\": {", evals, "}}\n"));
+  const JsonObject result = JsonObject()
+                                .add("name", entry.name)
+                                .add("rules", run.rules)
+                                .add("seed", run.seed)
+                                .add("episodes", trained.episodes)
+                                .add("train_scenes", c.sim.scenes.size())
+                                .add("seconds", seconds)
+                                .add("evals", evals);
+  write_file_atomic(result_file(run), result.str() + "\n");
 }
 
 // One line per call in calls.csv, so the report can state the experiment's whole run time.
@@ -132,20 +131,20 @@ std::vector<PlannedRun> plan_runs(const ExperimentConfig& e, const std::filesyst
   return runs;
 }
 
-app::Config run_config(const ExperimentConfig& e, const PlannedRun& run, const std::filesystem::path& root) {
+pipeline::Config run_config(const ExperimentConfig& e, const PlannedRun& run, const std::filesystem::path& root) {
   const ExperimentEntry& entry = e.configs[run.entry];
   std::vector<std::string> keys = e.shared;
   const auto& rules = run.rules == "thesis" ? e.rules.thesis : e.rules.hernav;
   keys.insert(keys.end(), rules.begin(), rules.end());
   keys.insert(keys.end(), entry.set.begin(), entry.set.end());
   keys.push_back(cat("seed=", run.seed));
-  app::Config c;
+  pipeline::Config c;
   try {
-    c = app::load_config(e.base.value, keys);
+    c = pipeline::load_config(e.base.value, keys);
   } catch (const Error& error) {
     fail("experiment: configuration '", entry.name, "' (", run.rules, " rules): ", error.what());
   }
-  const app::Config shared = shared_config(e, root);
+  const pipeline::Config shared = shared_config(e, root);
   c.run_dir = run.folder.string();
   c.dataset.path = shared.dataset.path;
   c.rl.train.encoder = config::Path{ae::best_checkpoint(shared.run_dir).string()};
@@ -164,7 +163,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
   }
   // Every run's config is read (and so checked) now, before hours are spent on the first, and
   // kept: editing the preset while the experiment runs does not change this call's runs.
-  std::vector<app::Config> configs;
+  std::vector<pipeline::Config> configs;
   for (const auto& run : runs) configs.push_back(run_config(e, run, root));
 
   ExperimentSummary summary;

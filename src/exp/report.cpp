@@ -11,16 +11,15 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
-#include "hernav/core/json_text.hpp"
+#include "hernav/core/json_writer.hpp"
 #include "hernav/report/plot.hpp"
+#include "hernav/rl/evaluation.hpp"
 
 namespace hernav::exp {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The metrics aggregated over seeds (the keys of `hernav eval --json`).
-const std::vector<std::string> kMetrics{"success_rate", "collision_rate", "timeout_rate", "spl", "f1", "mean_steps_success"};
 // The figures of each configuration the report shows (written by `hernav eval` into eval-<set>/).
 const std::vector<std::string> kFigures{"learning_curves", "loss", "steps", "trajectories", "actions"};
 
@@ -174,41 +173,60 @@ std::vector<std::pair<double, double>> eval_curve(const fs::path& folder) {
   return curve;
 }
 
-std::string cell_json(const Cell& c) {
+JsonObject cell_json(const Cell& c) {
   const ExperimentEntry& e = *c.entry;
   const auto headline = c.values(c.headline(), "success_rate");
-  std::string target_met = "null";
-  if (e.target >= 0 && c.rules == "hernav" && !headline.empty()) target_met = mean(headline) >= e.target ? "true" : "false";
-  std::string means, spreads;
+  // The metrics rl::for_each_metric marks for a summary over seeds.
+  static const std::vector<std::string> summarised = rl::summarised_metrics();
+  JsonObject means, spreads;
   for (const auto& set : e.evaluate) {
-    std::string m, s;
-    for (const auto& key : kMetrics) {
+    JsonObject m, s;
+    for (const auto& key : summarised) {
       const auto v = c.values(set, key);
-      m += cat(m.empty() ? "" : ", ", json_string(key), ": ", json_number(mean(v)));
-      s += cat(s.empty() ? "" : ", ", json_string(key), ": ", json_number(spread(v)));
+      m.add(key, mean(v));
+      s.add(key, spread(v));
     }
-    means += cat(means.empty() ? "" : ", ", json_string(set), ": {", m, "}");
-    spreads += cat(spreads.empty() ? "" : ", ", json_string(set), ": {", s, "}");
+    means.add(set, m);
+    spreads.add(set, s);
   }
-  std::string runs;
+  JsonArray runs({.open = "\n      ", .separator = ",\n      ", .close = ""});
   for (const auto& r : c.results) {
-    std::string evals;
+    JsonObject evals;
     for (const auto& [set, metrics] : r.evals) {
-      std::string m;
-      for (const auto& [key, value] : metrics) m += cat(m.empty() ? "" : ", ", json_string(key), ": ", json_number(value));
-      evals += cat(evals.empty() ? "" : ", ", json_string(set), ": {", m, "}");
+      JsonObject m;
+      for (const auto& [key, value] : metrics) m.add(key, value);
+      evals.add(set, m);
     }
-    runs += cat(runs.empty() ? "" : ",\n      ", "{\"seed\": ", r.seed, ", \"episodes\": ", r.episodes,
-                ", \"train_scenes\": ", r.train_scenes, ", \"seconds\": ", json_number(r.seconds), ", \"evals\": {", evals, "}}");
+    runs.add(JsonObject()
+                 .add("seed", r.seed)
+                 .add("episodes", r.episodes)
+                 .add("train_scenes", r.train_scenes)
+                 .add("seconds", r.seconds)
+                 .add("evals", evals));
   }
-  return cat("    {\"name\": ", json_string(e.name), ", \"rules\": ", json_string(c.rules), ", \"group\": ", json_string(e.group),
-             ", \"row\": ", json_string(e.row), ", \"description\": ", json_string(e.description),
-             ",\n     \"headline_set\": ", json_string(c.headline()), ", \"val_success_mean\": ", json_number(mean(headline)),
-             ", \"val_success_std\": ", json_number(spread(headline)), ", \"seeds_planned\": ", c.runs.size(),
-             ", \"seeds_finished\": ", c.results.size(),
-             ", \"thesis_success\": ", e.thesis_success >= 0 ? json_number(e.thesis_success) : "null",
-             ", \"target\": ", e.target >= 0 ? json_number(e.target) : "null", ", \"target_met\": ", target_met,
-             ",\n     \"mean\": {", means, "},\n     \"std\": {", spreads, "},\n     \"runs\": [\n      ", runs, "]}");
+  // One configuration over several lines of results.json: names, headline, mean, std, then a run per line.
+  JsonObject cell;
+  cell.add("name", e.name)
+      .add("rules", c.rules)
+      .add("group", config::name_of(e.group))
+      .add("row", e.row)
+      .add("description", e.description)
+      .break_line("     ")
+      .add("headline_set", c.headline())
+      .add("val_success_mean", mean(headline))
+      .add("val_success_std", spread(headline))
+      .add("seeds_planned", c.runs.size())
+      .add("seeds_finished", c.results.size());
+  if (e.thesis_success >= 0) cell.add("thesis_success", e.thesis_success);
+  else cell.add_null("thesis_success");
+  if (e.target >= 0) cell.add("target", e.target);
+  else cell.add_null("target");
+  if (e.target >= 0 && c.rules == "hernav" && !headline.empty()) cell.add("target_met", mean(headline) >= e.target);
+  else cell.add_null("target_met");
+  cell.break_line("     ").add("mean", means);
+  cell.break_line("     ").add("std", spreads);
+  cell.break_line("     ").add("runs", runs);
+  return cell;
 }
 
 std::string verdict(const Cell* c) {
@@ -257,7 +275,7 @@ void plot_ablation(const std::vector<Cell>& cells, const fs::path& png) {
   plot.y_min = 0;
   plot.y_max = 1;
   for (const auto& c : cells) {
-    if (c.entry->group != "her-ablation") continue;
+    if (c.entry->group != ReportGroup::her_ablation) continue;
     std::map<double, std::vector<double>> by_episode;
     for (const auto& run : c.runs)
       if (fs::exists(result_file(run)))
@@ -296,7 +314,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   const auto section = [&](const std::string& group) {
     std::vector<const ExperimentEntry*> entries;
     for (const auto& entry : e.configs)
-      if (entry.group == group) entries.push_back(&entry);
+      if (config::name_of(entry.group) == group) entries.push_back(&entry);
     return entries;
   };
 
@@ -409,19 +427,25 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
   for (const auto& c : cells) finished += static_cast<int>(c.results.size());
 
   plot_ablation(cells, report / "her_ablation.png");
-  std::string configs;
-  for (const auto& c : cells) configs += cat(configs.empty() ? "" : ",\n", cell_json(c));
+  JsonArray configs({.open = "\n    ", .separator = ",\n    ", .close = "\n  "});
+  for (const auto& c : cells) configs.add(cell_json(c));
   char when[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  std::string shared;
-  for (const auto& k : e.shared) shared += cat(shared.empty() ? "" : ", ", json_string(k));
-  write_file_atomic(report / "results.json",
-                    cat("{\n  \"command\": ", json_string(options.command_line), ",\n  \"revision\": ", json_string(options.revision),
-                        ",\n  \"written\": ", json_string(when), ",\n  \"base\": ", json_string(e.base.value), ",\n  \"shared\": [",
-                        shared, "],\n  \"seeds\": ", e.seeds, ",\n  \"runs_planned\": ", runs.size(),
-                        ",\n  \"runs_finished\": ", finished, ",\n  \"run_time_s\": ", json_number(time.summed_s),
-                        ",\n  \"elapsed_s\": ", json_number(time.elapsed_s), ",\n  \"calls\": ", time.calls, ",\n  \"configs\": [\n", configs, "\n  ]\n}\n"));
+  JsonObject results({.open = "\n  ", .separator = ",\n  ", .close = "\n"});
+  results.add("command", options.command_line)
+      .add("revision", options.revision)
+      .add("written", when)
+      .add("base", e.base.value)
+      .add("shared", e.shared)
+      .add("seeds", e.seeds)
+      .add("runs_planned", runs.size())
+      .add("runs_finished", finished)
+      .add("run_time_s", time.summed_s)
+      .add("elapsed_s", time.elapsed_s)
+      .add("calls", time.calls)
+      .add("configs", configs);
+  write_file_atomic(report / "results.json", results.str() + "\n");
   write_file_atomic(report / "report.md",
                     markdown(e, cells, root, report, options, time, finished, static_cast<int>(runs.size())));
   return report;

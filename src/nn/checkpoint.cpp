@@ -254,7 +254,7 @@ template <class T>
 void put_adam(Checkpoint& checkpoint, const std::string& prefix, Adam<T>& adam) {
   checkpoint.put_array<T>(prefix + "m", adam.first_moment());
   checkpoint.put_array<T>(prefix + "v", adam.second_moment());
-  checkpoint.put_int(prefix + "steps", adam.steps());
+  checkpoint.put_int(prefix + "t", adam.steps());
 }
 
 template <class T>
@@ -262,7 +262,7 @@ void get_adam(const Checkpoint& checkpoint, const std::string& prefix, Adam<T>& 
   const std::vector<std::int64_t> shape{static_cast<std::int64_t>(adam.first_moment().size())};
   checkpoint.read_array(prefix + "m", adam.first_moment(), &shape);
   checkpoint.read_array(prefix + "v", adam.second_moment(), &shape);
-  adam.set_steps(checkpoint.get_int(prefix + "steps"));
+  adam.set_steps(checkpoint.get_int(prefix + "t"));
 }
 
 #define HERNAV_CHECKPOINT_TYPE(T)                                                                         \

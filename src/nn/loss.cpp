@@ -6,12 +6,6 @@
 
 namespace hernav::nn {
 
-LossKind loss_kind(const std::string& name) {
-  if (name == "mse") return LossKind::mse;
-  if (name == "huber") return LossKind::huber;
-  fail("loss: expected mse or huber, got '", name, "'");
-}
-
 template <class T>
 double regression_loss(LossKind kind, std::span<const T> p, std::span<const T> t, std::span<const T> mask,
                        std::span<T> grad, double delta) {

@@ -8,35 +8,63 @@
 
 namespace hernav::rl {
 
-Agent::Agent(DrqnNetwork& network, const ObservationLayout& layout, const LatentTable& latents)
-    : network_(network), layout_(layout), latents_(latents) {
-  const int hidden = network.config().lstm_units;
-  x_.resize({1, 1, layout.size()});
-  h_.resize({1, hidden});
-  c_.resize({1, hidden});
-  begin_episode(0);
-}
-
-void Agent::begin_episode(int previous_action) {
+Agent::Agent(DrqnNetwork& network, const ObservationLayout& layout, const LatentTable& latents, int count)
+    : network_(network),
+      layout_(layout),
+      latents_(latents),
+      count_(count),
+      hidden_(network.config().lstm_units),
+      previous_action_(static_cast<std::size_t>(count), 0) {
+  x_.resize({1, count, layout.size()});
+  x_.zero();
+  h_.resize({count, hidden_});
+  c_.resize({count, hidden_});
   h_.zero();
   c_.zero();
-  previous_action_ = previous_action;
+  q_.resize({1, count, layout.actions});
+  q_.zero();
 }
 
-int Agent::act(const sim::Observation& o, double epsilon, Rng& rng) {
+void Agent::begin_episode(int row, int previous_action) {
+  std::fill_n(h_.data() + static_cast<std::size_t>(row) * hidden_, hidden_, 0.0f);
+  std::fill_n(c_.data() + static_cast<std::size_t>(row) * hidden_, hidden_, 0.0f);
+  previous_action_[static_cast<std::size_t>(row)] = previous_action;
+}
+
+void Agent::observe(int row, const sim::Observation& o) {
   write_observation(layout_, latents_.code(o.scene, o.pose), o.position.cast<float>(), o.goal.cast<float>(),
-                    previous_action_, x_.data());
+                    previous_action_[static_cast<std::size_t>(row)],
+                    x_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(layout_.size()));
+}
+
+void Agent::forward() {
   const nn::Tensor<float>& q = network_.forward(x_, &h_, &c_);
   std::copy_n(network_.lstm().final_h().data(), h_.size(), h_.data());
   std::copy_n(network_.lstm().final_c().data(), c_.size(), c_.data());
-  q_.assign(q.data(), q.data() + layout_.actions);
-  int action = static_cast<int>(std::max_element(q_.begin(), q_.end()) - q_.begin());
+  std::copy_n(q.data(), q.size(), q_.data());
+}
+
+int Agent::choose(int row, double epsilon, Rng& rng) {
+  const float* q = q_values(row);
+  int action = static_cast<int>(std::max_element(q, q + layout_.actions) - q);
   if (epsilon > 0 && rng.chance(epsilon)) action = static_cast<int>(rng.below(static_cast<std::uint64_t>(layout_.actions)));
-  previous_action_ = action;
+  previous_action_[static_cast<std::size_t>(row)] = action;
   return action;
 }
 
 namespace {
+
+// f(0) .. f(count - 1), on `threads` worker threads when more than one (an OpenMP region costs
+// more than one env's step when there is nothing to share).
+template <class F>
+void for_each_row(int count, int threads, const F& f) {
+  if (threads > 1) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int i = 0; i < count; ++i) f(i);
+  } else {
+    for (int i = 0; i < count; ++i) f(i);
+  }
+}
 
 // The outcome's and the lived episode's start, from the env's current reset.
 void begin_records(const sim::Env& env, int first_previous, EpisodeOutcome& out, Episode* lived) {
@@ -80,116 +108,66 @@ void record_step(const sim::Env& env, const TaskRules& rules, const sim::Observa
 
 }  // namespace
 
-EpisodeOutcome run_episode(sim::Env& env, Agent& agent, double epsilon, Rng& rng, const TaskRules& rules,
-                           Episode* lived, const std::function<void()>& after_step, bool store_state) {
-  EpisodeOutcome out;
-  const int first_previous = static_cast<int>(rng.below(static_cast<std::uint64_t>(env.action_count())));
-  agent.begin_episode(first_previous);
-  begin_records(env, first_previous, out, lived);
-  for (;;) {
-    const sim::Observation o = env.observation();
-    if (lived && store_state) {
-      lived->h.insert(lived->h.end(), agent.h().data(), agent.h().data() + agent.h().size());
-      lived->c.insert(lived->c.end(), agent.c().data(), agent.c().data() + agent.c().size());
-    }
-    const int action = agent.act(o, epsilon, rng);
-    const sim::StepResult r = env.step(static_cast<sim::Action>(action));
-    record_step(env, rules, o, action, r, out, lived);
-    if (after_step) after_step();
-    if (r.over()) return out;
-  }
-}
-
-BatchAgent::BatchAgent(DrqnNetwork& network, const ObservationLayout& layout, const LatentTable& latents, int count)
-    : network_(network),
-      layout_(layout),
-      latents_(latents),
-      count_(count),
-      hidden_(network.config().lstm_units),
-      previous_action_(static_cast<std::size_t>(count), 0) {
-  x_.resize({1, count, layout.size()});
-  x_.zero();
-  h_.resize({count, hidden_});
-  c_.resize({count, hidden_});
-  h_.zero();
-  c_.zero();
-}
-
-void BatchAgent::begin_episode(int row, int previous_action) {
-  std::fill_n(h_.data() + static_cast<std::size_t>(row) * hidden_, hidden_, 0.0f);
-  std::fill_n(c_.data() + static_cast<std::size_t>(row) * hidden_, hidden_, 0.0f);
-  previous_action_[static_cast<std::size_t>(row)] = previous_action;
-}
-
-void BatchAgent::observe(int row, const sim::Observation& o) {
-  write_observation(layout_, latents_.code(o.scene, o.pose), o.position.cast<float>(), o.goal.cast<float>(),
-                    previous_action_[static_cast<std::size_t>(row)],
-                    x_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(layout_.size()));
-}
-
-void BatchAgent::forward() {
-  const nn::Tensor<float>& q = network_.forward(x_, &h_, &c_);
-  std::copy_n(network_.lstm().final_h().data(), h_.size(), h_.data());
-  std::copy_n(network_.lstm().final_c().data(), c_.size(), c_.data());
-  q_.resize(q.shape());
-  std::copy_n(q.data(), q.size(), q_.data());
-}
-
-int BatchAgent::choose(int row, double epsilon, Rng& rng) {
-  const float* q = q_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(layout_.actions);
-  int action = static_cast<int>(std::max_element(q, q + layout_.actions) - q);
-  if (epsilon > 0 && rng.chance(epsilon)) action = static_cast<int>(rng.below(static_cast<std::uint64_t>(layout_.actions)));
-  previous_action_[static_cast<std::size_t>(row)] = action;
-  return action;
-}
-
-std::vector<EpisodeOutcome> run_episodes(std::vector<std::unique_ptr<sim::Env>>& envs, int count, BatchAgent& agent, double epsilon,
-                                         std::vector<Rng>& rngs, const TaskRules& rules, std::vector<Episode>* lived,
-                                         bool store_state) {
-  if (count > agent.count() || count > static_cast<int>(envs.size()) || count > static_cast<int>(rngs.size()))
-    fail("run_episodes: ", count, " episodes need as many envs, agent rows and random streams");
+std::vector<EpisodeOutcome> run_episodes(std::span<sim::Env* const> envs, Agent& agent, std::span<Rng* const> rngs,
+                                         const TaskRules& rules, const ActOptions& options, std::vector<Episode>* lived) {
+  const int count = static_cast<int>(envs.size());
+  if (count > agent.count() || rngs.size() != envs.size())
+    fail("run_episodes: ", count, " episodes need as many agent rows and random streams");
   std::vector<EpisodeOutcome> out(static_cast<std::size_t>(count));
   if (lived) lived->assign(static_cast<std::size_t>(count), Episode());
   std::vector<char> running(static_cast<std::size_t>(count), 1);
   const auto index = [](int i) { return static_cast<std::size_t>(i); };
   for (int i = 0; i < count; ++i) {
-    const int first_previous = static_cast<int>(rngs[index(i)].below(static_cast<std::uint64_t>(envs[index(i)]->action_count())));
+    const int first_previous = static_cast<int>(rngs[index(i)]->below(static_cast<std::uint64_t>(envs[index(i)]->action_count())));
     agent.begin_episode(i, first_previous);
     begin_records(*envs[index(i)], first_previous, out[index(i)], lived ? &(*lived)[index(i)] : nullptr);
   }
+  const bool store_state = lived && options.store_state;
   // With the pose cache a step's per-env work (input row, choice, grid step, records) is about
   // a microsecond, less than handing it to another thread costs; on a shared 2-core machine 4
   // threaded envs collected 5 episodes/s against 1,400 on one thread (docs/scaling.md). So the
   // worker threads take the per-env work only from kThreadedEnvs envs up.
   constexpr int kThreadedEnvs = 16;
   const int threads = count >= kThreadedEnvs ? std::max(1, std::min(count, omp_get_max_threads())) : 1;
-  int left = count;
-  while (left > 0) {
-    // Finished envs keep their row (batch N throughout); its outputs are ignored.
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-    for (int i = 0; i < count; ++i)
-      if (running[index(i)]) agent.observe(i, envs[index(i)]->observation());
-    agent.forward();
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(- : left) if (threads > 1)
-    for (int i = 0; i < count; ++i) {
-      if (!running[index(i)]) continue;
-      sim::Env& env = *envs[index(i)];
-      Episode* episode = lived ? &(*lived)[index(i)] : nullptr;
-      if (episode && store_state) {
-        episode->h.insert(episode->h.end(), agent.h(i), agent.h(i) + agent.hidden());
-        episode->c.insert(episode->c.end(), agent.c(i), agent.c(i) + agent.hidden());
-      }
-      const sim::Observation o = env.observation();
-      const int action = agent.choose(i, epsilon, rngs[index(i)]);
-      const sim::StepResult r = env.step(static_cast<sim::Action>(action));
-      record_step(env, rules, o, action, r, out[index(i)], episode);
-      if (r.over()) {
-        running[index(i)] = 0;
-        --left;
-      }
+  // Finished envs keep their row (batch N throughout); its outputs are ignored. The state a
+  // lived step records is the one its observation is fed into.
+  const auto observe = [&](int i) {
+    if (!running[index(i)]) return;
+    if (store_state) {
+      Episode& episode = (*lived)[index(i)];
+      episode.h.insert(episode.h.end(), agent.h(i), agent.h(i) + agent.hidden());
+      episode.c.insert(episode.c.end(), agent.c(i), agent.c(i) + agent.hidden());
     }
+    agent.observe(i, envs[index(i)]->observation());
+  };
+  const auto step = [&](int i) {
+    if (!running[index(i)]) return;
+    sim::Env& env = *envs[index(i)];
+    const sim::Observation o = env.observation();
+    const int action = agent.choose(i, options.epsilon, *rngs[index(i)]);
+    const sim::StepResult r = env.step(static_cast<sim::Action>(action));
+    record_step(env, rules, o, action, r, out[index(i)], lived ? &(*lived)[index(i)] : nullptr);
+    if (r.over()) running[index(i)] = 0;
+  };
+  for (int left = count; left > 0;) {
+    for_each_row(count, threads, observe);
+    agent.forward();
+    for_each_row(count, threads, step);
+    if (options.after_step)
+      for (int k = 0; k < left; ++k) options.after_step();  // every running env stepped once
+    left = static_cast<int>(std::count(running.begin(), running.end(), 1));
   }
   return out;
+}
+
+EpisodeOutcome run_episode(sim::Env& env, Agent& agent, Rng& rng, const TaskRules& rules, const ActOptions& options,
+                           Episode* lived) {
+  sim::Env* const envs[] = {&env};
+  Rng* const rngs[] = {&rng};
+  std::vector<Episode> one;
+  std::vector<EpisodeOutcome> out = run_episodes(envs, agent, rngs, rules, options, lived ? &one : nullptr);
+  if (lived) *lived = std::move(one.front());
+  return std::move(out.front());
 }
 
 }  // namespace hernav::rl

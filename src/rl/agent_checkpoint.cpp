@@ -32,17 +32,14 @@ void get_scaler(const nn::Checkpoint& c, LatentScaler& s) {
 
 }  // namespace
 
-void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, const std::string& inputs, int episode,
+void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, AgentInputs inputs, int episode,
                       const AgentState& s) {
   c.put_text("agent.network", network_description(network));
-  c.put_text("agent.inputs", inputs);
+  c.put_text("agent.inputs", config::name_of(inputs));
   c.put_int("episode", episode);
   nn::put_params(c, "online.", s.learner.online().params());
   nn::put_params(c, "target.", s.learner.target().params());
-  auto& adam = s.learner.optimizer();
-  c.put_array<float>("adam.m", adam.first_moment(), {static_cast<std::int64_t>(adam.first_moment().size())});
-  c.put_array<float>("adam.v", adam.second_moment(), {static_cast<std::int64_t>(adam.second_moment().size())});
-  c.put_int("adam.t", adam.steps());
+  nn::put_adam(c, "adam.", s.learner.optimizer());
   c.put_int("learner.updates", s.learner.updates());
   const double epsilon = s.epsilon.value();  // binary: text would round it
   c.put_array<double>("epsilon", std::span<const double>(&epsilon, 1), {1});
@@ -56,10 +53,7 @@ int load_agent_state(const nn::Checkpoint& c, const std::string& file, const Net
   check_network(c, file, network);
   nn::get_params(c, "online.", s.learner.online().params());
   nn::get_params(c, "target.", s.learner.target().params());
-  auto& adam = s.learner.optimizer();
-  c.read_array<float>("adam.m", adam.first_moment());
-  c.read_array<float>("adam.v", adam.second_moment());
-  adam.set_steps(c.get_int("adam.t"));
+  nn::get_adam(c, "adam.", s.learner.optimizer());
   s.learner.set_updates(c.get_int("learner.updates"));
   double epsilon = 0;
   c.read_array<double>("epsilon", std::span<double>(&epsilon, 1));

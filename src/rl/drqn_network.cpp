@@ -8,6 +8,11 @@
 #include "hernav/nn/loss.hpp"
 
 namespace hernav::rl {
+namespace {
+
+nn::LossKind nn_loss(LossKind kind) { return kind == LossKind::huber ? nn::LossKind::huber : nn::LossKind::mse; }
+
+}  // namespace
 
 DrqnNetwork::DrqnNetwork(const NetworkConfig& config, std::uint64_t seed)
     : config_(config),
@@ -63,12 +68,6 @@ SequenceBatch random_sequence_batch(const NetworkConfig& network, int tau, int b
   return seq;
 }
 
-TargetRule target_rule(const std::string& name) {
-  if (name == "double") return TargetRule::double_q;
-  if (name == "target_max") return TargetRule::target_max;
-  fail("rl.update.target: expected double or target_max, got '", name, "'");
-}
-
 void q_targets(std::span<const float> q_online_next, std::span<const float> q_target_next, int actions,
                std::span<const float> rewards, std::span<const float> dones, double gamma, TargetRule rule,
                std::span<float> out) {
@@ -87,10 +86,7 @@ DoubleQLearner::DoubleQLearner(const NetworkConfig& network, const UpdateConfig&
     : config_(update),
       online_(network, seed),
       target_(network, seed),
-      adam_(online_.params().size(), nn::AdamConfig{update.learning_rate, 0.9, 0.999, 1e-8}) {
-  target_rule(update.target);
-  nn::loss_kind(update.loss);
-}
+      adam_(online_.params().size(), nn::AdamConfig{update.learning_rate, 0.9, 0.999, 1e-8}) {}
 
 UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
   const int tau = batch.steps(), b = batch.batch(), na = online_.config().actions;
@@ -119,7 +115,7 @@ UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
   const std::size_t next = static_cast<std::size_t>(b) * na;  // offset of step 1
   y_.resize(n), taken_.resize(n), grad_.resize(n);
   q_targets(std::span<const float>(q.data() + next, n * na), std::span<const float>(qt.data() + next, n * na), na,
-            batch.rewards, batch.dones, config_.gamma, target_rule(config_.target), y_);
+            batch.rewards, batch.dones, config_.gamma, config_.target, y_);
   double q_sum = 0, mask_sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const int a = batch.actions[i];
@@ -129,7 +125,7 @@ UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
     mask_sum += batch.mask[i];
   }
   UpdateStats stats;
-  stats.loss = nn::regression_loss<float>(nn::loss_kind(config_.loss), taken_, y_, batch.mask, grad_,
+  stats.loss = nn::regression_loss<float>(nn_loss(config_.loss), taken_, y_, batch.mask, grad_,
                                           config_.huber_delta);
   stats.mean_q = mask_sum > 0 ? q_sum / mask_sum : 0.0;
 
@@ -144,7 +140,7 @@ UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
   stats.grad_norm = config_.clip_norm > 0 ? nn::clip_by_global_norm(params.grads(), config_.clip_norm) : 0.0;
   adam_.step(params.values(), params.grads());
   ++updates_;
-  if (config_.target_update == "copy") {
+  if (config_.target_update == TargetUpdate::copy) {
     if (updates_ % config_.copy_every == 0) target_.params().copy_values_from(params);
   } else {
     nn::polyak_update(target_.params().values(), std::span<const float>(params.values()), config_.polyak);

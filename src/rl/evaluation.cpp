@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "hernav/core/error.hpp"
-#include "hernav/core/json_text.hpp"
+#include "hernav/core/json_writer.hpp"
 
 namespace hernav::rl {
 
@@ -88,20 +88,26 @@ std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int epi
     }
     if (shortest_m)
       shortest_m->push_back(shortest_path_m(*env.world(o.scene).grid, o.cell, o.goal, env.config().success_distance));
-    outcomes.push_back(run_episode(env, agent, 0.0, action_rng, rules, nullptr));
+    outcomes.push_back(run_episode(env, agent, action_rng, rules, ActOptions{}));
   }
   return outcomes;
 }
 
+std::vector<std::string> summarised_metrics() {
+  std::vector<std::pair<int, std::string>> ranked;
+  for_each_metric(EvalMetrics{}, [&](const EvalMetricInfo& info, const auto&) {
+    if (info.summary_rank > 0) ranked.emplace_back(info.summary_rank, info.name);
+  });
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> names;
+  for (auto& [rank, name] : ranked) names.push_back(std::move(name));
+  return names;
+}
+
 std::string metrics_json(const EvalMetrics& m) {
-  std::string counts;
-  for (const int c : m.action_counts) counts += (counts.empty() ? "" : ", ") + std::to_string(c);
-  return "{\"episodes\": " + std::to_string(m.episodes) + ", \"success_rate\": " + json_number(m.success_rate) +
-         ", \"collision_rate\": " + json_number(m.collision_rate) + ", \"timeout_rate\": " + json_number(m.timeout_rate) +
-         ", \"success_failure_ratio\": " + (m.success_failure_ratio ? json_number(*m.success_failure_ratio) : "null") +
-         ", \"mean_steps_success\": " + json_number(m.mean_steps_success) +
-         ", \"median_steps_success\": " + json_number(m.median_steps_success) + ", \"spl\": " + json_number(m.spl) +
-         ", \"f1\": " + json_number(m.f1) + ", \"action_counts\": [" + counts + "]}";
+  JsonObject json;
+  for_each_metric(m, [&](const EvalMetricInfo& info, const auto& value) { json.add(info.name, value); });
+  return json.add("action_counts", m.action_counts).str();
 }
 
 }  // namespace hernav::rl

@@ -5,14 +5,6 @@
 
 namespace hernav::rl {
 
-HerStrategy her_strategy(const std::string& name) {
-  if (name == "thesis") return HerStrategy::thesis;
-  if (name == "final") return HerStrategy::final;
-  if (name == "episode") return HerStrategy::episode;
-  if (name == "future") return HerStrategy::future;
-  fail("her.strategy: expected thesis, final, episode or future, got '", name, "'");
-}
-
 Eigen::Vector2f relabelled_goal(HerStrategy strategy, const Episode& episode, int start, Rng& rng) {
   const int n = episode.length();
   int step = n - 1;

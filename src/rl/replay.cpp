@@ -8,12 +8,12 @@
 namespace hernav::rl {
 
 SequenceReplay::SequenceReplay(const ReplayConfig& config, const HerConfig& her, const TaskRules& rules)
-    : config_(config), her_(her), strategy_(her_strategy(her.strategy)), rules_(rules) {}
+    : config_(config), her_(her), rules_(rules) {}
 
 void SequenceReplay::add(const Episode& episode, Rng& rng) {
   if (episode.length() == 0) return;
   std::vector<Episode> incoming{episode};
-  if (her_.enabled && strategy_ == HerStrategy::thesis) {
+  if (her_.enabled && her_.strategy == HerStrategy::thesis) {
     auto copies = thesis_copies(episode, her_.k, rules_.success_distance, rng);
     incoming.insert(incoming.end(), std::make_move_iterator(copies.begin()), std::make_move_iterator(copies.end()));
   }
@@ -29,7 +29,7 @@ void SequenceReplay::add(const Episode& episode, Rng& rng) {
 
 std::vector<SequenceSample> SequenceReplay::sample(Rng& rng) const {
   if (episodes_.empty()) fail("replay: sampled before any episode was stored");
-  const bool relabel_now = her_.enabled && strategy_ != HerStrategy::thesis && her_.k > 0;
+  const bool relabel_now = her_.enabled && her_.strategy != HerStrategy::thesis && her_.k > 0;
   const double relabel_probability = relabel_now ? double(her_.k) / double(her_.k + 1) : 0.0;
   std::vector<SequenceSample> samples(static_cast<std::size_t>(config_.batch_size));
   for (auto& s : samples) {
@@ -40,7 +40,7 @@ std::vector<SequenceSample> SequenceReplay::sample(Rng& rng) const {
     s.window_start = std::max(0, s.start - config_.burn_in);
     s.goal = e.goal;
     if (relabel_now && rng.chance(relabel_probability)) {
-      s.goal = relabelled_goal(strategy_, e, s.start, rng);
+      s.goal = relabelled_goal(her_.strategy, e, s.start, rng);
       s.relabelled = true;
     }
   }
@@ -68,7 +68,7 @@ void SequenceReplay::targets(const SequenceSample& sample, float* rewards, float
     if (in_loss) last = i;
     ended = done;  // nothing after a true end belongs to this goal's episode
   }
-  if (config_.loss_steps == "last")
+  if (config_.loss_steps == LossSteps::last)
     for (int i = 0; i < length; ++i) mask[i] = i == last ? 1.0f : 0.0f;
 }
 

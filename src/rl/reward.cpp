@@ -18,7 +18,7 @@ double sparse_reward(double /*d_t*/, double d_next, bool collided, double succes
 }
 
 double reward(const RewardConfig& config, double d_t, double d_next, bool collided, double success_distance) {
-  return config.reward_kind() == RewardKind::sparse
+  return config.kind == RewardKind::sparse
              ? sparse_reward(d_t, d_next, collided, success_distance, config.collision)
              : shaped_reward(d_t, d_next, collided, success_distance, config.collision);
 }

@@ -3,6 +3,9 @@
 #include "hernav/core/error.hpp"
 
 namespace hernav::sim {
+
+static_assert(action_count(ActionSet::core) == kCoreActions && action_count(ActionSet::extended) == kExtendedActions);
+
 namespace {
 // 0.36 m is exactly two cells of 0.18 m; floating-point positions must not miss it.
 constexpr double kDistanceTolerance = 1e-6;
@@ -21,7 +24,7 @@ Env::Env(const SimConfig& config, std::vector<std::shared_ptr<const SceneWorld>>
     : config_(config),
       worlds_(std::move(worlds)),
       frame_sources_(worlds_.size()),
-      action_count_(config.actions == "extended" ? kExtendedActions : kCoreActions) {
+      action_count_(sim::action_count(config.actions)) {
   if (worlds_.empty()) fail("sim.scenes: no scene given");
 }
 
@@ -74,7 +77,7 @@ Observation Env::reset_to(int scene, int pose, int goal_cell) {
 StepResult Env::step(Action action) {
   if (over_) fail("step: the episode is over; call reset first");
   if (static_cast<int>(action) >= action_count_)
-    fail("step: action ", action_name(action), " is not in the ", config_.actions, " action set");
+    fail("step: action ", action_name(action), " is not in the ", config::name_of(config_.actions), " action set");
   const NavGrid& grid = *worlds_[static_cast<std::size_t>(observation_.scene)]->grid;
   StepResult result;
   result.previous_distance = observation_.distance;

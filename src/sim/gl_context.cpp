@@ -66,16 +66,16 @@ EGLDisplay open_surfaceless_display(std::string& description) {
 
 }  // namespace
 
-GlContext::GlContext(const std::string& platform) : egl_(std::make_unique<Egl>()) {
+GlContext::GlContext(EglPlatform platform) : egl_(std::make_unique<Egl>()) {
   const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!client_extensions) fail("EGL is not available: ", kInstallHint);
-  if (platform != "surfaceless" && has_extension(client_extensions, "EGL_EXT_platform_device"))
+  if (platform != EglPlatform::surfaceless && has_extension(client_extensions, "EGL_EXT_platform_device"))
     egl_->display = open_device_display(description_);
-  if (egl_->display == EGL_NO_DISPLAY && platform != "device" &&
+  if (egl_->display == EGL_NO_DISPLAY && platform != EglPlatform::device &&
       has_extension(client_extensions, "EGL_MESA_platform_surfaceless"))
     egl_->display = open_surfaceless_display(description_);
   if (egl_->display == EGL_NO_DISPLAY)
-    fail("no EGL display could be made (platform '", platform, "'): ", kInstallHint);
+    fail("no EGL display could be made (platform '", config::name_of(platform), "'): ", kInstallHint);
 
   if (!eglBindAPI(EGL_OPENGL_API)) fail("EGL cannot bind desktop OpenGL: ", kInstallHint);
   const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};

@@ -178,7 +178,7 @@ Scene load_scene(const std::filesystem::path& scene_yaml) {
 
   Scene scene;
   scene.name = file.name;
-  scene.category = file.category;
+  scene.category = config::name_of(file.category);
   scene.cull_back_faces = file.cull_back_faces;
   scene.file = scene_yaml;
   scene.floor_height = static_cast<float>(file.floor_height);

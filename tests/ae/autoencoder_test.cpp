@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "hernav/ae/autoencoder.hpp"
-#include "hernav/app/config.hpp"
+#include "hernav/pipeline/config.hpp"
 #include "../support/scoped_threads.hpp"
 
 namespace hernav::ae {
@@ -97,7 +97,7 @@ TEST(ModelConfig, RejectsInconsistentSizes) {
 }
 
 TEST(ModelConfig, ReadFromTheAeSectionOfAConfig) {
-  const app::Config config = app::load_config(
+  const pipeline::Config config = pipeline::load_config(
       "", {"ae.model.resolution=64", "ae.model.encoder_widths=[2, 2, 2, 2, 2, 2]", "rl.network.lstm_units=32"});
   EXPECT_EQ(config.ae.model.resolution, 64);
   EXPECT_EQ(config.ae.model.ints(config.ae.model.encoder_widths), (std::vector<int>{2, 2, 2, 2, 2, 2}));

@@ -3,19 +3,28 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "hernav/core/config_schema.hpp"
 
 namespace hernav {
 namespace {
 
+// A named option; the word of very_slow differs from the enumerator's name on purpose.
+enum class Mode { fast, slow, very_slow };
+constexpr auto enum_names(Mode) {
+  return config::names<Mode>({{Mode::fast, "fast"}, {Mode::slow, "slow"}, {Mode::very_slow, "very-slow"}});
+}
+
 struct Inner {
   double size = 0.5;
-  std::string mode = "fast";
+  Mode mode = Mode::fast;
   template <class V>
   void visit(V& v) {
     v.field("size", size, "a size", config::Range{0.0, 1.0});
-    v.field("mode", mode, "a mode", config::OneOf{"fast", "slow"});
+    v.field("mode", mode, "a mode");
   }
 };
 
@@ -60,7 +69,7 @@ TEST_F(ConfigSchema, DefaultsStayWhenKeysAreMissing) {
   EXPECT_EQ(o.count, 7);
   EXPECT_FALSE(o.flag);
   EXPECT_DOUBLE_EQ(o.inner.size, 0.5);
-  EXPECT_EQ(o.inner.mode, "fast");
+  EXPECT_EQ(o.inner.mode, Mode::fast);
 }
 
 TEST_F(ConfigSchema, SetOverridesFileAndCreatesSections) {
@@ -68,7 +77,7 @@ TEST_F(ConfigSchema, SetOverridesFileAndCreatesSections) {
   config::Document::load(write("count: 7\n"), {"count=9", "inner.size=0.25", "inner.mode=slow"}).read_into(o);
   EXPECT_EQ(o.count, 9);
   EXPECT_DOUBLE_EQ(o.inner.size, 0.25);
-  EXPECT_EQ(o.inner.mode, "slow");
+  EXPECT_EQ(o.inner.mode, Mode::slow);
 }
 
 TEST_F(ConfigSchema, RelativePathsResolveAgainstTheConfigFolder) {
@@ -94,7 +103,7 @@ TEST_F(ConfigSchema, OutOfRangeGivesTheRange) {
   const std::string e = error_of("flag: true\ninner:\n  size: 4.5\n");
   EXPECT_NE(e.find("test.yaml:3: inner.size: expected a value in [0, 1], got 4.5"), std::string::npos) << e;
   const std::string f = error_of("inner: {mode: medium}\n");
-  EXPECT_NE(f.find("inner.mode: expected one of {fast, slow}, got 'medium'"), std::string::npos) << f;
+  EXPECT_NE(f.find("inner.mode: expected one of {fast, slow, very-slow}, got 'medium'"), std::string::npos) << f;
 }
 
 TEST_F(ConfigSchema, SetErrorsPointAtTheCommandLine) {
@@ -122,14 +131,79 @@ TEST_F(ConfigSchema, WrittenYamlReadsBackToTheSameValues) {
   o.count = 5;
   o.flag = true;
   o.inner.size = 0.1 + 0.2;  // not representable in short decimal
-  o.inner.mode = "slow";
+  o.inner.mode = Mode::slow;
   const std::string yaml = config::to_yaml(o);
   Outer back;
   config::Document::load(write(yaml), {}).read_into(back);
   EXPECT_EQ(back.count, 5);
   EXPECT_TRUE(back.flag);
   EXPECT_EQ(back.inner.size, o.inner.size);
-  EXPECT_EQ(back.inner.mode, "slow");
+  EXPECT_EQ(back.inner.mode, Mode::slow);
+}
+
+TEST_F(ConfigSchema, NamedOptionReadsEachWordToItsValue) {
+  for (const auto& [word, mode] : {std::pair{"fast", Mode::fast}, std::pair{"slow", Mode::slow},
+                                   std::pair{"very-slow", Mode::very_slow}}) {
+    Outer o;
+    o.inner.mode = Mode::slow == mode ? Mode::fast : Mode::slow;  // not the value the file names
+    config::Document::load(write(std::string("inner:\n  mode: ") + word + "\n"), {}).read_into(o);
+    EXPECT_EQ(o.inner.mode, mode) << word;
+    Outer set;
+    config::Document::load(write("count: 2\n"), {std::string("inner.mode=") + word}).read_into(set);
+    EXPECT_EQ(set.inner.mode, mode) << word;
+  }
+}
+
+TEST_F(ConfigSchema, NamedOptionRejectsOtherWordsLikeBefore) {
+  const auto path = write("count: 2\ninner:\n  mode: very_slow\n");
+  std::string e;
+  try {
+    Outer o;
+    config::Document::load(path, {}).read_into(o);
+  } catch (const Error& error) {
+    e = error.what();
+  }
+  // The enumerator's own name is not a word of the option: only the table's words are.
+  EXPECT_EQ(e, path.string() + ":3: inner.mode: expected one of {fast, slow, very-slow}, got 'very_slow'");
+  EXPECT_EQ(error_of("count: 2\n", {"inner.mode=Fast"}),
+            "--set inner.mode: expected one of {fast, slow, very-slow}, got 'Fast'");
+  const std::string list = error_of("inner:\n  mode: [fast]\n");
+  EXPECT_NE(list.find("test.yaml:2: inner.mode: expected a string, got a list"), std::string::npos) << list;
+  const std::string map = error_of("inner: {mode: {fast: 1}}\n");
+  EXPECT_NE(map.find("test.yaml:1: inner.mode: expected a string, got a section"), std::string::npos) << map;
+}
+
+TEST_F(ConfigSchema, NamedOptionIsWrittenAsItsWord) {
+  Outer o;
+  o.inner.mode = Mode::very_slow;
+  const std::string yaml = config::to_yaml(o);
+  EXPECT_NE(yaml.find("mode: very-slow"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("very_slow"), std::string::npos) << yaml;
+  o.inner.mode = Mode::fast;
+  EXPECT_NE(config::to_yaml(o).find("mode: fast"), std::string::npos);
+}
+
+TEST_F(ConfigSchema, NamedOptionRoundTripsYamlToStructToYaml) {
+  const std::string text = "count: 4\ninner:\n  size: 0.25\n  mode: very-slow\n";
+  Outer o;
+  config::Document::load(write(text), {}).read_into(o);
+  ASSERT_EQ(o.inner.mode, Mode::very_slow);
+  const std::string yaml = config::to_yaml(o);
+  Outer back;
+  config::Document::load(write(yaml), {}).read_into(back);
+  EXPECT_EQ(back.inner.mode, Mode::very_slow);
+  EXPECT_EQ(config::to_yaml(back), yaml);
+}
+
+TEST(NamedOption, NamesAndWordsComeFromTheTable) {
+  EXPECT_STREQ(config::name_of(Mode::fast), "fast");
+  EXPECT_STREQ(config::name_of(Mode::very_slow), "very-slow");
+  static_assert(config::from_name<Mode>("slow") == Mode::slow);
+  EXPECT_EQ(config::from_name<Mode>("very-slow"), Mode::very_slow);
+  EXPECT_EQ(config::from_name<Mode>("very_slow"), std::nullopt);
+  EXPECT_EQ(config::from_name<Mode>(""), std::nullopt);
+  EXPECT_EQ(config::words_of<Mode>(), "fast, slow, very-slow");
+  EXPECT_THROW(config::name_of(static_cast<Mode>(7)), Error);
 }
 
 TEST(EditDistance, CountsEdits) {

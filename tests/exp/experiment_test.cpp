@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
-#include "../app/hernav_command.hpp"
+#include "../support/hernav_command.hpp"
 
 namespace {
 
@@ -22,6 +26,46 @@ std::string slurp(const fs::path& file) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The report's way of writing a rate of one seed ("72 %").
+std::string percent(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.0f %%", 100 * v);
+  return buffer;
+}
+
+// The metrics the report aggregates (exp/report.cpp), all present in every eval.json.
+const char* const kMetrics[] = {"success_rate", "collision_rate", "timeout_rate", "spl", "f1", "mean_steps_success"};
+
+// `got` says what `want` (a run's eval.json) says: the same number, or null for null.
+void expect_same_number(const YAML::Node& got, const YAML::Node& want, const std::string& what) {
+  ASSERT_TRUE(got.IsDefined() && want.IsDefined()) << what << " is missing";
+  if (want.IsNull()) {
+    EXPECT_TRUE(got.IsNull()) << what;
+    return;
+  }
+  ASSERT_TRUE(got.IsScalar()) << what;
+  EXPECT_DOUBLE_EQ(got.as<double>(), want.as<double>()) << what;
+}
+
+// What an evaluation of `episodes` episodes of at most `max_steps` steps must say of itself:
+// rates that are counts of those episodes, one ending each, SPL at most the success rate, and
+// the steps in the action counts.
+void expect_consistent_eval(const YAML::Node& eval, int episodes, int max_steps, const std::string& what) {
+  ASSERT_EQ(eval["episodes"].as<int>(), episodes) << what;
+  const double success = eval["success_rate"].as<double>(), collision = eval["collision_rate"].as<double>(),
+               timeout = eval["timeout_rate"].as<double>();
+  for (const double rate : {success, collision, timeout})
+    EXPECT_NEAR(rate * episodes, std::round(rate * episodes), 1e-6) << what << ": " << rate << " is no count of "
+                                                                    << episodes << " episodes";
+  EXPECT_NEAR(success + collision + timeout, 1.0, 1e-6) << what << ": every episode ends one way";
+  EXPECT_LE(eval["spl"].as<double>(), success + 1e-6) << what;
+  EXPECT_EQ(eval["mean_steps_success"].IsNull(), success == 0) << what;
+  long steps = 0;
+  for (const auto& n : eval["action_counts"]) steps += n.as<long>();
+  EXPECT_GE(steps, episodes) << what;
+  EXPECT_LE(steps, long(episodes) * max_steps) << what;
 }
 
 class ExperimentTest : public ::testing::Test {
@@ -89,24 +133,48 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
   EXPECT_FALSE(results["revision"].as<std::string>().empty());
   EXPECT_NE(results["command"].as<std::string>().find("experiment"), std::string::npos);
   int thesis = 0, ours = 0;
+  std::map<std::string, double> headline;  // "name/rules" -> the success the report gives it
   for (const auto& c : results["configs"]) {
-    const std::string rules = c["rules"].as<std::string>();
+    const std::string name = c["name"].as<std::string>(), rules = c["rules"].as<std::string>();
     thesis += rules == "thesis";
     ours += rules == "hernav";
-    const double success = c["val_success_mean"].as<double>();
-    EXPECT_GE(success, 0.0);
-    EXPECT_LE(success, 1.0);
     EXPECT_EQ(c["runs"].size(), 1u);
     EXPECT_EQ(c["runs"][0]["episodes"].as<int>(), 12);
-    // The mean over one seed is that seed's value.
-    EXPECT_DOUBLE_EQ(c["runs"][0]["evals"]["train"]["success_rate"].as<double>(), success);
+    // Every number of the report is the run's own: what its eval-<set>/eval.json says, as
+    // result.json passed it on; over one seed the mean is that seed's value and the spread 0.
+    const fs::path run = root / "runs" / name / rules / "seed-1";
+    const YAML::Node result = YAML::LoadFile((run / "result.json").string());
+    const std::vector<std::string> sets =
+        name == "shaped" ? std::vector<std::string>{"train", "held-out"} : std::vector<std::string>{"train"};
+    EXPECT_EQ(c["headline_set"].as<std::string>(), "train") << name;
+    EXPECT_EQ(c["mean"].size(), sets.size()) << name;
+    EXPECT_EQ(result["evals"].size(), sets.size()) << name;
+    for (const auto& set : sets) {
+      const std::string where = name + "/" + rules + " on " + set;
+      const YAML::Node eval = YAML::LoadFile((run / ("eval-" + set) / "eval.json").string());
+      expect_consistent_eval(eval, 5, 30, where);
+      for (const char* metric : kMetrics) {
+        expect_same_number(result["evals"][set][metric], eval[metric], where + ": result.json " + metric);
+        expect_same_number(c["runs"][0]["evals"][set][metric], eval[metric], where + ": results.json run " + metric);
+        expect_same_number(c["mean"][set][metric], eval[metric], where + ": results.json mean " + metric);
+      }
+      EXPECT_DOUBLE_EQ(c["std"][set]["success_rate"].as<double>(), 0.0) << where;
+    }
+    const double success = YAML::LoadFile((run / "eval-train" / "eval.json").string())["success_rate"].as<double>();
+    EXPECT_DOUBLE_EQ(c["val_success_mean"].as<double>(), success) << name << "/" << rules;
+    EXPECT_DOUBLE_EQ(c["val_success_std"].as<double>(), 0.0) << name << "/" << rules;
+    headline[name + "/" + rules] = success;
   }
   EXPECT_EQ(thesis, 1);
   EXPECT_EQ(ours, 2);
 
   const std::string report = slurp(root / "report" / "report.md");
   EXPECT_NE(report.find("A tiny run of the test suite."), std::string::npos) << report;
-  EXPECT_NE(report.find("| 1 | shaped"), std::string::npos) << report;
+  // Table A.4's row shows the runs' own successes, under thesis rules and under hernav rules.
+  EXPECT_NE(report.find("| 1 | shaped | 72 % | " + percent(headline["shaped/thesis"]) + " | " +
+                        percent(headline["shaped/hernav"]) + " | "),
+            std::string::npos)
+      << report;
   EXPECT_NE(report.find("72 %"), std::string::npos) << report;  // the thesis's column
   EXPECT_NE(report.find("Generalisation"), std::string::npos) << report;
   EXPECT_NE(report.find("figures/shaped-hernav/learning_curves.png"), std::string::npos) << report;

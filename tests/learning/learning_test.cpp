@@ -21,8 +21,8 @@ double greedy_success(test::TinyAgentSetup& s) {
 void use_sparse_task(test::TinyAgentSetup& s, bool her) {
   s.sim.max_steps = 20;
   s.rl.train.updates_per_episode = 16;
-  s.rl.reward.kind = "sparse";
-  s.rl.her = {her, "future", 4};
+  s.rl.reward.kind = rl::RewardKind::sparse;
+  s.rl.her = {her, rl::HerStrategy::future, 4};
   s.rl.train.episodes = 300;
 }
 
@@ -58,7 +58,7 @@ TEST(Learning, TwoParallelEnvsWithAFixedUpdateBatchLearn) {
   test::TinyAgentSetup s("envs2_fixed");
   use_sparse_task(s, true);
   s.rl.train.envs = 2;
-  s.rl.train.update_batch = "fixed";
+  s.rl.train.update_batch = rl::UpdateBatch::fixed;
   s.rl.train.episodes = 600;
   const double success = greedy_success(s);
   std::printf("sparse reward, 2 envs, fixed update batch: greedy success %.2f\n", success);
@@ -67,8 +67,8 @@ TEST(Learning, TwoParallelEnvsWithAFixedUpdateBatchLearn) {
 
 TEST(Learning, ImagesOnlyAgentFindsItsWay) {
   test::TinyAgentSetup s("images");
-  s.rl.inputs = "images_only";
-  s.rl.reward.kind = "shaped";
+  s.rl.inputs = rl::AgentInputs::images_only;
+  s.rl.reward.kind = rl::RewardKind::shaped;
   s.rl.train.episodes = 300;
   const double success = greedy_success(s);
   std::printf("images only: greedy success %.2f\n", success);

@@ -15,8 +15,8 @@ namespace {
 TEST(MpiLearning, TwoRanksLearnTheSmallRoom) {
   test::TinyAgentSetup s("mpi_learn");
   s.sim.max_steps = 20;
-  s.rl.reward.kind = "sparse";
-  s.rl.her = {true, "future", 4};
+  s.rl.reward.kind = rl::RewardKind::sparse;
+  s.rl.her = {true, rl::HerStrategy::future, 4};
   s.rl.train.episodes = 600;  // over both ranks: 300 each, the single-process test's updates
   s.rl.train.updates_per_episode = 16;
   s.rl.train.eval_episodes = s.rl.eval.episodes = 100;

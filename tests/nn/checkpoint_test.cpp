@@ -105,6 +105,45 @@ TEST_F(CheckpointFile, ResumedTrainingStepIsBitIdentical) {
             0);
 }
 
+// put_adam writes the entries both trainers wrote by hand before it existed (ae_latest.ckpt,
+// agent_latest.ckpt): the same names, dtypes, shapes and order, so their checkpoints keep their bytes.
+TEST(AdamState, SameBytesAsTheTrainersEntries) {
+  Adam<float> adam(5);
+  for (std::size_t i = 0; i < 5; ++i) {
+    adam.first_moment()[i] = 0.25f * static_cast<float>(i);
+    adam.second_moment()[i] = 1.5f + static_cast<float>(i);
+  }
+  adam.set_steps(42);
+  Checkpoint by_hand;
+  by_hand.put_int("iteration", 7);
+  by_hand.put_array<float>("adam.m", adam.first_moment(), {static_cast<std::int64_t>(adam.first_moment().size())});
+  by_hand.put_array<float>("adam.v", adam.second_moment(), {static_cast<std::int64_t>(adam.second_moment().size())});
+  by_hand.put_int("adam.t", adam.steps());
+  Checkpoint written;
+  written.put_int("iteration", 7);
+  put_adam(written, "adam.", adam);
+  EXPECT_EQ(written.serialize(), by_hand.serialize());
+
+  Adam<float> back(5);
+  get_adam(Checkpoint::parse(by_hand.serialize(), "by_hand"), "adam.", back);
+  EXPECT_EQ(back.steps(), 42);
+  EXPECT_EQ(std::memcmp(back.first_moment().data(), adam.first_moment().data(), 5 * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(back.second_moment().data(), adam.second_moment().data(), 5 * sizeof(float)), 0);
+}
+
+TEST(AdamState, WrongSizeIsAnError) {
+  Adam<float> adam(5), other(6);
+  Checkpoint ck;
+  put_adam(ck, "adam.", adam);
+  try {
+    get_adam(Checkpoint::parse(ck.serialize(), "small.ckpt"), "adam.", other);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("small.ckpt: entry 'adam.m' has shape [5], expected [6]"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(CheckpointFile, WrongMagic) {
   std::string bytes = write_model();
   bytes[0] = 'X';

@@ -16,6 +16,7 @@
 #include "hernav/nn/lstm.hpp"
 #include "hernav/nn/reshape.hpp"
 #include "hernav/nn/residual_block.hpp"
+#include "../support/scoped_tiles.hpp"
 
 namespace hernav::nn {
 namespace {
@@ -205,7 +206,9 @@ std::function<Probe()> autoencoder_case() {
 struct Case {
   const char* name;
   std::function<Probe()> make;
-  long tile_bytes = 0;  // 0: the default; small values force the convolutions' multi-tile paths
+  // 0: the default; small values force the convolutions' multi-tile paths, which conv.cpp takes
+  // only for images of at least 256 output pixels (smaller ones go whole, grouped).
+  long tile_bytes = 0;
   int samples = 24;            // coordinates checked per tensor
 };
 
@@ -224,8 +227,7 @@ class GradientCheck : public ::testing::TestWithParam<Case> {};
 
 TEST_P(GradientCheck, MatchesCentralDifferences) {
   const Case& c = GetParam();
-  const long default_tile = conv_tile_bytes();
-  if (c.tile_bytes) set_conv_tile_bytes(c.tile_bytes);
+  const test::ScopedConvTileBytes tiles(c.tile_bytes);
   Probe p = c.make();
   Params<D>* params = p.params.get();
   if (!params) params = &std::static_pointer_cast<ae::Autoencoder<D>>(p.keep)->params();
@@ -272,7 +274,6 @@ TEST_P(GradientCheck, MatchesCentralDifferences) {
     Tensor<D>& x = (*p.inputs)[k];
     if (input_grads[k].size()) check(p.input_names[k], x.data(), input_grads[k].data(), x.size());
   }
-  set_conv_tile_bytes(default_tile);
 }
 
 Probe dense_probe(Shape input) {
@@ -292,12 +293,14 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Case{"conv2d_stride1", layer_case<Conv2d>({2, 3, 5, 6}, 3, 4, 1)},
         Case{"conv2d_stride2_odd", layer_case<Conv2d>({2, 3, 7, 6}, 3, 4, 2)},
-        Case{"conv2d_stride2_tiled", layer_case<Conv2d>({2, 2, 9, 8}, 2, 3, 2), 300},
+        // 17x16 outputs (272 pixels) in tiles of 2 rows, the last of 1: 5000 / (18 taps x 16 x 8 bytes)
+        Case{"conv2d_stride2_tiled", layer_case<Conv2d>({2, 2, 34, 32}, 2, 3, 2), 5000},
         Case{"conv2d_grouped_images", layer_case<Conv2d>({7, 3, 4, 4}, 3, 2, 1)},
         Case{"conv_transpose2d_grouped_images", layer_case<ConvTranspose2d>({7, 2, 3, 3}, 2, 3, 2)},
         Case{"conv_transpose2d_stride1", layer_case<ConvTranspose2d>({2, 3, 5, 4}, 3, 2, 1)},
         Case{"conv_transpose2d_stride2", layer_case<ConvTranspose2d>({2, 3, 4, 3}, 3, 2, 2)},
-        Case{"conv_transpose2d_stride2_tiled", layer_case<ConvTranspose2d>({2, 2, 5, 4}, 2, 3, 2), 300},
+        // 17x16 inputs (the small side) in tiles of 2 rows, the last of 1: 7000 / (27 taps x 16 x 8)
+        Case{"conv_transpose2d_stride2_tiled", layer_case<ConvTranspose2d>({2, 2, 17, 16}, 2, 3, 2), 7000},
         Case{"dense", [] { return dense_probe({3, 7}); }},
         Case{"dense_sequence", [] { return dense_probe({2, 3, 7}); }},
         Case{"leaky_relu", activation_case<LeakyRelu<D>>()},

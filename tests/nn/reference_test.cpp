@@ -6,6 +6,7 @@
 
 #include "hernav/nn/conv.hpp"
 #include "hernav/nn/lstm.hpp"
+#include "../support/scoped_tiles.hpp"
 
 namespace hernav::nn {
 namespace {
@@ -22,15 +23,14 @@ void randomise(Params<float>& params, Rng& rng) {
 
 struct ConvShape {
   int n, c, h, w, k, stride;
-  long tile_bytes;
+  long tile_bytes;  // 0: the default; conv.cpp cuts only images of >= 256 small-side pixels into row tiles
 };
 
 class ConvReference : public ::testing::TestWithParam<ConvShape> {};
 
 TEST_P(ConvReference, Conv2dMatchesDirectSum) {
   const ConvShape s = GetParam();
-  const long default_tile = conv_tile_bytes();
-  if (s.tile_bytes) set_conv_tile_bytes(s.tile_bytes);
+  const test::ScopedConvTileBytes tiles(s.tile_bytes);
   Rng rng(1);
   Params<float> params;
   Conv2d<float> conv(params, "c", s.c, s.k, s.stride);
@@ -57,14 +57,12 @@ TEST_P(ConvReference, Conv2dMatchesDirectSum) {
           worst = std::max(worst, std::abs(sum - y[((n * s.k + o) * ho + i) * wo + j]));
         }
   EXPECT_LT(worst, 1e-4);
-  set_conv_tile_bytes(default_tile);
 }
 
 // torch.nn.ConvTranspose2d(c, k, 3, stride, padding=1, output_padding=stride - 1).
 TEST_P(ConvReference, ConvTranspose2dMatchesScatter) {
   const ConvShape s = GetParam();
-  const long default_tile = conv_tile_bytes();
-  if (s.tile_bytes) set_conv_tile_bytes(s.tile_bytes);
+  const test::ScopedConvTileBytes tiles(s.tile_bytes);
   Rng rng(2);
   Params<float> params;
   ConvTranspose2d<float> conv(params, "c", s.c, s.k, s.stride);
@@ -95,13 +93,16 @@ TEST_P(ConvReference, ConvTranspose2dMatchesScatter) {
   double worst = 0;
   for (std::size_t i = 0; i < ref.size(); ++i) worst = std::max(worst, std::abs(ref[i] - y[i]));
   EXPECT_LT(worst, 1e-4);
-  set_conv_tile_bytes(default_tile);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ConvReference,
                          ::testing::Values(ConvShape{2, 3, 8, 8, 4, 1, 0}, ConvShape{3, 4, 9, 7, 5, 2, 0},
                                            ConvShape{2, 3, 16, 12, 2, 2, 0},
-                                           ConvShape{2, 5, 11, 10, 3, 1, 400}, ConvShape{2, 2, 10, 9, 3, 2, 300}, ConvShape{9, 3, 4, 5, 4, 2, 0},
+                                           // Row tiles: 17x16 small sides (272 pixels) in tiles of 2 rows
+                                           // (conv: 6000 / (45 taps x 16 x 4 bytes)) or 3 (transposed: 27
+                                           // taps), the last shorter; and 17x16 / 34x31 in 1-row tiles.
+                                           ConvShape{2, 5, 17, 16, 3, 1, 6000}, ConvShape{2, 2, 34, 31, 3, 2, 300},
+                                           ConvShape{9, 3, 4, 5, 4, 2, 0},
                                            ConvShape{8, 4, 3, 3, 2, 1, 0}));
 
 // torch.nn.LSTM's equations, gate order i, f, g, o, one step at a time.

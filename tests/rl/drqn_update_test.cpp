@@ -79,7 +79,7 @@ TEST(DoubleQLearner, RepeatedUpdatesFitAFixedBatch) {
   UpdateConfig cfg;
   cfg.polyak = 0.0;  // frozen target: a fixed regression problem
   cfg.learning_rate = 3e-3;
-  cfg.loss = "huber";
+  cfg.loss = LossKind::huber;
   cfg.clip_norm = 10.0;
   DoubleQLearner learner(net, cfg, 5);
   Rng rng(6);

@@ -10,7 +10,9 @@
 #include "hernav/rl/epsilon.hpp"
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/latent_cache.hpp"
+#include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/trainer.hpp"
+#include "hernav/sim/env.hpp"
 #include "../support/scoped_threads.hpp"
 #include "rl_test_support.hpp"
 
@@ -24,7 +26,7 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   s.rl.train.episodes = 12;
   s.rl.train.warmup_transitions = 50;
   s.rl.train.updates_per_episode = 3;
-  s.rl.epsilon.decay_per = "step";
+  s.rl.epsilon.decay_per = rl::EpsilonDecay::step;
   const std::uint64_t seed = 4;
   rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, seed);
 
@@ -35,7 +37,7 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   rl::DoubleQLearner learner(network, s.rl.update, seed);
   rl::SequenceReplay replay(s.rl.replay, s.rl.her, rules);
   rl::EpsilonSchedule epsilon(s.rl.epsilon);
-  Rng rng(seed ^ 0xa9e47);
+  Rng rng(rl::episode_stream_seed(seed, 0));
   ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt", s.ae_model);
   rl::LatentTable latents(network.latent);
   rl::encode_all_poses(env, encoder, latents);
@@ -45,7 +47,8 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   for (int episode = 0; episode < s.rl.train.episodes; ++episode) {
     env.reset(rng);
     rl::Episode lived;
-    rl::run_episode(env, actor, epsilon.value(), rng, rules, &lived, [&] { epsilon.after_step(); });
+    rl::run_episode(env, actor, rng, rules,
+                    rl::ActOptions{.epsilon = epsilon.value(), .after_step = [&] { epsilon.after_step(); }}, &lived);
     replay.add(lived, rng);
     if (replay.transitions() >= static_cast<std::size_t>(s.rl.train.warmup_transitions))
       for (int u = 0; u < s.rl.train.updates_per_episode; ++u) {
@@ -85,14 +88,37 @@ TEST(ParallelEnvs, SeveralEnvsMakeValidEpisodesAndBatchedUpdates) {
     EXPECT_GE(steps[static_cast<std::size_t>(i)], 1);
     EXPECT_LE(steps[static_cast<std::size_t>(i)], s.sim.max_steps);
   }
-  // Every step of every env reached the replay (future HER stores no copies).
+  // Every step of every env reached the replay (future HER stores no copies), each episode in
+  // the log's order: env by env within a round.
   rl::SequenceReplay replay(s.rl.replay, s.rl.her, rl::rules_for(s.sim, s.rl));
   replay.load(c, "replay.");
-  EXPECT_EQ(replay.episode_count(), 10u);
+  ASSERT_EQ(replay.episode_count(), 10u);
   EXPECT_EQ(replay.transitions(), static_cast<std::size_t>(std::accumulate(steps.begin(), steps.end(), 0)));
-  // The three envs of a round start from different places.
-  EXPECT_FALSE(replay.episode(0).steps[0].pose == replay.episode(1).steps[0].pose &&
-               replay.episode(1).steps[0].pose == replay.episode(2).steps[0].pose);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(replay.episode(i).length(), steps[static_cast<std::size_t>(i)]) << i;
+  // The first round's three envs start where the trainer's streams put them: env i resets from
+  // the i-th stream split off the rank's episode stream, before anything else draws from it.
+  Rng stream(rl::episode_stream_seed(3, 0));
+  sim::Env fresh(s.sim);
+  for (int i = 0; i < 3; ++i) {
+    Rng own(stream.split());
+    const sim::Observation start = fresh.reset(own);
+    const rl::Episode& e = replay.episode(i);
+    EXPECT_EQ(e.scene, start.scene) << "env " << i;
+    EXPECT_EQ(e.steps[0].pose, start.pose) << "env " << i;
+    EXPECT_TRUE(e.goal == start.goal.cast<float>()) << "env " << i;
+  }
+  // Each env lives its own episode: no two of the round's three are the same walk.
+  const auto same_walk = [](const rl::Episode& x, const rl::Episode& y) {
+    if (x.scene != y.scene || x.goal != y.goal || x.first_previous_action != y.first_previous_action ||
+        x.length() != y.length())
+      return false;
+    for (std::size_t t = 0; t < x.steps.size(); ++t)
+      if (x.steps[t].pose != y.steps[t].pose || x.steps[t].action != y.steps[t].action) return false;
+    return true;
+  };
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j)
+      EXPECT_FALSE(same_walk(replay.episode(i), replay.episode(j))) << "envs " << i << " and " << j;
 }
 
 TEST(ParallelEnvs, FixedUpdateBatchKeepsTheBatchSize) {
@@ -101,7 +127,7 @@ TEST(ParallelEnvs, FixedUpdateBatchKeepsTheBatchSize) {
   test::TinyAgentSetup s("envs_fixed");
   s.rl.train.episodes = 10;
   s.rl.train.envs = 3;
-  s.rl.train.update_batch = "fixed";
+  s.rl.train.update_batch = rl::UpdateBatch::fixed;
   s.rl.train.warmup_transitions = 0;
   s.rl.train.updates_per_episode = 2;
   const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 3);
@@ -120,10 +146,13 @@ TEST(ParallelEnvs, ResumesExactlyAtTheEndOfARound) {
   }
   rl::train_agent(straight.sim, straight.ae_model, straight.rl, straight.run_dir, 9);
   rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9, /*stop_after=*/4);
-  EXPECT_EQ(rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9).start_episode, 4);
+  const auto second = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9);
+  EXPECT_EQ(second.start_episode, 4);
+  EXPECT_GT(second.updates, 0);  // the resumed call made updates of its own, which are compared below
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
   const auto b = nn::Checkpoint::load(rl::agent_checkpoint(resumed.run_dir));
-  test::expect_identical_checkpoints(a, b);
+  EXPECT_EQ(a.get_int("episode"), 8);
+  test::expect_identical_agent_checkpoints(a, b);
 }
 
 TEST(ParallelEnvs, ResumingWithOtherEnvsSaysSo) {
@@ -168,10 +197,21 @@ TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
   }
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(first.run_dir));
   const auto b = nn::Checkpoint::load(rl::agent_checkpoint(second.run_dir));
-  test::expect_identical_checkpoints(a, b);
+  EXPECT_GT(a.get_int("learner.updates"), 0);
+  test::expect_identical_agent_checkpoints(a, b);
+  // Each threaded env's episode is stored whole, under its own place in the round.
   std::vector<std::int32_t> steps(32);
   a.read_array<std::int32_t>("log.steps", steps);
-  for (const int n : steps) EXPECT_TRUE(n >= 1 && n <= first.sim.max_steps) << n;
+  rl::SequenceReplay replay(first.rl.replay, first.rl.her, rl::rules_for(first.sim, first.rl));
+  replay.load(a, "replay.");
+  ASSERT_EQ(replay.episode_count(), 32u);
+  const std::size_t hidden = static_cast<std::size_t>(first.rl.network.lstm_units);
+  for (int i = 0; i < 32; ++i) {
+    const int n = steps[static_cast<std::size_t>(i)];
+    EXPECT_TRUE(n >= 1 && n <= first.sim.max_steps) << n;
+    EXPECT_EQ(replay.episode(i).length(), n) << i;
+    EXPECT_EQ(replay.episode(i).h.size(), static_cast<std::size_t>(n) * hidden) << i;  // a stored state per step
+  }
 }
 
 TEST(ParallelEnvs, SplitEvaluationEqualsTheUnsplitOne) {

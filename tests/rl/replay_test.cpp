@@ -35,7 +35,7 @@ struct Fixture {
     config.sequence_length = 8;
     config.batch_size = 64;
     her.enabled = false;
-    rules.reward.kind = "sparse";
+    rules.reward.kind = RewardKind::sparse;
   }
 };
 
@@ -157,7 +157,7 @@ TEST(Replay, BurnInStepsWarmUpWithoutLoss) {
 
 TEST(Replay, LossOnTheLastStepOnly) {
   Fixture f;
-  f.config.loss_steps = "last";
+  f.config.loss_steps = LossSteps::last;
   SequenceReplay replay(f.config, f.her, f.rules);
   Rng rng(11);
   replay.add(walk(1, 20), rng);
@@ -211,7 +211,7 @@ TEST(Her, ThesisCopiesEndWhereTheyFirstReachTheirGoal) {
 TEST(Her, SampleTimeRelabellingFollowsTheRatio) {
   Fixture f;
   f.her.enabled = true;
-  f.her.strategy = "future";
+  f.her.strategy = HerStrategy::future;
   f.her.k = 4;
   f.config.batch_size = 4000;
   SequenceReplay replay(f.config, f.her, f.rules);
@@ -225,7 +225,7 @@ TEST(Her, SampleTimeRelabellingFollowsTheRatio) {
 TEST(Her, ThesisStrategyStoresKCopies) {
   Fixture f;
   f.her.enabled = true;
-  f.her.strategy = "thesis";
+  f.her.strategy = HerStrategy::thesis;
   f.her.k = 3;
   SequenceReplay replay(f.config, f.her, f.rules);
   Rng rng(8);
@@ -269,7 +269,7 @@ TEST(Replay, StoredStateStartsSequencesFromTheLivedState) {
   config.sequence_length = 4;
   config.batch_size = 16;
   config.stored_state = true;
-  SequenceReplay replay(config, HerConfig{false, "future", 4}, TaskRules{});
+  SequenceReplay replay(config, HerConfig{false, HerStrategy::future, 4}, TaskRules{});
   Episode e = walk(1, 12);
   const int hidden = 3;
   for (int t = 0; t < 12; ++t)
@@ -287,7 +287,7 @@ TEST(Replay, StoredStateStartsSequencesFromTheLivedState) {
   }
   nn::Checkpoint c;
   replay.save(c, "r.");
-  SequenceReplay back(config, HerConfig{false, "future", 4}, TaskRules{});
+  SequenceReplay back(config, HerConfig{false, HerStrategy::future, 4}, TaskRules{});
   back.load(nn::Checkpoint::parse(c.serialize(), "test"), "r.");
   EXPECT_EQ(back.episode(0).h, replay.episode(0).h);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/trainer.hpp"
 #include "rl_test_support.hpp"
 
@@ -15,7 +16,7 @@ TEST(AgentResume, ContinuesWithTheSameNextUpdates) {
     s->rl.train.episodes = 8;
     s->rl.train.warmup_transitions = 50;
     s->rl.train.updates_per_episode = 4;
-    s->rl.her.strategy = "future";
+    s->rl.her.strategy = rl::HerStrategy::future;
   }
   rl::train_agent(straight.sim, straight.ae_model, straight.rl, straight.run_dir, 9);
   const auto first = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9, /*stop_after=*/5);
@@ -23,17 +24,20 @@ TEST(AgentResume, ContinuesWithTheSameNextUpdates) {
   const auto second = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9);
   EXPECT_EQ(second.start_episode, 5);
   EXPECT_EQ(second.episodes, 8);
+  EXPECT_GT(second.updates, 0);  // the resumed call made updates of its own, which are compared below
 
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
   const auto b = nn::Checkpoint::load(rl::agent_checkpoint(resumed.run_dir));
   EXPECT_EQ(a.get_int("episode"), 8);
   EXPECT_EQ(b.get_int("episode"), 8);
-  for (const char* name : {"online.lstm.w_ih", "target.out.weight", "adam.m", "replay.steps", "log.loss"}) {
-    if (!a.has(name)) continue;
+  // The parts a resume must restore, each named so a failure says which; a missing one fails.
+  for (const char* name : {"online.lstm.weight_ih", "target.out.weight", "adam.m", "replay.steps", "log.loss"}) {
+    ASSERT_TRUE(a.has(name)) << name << " is not in the uninterrupted run's checkpoint";
+    ASSERT_TRUE(b.has(name)) << name << " is not in the resumed run's checkpoint";
     EXPECT_TRUE(a.get(name).bytes == b.get(name).bytes) << name;
   }
   EXPECT_EQ(a.get_text("rng"), b.get_text("rng"));
-  EXPECT_GT(test::expect_identical_checkpoints(a, b), 20);
+  test::expect_identical_agent_checkpoints(a, b);
 }
 
 }  // namespace

@@ -42,16 +42,16 @@ TEST(SparseReward, ZeroWithinTheDistanceMinusOneOtherwise) {
 
 TEST(RewardConfig, DispatchesOnKind) {
   RewardConfig config;
-  config.kind = "sparse";
+  config.kind = RewardKind::sparse;
   EXPECT_EQ(reward(config, 1.08, 0.90, false, kThreshold), -1.0);
-  config.kind = "shaped";
+  config.kind = RewardKind::shaped;
   EXPECT_EQ(reward(config, 1.08, 0.90, false, kThreshold), -0.1);
 }
 
 TEST(Epsilon, FollowsEquation41AndStopsAtTheFloor) {
   EpsilonConfig config;
   config.n = 10;
-  config.decay_per = "episode";
+  config.decay_per = EpsilonDecay::episode;
   EpsilonSchedule schedule(config);
   EXPECT_EQ(schedule.value(), 1.0);
   schedule.after_step();  // decays per episode, not per step
@@ -63,7 +63,7 @@ TEST(Epsilon, FollowsEquation41AndStopsAtTheFloor) {
   for (int k = 0; k < 1000; ++k) schedule.after_episode();
   EXPECT_EQ(schedule.value(), 0.01);
 
-  config.decay_per = "step";
+  config.decay_per = EpsilonDecay::step;
   EpsilonSchedule per_step(config);
   per_step.after_episode();
   EXPECT_EQ(per_step.value(), 1.0);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "hernav/ae/ae_checkpoint.hpp"
 #include "hernav/nn/checkpoint.hpp"
@@ -56,8 +57,9 @@ struct TinyAgentSetup {
   ~TinyAgentSetup() { std::filesystem::remove_all(run_dir); }
 };
 
-// Expects every entry of `a` in `b` with the same bytes (two runs that must be bit-identical);
-// returns how many entries were compared. `where` is added to each failure (e.g. the MPI rank).
+// Expects `a` and `b` to hold the same entries (no name in one only) with the same bytes (two
+// runs that must be bit-identical); returns how many entries were compared, which is all of a's
+// when nothing is missing. `where` is added to each failure (e.g. the MPI rank).
 inline int expect_identical_checkpoints(const nn::Checkpoint& a, const nn::Checkpoint& b, const std::string& where = "") {
   int compared = 0;
   for (const auto& entry : a.entries()) {
@@ -68,6 +70,34 @@ inline int expect_identical_checkpoints(const nn::Checkpoint& a, const nn::Check
     EXPECT_TRUE(entry.bytes == b.get(entry.name).bytes) << entry.name << where;
     ++compared;
   }
+  for (const auto& entry : b.entries())
+    if (!a.has(entry.name)) ADD_FAILURE() << entry.name << " is only in the second checkpoint" << where;
+  return compared;
+}
+
+// Entries every agent checkpoint holds (rl/agent_checkpoint.cpp, rl/trainer.cpp), one or more
+// of each part of the state a resumed run restores: networks, target, Adam, counters, ε, the
+// random stream, the replay, the training log and the latent scaler.
+inline const std::vector<std::string>& agent_state_entries() {
+  static const std::vector<std::string> names = {
+      "agent.network",         "episode",          "online.lstm.weight_ih", "online.lstm.weight_hh",
+      "online.lstm.bias",      "online.fc.weight", "online.out.weight",     "target.lstm.weight_ih",
+      "target.out.weight",     "adam.m",           "adam.v",                "adam.t",
+      "learner.updates",       "epsilon",          "rng",                   "replay.episodes",
+      "replay.goals",          "replay.steps",     "replay.positions",      "log.episode",
+      "log.steps",             "log.loss",         "latents.mean",          "train.envs"};
+  return names;
+}
+
+// Two agent checkpoints that must be bit-identical: expect_identical_checkpoints, and every
+// entry of agent_state_entries() among those compared, so the comparison cannot pass on a
+// checkpoint that lacks part of the agent's state (or on two empty ones). Returns the count.
+inline int expect_identical_agent_checkpoints(const nn::Checkpoint& a, const nn::Checkpoint& b,
+                                              const std::string& where = "") {
+  for (const auto& name : agent_state_entries()) EXPECT_TRUE(a.has(name)) << name << " is not in the checkpoint" << where;
+  const int compared = expect_identical_checkpoints(a, b, where);
+  EXPECT_EQ(static_cast<std::size_t>(compared), a.entries().size()) << where;
+  EXPECT_GE(static_cast<std::size_t>(compared), agent_state_entries().size()) << where;
   return compared;
 }
 

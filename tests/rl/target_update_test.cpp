@@ -14,7 +14,7 @@ TEST(TargetUpdate, HardCopyEveryCUpdates) {
   NetworkConfig n;
   n.latent = 6, n.lstm_units = 8, n.fc_units = 8;
   UpdateConfig u;
-  u.target_update = "copy";
+  u.target_update = TargetUpdate::copy;
   u.copy_every = 3;
   DoubleQLearner learner(n, u, 1);
   const auto batch = random_sequence_batch(n, 4, 5, 4);

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/trainer.hpp"
 #include "../support/scoped_threads.hpp"
 #include "rl_test_support.hpp"
@@ -28,9 +29,8 @@ TEST(ThreadCount, TrainingGivesTheSameBitsOnOneThreadOrTwo) {
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(one.run_dir));
   ASSERT_GT(a.get_int("learner.updates"), 0);
   for (const auto* s : {&two, &adapted})
-    EXPECT_GT(test::expect_identical_checkpoints(a, nn::Checkpoint::load(rl::agent_checkpoint(s->run_dir)),
-                                                 " (" + s->run_dir.filename().string() + ")"),
-              0);
+    test::expect_identical_agent_checkpoints(a, nn::Checkpoint::load(rl::agent_checkpoint(s->run_dir)),
+                                             " (" + s->run_dir.filename().string() + ")");
 }
 
 }  // namespace

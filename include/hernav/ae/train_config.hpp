@@ -1,6 +1,6 @@
 // `ae.train`: the autoencoder's training loop (thesis §4.2, table A.1).
 #pragma once
-#include "hernav/ae/augment.hpp"
+#include "hernav/ae/augment_config.hpp"
 #include "hernav/core/config_schema.hpp"
 
 namespace hernav::ae {

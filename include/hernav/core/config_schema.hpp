@@ -7,13 +7,28 @@
 //
 // and the same list then drives reading YAML (with file:line errors, unknown-key suggestions and
 // range checks), writing the resolved config, and nothing else has to repeat the key names.
+//
+// A named option (one of a few words) is an enum whose words are listed once, next to the enum,
+// in an enum_names() function that argument-dependent lookup finds:
+//
+//   enum class LossKind { mse, huber };
+//   constexpr auto enum_names(LossKind) {
+//     return config::names<LossKind>({{LossKind::mse, "mse"}, {LossKind::huber, "huber"}});
+//   }
+//
+// A field of that type reads the word (any other fails with "expected one of {mse, huber}, got
+// 'x'"), writes the word, and config::name_of(kind) turns it back into the word.
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <array>
+#include <cstddef>
 #include <filesystem>
-#include <initializer_list>
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "hernav/core/error.hpp"
@@ -26,11 +41,50 @@ struct Range {
   double hi;
 };
 
-// The string must be one of these words.
-struct OneOf {
-  std::vector<std::string> words;
-  OneOf(std::initializer_list<const char*> list) : words(list.begin(), list.end()) {}
+// One word of a named option.
+template <class E>
+struct Named {
+  E value;
+  const char* word;
 };
+
+// The table an enum_names() function returns: names<E>({{E::a, "a"}, {E::b, "b"}}).
+template <class E, std::size_t N>
+constexpr std::array<Named<E>, N> names(const Named<E> (&list)[N]) {
+  std::array<Named<E>, N> table{};
+  for (std::size_t i = 0; i < N; ++i) table[i] = list[i];
+  return table;
+}
+
+// An enum with an enum_names() table: a config field of this type is a named option.
+template <class E>
+concept NamedEnum = std::is_enum_v<E> && requires(E e) {
+  { enum_names(e) };
+};
+
+// The word of an option value ("huber" for LossKind::huber).
+template <NamedEnum E>
+constexpr const char* name_of(E value) {
+  for (const auto& n : enum_names(E{}))
+    if (n.value == value) return n.word;
+  fail("config: enum value ", static_cast<long long>(value), " has no name");
+}
+
+// The value a word names, or nothing when it names none.
+template <NamedEnum E>
+constexpr std::optional<E> from_name(std::string_view word) {
+  for (const auto& n : enum_names(E{}))
+    if (word == n.word) return n.value;
+  return std::nullopt;
+}
+
+// The words of an option in table order, comma-separated: "mse, huber".
+template <NamedEnum E>
+std::string words_of() {
+  std::string list;
+  for (const auto& n : enum_names(E{})) list += (list.empty() ? "" : ", ") + std::string(n.word);
+  return list;
+}
 
 // A list of numbers must have exactly this many entries.
 struct Size {
@@ -125,6 +179,14 @@ class Reader {
     if (!node.IsScalar() || !parse_scalar(node, value))
       error(node, key, "expected ", type_name(value), ", got ", describe(node));
   }
+  // A named option: one of its words.
+  template <NamedEnum E>
+  void read_value(const YAML::Node& node, const std::string& key, E& value) const {
+    if (!node.IsScalar()) error(node, key, "expected a string, got ", describe(node));
+    const std::optional<E> named = from_name<E>(node.Scalar());
+    if (!named) error(node, key, "expected one of {", words_of<E>(), "}, got '", node.Scalar(), "'");
+    value = *named;
+  }
   void read_value(const YAML::Node& node, const std::string& key, Path& value) const;
   void read_value(const YAML::Node& node, const std::string& key, std::vector<Path>& value) const;
   void read_value(const YAML::Node& node, const std::string& key, std::vector<std::string>& value) const;
@@ -141,7 +203,6 @@ class Reader {
           error(node, key, "expected values in [", range.lo, ", ", range.hi, "], got ", x);
     }
   }
-  void check(const YAML::Node& node, const std::string& key, const std::string& value, const OneOf& one_of) const;
   // A list of numbers: `Size{n}` fixes its length.
   void check(const YAML::Node& node, const std::string& key, const std::vector<double>& value, const Size& size) const;
 
@@ -184,6 +245,8 @@ class Writer {
  private:
   template <class T>
   void write_value(const T& value) { out_ << value; }
+  template <NamedEnum E>
+  void write_value(const E& value) { out_ << std::string(name_of(value)); }
   void write_value(const double& value);
   void write_value(const Path& value) { out_ << value.value; }
   void write_value(const std::vector<Path>& value);

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "hernav/app/config.hpp"
+#include "hernav/pipeline/config.hpp"
 #include "hernav/exp/experiment_config.hpp"
 
 namespace hernav::exp {
@@ -42,7 +42,7 @@ std::vector<PlannedRun> plan_runs(const ExperimentConfig& experiment, const std:
 
 // The config of one run (shared keys, then the rules' keys, then the configuration's own keys),
 // with the run folder, seed, shared dataset and encoder filled in.
-app::Config run_config(const ExperimentConfig& experiment, const PlannedRun& run, const std::filesystem::path& root);
+pipeline::Config run_config(const ExperimentConfig& experiment, const PlannedRun& run, const std::filesystem::path& root);
 
 ExperimentSummary run_experiment(const ExperimentConfig& experiment, const ExperimentOptions& options);
 

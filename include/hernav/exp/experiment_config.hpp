@@ -21,15 +21,29 @@ struct RulesConfig {
   }
 };
 
+// configs[].group: the report section a configuration appears in.
+enum class ReportGroup { table, her_ablation, generalisation };
+constexpr auto enum_names(ReportGroup) {
+  return config::names<ReportGroup>({{ReportGroup::table, "table"},
+                                     {ReportGroup::her_ablation, "her-ablation"},
+                                     {ReportGroup::generalisation, "generalisation"}});
+}
+
+// configs[].train_scenes: config: sim.scenes; dataset: the dataset's training split.
+enum class TrainScenes { config, dataset };
+constexpr auto enum_names(TrainScenes) {
+  return config::names<TrainScenes>({{TrainScenes::config, "config"}, {TrainScenes::dataset, "dataset"}});
+}
+
 struct ExperimentEntry {
   std::string name;
-  std::string group = "table";     // table | her-ablation | generalisation: the report section
+  ReportGroup group = ReportGroup::table;  // table | her-ablation | generalisation: the report section
   std::string row;                 // the thesis's row label, shown in the table
   std::string description;
   std::vector<std::string> rules{"thesis", "hernav"};
   int seeds = 0;                   // 0: the experiment's seeds
   std::vector<std::string> set;    // config keys of this configuration (--set syntax)
-  std::string train_scenes = "config";           // config: sim.scenes; dataset: the dataset's training split
+  TrainScenes train_scenes = TrainScenes::config;  // config: sim.scenes; dataset: the dataset's training split
   std::vector<std::string> evaluate{"train"};    // train: the scenes it trained on; held-out: the dataset's validation split
   double thesis_success = -1;      // the thesis's validation success, -1 when it has none
   double target = -1;              // hernav's target for the first evaluation, -1 when none
@@ -37,14 +51,13 @@ struct ExperimentEntry {
   template <class V>
   void visit(V& v) {
     v.field("name", name, "configuration name (a folder name: letters, digits, '-', '_')");
-    v.field("group", group, "report section", config::OneOf{"table", "her-ablation", "generalisation"});
+    v.field("group", group, "report section");
     v.field("row", row, "row label of the thesis's table (may be empty)");
     v.field("description", description, "one line for the report");
     v.field("rules", rules, "rules to run it under: thesis, hernav or both");
     v.field("seeds", seeds, "seeds (0: the experiment's seeds)", config::Range{0, 1000});
     v.field("set", set, "config keys of this configuration, as with --set");
-    v.field("train_scenes", train_scenes, "config (sim.scenes) or dataset (the dataset's training scenes)",
-            config::OneOf{"config", "dataset"});
+    v.field("train_scenes", train_scenes, "config (sim.scenes) or dataset (the dataset's training scenes)");
     v.field("evaluate", evaluate, "evaluation sets, the first is the headline: train, held-out");
     v.field("thesis_success", thesis_success, "the thesis's validation success in [0, 1] (-1: none)",
             config::Range{-1.0, 1.0});

@@ -80,7 +80,8 @@ void put_params(Checkpoint& checkpoint, const std::string& prefix, const Params<
 template <class T>
 void get_params(const Checkpoint& checkpoint, const std::string& prefix, Params<T>& params);
 
-// Adam's state: prefix + "m", "v" (shaped like the parameter buffer) and "steps".
+// Adam's state, in this order: prefix + "m" and "v" (f32/f64 arrays of shape [parameter count]),
+// then "t" (the step count, i64). Both trainers keep it under "adam." (ae_latest.ckpt, agent_latest.ckpt).
 template <class T>
 void put_adam(Checkpoint& checkpoint, const std::string& prefix, Adam<T>& adam);
 template <class T>

@@ -1,14 +1,12 @@
 // Regression losses: the mean over (masked) elements, and dL/dprediction.
 #pragma once
 #include <span>
-#include <string>
 
 #include "hernav/nn/tensor.hpp"
 
 namespace hernav::nn {
 
 enum class LossKind { mse, huber };
-LossKind loss_kind(const std::string& name);  // "mse" or "huber"
 
 // sum_i m_i l(p_i - t_i) / sum_i m_i with l(d) = d^2 (mse) or Huber with threshold `delta`
 // (d^2 / 2 inside, delta (|d| - delta / 2) outside, torch's huber_loss). An empty mask counts every

@@ -8,6 +8,7 @@
 #include "hernav/rl/epsilon.hpp"
 #include "hernav/rl/latent_cache.hpp"
 #include "hernav/rl/replay.hpp"
+#include "hernav/rl/rl_config.hpp"
 #include "hernav/rl/training_log.hpp"
 
 namespace hernav::rl {
@@ -21,7 +22,7 @@ struct AgentState {
   LatentScaler& scaler;
 };
 
-void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, const std::string& inputs, int episode,
+void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, AgentInputs inputs, int episode,
                       const AgentState& state);
 // Restores the state; returns the episode to continue from. An Error naming `file` when the
 // checkpoint was made for another network.

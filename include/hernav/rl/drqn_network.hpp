@@ -8,65 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "hernav/core/config_schema.hpp"
 #include "hernav/nn/activation.hpp"
 #include "hernav/nn/dense.hpp"
 #include "hernav/nn/lstm.hpp"
 #include "hernav/nn/optim.hpp"
+#include "hernav/rl/network_config.hpp"
 
 namespace hernav::rl {
-
-// `rl.network` in a config.
-struct NetworkConfig {
-  int latent = 512;    // autoencoder code
-  int position = 2;    // agent x, z (0 for the images-only agents)
-  int goal = 2;        // goal x, z
-  int actions = 3;     // |A|; the previous action enters as a one-hot of this size
-  int lstm_units = 256;
-  int fc_units = 512;
-
-  int input_size() const { return latent + position + goal + actions; }
-
-  // Only the hidden sizes are config keys: the input sizes follow from ae.model.latent, rl.inputs
-  // and sim.actions (rl::network_for), so they cannot disagree with the encoder and the env.
-  template <class V>
-  void visit(V& v) {
-    v.field("lstm_units", lstm_units, "LSTM hidden size", config::Range{1, 65536});
-    v.field("fc_units", fc_units, "hidden dense layer after the LSTM", config::Range{1, 65536});
-  }
-};
-
-// `rl.update` in a config.
-struct UpdateConfig {
-  double gamma = 0.98;
-  double learning_rate = 1e-3;
-  std::string target_update = "polyak";  // polyak: blend after every update; copy: hard copy every copy_every
-  double polyak = 0.05;               // target <- (1 - polyak) target + polyak online, every update
-  int copy_every = 1000;              // updates between hard copies (the thesis's C)
-  std::string loss = "mse";           // mse | huber
-  double huber_delta = 1.0;
-  std::string target = "double";      // double: Q_target(o', argmax Q_online(o')); target_max: max Q_target(o')
-  double clip_value = 0.0;            // clamp gradients to [-v, v]; 0 = off
-  double clip_norm = 0.0;             // then scale them to this global norm; 0 = off
-
-  template <class V>
-  void visit(V& v) {
-    v.field("gamma", gamma, "discount", config::Range{0.0, 1.0});
-    v.field("learning_rate", learning_rate, "Adam step size", config::Range{0.0, 1.0});
-    v.field("target_update", target_update, "polyak (blend every update) or copy (hard copy every copy_every updates)",
-            config::OneOf{"polyak", "copy"});
-    v.field("polyak", polyak, "fraction of the online network mixed into the target per update",
-            config::Range{0.0, 1.0});
-    v.field("copy_every", copy_every, "updates between hard copies of the online network into the target (the thesis's C)",
-            config::Range{1, 1e9});
-    v.field("loss", loss, "TD loss", config::OneOf{"mse", "huber"});
-    v.field("huber_delta", huber_delta, "Huber loss threshold", config::Range{1e-6, 1e6});
-    v.field("target", target, "double (double DQN) or target_max (the thesis's max over the target network)",
-            config::OneOf{"double", "target_max"});
-    v.field("clip_value", clip_value, "clamp each gradient to [-v, v] (0: off)", config::Range{0.0, 1e6});
-    v.field("clip_norm", clip_norm, "clip the gradients' global norm (0: off)", config::Range{0.0, 1e6});
-  }
-};
 
 class DrqnNetwork {
  public:
@@ -111,9 +59,6 @@ struct SequenceBatch {
 // Random sequences of the given shape (inputs and rewards normal, random actions, no ends, all
 // steps counted): what the benchmarks and tests time or exercise the update with.
 SequenceBatch random_sequence_batch(const NetworkConfig& network, int tau, int batch, std::uint64_t seed);
-
-enum class TargetRule { double_q, target_max };
-TargetRule target_rule(const std::string& name);  // "double" | "target_max"
 
 // y_i = r_i + gamma (1 - done_i) Q_target(o'_i, a*_i), with a*_i = argmax_a Q_online(o'_i, a)
 // (double_q) or argmax_a Q_target(o'_i, a) (target_max). Q rows are `actions` wide, one per i.

@@ -3,6 +3,7 @@
 // episodes, SPL (Anderson et al. 2018) and F1 (docs/agent.md defines it).
 #pragma once
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hernav/rl/agent.hpp"
@@ -22,6 +23,33 @@ struct EvalMetrics {
   double f1 = 0;
   std::vector<int> action_counts;
 };
+
+// How a scalar metric is named in JSON and where the experiment report puts it: its place (1, 2,
+// ...) among the metrics results.json gives the mean and spread over seeds of, or 0 when it gives
+// none.
+struct EvalMetricInfo {
+  const char* name;
+  int summary_rank;
+};
+
+// Calls f(info, value) for every scalar metric, in the order metrics_json writes them (the action
+// counts, a list, follow them); value is an int, a double or an optional<double>. The one list of
+// the metrics: a new one needs a line here, and metrics_json and the report follow.
+template <class F>
+void for_each_metric(const EvalMetrics& m, F&& f) {
+  f(EvalMetricInfo{"episodes", 0}, m.episodes);
+  f(EvalMetricInfo{"success_rate", 1}, m.success_rate);
+  f(EvalMetricInfo{"collision_rate", 2}, m.collision_rate);
+  f(EvalMetricInfo{"timeout_rate", 3}, m.timeout_rate);
+  f(EvalMetricInfo{"success_failure_ratio", 0}, m.success_failure_ratio);
+  f(EvalMetricInfo{"mean_steps_success", 6}, m.mean_steps_success);
+  f(EvalMetricInfo{"median_steps_success", 0}, m.median_steps_success);
+  f(EvalMetricInfo{"spl", 4}, m.spl);
+  f(EvalMetricInfo{"f1", 5}, m.f1);
+}
+
+// The names of the metrics the experiment report summarises over seeds, by summary_rank.
+std::vector<std::string> summarised_metrics();
 
 // Metres of the shortest collision-free way from `start_cell` to any cell within the success
 // distance of `goal` (breadth-first over the grid's moves; turns cost no distance).

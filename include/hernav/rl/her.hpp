@@ -8,32 +8,13 @@
 // thesis relabels when an episode is stored (memory grows with k); the others relabel when a
 // sequence is sampled, with probability k / (k + 1).
 #pragma once
-#include <string>
 #include <vector>
 
-#include "hernav/core/config_schema.hpp"
 #include "hernav/core/rng.hpp"
 #include "hernav/rl/episode.hpp"
+#include "hernav/rl/her_config.hpp"
 
 namespace hernav::rl {
-
-enum class HerStrategy { thesis, final, episode, future };
-HerStrategy her_strategy(const std::string& name);
-
-struct HerConfig {
-  bool enabled = true;
-  std::string strategy = "future";
-  int k = 4;
-
-  template <class V>
-  void visit(V& v) {
-    v.field("enabled", enabled, "relabel goals with positions actually reached");
-    v.field("strategy", strategy, "thesis (stored random copies), final, episode or future",
-            config::OneOf{"thesis", "final", "episode", "future"});
-    v.field("k", k, "relabelled goals per real one: a ratio k/(k+1) (thesis: k stored copies)",
-            config::Range{0, 1000});
-  }
-};
 
 // The goal a sampled sequence starting at `start` is relabelled with (strategies other than thesis).
 Eigen::Vector2f relabelled_goal(HerStrategy strategy, const Episode& episode, int start, Rng& rng);

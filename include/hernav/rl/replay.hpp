@@ -4,49 +4,19 @@
 // positions and the sequence's goal with the same reward function the environment uses.
 #pragma once
 #include <deque>
+#include <string>
 #include <vector>
 
-#include "hernav/core/config_schema.hpp"
 #include "hernav/core/rng.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/drqn_network.hpp"
 #include "hernav/rl/episode.hpp"
 #include "hernav/rl/her.hpp"
 #include "hernav/rl/observation.hpp"
+#include "hernav/rl/replay_config.hpp"
 #include "hernav/rl/reward.hpp"
 
 namespace hernav::rl {
-
-struct ReplayConfig {
-  int capacity = 200000;    // transitions; the oldest episodes go first
-  int sequence_length = 8;  // tau
-  int batch_size = 32;
-  int burn_in = 0;                 // R2D2-style: steps before the sequence that only warm the LSTM up
-  std::string loss_steps = "all";  // all tau steps, or only the last (eq. 3.5)
-  bool stored_state = false;       // start sequences from the LSTM state lived, not zeros (R2D2)
-
-  int window() const { return burn_in + sequence_length; }
-
-  template <class V>
-  void visit(V& v) {
-    v.field("capacity", capacity, "transitions kept (oldest episodes are dropped)", config::Range{1, 1000000000});
-    v.field("sequence_length", sequence_length, "tau: steps per replayed sequence", config::Range{1, 10000});
-    v.field("batch_size", batch_size, "sequences per update", config::Range{1, 100000});
-    v.field("burn_in", burn_in, "steps before each sequence that warm the LSTM up and carry no loss (R2D2)",
-            config::Range{0, 10000});
-    v.field("loss_steps", loss_steps, "which steps of a sequence the TD loss covers: all, or last (eq. 3.5)",
-            config::OneOf{"all", "last"});
-    v.field("stored_state", stored_state,
-            "start each sequence from the LSTM state the agent had there (R2D2), not from zeros");
-  }
-};
-
-// The task's rules the replay needs to recompute rewards and ends.
-struct TaskRules {
-  double success_distance = 0.36;
-  bool collision_terminal = true;
-  RewardConfig reward;
-};
 
 // One sampled sequence: which episode, from which step, towards which goal. The LSTM starts at
 // window_start (start minus the burn-in, where the episode allows); the loss starts at start.
@@ -81,7 +51,6 @@ class SequenceReplay {
  private:
   ReplayConfig config_;
   HerConfig her_;
-  HerStrategy strategy_;
   TaskRules rules_;
   std::deque<Episode> episodes_;
   std::size_t transitions_ = 0;

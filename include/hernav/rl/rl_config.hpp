@@ -1,19 +1,25 @@
 // The `rl:` section of a config: the agent's inputs, network, update, replay, HER, rewards,
 // exploration, training loop and evaluation.
 #pragma once
-#include <string>
-
-#include "hernav/rl/drqn_network.hpp"
-#include "hernav/rl/epsilon.hpp"
-#include "hernav/rl/her.hpp"
-#include "hernav/rl/replay.hpp"
-#include "hernav/rl/reward.hpp"
+#include "hernav/core/config_schema.hpp"
+#include "hernav/rl/epsilon_config.hpp"
+#include "hernav/rl/her_config.hpp"
+#include "hernav/rl/network_config.hpp"
+#include "hernav/rl/replay_config.hpp"
+#include "hernav/rl/reward_config.hpp"
 #include "hernav/rl/train_config.hpp"
 
 namespace hernav::rl {
 
+// rl.inputs (table A.2): the latent code and the agent's position, or the latent code only.
+enum class AgentInputs { images_and_positions, images_only };
+constexpr auto enum_names(AgentInputs) {
+  return config::names<AgentInputs>(
+      {{AgentInputs::images_and_positions, "images_and_positions"}, {AgentInputs::images_only, "images_only"}});
+}
+
 struct RlConfig {
-  std::string inputs = "images_and_positions";  // table A.2: latent + position, or latent only
+  AgentInputs inputs = AgentInputs::images_and_positions;  // table A.2: latent + position, or latent only
   NetworkConfig network;
   UpdateConfig update;
   ReplayConfig replay;
@@ -23,12 +29,12 @@ struct RlConfig {
   TrainLoopConfig train;
   EvalConfig eval;
 
-  bool positions() const { return inputs == "images_and_positions"; }
+  bool positions() const { return inputs == AgentInputs::images_and_positions; }
 
   template <class V>
   void visit(V& v) {
-    v.field("inputs", inputs, "what the LSTM sees besides goal and previous action: images_and_positions or images_only",
-            config::OneOf{"images_and_positions", "images_only"});
+    v.field("inputs", inputs,
+            "what the LSTM sees besides goal and previous action: images_and_positions or images_only");
     v.section("network", network);
     v.section("update", update);
     v.section("replay", replay);

@@ -1,17 +1,22 @@
 // `rl.train` and `rl.eval`: the agent's training loop (thesis algorithm 5) and its evaluation.
 #pragma once
-#include <string>
 #include <vector>
 
 #include "hernav/core/config_schema.hpp"
 
 namespace hernav::rl {
 
+// rl.train.update_batch: sequences per update with envs > 1, envs x batch_size (scaled) or batch_size (fixed).
+enum class UpdateBatch { scaled, fixed };
+constexpr auto enum_names(UpdateBatch) {
+  return config::names<UpdateBatch>({{UpdateBatch::scaled, "scaled"}, {UpdateBatch::fixed, "fixed"}});
+}
+
 struct TrainLoopConfig {
   int episodes = 15000;
   int updates_per_episode = 40;
   int envs = 1;                   // environments stepped together (docs/scaling.md)
-  std::string update_batch = "scaled";  // per update: envs x batch_size sequences, or batch_size
+  UpdateBatch update_batch = UpdateBatch::scaled;  // per update: envs x batch_size sequences, or batch_size
   int warmup_transitions = 1000;  // no updates until the replay holds this many
   int eval_every = 4000;          // greedy evaluation every N episodes
   int eval_episodes = 100;
@@ -21,7 +26,7 @@ struct TrainLoopConfig {
   bool resume = true;
 
   // Replay samples of batch_size behind each update: envs of them, or one with update_batch: fixed.
-  int batches_per_update() const { return update_batch == "fixed" ? 1 : envs; }
+  int batches_per_update() const { return update_batch == UpdateBatch::fixed ? 1 : envs; }
 
   template <class V>
   void visit(V& v) {
@@ -36,8 +41,7 @@ struct TrainLoopConfig {
     v.field("update_batch", update_batch,
             "sequences per update when envs > 1: scaled = envs x batch_size (each episode replays as many "
             "sequences as with one env), fixed = batch_size (OpenAI baselines' HER with parallel rollouts: "
-            "each episode replays 1/envs as many and costs about 1/envs the time; docs/scaling.md)",
-            config::OneOf{"scaled", "fixed"});
+            "each episode replays 1/envs as many and costs about 1/envs the time; docs/scaling.md)");
     v.field("warmup_transitions", warmup_transitions, "transitions in the replay before updates start",
             config::Range{0, 1e9});
     v.field("eval_every", eval_every, "greedy evaluation every N episodes (thesis: 4000)", config::Range{1, 1e9});

@@ -5,6 +5,7 @@
 // rl.train.envs > 1 steps that many environments together; under mpirun every rank trains its
 // own episodes and the ranks average their gradients (docs/scaling.md).
 #pragma once
+#include <cstdint>
 #include <filesystem>
 
 #include "hernav/ae/model_config.hpp"
@@ -29,14 +30,8 @@ struct AgentTrainSummary {
 AgentTrainSummary train_agent(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,
                               const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after = 0);
 
-std::filesystem::path agent_checkpoint(const std::filesystem::path& run_dir);
-// Where MPI rank r > 0 keeps its own state (replay, RNG) to resume from: agent_latest.rank<r>.ckpt.
-std::filesystem::path agent_rank_checkpoint(const std::filesystem::path& run_dir, int rank);
-
-// The network sizes the config implies: the code from ae.model.latent, the position when
-// rl.inputs says so, the goal, and one-hot actions of the action set.
-NetworkConfig network_for(const RlConfig& rl, const ae::ModelConfig& ae_model, int actions);
-ObservationLayout layout_for(const NetworkConfig& network);
-TaskRules rules_for(const sim::SimConfig& sim, const RlConfig& rl);
+// The seed of the rank's episode/replay stream: episodes, replay sampling and HER draw from an
+// Rng seeded with this (the networks use `seed` itself, the same on every rank).
+std::uint64_t episode_stream_seed(std::uint64_t seed, int rank);
 
 }  // namespace hernav::rl

@@ -4,12 +4,14 @@
 #include <memory>
 #include <string>
 
+#include "hernav/sim/sim_config.hpp"
+
 namespace hernav::sim {
 
 class GlContext {
  public:
-  // platform: "auto" (device, then surfaceless), "device" or "surfaceless".
-  explicit GlContext(const std::string& platform = "auto");
+  // platform (sim.renderer): automatic (device, then surfaceless), device or surfaceless.
+  explicit GlContext(EglPlatform platform = EglPlatform::automatic);
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;

@@ -27,6 +27,15 @@
 
 namespace hernav::sim {
 
+enum class RoomCategory { kitchen, living_room, bedroom, bathroom, other };
+constexpr auto enum_names(RoomCategory) {
+  return config::names<RoomCategory>({{RoomCategory::kitchen, "kitchen"},
+                                      {RoomCategory::living_room, "living_room"},
+                                      {RoomCategory::bedroom, "bedroom"},
+                                      {RoomCategory::bathroom, "bathroom"},
+                                      {RoomCategory::other, "other"}});
+}
+
 struct SceneObjectFile {
   config::Path mesh;
   std::vector<double> position{0.0, 0.0, 0.0};
@@ -65,7 +74,7 @@ struct LightFile {
 
 struct SceneFile {
   std::string name = "scene";
-  std::string category = "other";
+  RoomCategory category = RoomCategory::other;
   double floor_height = 0.0;
   std::vector<double> start{0.0, 0.0};
   std::vector<double> bounds;  // empty: the bounding box of the colliding geometry
@@ -76,8 +85,7 @@ struct SceneFile {
   template <class V>
   void visit(V& v) {
     v.field("name", name, "scene name");
-    v.field("category", category, "room category",
-            config::OneOf{"kitchen", "living_room", "bedroom", "bathroom", "other"});
+    v.field("category", category, "room category");
     v.field("floor_height", floor_height, "height of the floor (y) in metres");
     v.field("start", start, "agent start position [x, z]; the grid is laid out from it", config::Size{2});
     v.field("bounds", bounds, "navigable area [min_x, min_z, max_x, max_z]");

@@ -1,11 +1,25 @@
 // The `sim:` section: scenes, grid, agent body, camera and episode rules.
 #pragma once
-#include <string>
 #include <vector>
 
 #include "hernav/core/config_schema.hpp"
 
 namespace hernav::sim {
+
+// sim.actions: core {ahead, turn left, turn right}; extended adds back, left and right.
+enum class ActionSet { core, extended };
+constexpr auto enum_names(ActionSet) {
+  return config::names<ActionSet>({{ActionSet::core, "core"}, {ActionSet::extended, "extended"}});
+}
+// How many actions the set has (nav_grid.hpp's kCoreActions and kExtendedActions).
+constexpr int action_count(ActionSet actions) { return actions == ActionSet::extended ? 6 : 3; }
+
+// sim.renderer, the EGL platform: automatic (a GPU device, else Mesa surfaceless), device or surfaceless.
+enum class EglPlatform { automatic, device, surfaceless };
+constexpr auto enum_names(EglPlatform) {
+  return config::names<EglPlatform>(
+      {{EglPlatform::automatic, "auto"}, {EglPlatform::device, "device"}, {EglPlatform::surfaceless, "surfaceless"}});
+}
 
 struct CameraConfig {
   int width = 256;
@@ -32,9 +46,9 @@ struct SimConfig {
   double success_distance = 0.36;         // an episode succeeds within this distance of its goal
   int max_steps = 200;                    // a time-out after this many steps (not a true end)
   bool collision_ends_episode = true;     // the thesis's rule; false: AI2-THOR's (the move fails)
-  std::string actions = "core";           // core {ahead, left, right}; extended adds back, sideways
+  ActionSet actions = ActionSet::core;    // core {ahead, left, right}; extended adds back, sideways
   bool pose_cache = true;                 // render each (cell, heading) once and reuse it
-  std::string renderer = "auto";          // auto | device | surfaceless (EGL platform)
+  EglPlatform renderer = EglPlatform::automatic;  // auto | device | surfaceless (EGL platform)
   CameraConfig camera;
 
   template <class V>
@@ -48,11 +62,9 @@ struct SimConfig {
     v.field("max_steps", max_steps, "steps before a time-out", config::Range{1, 1000000});
     v.field("collision_ends_episode", collision_ends_episode,
             "true: a collision fails the episode (thesis); false: the move fails and the episode goes on");
-    v.field("actions", actions, "core (ahead, turn left/right) or extended (+ back, left, right)",
-            config::OneOf{"core", "extended"});
+    v.field("actions", actions, "core (ahead, turn left/right) or extended (+ back, left, right)");
     v.field("pose_cache", pose_cache, "render each (cell, heading) once and reuse the frame");
-    v.field("renderer", renderer, "EGL platform: auto (GPU device, else Mesa surfaceless), device, surfaceless",
-            config::OneOf{"auto", "device", "surfaceless"});
+    v.field("renderer", renderer, "EGL platform: auto (GPU device, else Mesa surfaceless), device, surfaceless");
     v.section("camera", camera);
   }
 };

@@ -1,0 +1,39 @@
+# One static library per module, hernav_<name>, from src/<name>/*.cpp. A module links only the
+# modules it names, and it compiles against an include view of its own:
+#   <build>/include-views/<name>/hernav/<m> -> include/hernav/<m>
+# for itself and every module below it, and for nothing else. An include of a module that is not
+# below (say sim including hernav/rl/agent.hpp) fails to compile with "No such file or directory"
+# (docs/architecture.md; the test architecture.* checks it).
+#
+#   hernav_module(sim DEPS core)
+#
+# Modules must be declared bottom-up: a module's view is its own folder plus its dependencies' views.
+function(hernav_module name)
+  cmake_parse_arguments(MODULE "" "" "DEPS" ${ARGN})
+  set(visible ${name})
+  foreach(dep IN LISTS MODULE_DEPS)
+    if(NOT TARGET hernav_${dep})
+      message(FATAL_ERROR "hernav_module(${name}): module '${dep}' must be declared before it")
+    endif()
+    get_property(dep_visible GLOBAL PROPERTY HERNAV_VISIBLE_${dep})
+    list(APPEND visible ${dep_visible})
+  endforeach()
+  list(REMOVE_DUPLICATES visible)
+  set_property(GLOBAL PROPERTY HERNAV_VISIBLE_${name} ${visible})
+
+  set(view "${CMAKE_BINARY_DIR}/include-views/${name}")
+  file(REMOVE_RECURSE "${view}")
+  file(MAKE_DIRECTORY "${view}/hernav")
+  foreach(module IN LISTS visible)
+    file(CREATE_LINK "${PROJECT_SOURCE_DIR}/include/hernav/${module}" "${view}/hernav/${module}" SYMBOLIC)
+  endforeach()
+
+  file(GLOB sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${name}/*.cpp")
+  add_library(hernav_${name} STATIC ${sources})
+  # Private headers of a module (scenegen's parts) sit beside its sources.
+  target_include_directories(hernav_${name} PUBLIC "${view}" PRIVATE "${PROJECT_SOURCE_DIR}/src/${name}")
+  hernav_enable_warnings(hernav_${name})
+  foreach(dep IN LISTS MODULE_DEPS)
+    target_link_libraries(hernav_${name} PUBLIC hernav_${dep})
+  endforeach()
+endfunction()

@@ -1,0 +1,35 @@
+// `hernav bench sim`: environment steps per second with live rendering and with the pose cache,
+// at the configured camera size, on one scene (random actions, resetting at episode ends).
+#pragma once
+#include <cstddef>
+#include <string>
+
+#include "hernav/core/json_writer.hpp"
+#include "hernav/pipeline/config.hpp"
+
+namespace hernav::pipeline {
+
+struct SimBenchOptions {
+  std::string scene;     // scene.yaml to measure; empty: the config's first scene
+  double seconds = 3.0;  // time spent on each measurement
+};
+
+struct SimBenchResult {
+  std::string scene;  // its name
+  int width = 0;
+  int height = 0;
+  std::size_t triangles = 0;  // rendered
+  int reachable_cells = 0;
+  int poses = 0;  // the pose cache's frames: cells x headings
+  double live_steps_per_s = 0;
+  double cached_steps_per_s = 0;
+  double cache_fill_s = 0;  // rendering every pose into the cache
+};
+
+SimBenchResult bench_sim(Config config, const SimBenchOptions& options);
+
+// {"live_steps_per_s": ..., "cached_steps_per_s": ..., "cache_fill_s": ..., "width": ..., "height": ...,
+//  "triangles": ..., "reachable_cells": ..., "scene": ...}
+JsonObject to_json(const SimBenchResult& result);
+
+}  // namespace hernav::pipeline

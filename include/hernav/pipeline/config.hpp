@@ -1,0 +1,49 @@
+// The whole configuration of a hernav run: one section per module, each defined by its module.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hernav/ae/ae_config.hpp"
+#include "hernav/ae/dataset_config.hpp"
+#include "hernav/core/config_schema.hpp"
+#include "hernav/rl/rl_config.hpp"
+#include "hernav/sim/sim_config.hpp"
+
+namespace hernav::pipeline {
+
+struct Config {
+  std::string run_dir = "runs/default";  // relative to the current folder, not the config file
+  int seed = 1;
+  int threads = 2;
+  bool adapt_threads = true;
+  sim::SimConfig sim;
+  ae::DatasetConfig dataset;
+  ae::AeConfig ae;
+  rl::RlConfig rl;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("run_dir", run_dir, "folder shared by all stages of one pipeline (relative to the current folder)");
+    v.field("seed", seed, "seed of every random stream of the run", config::Range{0, 2147483647});
+    v.field("threads", threads, "worker threads (OpenMP); 0 = OMP_NUM_THREADS or all cores",
+            config::Range{0, 256});
+    v.field("adapt_threads", adapt_threads,
+            "train and train-ae run their repeated work (updates, episodes, autoencoder steps) on `threads` "
+            "or on one thread, whichever is timed faster now (one is, several times, while other processes "
+            "keep a core busy); no result depends on the thread count (docs/scaling.md)");
+    v.section("sim", sim);
+    v.section("dataset", dataset);
+    v.section("ae", ae);
+    v.section("rl", rl);
+  }
+};
+
+// The config a command runs with: the file (or the bundled default when none is given), then
+// every --set, then checks that span several keys.
+Config load_config(const std::string& file, const std::vector<std::string>& overrides);
+
+// Where the bundled data (configs/, scenes/) lives: $HERNAV_DATA_DIR or the source tree.
+std::filesystem::path data_dir();
+
+}  // namespace hernav::pipeline

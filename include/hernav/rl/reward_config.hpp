@@ -1,0 +1,25 @@
+// `rl.reward`: which of the thesis's rewards (eq. 3.2 shaped, eq. 3.3 sparse) and the collision's.
+#pragma once
+#include "hernav/core/config_schema.hpp"
+
+namespace hernav::rl {
+
+enum class RewardKind { shaped, sparse };
+constexpr auto enum_names(RewardKind) {
+  return config::names<RewardKind>({{RewardKind::shaped, "shaped"}, {RewardKind::sparse, "sparse"}});
+}
+
+struct RewardConfig {
+  RewardKind kind = RewardKind::shaped;  // shaped (eq. 3.2) | sparse (eq. 3.3)
+  double collision = -1.0;               // reward of a blocked move; the thesis's is -1
+
+  template <class V>
+  void visit(V& v) {
+    v.field("kind", kind, "shaped (thesis eq. 3.2) or sparse (eq. 3.3)");
+    v.field("collision", collision,
+            "reward of a collision: -1 in the thesis; -1/(1-gamma) (e.g. -50) removes the incentive to crash",
+            config::Range{-1e6, 0.0});
+  }
+};
+
+}  // namespace hernav::rl

@@ -1,0 +1,56 @@
+// `hernav bench nn [CONFIG] [--json] [--res 64,128,256] [--threads N]`: time the thesis's networks
+// on our kernels (pipeline/bench_nn.hpp measures): the autoencoder's forward pass and training
+// step at each resolution and one DRQN double-Q update.
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "hernav/cli/cli.hpp"
+#include "hernav/pipeline/bench_nn.hpp"
+
+namespace hernav::cli {
+namespace {
+
+std::string fixed(double x, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+}  // namespace
+
+void add_bench_nn(CLI::App& bench) {
+  struct Options {
+    ConfigOptions config;
+    pipeline::NnBenchOptions bench;
+    bool json = false;
+  };
+  auto* nn = bench.add_subcommand("nn", "time the autoencoder and the DRQN update on hernav's kernels");
+  auto opt = std::make_shared<Options>();
+  add_config_options(*nn, opt->config, /*with_run_dir=*/false);
+  nn->add_flag("--json", opt->json, "print one JSON object on stdout");
+  nn->add_option("--res", opt->bench.resolutions, "autoencoder resolutions (default 64,128,256; with CONFIG its ae.model)")
+      ->delimiter(',')
+      ->check(CLI::Range(32, 1024));
+  nn->add_option("--threads", opt->bench.threads, "worker threads (default: the config's threads)")
+      ->check(CLI::Range(1, 256));
+  nn->add_option("--iters", opt->bench.iters, "timed autoencoder runs (median)")->check(CLI::Range(1, 1000));
+  nn->add_option("--drqn-iters", opt->bench.drqn_iters, "timed DRQN updates (median)")->check(CLI::Range(1, 100000));
+  nn->callback([opt] {
+    // The thesis's sizes unless a config (a file or --set) was given.
+    pipeline::NnBenchOptions options = opt->bench;
+    options.config_networks = !opt->config.file.empty() || !opt->config.overrides.empty();
+    const pipeline::NnBenchResult r = pipeline::bench_nn(opt->config.load(), options);
+    if (opt->json) {
+      std::cout << pipeline::to_json(r).str() << "\n";
+      return;
+    }
+    std::cout << "threads " << r.threads << ", peak RSS " << fixed(r.peak_rss_mb, 1) << " MB\n";
+    for (const auto& a : r.autoencoder)
+      std::cout << "ae " << a.resolution << ": forward " << fixed(a.forward_s, 4) << " s, train step "
+                << fixed(a.train_step_s, 4) << " s\n";
+    std::cout << "drqn update: " << fixed(r.drqn_update_s * 1e3, 3) << " ms\n";
+  });
+}
+
+}  // namespace hernav::cli

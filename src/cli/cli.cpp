@@ -1,0 +1,74 @@
+#include "hernav/cli/cli.hpp"
+
+#include <omp.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "hernav/core/error.hpp"
+#include "hernav/core/log.hpp"
+
+namespace hernav::cli {
+
+Config ConfigOptions::load() const {
+  Config config = pipeline::load_config(file, overrides);
+  if (!run_dir.empty()) config.run_dir = run_dir;
+  return config;
+}
+
+void add_config_options(CLI::App& command, ConfigOptions& options, bool with_run_dir) {
+  command.add_option("config", options.file, "config file (YAML); default: the bundled configs/default.yaml");
+  command.add_option("--set", options.overrides, "override a config key: --set sim.grid_size=0.25 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  if (with_run_dir)
+    command.add_option("--run-dir", options.run_dir, "run folder shared by collect, train-ae, train and eval");
+}
+
+int run_cli(int argc, const char* const* argv) {
+  CLI::App app{"hernav: indoor visual navigation with a recurrent double-Q network and hindsight replay"};
+  app.name("hernav");
+  app.set_version_flag("--version", std::string("hernav ") + HERNAV_VERSION);
+  app.require_subcommand(1);
+  bool quiet = false, verbose = false;
+  app.add_flag("-q,--quiet", quiet, "print only results and errors");
+  app.add_flag("-v,--verbose", verbose, "print debugging detail");
+  app.parse_complete_callback([&] {
+    log::set_level(quiet ? log::Level::quiet : verbose ? log::Level::debug : log::Level::info);
+  });
+
+  add_config_command(app);
+  add_render_command(app);
+  add_map_command(app);
+  add_gen_scenes_command(app);
+  add_collect_command(app);
+  add_train_ae_command(app);
+  add_train_command(app);
+  add_eval_command(app);
+  add_experiment_command(app);
+  add_bench_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 errors (unknown command or option, missing value): exit code 2, as usage errors do.
+    app.exit(e);
+    return 2;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "hernav: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hernav: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace hernav::cli

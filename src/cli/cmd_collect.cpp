@@ -1,0 +1,26 @@
+// `hernav collect [config.yaml]`: the autoencoder's frame dataset, from random-policy rollouts.
+#include "hernav/cli/cli.hpp"
+#include "hernav/core/log.hpp"
+#include "hernav/pipeline/stages.hpp"
+
+namespace hernav::cli {
+
+void add_collect_command(CLI::App& app) {
+  struct Options {
+    ConfigOptions config;
+    bool force = false;
+  };
+  auto options = std::make_shared<Options>();
+  auto* command = app.add_subcommand("collect", "collect camera frames for the autoencoder (train/val split by scene)");
+  add_config_options(*command, options->config, /*with_run_dir=*/true);
+  command->add_flag("--force", options->force, "replace an existing dataset (same as --set dataset.overwrite=true)");
+  command->callback([options] {
+    Config config = options->config.load();
+    if (options->force) config.dataset.overwrite = true;
+    const auto summary = pipeline::collect(config);
+    log::info("collect: ", summary.train_frames, " training frames from ", summary.train_scenes, " scenes, ",
+              summary.val_frames, " validation frames from ", summary.val_scenes, " scenes in ", summary.dir.string());
+  });
+}
+
+}  // namespace hernav::cli

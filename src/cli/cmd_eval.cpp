@@ -1,0 +1,46 @@
+// `hernav eval [config.yaml] [--checkpoint C] [--scene S] [--episodes N] [--json]`.
+#include <iostream>
+
+#include "hernav/cli/cli.hpp"
+#include "hernav/core/log.hpp"
+#include "hernav/pipeline/stages.hpp"
+
+namespace hernav::cli {
+
+void add_eval_command(CLI::App& app) {
+  struct Options {
+    ConfigOptions config;
+    std::string checkpoint;
+    std::vector<std::string> scenes;
+    int episodes = 0;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  auto* command = app.add_subcommand("eval", "greedy evaluation of a trained agent (a collision fails the episode)");
+  add_config_options(*command, options->config, /*with_run_dir=*/true);
+  command->add_option("--checkpoint", options->checkpoint, "agent checkpoint (default: <run-dir>/agent_latest.ckpt)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--scene", options->scenes, "scene.yaml to evaluate on, e.g. one it was not trained on (repeatable)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--episodes", options->episodes, "greedy episodes (default: rl.eval.episodes)")->check(CLI::Range(1, 10000000));
+  command->add_flag("--json", options->json, "print the metrics as one JSON object");
+  command->callback([options] {
+    const Config config = options->config.load();
+    rl::EvalRequest request;
+    request.checkpoint = options->checkpoint;
+    for (const auto& s : options->scenes) request.scenes.emplace_back(s);
+    request.episodes = options->episodes;
+    const auto result = pipeline::eval(config, request);
+    const auto& m = result.metrics;
+    if (options->json) {
+      std::cout << rl::metrics_json(m) << "\n";
+    } else {
+      std::cout << "episodes " << m.episodes << ": success " << m.success_rate << ", collision " << m.collision_rate
+                << ", time-out " << m.timeout_rate << ", SPL " << m.spl << ", F1 " << m.f1
+                << ", mean steps of successes " << m.mean_steps_success << "\n";
+    }
+    log::info("eval: figures and eval.json in ", result.output.string());
+  });
+}
+
+}  // namespace hernav::cli

@@ -1,0 +1,38 @@
+// `hernav map scene.yaml -o map.png`: the top-down map with obstacles, reachable cells, start.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "hernav/cli/cli.hpp"
+#include "hernav/core/log.hpp"
+#include "hernav/sim/top_down_map.hpp"
+
+namespace hernav::cli {
+
+void add_map_command(CLI::App& app) {
+  struct Options {
+    std::string scene;
+    std::string output = "map.png";
+    double scale = 80.0;
+    ConfigOptions config;
+  };
+  auto options = std::make_shared<Options>();
+  auto* map = app.add_subcommand("map", "draw a scene's top-down map: obstacles, reachable cells, start");
+  map->add_option("scene", options->scene, "scene.yaml")->required()->check(CLI::ExistingFile);
+  map->add_option("-o,--output", options->output, "PNG file to write");
+  map->add_option("--scale", options->scale, "pixels per metre")->check(CLI::Range(10.0, 1000.0));
+  map->add_option("--config", options->config.file, "config for the grid and agent (sim.*)");
+  map->add_option("--set", options->config.overrides, "override a config key (repeatable)")->type_name("KEY=VALUE");
+  map->callback([options] {
+    const Config config = options->config.load();
+    const auto world = sim::load_scene_world(options->scene, config.sim);
+    sim::TopDownMap drawn = sim::draw_top_down_map(*world, config.sim.agent_height, options->scale);
+    const std::string caption = world->scene.name + ": " + std::to_string(world->grid->cell_count()) +
+                                " reachable cells at " + std::to_string(config.sim.grid_size).substr(0, 4) + " m";
+    cv::putText(drawn.image, caption, {14, drawn.image.rows - 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
+    if (!cv::imwrite(options->output, drawn.image)) fail(options->output, ": cannot write PNG");
+    log::info("wrote ", options->output, ": ", world->grid->cell_count(), " reachable cells");
+  });
+}
+
+}  // namespace hernav::cli

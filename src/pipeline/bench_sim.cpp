@@ -1,0 +1,85 @@
+#include "hernav/pipeline/bench_sim.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+
+#include "hernav/core/error.hpp"
+#include "hernav/core/log.hpp"
+#include "hernav/core/rng.hpp"
+#include "hernav/sim/env.hpp"
+#include "hernav/sim/scene_world.hpp"
+
+namespace hernav::pipeline {
+namespace {
+
+// Random actions for `seconds`, resetting at episode ends; returns steps per second.
+double steps_per_second(sim::Env& env, Rng& rng, double seconds, std::uint64_t& checksum) {
+  using clock = std::chrono::steady_clock;
+  env.reset(rng);
+  std::int64_t steps = 0;
+  const auto began = clock::now();
+  double elapsed = 0;
+  while (elapsed < seconds) {
+    for (int k = 0; k < 64; ++k) {
+      const auto result = env.step(static_cast<sim::Action>(rng.below(static_cast<std::uint64_t>(env.action_count()))));
+      const sim::FrameView frame = env.frame();
+      checksum += frame.rgb[frame.bytes() / 2];  // keeps the frame from being optimised away
+      ++steps;
+      if (result.over()) env.reset(rng);
+    }
+    elapsed = std::chrono::duration<double>(clock::now() - began).count();
+  }
+  return static_cast<double>(steps) / elapsed;
+}
+
+}  // namespace
+
+SimBenchResult bench_sim(Config config, const SimBenchOptions& options) {
+  if (!options.scene.empty()) config.sim.scenes = {config::Path{std::filesystem::absolute(options.scene).string()}};
+  if (config.sim.scenes.empty()) fail("bench sim: no scene (give --scene or sim.scenes)");
+  config.sim.scenes.resize(1);
+  const auto world = sim::load_scene_world(config.sim.scenes[0].path(), config.sim);
+  Rng rng(static_cast<std::uint64_t>(config.seed));
+  std::uint64_t checksum = 0;
+
+  SimBenchResult r;
+  r.scene = world->scene.name;
+  r.width = config.sim.camera.width;
+  r.height = config.sim.camera.height;
+  r.triangles = world->scene.rendered_triangle_count();
+  r.reachable_cells = world->grid->cell_count();
+  r.poses = world->grid->pose_count();
+  log::info("bench sim: ", r.scene, ", ", r.reachable_cells, " cells, ", r.triangles, " triangles, ", r.width, "x",
+            r.height);
+
+  sim::SimConfig live_config = config.sim;
+  live_config.pose_cache = false;
+  sim::Env live(live_config, {world});
+  r.live_steps_per_s = steps_per_second(live, rng, options.seconds, checksum);
+
+  sim::SimConfig cached_config = config.sim;
+  cached_config.pose_cache = true;
+  sim::Env cached(cached_config, {world});
+  const auto fill_began = std::chrono::steady_clock::now();
+  cached.frames(0).fill_cache();
+  r.cache_fill_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - fill_began).count();
+  r.cached_steps_per_s = steps_per_second(cached, rng, options.seconds, checksum);
+  log::debug("frame checksum ", checksum);
+  return r;
+}
+
+JsonObject to_json(const SimBenchResult& r) {
+  JsonObject json;
+  json.add("live_steps_per_s", r.live_steps_per_s)
+      .add("cached_steps_per_s", r.cached_steps_per_s)
+      .add("cache_fill_s", r.cache_fill_s)
+      .add("width", r.width)
+      .add("height", r.height)
+      .add("triangles", r.triangles)
+      .add("reachable_cells", r.reachable_cells)
+      .add("scene", r.scene);
+  return json;
+}
+
+}  // namespace hernav::pipeline

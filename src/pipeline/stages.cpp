@@ -1,0 +1,36 @@
+#include "hernav/pipeline/stages.hpp"
+
+#include "hernav/core/log.hpp"
+#include "hernav/core/threads.hpp"
+#include "hernav/pipeline/run_dir.hpp"
+
+namespace hernav::pipeline {
+
+ae::CollectSummary collect(Config config) {
+  set_thread_count(config.threads, config.adapt_threads);
+  const auto run = prepare_run_dir(config);
+  return ae::collect(config.dataset, config.sim, run, static_cast<std::uint64_t>(config.seed));
+}
+
+ae::TrainSummary train_ae(Config config) {
+  const int threads = set_thread_count(config.threads, config.adapt_threads);
+  const auto run = prepare_run_dir(config);
+  log::info("train-ae: ", config.ae.train.iterations, " iterations at ", config.ae.model.resolution, "x",
+            config.ae.model.resolution, ", ", threads, " threads");
+  return ae::train_autoencoder(config.ae, ae::dataset_dir(config.dataset, run), run,
+                               static_cast<std::uint64_t>(config.seed));
+}
+
+rl::AgentTrainSummary train(Config config, int stop_after) {
+  set_thread_count(config.threads, config.adapt_threads);
+  const auto run = prepare_run_dir(config);
+  return rl::train_agent(config.sim, config.ae.model, config.rl, run, static_cast<std::uint64_t>(config.seed),
+                         stop_after);
+}
+
+rl::EvalResult eval(const Config& config, const rl::EvalRequest& request) {
+  set_thread_count(config.threads, config.adapt_threads);
+  return rl::evaluate_run(config.sim, config.ae.model, config.rl, std::filesystem::absolute(config.run_dir), request);
+}
+
+}  // namespace hernav::pipeline

@@ -1,0 +1,117 @@
+// The hernav command line as a user meets it: exit codes, one-line errors, config show.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../support/hernav_command.hpp"
+
+namespace {
+
+using hernav::test::CommandRun;
+using hernav::test::hernav;
+
+std::string write_config(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hernav_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+int count_lines(const std::string& text) {
+  int n = 0;
+  for (const char c : text) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, ConfigShowPrintsEveryKeyOfTheResolvedConfig) {
+  const CommandRun run = hernav(std::string("config show ") + HERNAV_SOURCE_DIR + "/configs/default.yaml");
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+  for (const char* key : {"run_dir:", "seed:", "threads:", "sim:", "grid_size: 0.18", "camera:", "fov_deg:",
+                          "collision_ends_episode:", "scenes:", "ae:", "rl:", "dataset:"})
+    EXPECT_NE(run.out.find(key), std::string::npos) << key << "\n" << run.out;
+}
+
+TEST(Cli, SetChangesAValue) {
+  const CommandRun run = hernav("config show --set sim.grid_size=0.25 --set sim.camera.width=128");
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("grid_size: 0.25"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("width: 128"), std::string::npos) << run.out;
+}
+
+TEST(Cli, UnknownKeyIsOneLineWithFileLineKeyAndSuggestion) {
+  const std::string file = write_config("unknown.yaml", "seed: 3\nsim:\n  grid_sise: 0.2\n");
+  const CommandRun run = hernav("config show " + file);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(count_lines(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find("unknown.yaml:3: sim.grid_sise: unknown key (did you mean 'grid_size'?)"), std::string::npos)
+      << run.out;
+}
+
+TEST(Cli, WrongTypeIsOneLineSayingWhatWasExpected) {
+  const std::string file = write_config("type.yaml", "sim:\n  camera:\n    width: wide\n");
+  const CommandRun run = hernav("config show " + file);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(count_lines(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find("type.yaml:3: sim.camera.width: expected an integer, got 'wide'"), std::string::npos) << run.out;
+}
+
+TEST(Cli, OutOfRangeIsOneLineWithTheRange) {
+  const std::string file = write_config("range.yaml", "sim:\n  max_steps: 0\n");
+  const CommandRun run = hernav("config show " + file);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(count_lines(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find("range.yaml:2: sim.max_steps: expected a value in [1, 1e+06], got 0"), std::string::npos)
+      << run.out;
+}
+
+TEST(Cli, AbsurdResolutionIsRejected) {
+  const CommandRun zero = hernav("config show --set sim.camera.width=0");
+  EXPECT_EQ(zero.exit_code, 1);
+  EXPECT_NE(zero.out.find("--set sim.camera.width: expected a value in [8, 4096], got 0"), std::string::npos) << zero.out;
+  const CommandRun huge = hernav("config show --set sim.camera.height=100000");
+  EXPECT_EQ(huge.exit_code, 1);
+}
+
+TEST(Cli, MissingConfigFileIsAnError) {
+  const CommandRun run = hernav("config show /nonexistent/hernav.yaml");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.out.find("/nonexistent/hernav.yaml: config file not found"), std::string::npos) << run.out;
+}
+
+TEST(Cli, UnknownCommandAndOptionExitWithTwo) {
+  EXPECT_EQ(hernav("fly").exit_code, 2);
+  EXPECT_EQ(hernav("config show --no-such-option").exit_code, 2);
+  EXPECT_EQ(hernav("").exit_code, 2);
+}
+
+TEST(Cli, HelpAndVersionSucceed) {
+  const CommandRun help = hernav("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* command : {"config", "render", "map", "bench"})
+    EXPECT_NE(help.out.find(command), std::string::npos) << command;
+  EXPECT_EQ(hernav("render --help").exit_code, 0);
+  const CommandRun version = hernav("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find("hernav "), std::string::npos);
+}
+
+TEST(Cli, RenderAndMapWritePngs) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hernav_cli_png_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string scene = std::string(HERNAV_TEST_DATA) + "/small_room/scene.yaml";
+  const CommandRun render = hernav("render " + scene + " --pose 0,0,2 --set sim.camera.width=80 -o " + (dir / "v.png").string());
+  EXPECT_EQ(render.exit_code, 0) << render.out;
+  EXPECT_GT(std::filesystem::file_size(dir / "v.png"), 100u);
+  const CommandRun bad_pose = hernav("render " + scene + " --pose 0,0,7 -o " + (dir / "w.png").string());
+  EXPECT_EQ(bad_pose.exit_code, 1);
+  EXPECT_NE(bad_pose.out.find("heading must be 0, 1, 2 or 3"), std::string::npos) << bad_pose.out;
+  const CommandRun map = hernav("map " + scene + " -o " + (dir / "m.png").string());
+  EXPECT_EQ(map.exit_code, 0) << map.out;
+  EXPECT_NE(map.out.find("99 reachable cells"), std::string::npos) << map.out;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
