@@ -76,19 +76,14 @@ std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int epi
                                             int parts) {
   if (!env.config().collision_ends_episode) fail("evaluate: the env must end episodes at a collision (thesis protocol)");
   if (parts < 1 || part < 0 || part >= parts) fail("evaluate: part ", part, " of ", parts);
-  Rng episode_rng(seed), action_rng(seed + 1);
   std::vector<EpisodeOutcome> outcomes;
-  for (int k = 0; k < episodes; ++k) {
-    const sim::Observation o = env.reset(episode_rng);
-    if (k % parts != part) {
-      // The one draw a greedy run_episode makes (its random previous action), so later
-      // episodes meet the same streams as in an unsplit evaluation.
-      action_rng.below(static_cast<std::uint64_t>(env.action_count()));
-      continue;
-    }
+  for (int k = part; k < episodes; k += parts) {
+    // Episode k's start, goal and random previous action come from its own stream.
+    Rng rng(Rng::stream_seed(seed, static_cast<std::uint64_t>(k)));
+    const sim::Observation o = env.reset(rng);
     if (shortest_m)
       shortest_m->push_back(shortest_path_m(*env.world(o.scene).grid, o.cell, o.goal, env.config().success_distance));
-    outcomes.push_back(run_episode(env, agent, action_rng, rules, ActOptions{}));
+    outcomes.push_back(run_episode(env, agent, rng, rules, ActOptions{}));
   }
   return outcomes;
 }

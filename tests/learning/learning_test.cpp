@@ -10,9 +10,12 @@
 namespace hernav {
 namespace {
 
+// Greedy success over 500 episodes: a 95 % interval of about ±3 points at 85 %, where 100 gave ±7
+// and the same agent scored 0.93 on one set of 100 and 0.86 on another.
 double greedy_success(test::TinyAgentSetup& s) {
   rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 5);
   rl::EvalRequest request;
+  request.episodes = 500;
   return rl::evaluate_run(s.sim, s.ae_model, s.rl, s.run_dir, request).metrics.success_rate;
 }
 
@@ -36,7 +39,9 @@ TEST(Learning, SparseRewardLearnsWithHerAndNotWithout) {
   const double plain = greedy_success(without);
   std::printf("sparse reward: greedy success %.2f with HER, %.2f without\n", her, plain);
   EXPECT_GE(her, 0.80);
-  EXPECT_LE(plain, her - 0.25);  // far below: deterministic runs gave 0.93 vs 0.61
+  // Far below: 0.87 vs 0.62 over 500 episodes (deterministic runs); the difference of two rates
+  // near 0.75 over 500 episodes each has a standard error of about 0.03, so 0.15 is 5 of them.
+  EXPECT_LE(plain, her - 0.15);
 }
 
 TEST(Learning, TwoParallelEnvsLearnWithHer) {

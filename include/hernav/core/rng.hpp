@@ -24,6 +24,10 @@ class Rng {
   // A fresh seed drawn from this stream, for a child stream that must not overlap it.
   std::uint64_t split() { return engine_(); }
 
+  // The seed of the index-th stream of a family named by `seed` (splitmix64's mix of both), so
+  // that member of the family can be drawn without drawing the others.
+  static std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t index);
+
   std::mt19937_64& engine() { return engine_; }
 
   std::string save_state() const;

@@ -59,8 +59,9 @@ EvalMetrics summarize(const std::vector<EpisodeOutcome>& outcomes, const std::ve
 
 // `episodes` greedy episodes drawn from `seed` (the same set for every call), under the thesis's
 // protocol whatever rules the env was made with.
-// With parts > 1 only episodes k with k % parts == part are run (the others are drawn and
-// skipped, so each keeps its start, goal and random streams): the MPI ranks' shares.
+// Episode k draws its start, goal and random previous action from a stream of its own
+// (Rng::stream_seed(seed, k)). With parts > 1 only episodes k with k % parts == part are run:
+// the MPI ranks' shares, each episode the same as in an unsplit evaluation.
 std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int episodes, std::uint64_t seed,
                                             const TaskRules& rules, std::vector<double>* shortest_m = nullptr,
                                             int part = 0, int parts = 1);
