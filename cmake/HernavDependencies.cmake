@@ -37,6 +37,17 @@ endif()
 pkg_check_modules(BULLET QUIET IMPORTED_TARGET bullet)
 hernav_require(BULLET_FOUND "Bullet" libbullet-dev)
 
+# oneDNN runs the bf16 kernels (AMX, AVX512-BF16) and the fp32 ones where they beat Eigen's. Its
+# CMake config insists on OpenCL's development files for a GPU runtime we do not use, so the
+# library and header are found directly.
+find_library(DNNL_LIBRARY dnnl)
+find_path(DNNL_INCLUDE_DIR oneapi/dnnl/dnnl.hpp)
+hernav_require(DNNL_LIBRARY "oneDNN" libdnnl-dev)
+hernav_require(DNNL_INCLUDE_DIR "oneDNN's headers" libdnnl-dev)
+add_library(hernav_dnnl INTERFACE)
+target_link_libraries(hernav_dnnl INTERFACE "${DNNL_LIBRARY}")
+target_include_directories(hernav_dnnl SYSTEM INTERFACE "${DNNL_INCLUDE_DIR}")
+
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
 hernav_require(OpenGL_EGL_FOUND "EGL (glvnd)" libegl-dev)
@@ -53,7 +64,7 @@ add_library(hernav_deps INTERFACE)
 add_library(hernav::deps ALIAS hernav_deps)
 target_link_libraries(hernav_deps INTERFACE
   Eigen3::Eigen yaml-cpp CLI11::CLI11 assimp::assimp ${OpenCV_LIBS} ZLIB::ZLIB OpenMP::OpenMP_CXX
-  PkgConfig::BULLET OpenGL::EGL OpenGL::OpenGL)
+  PkgConfig::BULLET OpenGL::EGL OpenGL::OpenGL hernav_dnnl)
 target_include_directories(hernav_deps SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 if(HERNAV_HAVE_MPI)
   target_link_libraries(hernav_deps INTERFACE MPI::MPI_CXX)

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config ccache
   libeigen3-dev libbullet-dev libopencv-dev libassimp-dev libyaml-cpp-dev libcli11-dev
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
-  libgtest-dev zlib1g-dev
+  libgtest-dev zlib1g-dev libdnnl-dev
   libopenmpi-dev openmpi-bin
 )
 missing=()

@@ -39,6 +39,23 @@ void Autoencoder<T>::set_need_input_grad(bool need) {
 }
 
 template <class T>
+void Autoencoder<T>::set_precision(nn::Precision precision) {
+  // In bf16 the blocks pass activations to each other in oneDNN's nhwc order; the images, the
+  // dense layers and the loss see nchw.
+  const auto set = [&](auto& blocks) {
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      const bool inner = precision == nn::Precision::bf16;
+      const nn::Layout in = inner && i > 0 ? nn::Layout::nhwc : nn::Layout::nchw;
+      const nn::Layout out = inner && i + 1 < blocks.size() ? nn::Layout::nhwc : nn::Layout::nchw;
+      blocks[i]->set_precision(precision, in, out);
+    }
+  };
+  set(encoder_);
+  set(decoder_);
+  precision_ = precision;
+}
+
+template <class T>
 nn::Tensor<T>& Autoencoder<T>::encode(const nn::Tensor<T>& x) {
   const nn::Shape expected{x.shape().rank() ? x.dim(0) : 0, config_.channels, config_.resolution, config_.resolution};
   if (x.shape() != expected) fail("autoencoder: expected images ", expected.str(), ", got ", x.shape().str());

@@ -115,7 +115,7 @@ std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir) { 
 std::filesystem::path best_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "ae_best.ckpt"; }
 
 TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::path& dataset_dir,
-                               const std::filesystem::path& run_dir, std::uint64_t seed) {
+                               const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision) {
   const auto began = std::chrono::steady_clock::now();
   config.model.validate("ae.model");
   const TrainConfig& tc = config.train;
@@ -126,6 +126,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
          val.width, "x", val.height, ")");
 
   Autoencoder<float> model(config.model, seed);
+  model.set_precision(precision);
   nn::Adam<float> adam(model.params().size(), {tc.learning_rate, 0.9, 0.999, 1e-8});
   Normalizer normalizer = Normalizer::fit(train);
   Rng rng(seed ^ 0x5eedae);

@@ -1,4 +1,4 @@
-// `hernav bench nn [CONFIG] [--json] [--res 64,128,256] [--threads N]`: time the thesis's networks
+// `hernav bench nn [CONFIG] [--json] [--res 64,128,256] [--threads N] [--precision P]`: time the thesis's networks
 // on our kernels (pipeline/bench_nn.hpp measures): the autoencoder's forward pass and training
 // step at each resolution and one DRQN double-Q update.
 #include <cstdio>
@@ -23,6 +23,7 @@ void add_bench_nn(CLI::App& bench) {
   struct Options {
     ConfigOptions config;
     pipeline::NnBenchOptions bench;
+    std::string precision;
     bool json = false;
   };
   auto* nn = bench.add_subcommand("nn", "time the autoencoder and the DRQN update on hernav's kernels");
@@ -34,18 +35,21 @@ void add_bench_nn(CLI::App& bench) {
       ->check(CLI::Range(32, 1024));
   nn->add_option("--threads", opt->bench.threads, "worker threads (default: the config's threads)")
       ->check(CLI::Range(1, 256));
+  nn->add_option("--precision", opt->precision, "auto, fp32 or bf16 (default: the config's precision, auto)")
+      ->check(CLI::IsMember({"auto", "fp32", "bf16"}));
   nn->add_option("--iters", opt->bench.iters, "timed autoencoder runs (median)")->check(CLI::Range(1, 1000));
   nn->add_option("--drqn-iters", opt->bench.drqn_iters, "timed DRQN updates (median)")->check(CLI::Range(1, 100000));
   nn->callback([opt] {
     // The thesis's sizes unless a config (a file or --set) was given.
     pipeline::NnBenchOptions options = opt->bench;
     options.config_networks = !opt->config.file.empty() || !opt->config.overrides.empty();
+    if (!opt->precision.empty()) options.precision = config::from_name<nn::Precision>(opt->precision);
     const pipeline::NnBenchResult r = pipeline::bench_nn(opt->config.load(), options);
     if (opt->json) {
       std::cout << pipeline::to_json(r).str() << "\n";
       return;
     }
-    std::cout << "threads " << r.threads << ", peak RSS " << fixed(r.peak_rss_mb, 1) << " MB\n";
+    std::cout << "threads " << r.threads << ", " << config::name_of(r.precision) << " (" << nn::cpu_isa() << "), peak RSS " << fixed(r.peak_rss_mb, 1) << " MB\n";
     for (const auto& a : r.autoencoder)
       std::cout << "ae " << a.resolution << ": forward " << fixed(a.forward_s, 4) << " s, train step "
                 << fixed(a.train_step_s, 4) << " s\n";

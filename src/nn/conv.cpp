@@ -7,6 +7,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <type_traits>
+
+#include "dnnl_conv.hpp"
 
 namespace hernav::nn {
 namespace {
@@ -116,6 +119,22 @@ void check_input(const char* layer, const Shape& s, int channels) {
     fail(layer, ": expected input [N, ", channels, ", H, W], got ", s.str());
 }
 
+template <class T>
+void check_precision(const char* layer, Precision precision) {
+  if (precision == Precision::automatic) fail(layer, ": resolve the precision before setting it");
+  if (precision == Precision::bf16 && !std::is_same_v<T, float>) fail(layer, ": bf16 runs float layers only");
+}
+
+// The oneDNN primitives for this input shape, made the first time it is met (training and
+// evaluation batches differ; each keeps its own).
+DnnlConv& dnnl_for(std::vector<std::unique_ptr<DnnlConv>>& made, DnnlConv::Kind kind, const Shape& s, int in,
+                   int out, int stride, Precision precision, Layout in_layout, Layout out_layout) {
+  for (auto& d : made)
+    if (d->fits(s[0], s[2], s[3])) return *d;
+  made.push_back(std::make_unique<DnnlConv>(kind, s[0], in, out, s[2], s[3], stride, precision, in_layout, out_layout));
+  return *made.back();
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------- Conv2d
@@ -125,6 +144,20 @@ Conv2d<T>::Conv2d(Params<T>& params, const std::string& name, int in_channels, i
     : params_(params), in_(in_channels), out_(out_channels), stride_(stride) {
   weight_ = params.add(name + ".weight", {out_, in_, 3, 3});
   bias_ = params.add(name + ".bias", {out_});
+}
+
+template <class T>
+Conv2d<T>::~Conv2d() = default;
+
+template <class T>
+void Conv2d<T>::set_precision(Precision precision, Layout in, Layout out) {
+  check_precision<T>("conv2d", precision);
+  if (precision != Precision::bf16 && (in != Layout::nchw || out != Layout::nchw))
+    fail("conv2d: only bf16 keeps activations in nhwc order");
+  precision_ = precision;
+  in_layout_ = in;
+  out_layout_ = out;
+  dnnl_.clear();
 }
 
 template <class T>
@@ -158,6 +191,13 @@ template <class T>
 Tensor<T>& Conv2d<T>::forward(const Tensor<T>& x) {
   y_.resize(output_shape(x.shape()));
   input_ = &x;
+  if constexpr (std::is_same_v<T, float>) {
+    if (precision_ == Precision::bf16) {
+      dnnl_for(dnnl_, DnnlConv::Kind::conv, x.shape(), in_, out_, stride_, precision_, in_layout_, out_layout_)
+          .forward(x.data(), params_.value(weight_), params_.value(bias_), y_.data());
+      return y_;
+    }
+  }
   const ConvGeometry g = geometry(x.shape());
   const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
   const Plan plan = make_plan(g, n_images, sizeof(T));
@@ -201,6 +241,15 @@ template <class T>
 Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
   const Tensor<T>& x = *input_;
   if (dy.shape() != y_.shape()) fail("conv2d: gradient shape ", dy.shape().str(), " != output ", y_.shape().str());
+  if constexpr (std::is_same_v<T, float>) {
+    if (precision_ == Precision::bf16) {
+      dx_.resize(need_input_grad ? x.shape() : Shape{});
+      dnnl_for(dnnl_, DnnlConv::Kind::conv, x.shape(), in_, out_, stride_, precision_, in_layout_, out_layout_)
+          .backward(dy.data(), params_.value(weight_), need_input_grad ? dx_.data() : nullptr, params_.grad(weight_),
+                    params_.grad(bias_));
+      return dx_;
+    }
+  }
   const ConvGeometry g = geometry(x.shape());
   const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
   const Plan plan = make_plan(g, n_images, sizeof(T));
@@ -270,6 +319,20 @@ ConvTranspose2d<T>::ConvTranspose2d(Params<T>& params, const std::string& name, 
 }
 
 template <class T>
+ConvTranspose2d<T>::~ConvTranspose2d() = default;
+
+template <class T>
+void ConvTranspose2d<T>::set_precision(Precision precision, Layout in, Layout out) {
+  check_precision<T>("conv_transpose2d", precision);
+  if (precision != Precision::bf16 && (in != Layout::nchw || out != Layout::nchw))
+    fail("conv_transpose2d: only bf16 keeps activations in nhwc order");
+  precision_ = precision;
+  in_layout_ = in;
+  out_layout_ = out;
+  dnnl_.clear();
+}
+
+template <class T>
 void ConvTranspose2d<T>::init(Rng& rng) {
   init_he_normal(std::span<T>(params_.value(weight_), weight_.size), in_ * 9, rng);
   std::fill_n(params_.value(bias_), bias_.size, T(0));
@@ -301,6 +364,13 @@ template <class T>
 Tensor<T>& ConvTranspose2d<T>::forward(const Tensor<T>& x) {
   y_.resize(output_shape(x.shape()));
   input_ = &x;
+  if constexpr (std::is_same_v<T, float>) {
+    if (precision_ == Precision::bf16) {
+      dnnl_for(dnnl_, DnnlConv::Kind::deconv, x.shape(), in_, out_, stride_, precision_, in_layout_, out_layout_)
+          .forward(x.data(), params_.value(weight_), params_.value(bias_), y_.data());
+      return y_;
+    }
+  }
   const ConvGeometry g = geometry(x.shape());
   const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
   const Plan plan = make_plan(g, n_images, sizeof(T));
@@ -343,6 +413,15 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
   const Tensor<T>& x = *input_;
   if (dy.shape() != y_.shape())
     fail("conv_transpose2d: gradient shape ", dy.shape().str(), " != output ", y_.shape().str());
+  if constexpr (std::is_same_v<T, float>) {
+    if (precision_ == Precision::bf16) {
+      dx_.resize(need_input_grad ? x.shape() : Shape{});
+      dnnl_for(dnnl_, DnnlConv::Kind::deconv, x.shape(), in_, out_, stride_, precision_, in_layout_, out_layout_)
+          .backward(dy.data(), params_.value(weight_), need_input_grad ? dx_.data() : nullptr, params_.grad(weight_),
+                    params_.grad(bias_));
+      return dx_;
+    }
+  }
   const ConvGeometry g = geometry(x.shape());
   const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
   const Plan plan = make_plan(g, n_images, sizeof(T));

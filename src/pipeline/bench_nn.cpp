@@ -47,6 +47,7 @@ std::string fixed(double x, int digits) {
 NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options) {
   NnBenchResult r;
   r.threads = set_thread_count(options.threads > 0 ? options.threads : config.threads);
+  r.precision = nn::resolve_precision(options.precision.value_or(config.precision));
   ae::ModelConfig model = options.config_networks ? config.ae.model : ae::ModelConfig{};
   const rl::NetworkConfig network = options.config_networks
                                         ? rl::network_for(config.rl, config.ae.model, sim::action_count(config.sim.actions))
@@ -60,6 +61,7 @@ NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options) {
   for (const int res : resolutions) {
     model.resolution = res;
     ae::Autoencoder<float> net(model, 1);
+    net.set_precision(r.precision);
     nn::Adam<float> adam(net.params().size(), {1e-3, 0.9, 0.999, 1e-8});
     nn::Tensor<float> x({r.batch, model.channels, res, res});
     Rng rng(7);
@@ -72,7 +74,7 @@ NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options) {
     const double flops = net.forward_flops(r.batch);
     a.forward_gflops = flops / a.forward_s * 1e-9;
     a.train_step_gflops = 3 * flops / a.train_step_s * 1e-9;  // backward ~ 2 x forward
-    log::info("ae ", res, "x", res, " batch ", r.batch, " (", a.parameters, " parameters): forward ",
+    log::info("ae ", res, "x", res, " batch ", r.batch, " (", a.parameters, " parameters, ", config::name_of(r.precision), "): forward ",
               fixed(a.forward_s, 3), " s (", fixed(a.forward_gflops, 1), " GFLOP/s), train step ", fixed(a.train_step_s, 3),
               " s (", fixed(a.train_step_gflops, 1), " GFLOP/s)");
     r.autoencoder.push_back(a);
@@ -113,6 +115,8 @@ JsonObject to_json(const NnBenchResult& r) {
       .add("drqn_update_gflop", r.drqn_update_flops * 1e-9)
       .add("drqn_gflops", r.drqn_gflops)
       .add("threads", r.threads)
+      .add("precision", config::name_of(r.precision))
+      .add("cpu_isa", nn::cpu_isa())
       .add("peak_rss_mb", r.peak_rss_mb);
   return json;
 }

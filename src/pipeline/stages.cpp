@@ -14,11 +14,13 @@ ae::CollectSummary collect(Config config) {
 
 ae::TrainSummary train_ae(Config config) {
   const int threads = set_thread_count(config.threads, config.adapt_threads);
+  const nn::Precision precision = nn::resolve_precision(config.precision);
   const auto run = prepare_run_dir(config);
   log::info("train-ae: ", config.ae.train.iterations, " iterations at ", config.ae.model.resolution, "x",
-            config.ae.model.resolution, ", ", threads, " threads");
+            config.ae.model.resolution, ", ", threads, " threads, ", config::name_of(precision), " (",
+            nn::cpu_isa(), ")");
   return ae::train_autoencoder(config.ae, ae::dataset_dir(config.dataset, run), run,
-                               static_cast<std::uint64_t>(config.seed));
+                               static_cast<std::uint64_t>(config.seed), precision);
 }
 
 rl::AgentTrainSummary train(Config config, int stop_after) {

@@ -115,3 +115,29 @@ TEST(Cli, RenderAndMapWritePngs) {
 }
 
 }  // namespace
+
+namespace {
+
+// Without bf16 instructions (oneDNN capped at AVX2, as on an older CPU) `auto` runs fp32 and
+// says so, and asking for bf16 is one clear line, never an illegal instruction.
+TEST(Cli, PrecisionFollowsTheCpu) {
+  const std::string bench = "-q bench nn --json --res 32 --drqn-iters 2 --iters 1 --set precision=";
+  const CommandRun automatic = hernav(bench + "auto", "ONEDNN_MAX_CPU_ISA=AVX2");
+  EXPECT_EQ(automatic.exit_code, 0) << automatic.out;
+  EXPECT_NE(automatic.out.find("\"precision\": \"fp32\""), std::string::npos) << automatic.out;
+  EXPECT_EQ(automatic.out.find("\"cpu_isa\": \"avx512"), std::string::npos) << automatic.out;
+  const CommandRun bf16 = hernav(bench + "bf16", "ONEDNN_MAX_CPU_ISA=AVX2");
+  EXPECT_EQ(bf16.exit_code, 1);
+  EXPECT_EQ(count_lines(bf16.out), 1) << bf16.out;
+  EXPECT_EQ(bf16.out.rfind("hernav: error: precision: bf16 needs a CPU with AVX512-BF16 or AMX; this one runs ", 0), 0u)
+      << bf16.out;
+  const CommandRun fp32 = hernav(bench + "fp32");
+  EXPECT_EQ(fp32.exit_code, 0) << fp32.out;
+  EXPECT_NE(fp32.out.find("\"precision\": \"fp32\""), std::string::npos) << fp32.out;
+  const CommandRun typo = hernav(bench + "bf17");
+  EXPECT_EQ(typo.exit_code, 1);
+  EXPECT_NE(typo.out.find("--set precision: expected one of {auto, fp32, bf16}, got 'bf17'"), std::string::npos)
+      << typo.out;
+}
+
+}  // namespace

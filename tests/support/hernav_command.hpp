@@ -14,8 +14,9 @@ struct CommandRun {
   std::string out;  // stdout and stderr together
 };
 
-inline CommandRun hernav(const std::string& args) {
-  const std::string command = std::string(HERNAV_BINARY) + " " + args + " 2>&1";
+// `env` ("NAME=value ...") is set for this run only.
+inline CommandRun hernav(const std::string& args, const std::string& env = "") {
+  const std::string command = (env.empty() ? "" : "env " + env + " ") + std::string(HERNAV_BINARY) + " " + args + " 2>&1";
   CommandRun run{-1, ""};
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;

@@ -39,6 +39,10 @@ class Autoencoder {
   // dL/dx after backward, when set_need_input_grad(true) (off by default: training never needs it).
   const nn::Tensor<T>& input_grad() const { return *input_grad_; }
   void set_need_input_grad(bool need);
+  // The convolutions' arithmetic (nn/precision.hpp; resolved): fp32 by default, bf16 through
+  // oneDNN for float models. The dense layers stay fp32.
+  void set_precision(nn::Precision precision);
+  nn::Precision precision() const { return precision_; }
 
   // The encoder alone: (N, latent) codes.
   nn::Tensor<T>& encode(const nn::Tensor<T>& x);
@@ -59,6 +63,7 @@ class Autoencoder {
   nn::LeakyRelu<T> act_;
   nn::Tensor<T> z_act_, loss_grad_;
   const nn::Tensor<T>* input_grad_ = nullptr;
+  nn::Precision precision_ = nn::Precision::fp32;
 };
 
 }  // namespace hernav::ae

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "hernav/ae/ae_config.hpp"
+#include "hernav/nn/precision.hpp"
 
 namespace hernav::ae {
 
@@ -22,8 +23,11 @@ struct TrainSummary {
   bool resumed = false;
 };
 
+// `precision` (resolved: fp32 or bf16) is the convolutions' arithmetic, in training and in its
+// validations; weights, Adam and the loss stay fp32, and checkpoints are the same either way.
 TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::path& dataset_dir,
-                               const std::filesystem::path& run_dir, std::uint64_t seed);
+                               const std::filesystem::path& run_dir, std::uint64_t seed,
+                               nn::Precision precision = nn::Precision::fp32);
 
 // The files train-ae writes.
 std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir);

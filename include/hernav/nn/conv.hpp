@@ -2,17 +2,28 @@
 // of large images, groups of small images stacked into one GEMM), OpenMP over the batch.
 // Conv2d has torch's weight layout (out, in, 3, 3); ConvTranspose2d has torch's (in, out, 3, 3)
 // and, for stride 2, output_padding 1, so it doubles the size exactly (8 -> 16).
-// Both cache a pointer to their forward input: keep it alive until backward.
+// Both cache a pointer to their forward input: keep it alive until backward. With
+// set_precision(bf16) (float layers only) both run through oneDNN instead (nn/precision.hpp).
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "hernav/core/rng.hpp"
 #include "hernav/nn/im2col.hpp"
 #include "hernav/nn/params.hpp"
+#include "hernav/nn/precision.hpp"
 #include "hernav/nn/tensor.hpp"
 
 namespace hernav::nn {
+
+class DnnlConv;  // src/nn/dnnl_conv.hpp
+
+// The order a bf16 layer keeps its activations in memory (the shape stays (N, C, H, W)): nchw at
+// a network's boundaries (images, the dense layers, the loss), nhwc between bf16 layers, which
+// is oneDNN's own order for these convolutions, so nothing is reordered there. Elementwise
+// layers (activations, residual sums) do not care which.
+enum class Layout { nchw, nhwc };
 
 // Per-thread scratch of the convolution kernels, reused across calls.
 template <class T>
@@ -29,7 +40,11 @@ template <class T>
 class Conv2d {
  public:
   Conv2d(Params<T>& params, const std::string& name, int in_channels, int out_channels, int stride);
+  ~Conv2d();
   void init(Rng& rng);
+  // fp32 (Eigen, the default) or bf16 (oneDNN, float layers only; resolved, never automatic),
+  // with the orders bf16 reads x and writes y in (fp32 is always nchw).
+  void set_precision(Precision precision, Layout in = Layout::nchw, Layout out = Layout::nchw);
 
   Shape output_shape(const Shape& input) const;
   Tensor<T>& forward(const Tensor<T>& x);
@@ -50,13 +65,20 @@ class Conv2d {
   Tensor<T> y_, dx_;
   std::vector<ConvScratch<T>> scratch_;
   std::vector<GradShare<T>> grad_shares_;
+  Precision precision_ = Precision::fp32;
+  Layout in_layout_ = Layout::nchw, out_layout_ = Layout::nchw;
+  std::vector<std::unique_ptr<DnnlConv>> dnnl_;  // one per input shape met
 };
 
 template <class T>
 class ConvTranspose2d {
  public:
   ConvTranspose2d(Params<T>& params, const std::string& name, int in_channels, int out_channels, int stride);
+  ~ConvTranspose2d();
   void init(Rng& rng);
+  // fp32 (Eigen, the default) or bf16 (oneDNN, float layers only; resolved, never automatic),
+  // with the orders bf16 reads x and writes y in (fp32 is always nchw).
+  void set_precision(Precision precision, Layout in = Layout::nchw, Layout out = Layout::nchw);
 
   Shape output_shape(const Shape& input) const;
   Tensor<T>& forward(const Tensor<T>& x);
@@ -75,6 +97,9 @@ class ConvTranspose2d {
   Tensor<T> y_, dx_;
   std::vector<ConvScratch<T>> scratch_;
   std::vector<GradShare<T>> grad_shares_;
+  Precision precision_ = Precision::fp32;
+  Layout in_layout_ = Layout::nchw, out_layout_ = Layout::nchw;
+  std::vector<std::unique_ptr<DnnlConv>> dnnl_;  // one per input shape met
 };
 
 }  // namespace hernav::nn

@@ -23,6 +23,13 @@ class ResidualBlock {
 
   // False for a network's first block: skips dL/dx of its first layer.
   void set_need_input_grad(bool need) { c1_.need_input_grad = need; }
+  // The layers' precision; with bf16, x arrives in `in`'s order and every layer writes `out`'s
+  // (the residual sum adds c1's output to c3's, so both keep one order).
+  void set_precision(Precision precision, Layout in = Layout::nchw, Layout out = Layout::nchw) {
+    c1_.set_precision(precision, in, out);
+    c2_.set_precision(precision, out, out);
+    c3_.set_precision(precision, out, out);
+  }
 
  private:
   Layer<T> c1_, c2_, c3_;

@@ -4,6 +4,7 @@
 // few runs after a warm-up, as ../shared/tools/torch_reference.py does.
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "hernav/core/json_writer.hpp"
@@ -17,6 +18,7 @@ struct NnBenchOptions {
   bool config_networks = false;
   std::vector<int> resolutions;  // empty: 64, 128 and 256, or ae.model.resolution with config_networks
   int threads = 0;               // 0: the config's threads
+  std::optional<nn::Precision> precision;  // empty: the config's precision
   int iters = 3;                 // timed autoencoder runs (median)
   int drqn_iters = 50;           // timed DRQN updates (median)
 };
@@ -31,6 +33,7 @@ struct NnBenchResult {
     double train_step_gflops = 0;  // backward counted as twice the forward pass
   };
   int threads = 0;
+  nn::Precision precision = nn::Precision::fp32;  // the autoencoder's convolutions (resolved)
   int batch = 32;
   std::vector<Autoencoder> autoencoder;  // by increasing resolution
   int drqn_sequence = 8;

@@ -7,6 +7,7 @@
 #include "hernav/ae/ae_config.hpp"
 #include "hernav/ae/dataset_config.hpp"
 #include "hernav/core/config_schema.hpp"
+#include "hernav/nn/precision.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
 
@@ -17,6 +18,8 @@ struct Config {
   int seed = 1;
   int threads = 2;
   bool adapt_threads = true;
+  // fp32 until the default preset's bf16 autoencoder is shown as good as its fp32 one (docs/nn.md).
+  nn::Precision precision = nn::Precision::fp32;
   sim::SimConfig sim;
   ae::DatasetConfig dataset;
   ae::AeConfig ae;
@@ -32,6 +35,10 @@ struct Config {
             "train and train-ae run their repeated work (updates, episodes, autoencoder steps) on `threads` "
             "or on one thread, whichever is timed faster now (one is, several times, while other processes "
             "keep a core busy); no result depends on the thread count (docs/scaling.md)");
+    v.field("precision", precision,
+            "arithmetic of the autoencoder's convolutions in train-ae: fp32 (Eigen, portable), bf16 (operands "
+            "in bfloat16 through oneDNN; fp32 accumulation, weights, Adam and loss), or auto (bf16 where the "
+            "CPU has AMX, else fp32); docs/nn.md");
     v.section("sim", sim);
     v.section("dataset", dataset);
     v.section("ae", ae);

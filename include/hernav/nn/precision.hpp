@@ -1,0 +1,33 @@
+// Which arithmetic the networks' products run in. fp32: Eigen everywhere (portable, and the
+// reference the tests compare against). bf16: the convolutions' operands rounded to bfloat16
+// with fp32 accumulation, through oneDNN on AMX or AVX512-BF16; master weights, gradients, Adam
+// and the losses stay fp32. `auto` picks bf16 where the CPU has AMX tiles and fp32 elsewhere:
+// with AVX512-BF16 alone oneDNN's bf16 convolutions ran slower than its fp32 ones on AVX-512
+// (docs/nn.md). The top-level config key `precision` chooses.
+#pragma once
+#include <string>
+
+#include "hernav/core/config_schema.hpp"
+
+namespace hernav::nn {
+
+enum class Precision { automatic, fp32, bf16 };
+constexpr auto enum_names(Precision) {
+  return config::names<Precision>(
+      {{Precision::automatic, "auto"}, {Precision::fp32, "fp32"}, {Precision::bf16, "bf16"}});
+}
+
+// The instruction set oneDNN dispatches to on this CPU ("avx512_core_amx", "avx2", ...), as
+// capped by ONEDNN_MAX_CPU_ISA.
+std::string cpu_isa();
+// Whether that instruction set has bf16 dot products (AVX512-BF16 or AMX), and AMX tiles.
+// ISA values are bit masks: a set includes another when it has all its bits.
+bool cpu_has_bf16();
+bool cpu_has_amx();
+
+// The precision a run uses: `automatic` becomes bf16 with AMX, else fp32; bf16 on a CPU without
+// bf16 instructions is an Error (one line naming the instruction set), never an illegal
+// instruction.
+Precision resolve_precision(Precision requested);
+
+}  // namespace hernav::nn
