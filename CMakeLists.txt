@@ -41,6 +41,7 @@ target_link_libraries(hernav_core PUBLIC hernav::deps)
 hernav_module(sim      DEPS core)
 hernav_module(scenegen DEPS core sim)
 hernav_module(nn       DEPS core)
+target_link_libraries(hernav_nn PRIVATE hernav_dnnl)  # only nn's sources include oneDNN
 hernav_module(report   DEPS core)
 hernav_module(ae       DEPS nn sim scenegen report)
 hernav_module(rl       DEPS nn sim ae report)

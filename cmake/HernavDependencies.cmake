@@ -37,8 +37,7 @@ endif()
 pkg_check_modules(BULLET QUIET IMPORTED_TARGET bullet)
 hernav_require(BULLET_FOUND "Bullet" libbullet-dev)
 
-# oneDNN runs the bf16 kernels (AMX, AVX512-BF16) and the fp32 ones where they beat Eigen's. Its
-# CMake config insists on OpenCL's development files for a GPU runtime we do not use, so the
+# oneDNN runs the bf16 kernels (AMX, AVX512-BF16; nn/precision.hpp). Its CMake config insists on OpenCL's development files for a GPU runtime we do not use, so the
 # library and header are found directly.
 find_library(DNNL_LIBRARY dnnl)
 find_path(DNNL_INCLUDE_DIR oneapi/dnnl/dnnl.hpp)
@@ -64,7 +63,7 @@ add_library(hernav_deps INTERFACE)
 add_library(hernav::deps ALIAS hernav_deps)
 target_link_libraries(hernav_deps INTERFACE
   Eigen3::Eigen yaml-cpp CLI11::CLI11 assimp::assimp ${OpenCV_LIBS} ZLIB::ZLIB OpenMP::OpenMP_CXX
-  PkgConfig::BULLET OpenGL::EGL OpenGL::OpenGL hernav_dnnl)
+  PkgConfig::BULLET OpenGL::EGL OpenGL::OpenGL)
 target_include_directories(hernav_deps SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 if(HERNAV_HAVE_MPI)
   target_link_libraries(hernav_deps INTERFACE MPI::MPI_CXX)

@@ -1,5 +1,6 @@
 #include "hernav/ae/trainer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -50,6 +51,33 @@ double evaluate(Autoencoder<float>& model, const Normalizer& normalizer, const F
     count += batch.size();
   }
   return sum / double(count);
+}
+
+// Peak signal-to-noise ratio of the reconstructions of `subset`, in dB: pixels back in [0, 1]
+// (the reconstruction clipped there, as a picture shows it), the squared error averaged over
+// every pixel and channel of the subset, 10 log10(1 / MSE).
+double psnr_db(Autoencoder<float>& model, const Normalizer& normalizer, const FrameDataset& split,
+               const std::vector<std::size_t>& subset, int batch_size) {
+  nn::Tensor<float> x;
+  double sum = 0;
+  std::size_t count = 0;
+  const auto& mean = normalizer.mean();
+  const auto& stddev = normalizer.stddev();
+  for (std::size_t begin = 0; begin < subset.size(); begin += static_cast<std::size_t>(batch_size)) {
+    const std::vector<std::size_t> batch(subset.begin() + static_cast<std::ptrdiff_t>(begin),
+                                         subset.begin() + static_cast<std::ptrdiff_t>(std::min(subset.size(), begin + static_cast<std::size_t>(batch_size))));
+    normalizer.to_input(frames_at(split, batch), split.width, split.height, model.config().resolution, x);
+    const auto& y = model.forward(x);
+    const std::size_t plane = static_cast<std::size_t>(x.dim(2)) * x.dim(3);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const int c = static_cast<int>((i / plane) % 3);
+      const double target = x[i] * stddev[c] + mean[c];
+      const double shown = std::clamp(y[i] * stddev[c] + mean[c], 0.0f, 1.0f);
+      sum += (shown - target) * (shown - target);
+    }
+    count += x.size();
+  }
+  return 10.0 * std::log10(1.0 / (sum / double(count)));
 }
 
 // Inputs above, reconstructions below (thesis figures 4.5 and 4.6), scaled up to be seen.
@@ -165,8 +193,10 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   std::vector<std::size_t> batch(static_cast<std::size_t>(tc.batch_size));
   Progress progress("train-ae", tc.iterations, start);
   double last_val = history.val.empty() ? NAN : history.val.back();
-  // No result depends on the thread count (nn/conv.cpp), so each step may follow the machine's load.
-  ThreadTuner step_threads = phase_tuner();
+  // In fp32 no result depends on the thread count (nn/conv.cpp), so each step may follow the
+  // machine's load. oneDNN's bf16 weight gradients do depend on it, and its primitives keep the
+  // count they were made with (docs/nn.md), so bf16 stays on `threads`.
+  ThreadTuner step_threads = precision == nn::Precision::bf16 ? ThreadTuner(1) : phase_tuner();
   for (std::int64_t it = start; it < tc.iterations; ++it) {
     double loss = 0;
     step_threads.run([&] {
@@ -207,11 +237,16 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   const bool measured = !history.val.empty() && std::isfinite(history.val.back());
   summary.final_val_eval_loss =
       measured ? history.val.back() : evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
+  const auto train_subset = spread(train.size(), static_cast<std::size_t>(tc.eval_frames));
+  summary.train_psnr_db = psnr_db(model, normalizer, train, train_subset, tc.eval_batch_size);
+  summary.val_psnr_db = psnr_db(model, normalizer, val, val_subset, tc.eval_batch_size);
   const JsonObject ae_summary = JsonObject()
                                     .add("iteration", std::max<std::int64_t>(start, tc.iterations))
                                     .add("train_loss", summary.final_train_eval_loss)
                                     .add("val_loss", summary.final_val_eval_loss)
-                                    .add("val_over_train", summary.final_val_eval_loss / summary.final_train_eval_loss);
+                                    .add("val_over_train", summary.final_val_eval_loss / summary.final_train_eval_loss)
+                                    .add("train_psnr_db", summary.train_psnr_db)
+                                    .add("val_psnr_db", summary.val_psnr_db);
   write_file_atomic(run_dir / "ae_summary.json", ae_summary.str() + "\n");
   save_reconstructions(model, normalizer, train, run_dir / "recon_train.png");
   save_reconstructions(model, normalizer, val, run_dir / "recon_val.png");

@@ -4,12 +4,19 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "hernav/cli/cli.hpp"
 #include "hernav/pipeline/bench_nn.hpp"
 
 namespace hernav::cli {
 namespace {
+
+std::vector<std::string> precision_words() {
+  std::vector<std::string> words;
+  for (const auto& n : enum_names(nn::Precision{})) words.emplace_back(n.word);
+  return words;
+}
 
 std::string fixed(double x, int digits) {
   char buf[64];
@@ -35,8 +42,8 @@ void add_bench_nn(CLI::App& bench) {
       ->check(CLI::Range(32, 1024));
   nn->add_option("--threads", opt->bench.threads, "worker threads (default: the config's threads)")
       ->check(CLI::Range(1, 256));
-  nn->add_option("--precision", opt->precision, "auto, fp32 or bf16 (default: the config's precision, auto)")
-      ->check(CLI::IsMember({"auto", "fp32", "bf16"}));
+  nn->add_option("--precision", opt->precision, "the autoencoder's precision (default: the config's precision)")
+      ->check(CLI::IsMember(precision_words()));
   nn->add_option("--iters", opt->bench.iters, "timed autoencoder runs (median)")->check(CLI::Range(1, 1000));
   nn->add_option("--drqn-iters", opt->bench.drqn_iters, "timed DRQN updates (median)")->check(CLI::Range(1, 100000));
   nn->callback([opt] {

@@ -1,10 +1,6 @@
 #include "hernav/cli/cli.hpp"
 
-#include <omp.h>
-
 #include <cstdio>
-#include <cstdlib>
-#include <iostream>
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"

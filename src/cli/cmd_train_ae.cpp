@@ -21,7 +21,8 @@ void add_train_ae_command(CLI::App& app) {
     const auto s = pipeline::train_ae(config);
     log::info("train-ae: final model on fixed subsets: training loss ", s.final_train_eval_loss, ", validation loss ",
               s.final_val_eval_loss, " (ratio ", s.final_val_eval_loss / s.final_train_eval_loss, "; best validation ",
-              s.best_val_loss, "), ", s.seconds, " s; outputs in ", pipeline::run_folder(config).string());
+              s.best_val_loss, "), PSNR ", s.train_psnr_db, " / ", s.val_psnr_db, " dB, ", s.seconds,
+              " s; outputs in ", pipeline::run_folder(config).string());
   });
 }
 

@@ -125,6 +125,13 @@ void check_precision(const char* layer, Precision precision) {
   if (precision == Precision::bf16 && !std::is_same_v<T, float>) fail(layer, ": bf16 runs float layers only");
 }
 
+// The oneDNN primitives of forward's input shape, for backward: they hold forward's input.
+DnnlConv& dnnl_of_forward(std::vector<std::unique_ptr<DnnlConv>>& made, const char* layer, const Shape& s) {
+  for (auto& d : made)
+    if (d->fits(s[0], s[2], s[3])) return *d;
+  fail(layer, ": backward without a forward pass at this precision");
+}
+
 // The oneDNN primitives for this input shape, made the first time it is met (training and
 // evaluation batches differ; each keeps its own).
 DnnlConv& dnnl_for(std::vector<std::unique_ptr<DnnlConv>>& made, DnnlConv::Kind kind, const Shape& s, int in,
@@ -244,7 +251,7 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
   if constexpr (std::is_same_v<T, float>) {
     if (precision_ == Precision::bf16) {
       dx_.resize(need_input_grad ? x.shape() : Shape{});
-      dnnl_for(dnnl_, DnnlConv::Kind::conv, x.shape(), in_, out_, stride_, precision_, in_layout_, out_layout_)
+      dnnl_of_forward(dnnl_, "conv2d", x.shape())
           .backward(dy.data(), params_.value(weight_), need_input_grad ? dx_.data() : nullptr, params_.grad(weight_),
                     params_.grad(bias_));
       return dx_;
@@ -416,7 +423,7 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
   if constexpr (std::is_same_v<T, float>) {
     if (precision_ == Precision::bf16) {
       dx_.resize(need_input_grad ? x.shape() : Shape{});
-      dnnl_for(dnnl_, DnnlConv::Kind::deconv, x.shape(), in_, out_, stride_, precision_, in_layout_, out_layout_)
+      dnnl_of_forward(dnnl_, "conv_transpose2d", x.shape())
           .backward(dy.data(), params_.value(weight_), need_input_grad ? dx_.data() : nullptr, params_.grad(weight_),
                     params_.grad(bias_));
       return dx_;

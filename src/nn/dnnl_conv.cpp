@@ -63,8 +63,8 @@ void DnnlConv::run_out(Move& m, float* data) {
 DnnlConv::DnnlConv(Kind kind, int batch, int in_channels, int out_channels, int in_height, int in_width, int stride,
                    Precision precision, Layout in, Layout out)
     : kind_(kind), batch_(batch), in_height_(in_height), in_width_(in_width), out_layout_(out) {
-  if (precision == Precision::automatic) fail("DnnlConv: resolve the precision first");
-  const dt compute = precision == Precision::bf16 ? dt::bf16 : dt::f32;
+  if (precision != Precision::bf16) fail("DnnlConv: runs bf16 only (fp32 runs on Eigen)");
+  const dt compute = dt::bf16;
   // A transposed convolution runs as the convolution it is the adjoint of (oneDNN's own
   // deconvolutions were 2-4x slower on our shapes): that convolution maps our output (the large
   // side) to our input, and torch's (in, out, 3, 3) weights are its (out, in, 3, 3) ones.

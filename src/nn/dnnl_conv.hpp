@@ -1,8 +1,8 @@
 // A 3x3 convolution or transposed convolution (padding 1; stride 1 or 2, a transposed one of
 // stride 2 with output_padding 1) run by oneDNN's primitives for one input shape. The tensors at
-// the interface stay fp32 NCHW with torch's weight layouts; inside, the operands are reordered
-// into the layouts the primitives choose, as bf16 (fp32 accumulation, fp32 outputs and
-// gradients) or fp32. Private to nn: conv.cpp's layers hold one per input shape.
+// the interface stay fp32, NCHW or NHWC, with torch's weight layouts; inside, the operands are
+// converted into the layouts the primitives choose, as bf16 (fp32 accumulation, fp32 outputs and
+// gradients). Private to nn: conv.cpp's layers hold one per input shape.
 #pragma once
 #include <oneapi/dnnl/dnnl.hpp>
 

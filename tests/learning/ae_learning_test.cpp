@@ -1,10 +1,13 @@
 // The autoencoder learns, and an interrupted train-ae resumes bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "../ae/ae_test_support.hpp"
 #include "hernav/ae/trainer.hpp"
+#include "hernav/core/json_writer.hpp"
 #include "hernav/nn/checkpoint.hpp"
 
 namespace hernav {
@@ -30,6 +33,15 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   EXPECT_GT(full.final_val_eval_loss, 0.0);
   for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png", "ae_best.ckpt", "ae_latest.ckpt", "ae_summary.json"})
     EXPECT_TRUE(std::filesystem::exists(s.dir / f)) << f;
+  // PSNR in pixels of [0, 1]: a channel's standard deviation there is at most 0.5, so the pixel
+  // error is at most a quarter of the normalised loss (clipping only lowers it), which bounds the
+  // PSNR from below; one computed on 0-255 values or on the normalised ones would miss it.
+  EXPECT_GE(full.train_psnr_db, -10 * std::log10(0.25 * full.final_train_eval_loss));
+  EXPECT_GE(full.val_psnr_db, -10 * std::log10(0.25 * full.final_val_eval_loss));
+  std::ifstream summary_file(s.dir / "ae_summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(summary_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("\"train_psnr_db\": " + json_number(full.train_psnr_db)), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"val_psnr_db\": " + json_number(full.val_psnr_db)), std::string::npos) << summary;
 
   // Interrupted at 100 (a checkpoint), resumed to 150: the same parameters as 150 straight, with
   // the augmentation's random draws continuing from the saved generator.

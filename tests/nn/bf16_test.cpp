@@ -6,7 +6,9 @@
 // and a sum of such products, accumulated in fp32 (2^-24 per addition, negligible here), by at
 // most 2u Σ|a_i||b_i|. Each output element y = Σ a_i b_i is therefore checked against
 //   |y_bf16 - y_fp32| <= 2^-7 Σ|a_i||b_i| + 1e-6      (2^-7 = 2 x 2u, for slack)
-// where Σ|a_i||b_i| is the same layer run in fp32 on the absolute values of its operands.
+// where Σ|a_i||b_i| is the same layer run in fp32 on the absolute values of its operands. Each
+// case runs with activations in nchw order and in nhwc (how the autoencoder's blocks hand them
+// over in bf16), the nhwc results put back into nchw for the comparison.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,6 +28,28 @@ struct Case {
   int in, out, stride, batch, height, width;
 };
 
+// (N, C, H, W) values in nhwc memory order, and back.
+Tensor<float> to_nhwc(const Tensor<float>& t) {
+  const Shape& s = t.shape();
+  Tensor<float> out(s);
+  for (int n = 0; n < s[0]; ++n)
+    for (int c = 0; c < s[1]; ++c)
+      for (int p = 0; p < s[2] * s[3]; ++p)
+        out.data()[(static_cast<std::size_t>(n) * s[2] * s[3] + p) * s[1] + c] =
+            t.data()[(static_cast<std::size_t>(n) * s[1] + c) * s[2] * s[3] + p];
+  return out;
+}
+Tensor<float> to_nchw(const Tensor<float>& t) {
+  const Shape& s = t.shape();
+  Tensor<float> out(s);
+  for (int n = 0; n < s[0]; ++n)
+    for (int c = 0; c < s[1]; ++c)
+      for (int p = 0; p < s[2] * s[3]; ++p)
+        out.data()[(static_cast<std::size_t>(n) * s[1] + c) * s[2] * s[3] + p] =
+            t.data()[(static_cast<std::size_t>(n) * s[2] * s[3] + p) * s[1] + c];
+  return out;
+}
+
 void fill(std::span<float> v, Rng& rng) {
   for (auto& x : v) x = static_cast<float>(rng.normal());
 }
@@ -36,21 +60,29 @@ struct Run {
   Layer<float> layer;
   Tensor<float> y, dx;
   std::vector<float> grads;
-  Run(const Case& c, Precision precision, std::span<const float> weights)
-      : layer(params, "c", c.in, c.out, c.stride) {
+  Layout layout;
+  Run(const Case& c, Precision precision, std::span<const float> weights, Layout order = Layout::nchw)
+      : layer(params, "c", c.in, c.out, c.stride), layout(order) {
     std::copy(weights.begin(), weights.end(), params.values().begin());
-    layer.set_precision(precision);
+    layer.set_precision(precision, order, order);
   }
+  // x and dy in nchw; y and dx come back in nchw whatever order the layer keeps.
   void go(const Tensor<float>& x, const Tensor<float>& dy) {
     params.zero_grad();
-    y = layer.forward(x);
-    dx = layer.backward(dy);
+    const bool nhwc = layout == Layout::nhwc;
+    const Tensor<float> x_in = nhwc ? to_nhwc(x) : x, dy_in = nhwc ? to_nhwc(dy) : dy;
+    y = layer.forward(x_in);
+    dx = layer.backward(dy_in);
+    if (nhwc) {
+      y = to_nchw(y);
+      dx = to_nchw(dx);
+    }
     grads.assign(params.grads().begin(), params.grads().end());
   }
 };
 
 template <template <class> class Layer>
-void check(const Case& c) {
+void check(const Case& c, Layout layout) {
   if (!cpu_has_bf16()) GTEST_SKIP() << "this CPU (" << cpu_isa() << ") has no bf16 instructions";
   Rng rng(7);
   Params<float> shape_only;
@@ -63,7 +95,7 @@ void check(const Case& c) {
   Tensor<float> dy(out);
   fill(std::span<float>(dy.data(), dy.size()), rng);
 
-  Run<Layer> fp32(c, Precision::fp32, weights), bf16(c, Precision::bf16, weights);
+  Run<Layer> fp32(c, Precision::fp32, weights), bf16(c, Precision::bf16, weights, layout);
   fp32.go(x, dy);
   bf16.go(x, dy);
   // The bounds: the same fp32 layer on |x|, |W| and |dy| (its bias is zero).
@@ -101,18 +133,36 @@ void check(const Case& c) {
 
 TEST(Bf16, ConvolutionsMatchFp32WithinTheirRounding) {
   for (const Case c : {Case{false, 3, 16, 2, 4, 32, 32}, Case{false, 16, 16, 1, 4, 16, 16},
-                       Case{false, 64, 32, 1, 2, 8, 8}, Case{false, 8, 32, 2, 3, 12, 10}}) {
-    SCOPED_TRACE(testing::Message() << "conv " << c.in << "->" << c.out << " stride " << c.stride);
-    check<Conv2d>(c);
-  }
+                       Case{false, 64, 32, 1, 2, 8, 8}, Case{false, 8, 32, 2, 3, 12, 10},
+                       Case{false, 8, 16, 2, 2, 7, 7}})
+    for (const Layout layout : {Layout::nchw, Layout::nhwc}) {
+      SCOPED_TRACE(testing::Message() << "conv " << c.in << "->" << c.out << " stride " << c.stride << " at "
+                                      << c.height << "x" << c.width << (layout == Layout::nhwc ? ", nhwc" : ""));
+      check<Conv2d>(c, layout);
+    }
 }
 
 TEST(Bf16, TransposedConvolutionsMatchFp32WithinTheirRounding) {
   for (const Case c : {Case{true, 16, 16, 2, 4, 8, 8}, Case{true, 16, 3, 1, 4, 32, 32},
-                       Case{true, 64, 32, 2, 2, 4, 4}, Case{true, 8, 16, 2, 3, 6, 5}}) {
-    SCOPED_TRACE(testing::Message() << "deconv " << c.in << "->" << c.out << " stride " << c.stride);
-    check<ConvTranspose2d>(c);
-  }
+                       Case{true, 64, 32, 2, 2, 4, 4}, Case{true, 8, 16, 2, 3, 6, 5}})
+    for (const Layout layout : {Layout::nchw, Layout::nhwc}) {
+      SCOPED_TRACE(testing::Message() << "deconv " << c.in << "->" << c.out << " stride " << c.stride << " at "
+                                      << c.height << "x" << c.width << (layout == Layout::nhwc ? ", nhwc" : ""));
+      check<ConvTranspose2d>(c, layout);
+    }
+}
+
+TEST(Bf16, BackwardWithoutItsForwardIsAnError) {
+  if (!cpu_has_bf16()) GTEST_SKIP() << "this CPU (" << cpu_isa() << ") has no bf16 instructions";
+  Params<float> params;
+  Conv2d<float> conv(params, "c", 3, 4, 1);
+  conv.set_precision(Precision::bf16);
+  Tensor<float> x({2, 3, 8, 8}), dy({2, 4, 8, 8});
+  x.zero();
+  dy.zero();
+  conv.forward(x);
+  conv.set_precision(Precision::bf16, Layout::nchw, Layout::nhwc);  // drops the primitives that held x
+  EXPECT_THROW(conv.backward(dy), Error);
 }
 
 TEST(Bf16, DoubleLayersAndUnresolvedPrecisionsAreRefused) {

@@ -18,6 +18,9 @@ struct TrainSummary {
   // validation/training ratio compares. Also written to ae_summary.json.
   double final_train_eval_loss = 0;
   double final_val_eval_loss = 0;
+  // PSNR of the final model's reconstructions on the same subsets, pixels in [0, 1].
+  double train_psnr_db = 0;
+  double val_psnr_db = 0;
   double best_val_loss = 0;
   double seconds = 0;
   bool resumed = false;

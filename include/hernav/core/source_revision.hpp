@@ -1,4 +1,5 @@
-// The git revision of the source tree hernav was built from, so a report names the code it came from.
+// The git revision of the source tree hernav was built from (HERNAV_SOURCE_DIR), as that tree
+// stands when asked, so a report names the code it came from.
 #pragma once
 #include <string>
 

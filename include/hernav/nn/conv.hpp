@@ -20,9 +20,10 @@ namespace hernav::nn {
 class DnnlConv;  // src/nn/dnnl_conv.hpp
 
 // The order a bf16 layer keeps its activations in memory (the shape stays (N, C, H, W)): nchw at
-// a network's boundaries (images, the dense layers, the loss), nhwc between bf16 layers, which
-// is oneDNN's own order for these convolutions, so nothing is reordered there. Elementwise
-// layers (activations, residual sums) do not care which.
+// a network's boundaries (images, the dense layers, the loss), nhwc between bf16 layers, the
+// order oneDNN's AMX convolutions take, so there the operands are only converted to bf16, not
+// also reordered. Elementwise layers (activations, residual sums) do not care which. A Tensor
+// does not record its order: the network that sets the layers' orders keeps them consistent.
 enum class Layout { nchw, nhwc };
 
 // Per-thread scratch of the convolution kernels, reused across calls.

@@ -49,7 +49,7 @@ NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options);
 
 // {"ae_forward_s": {"64": ..., ...}, "ae_train_step_s": {...}, "ae_forward_gflops": {...},
 //  "ae_train_step_gflops": {...}, "drqn_update_ms": ..., "drqn_update_gflop": ..., "drqn_gflops": ...,
-//  "threads": ..., "peak_rss_mb": ...}
+//  "threads": ..., "precision": ..., "cpu_isa": ..., "peak_rss_mb": ...}
 JsonObject to_json(const NnBenchResult& result);
 
 }  // namespace hernav::pipeline
