@@ -37,30 +37,19 @@ std::vector<std::size_t> spread(std::size_t size, std::size_t count) {
   return out;
 }
 
-double evaluate(Autoencoder<float>& model, const Normalizer& normalizer, const FrameDataset& val,
-                const std::vector<std::size_t>& subset, int batch_size) {
-  nn::Tensor<float> x, grad;
-  double sum = 0;
-  std::size_t count = 0;
-  for (std::size_t begin = 0; begin < subset.size(); begin += static_cast<std::size_t>(batch_size)) {
-    const std::vector<std::size_t> batch(subset.begin() + static_cast<std::ptrdiff_t>(begin),
-                                         subset.begin() + static_cast<std::ptrdiff_t>(std::min(subset.size(), begin + static_cast<std::size_t>(batch_size))));
-    normalizer.to_input(frames_at(val, batch), val.width, val.height, model.config().resolution, x);
-    const auto& y = model.forward(x);
-    sum += nn::mse_loss(y, x, grad) * double(batch.size());
-    count += batch.size();
-  }
-  return sum / double(count);
-}
+// The model on a fixed subset of a split, without augmentation: the mean loss, and the PSNR of
+// the reconstructions in dB, pixels back in [0, 1] (the reconstruction clipped there, as a
+// picture shows it; the squared error averaged over every pixel and channel: 10 log10(1 / MSE)).
+struct SubsetScore {
+  double loss = 0;
+  double psnr_db = 0;
+};
 
-// Peak signal-to-noise ratio of the reconstructions of `subset`, in dB: pixels back in [0, 1]
-// (the reconstruction clipped there, as a picture shows it), the squared error averaged over
-// every pixel and channel of the subset, 10 log10(1 / MSE).
-double psnr_db(Autoencoder<float>& model, const Normalizer& normalizer, const FrameDataset& split,
-               const std::vector<std::size_t>& subset, int batch_size) {
-  nn::Tensor<float> x;
-  double sum = 0;
-  std::size_t count = 0;
+SubsetScore evaluate(Autoencoder<float>& model, const Normalizer& normalizer, const FrameDataset& split,
+                     const std::vector<std::size_t>& subset, int batch_size) {
+  nn::Tensor<float> x, grad;
+  double loss = 0, squared = 0;
+  std::size_t images = 0, values = 0;
   const auto& mean = normalizer.mean();
   const auto& stddev = normalizer.stddev();
   for (std::size_t begin = 0; begin < subset.size(); begin += static_cast<std::size_t>(batch_size)) {
@@ -68,16 +57,18 @@ double psnr_db(Autoencoder<float>& model, const Normalizer& normalizer, const Fr
                                          subset.begin() + static_cast<std::ptrdiff_t>(std::min(subset.size(), begin + static_cast<std::size_t>(batch_size))));
     normalizer.to_input(frames_at(split, batch), split.width, split.height, model.config().resolution, x);
     const auto& y = model.forward(x);
+    loss += nn::mse_loss(y, x, grad) * double(batch.size());
+    images += batch.size();
     const std::size_t plane = static_cast<std::size_t>(x.dim(2)) * x.dim(3);
     for (std::size_t i = 0; i < x.size(); ++i) {
       const int c = static_cast<int>((i / plane) % 3);
       const double target = x[i] * stddev[c] + mean[c];
       const double shown = std::clamp(y[i] * stddev[c] + mean[c], 0.0f, 1.0f);
-      sum += (shown - target) * (shown - target);
+      squared += (shown - target) * (shown - target);
     }
-    count += x.size();
+    values += x.size();
   }
-  return 10.0 * std::log10(1.0 / (sum / double(count)));
+  return {loss / double(images), 10.0 * std::log10(1.0 / (squared / double(values)))};
 }
 
 // Inputs above, reconstructions below (thesis figures 4.5 and 4.6), scaled up to be seen.
@@ -209,7 +200,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     if (!std::isfinite(loss)) fail("train-ae: the loss became ", loss, " at iteration ", it + 1, " (try a smaller ae.train.learning_rate)");
     double val_loss = NAN;
     if ((it + 1) % tc.eval_every == 0 || it + 1 == tc.iterations) {
-      val_loss = last_val = evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
+      val_loss = last_val = evaluate(model, normalizer, val, val_subset, tc.eval_batch_size).loss;
       if (val_loss < best_val) {
         best_val = val_loss;
         nn::Checkpoint c;
@@ -231,15 +222,13 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   }
   // Training batches are augmented and the model changes while they are measured: compare the
   // splits with the final model, on fixed subsets of the same size, the same way.
-  summary.final_train_eval_loss =
-      evaluate(model, normalizer, train, spread(train.size(), static_cast<std::size_t>(tc.eval_frames)), tc.eval_batch_size);
-  // The validation split was measured at the last iteration unless the run stopped between evaluations.
-  const bool measured = !history.val.empty() && std::isfinite(history.val.back());
-  summary.final_val_eval_loss =
-      measured ? history.val.back() : evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
-  const auto train_subset = spread(train.size(), static_cast<std::size_t>(tc.eval_frames));
-  summary.train_psnr_db = psnr_db(model, normalizer, train, train_subset, tc.eval_batch_size);
-  summary.val_psnr_db = psnr_db(model, normalizer, val, val_subset, tc.eval_batch_size);
+  const SubsetScore final_train = evaluate(model, normalizer, train,
+                                           spread(train.size(), static_cast<std::size_t>(tc.eval_frames)), tc.eval_batch_size);
+  const SubsetScore final_val = evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
+  summary.final_train_eval_loss = final_train.loss;
+  summary.final_val_eval_loss = final_val.loss;
+  summary.train_psnr_db = final_train.psnr_db;
+  summary.val_psnr_db = final_val.psnr_db;
   const JsonObject ae_summary = JsonObject()
                                     .add("iteration", std::max<std::int64_t>(start, tc.iterations))
                                     .add("train_loss", summary.final_train_eval_loss)

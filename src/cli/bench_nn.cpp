@@ -1,7 +1,7 @@
 // `hernav bench nn [CONFIG] [--json] [--res 64,128,256] [--threads N] [--precision P]`: time the thesis's networks
 // on our kernels (pipeline/bench_nn.hpp measures): the autoencoder's forward pass and training
 // step at each resolution and one DRQN double-Q update.
-#include <cstdio>
+#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,12 +16,6 @@ std::vector<std::string> precision_words() {
   std::vector<std::string> words;
   for (const auto& n : enum_names(nn::Precision{})) words.emplace_back(n.word);
   return words;
-}
-
-std::string fixed(double x, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
 }
 
 }  // namespace
@@ -56,11 +50,12 @@ void add_bench_nn(CLI::App& bench) {
       std::cout << pipeline::to_json(r).str() << "\n";
       return;
     }
-    std::cout << "threads " << r.threads << ", " << config::name_of(r.precision) << " (" << nn::cpu_isa() << "), peak RSS " << fixed(r.peak_rss_mb, 1) << " MB\n";
+    std::cout << std::fixed << "threads " << r.threads << ", " << config::name_of(r.precision) << " ("
+              << nn::cpu_isa() << "), peak RSS " << std::setprecision(1) << r.peak_rss_mb << " MB\n"
+              << std::setprecision(4);
     for (const auto& a : r.autoencoder)
-      std::cout << "ae " << a.resolution << ": forward " << fixed(a.forward_s, 4) << " s, train step "
-                << fixed(a.train_step_s, 4) << " s\n";
-    std::cout << "drqn update: " << fixed(r.drqn_update_s * 1e3, 3) << " ms\n";
+      std::cout << "ae " << a.resolution << ": forward " << a.forward_s << " s, train step " << a.train_step_s << " s\n";
+    std::cout << "drqn update: " << std::setprecision(3) << r.drqn_update_s * 1e3 << " ms\n";
   });
 }
 

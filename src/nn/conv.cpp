@@ -120,9 +120,11 @@ void check_input(const char* layer, const Shape& s, int channels) {
 }
 
 template <class T>
-void check_precision(const char* layer, Precision precision) {
+void check_precision(const char* layer, Precision precision, Layout in, Layout out) {
   if (precision == Precision::automatic) fail(layer, ": resolve the precision before setting it");
   if (precision == Precision::bf16 && !std::is_same_v<T, float>) fail(layer, ": bf16 runs float layers only");
+  if (precision != Precision::bf16 && (in != Layout::nchw || out != Layout::nchw))
+    fail(layer, ": only bf16 keeps activations in nhwc order");
 }
 
 // The oneDNN primitives of forward's input shape, for backward: they hold forward's input.
@@ -158,9 +160,7 @@ Conv2d<T>::~Conv2d() = default;
 
 template <class T>
 void Conv2d<T>::set_precision(Precision precision, Layout in, Layout out) {
-  check_precision<T>("conv2d", precision);
-  if (precision != Precision::bf16 && (in != Layout::nchw || out != Layout::nchw))
-    fail("conv2d: only bf16 keeps activations in nhwc order");
+  check_precision<T>("conv2d", precision, in, out);
   precision_ = precision;
   in_layout_ = in;
   out_layout_ = out;
@@ -330,9 +330,7 @@ ConvTranspose2d<T>::~ConvTranspose2d() = default;
 
 template <class T>
 void ConvTranspose2d<T>::set_precision(Precision precision, Layout in, Layout out) {
-  check_precision<T>("conv_transpose2d", precision);
-  if (precision != Precision::bf16 && (in != Layout::nchw || out != Layout::nchw))
-    fail("conv_transpose2d: only bf16 keeps activations in nhwc order");
+  check_precision<T>("conv_transpose2d", precision, in, out);
   precision_ = precision;
   in_layout_ = in;
   out_layout_ = out;

@@ -88,15 +88,17 @@ DnnlConv::DnnlConv(Kind kind, int batch, int in_channels, int out_channels, int 
   using namespace dnnl;
   // The convolution large -> small: forward, backward data (small -> large) and backward weights.
   // Its forward gives a convolution's output and a transposed one's input gradient, its backward
-  // data a convolution's input gradient and a transposed one's output.
-  const convolution_forward::primitive_desc f(
-      convolution_forward::desc(prop_kind::forward_training, algorithm::convolution_direct, any_large, any_weights,
-                                bias_desc, any_small_f32, strides, pad, pad),
-      engine);
-  const convolution_forward::primitive_desc f_no_bias(
-      convolution_forward::desc(prop_kind::forward_training, algorithm::convolution_direct, any_large, any_weights,
-                                any_small_f32, strides, pad, pad),
-      engine);
+  // data a convolution's input gradient and a transposed one's output. Only a convolution's
+  // forward adds the bias (a transposed one's is added by add_bias).
+  const convolution_forward::primitive_desc f =
+      deconv ? convolution_forward::primitive_desc(
+                   convolution_forward::desc(prop_kind::forward_training, algorithm::convolution_direct, any_large,
+                                             any_weights, any_small_f32, strides, pad, pad),
+                   engine)
+             : convolution_forward::primitive_desc(
+                   convolution_forward::desc(prop_kind::forward_training, algorithm::convolution_direct, any_large,
+                                             any_weights, bias_desc, any_small_f32, strides, pad, pad),
+                   engine);
   const convolution_backward_data::primitive_desc d(
       convolution_backward_data::desc(algorithm::convolution_direct, any_large_f32, any_weights, any_small, strides,
                                       pad, pad),
@@ -119,9 +121,9 @@ DnnlConv::DnnlConv(Kind kind, int batch, int in_channels, int out_channels, int 
     diff_dst = d.diff_dst_desc(), data_weights = d.weights_desc(), diff_src = d.diff_src_desc();
   } else {
     forward_ = convolution_backward_data(d);
-    backward_data_ = convolution_forward(f_no_bias);
+    backward_data_ = convolution_forward(f);
     src = d.diff_dst_desc(), weights = d.weights_desc(), dst = d.diff_src_desc();
-    diff_dst = f_no_bias.src_desc(), data_weights = f_no_bias.weights_desc(), diff_src = f_no_bias.dst_desc();
+    diff_dst = f.src_desc(), data_weights = f.weights_desc(), diff_src = f.dst_desc();
   }
   backward_weights_ = convolution_backward_weights(w);
   const memory::desc& user_src = deconv ? user_small : user_large;

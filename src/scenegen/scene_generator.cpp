@@ -12,6 +12,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/rng.hpp"
 #include "mesh_export.hpp"
 #include "procedural_textures.hpp"
 #include "room_layout.hpp"
@@ -27,13 +28,6 @@ constexpr double kPassage = 0.5;       // narrowest gap the layout leaves betwee
 constexpr double kStartClearance = 0.4;
 constexpr int kMinKinds = 8;
 constexpr int kAttempts = 16;
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 // Each room has its own stream, so room 3 is the same whether 3 or 30 rooms are asked for.
 std::uint64_t room_seed(std::uint64_t seed, const std::string& category, int index) {

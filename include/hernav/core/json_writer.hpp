@@ -31,6 +31,13 @@ struct JsonLayout {
 
 class JsonArray;
 
+// An integer's text; a bool as true/false.
+template <std::integral T>
+std::string json_integral(T value) {
+  if constexpr (std::same_as<T, bool>) return value ? "true" : "false";
+  else return std::to_string(value);
+}
+
 // An object: "key": value members in the order added. Every add returns the object, so calls chain.
 class JsonObject {
  public:
@@ -41,7 +48,7 @@ class JsonObject {
   JsonObject& add(std::string_view key, std::optional<double> value);  // null when empty or not finite
   template <std::integral T>
   JsonObject& add(std::string_view key, T value) {  // bool as true/false
-    return add_raw(key, integral_text(value));
+    return add_raw(key, json_integral(value));
   }
   JsonObject& add(std::string_view key, std::string_view text);  // a string
   JsonObject& add(std::string_view key, const char* text) { return add(key, std::string_view(text)); }
@@ -61,12 +68,6 @@ class JsonObject {
   std::string str() const;
 
  private:
-  template <class T>
-  static std::string integral_text(T value) {
-    if constexpr (std::same_as<T, bool>) return value ? "true" : "false";
-    else return std::to_string(value);
-  }
-
   JsonLayout layout_;
   std::string body_;
   std::string break_;  // the separator before the next member when break_line asked for one
@@ -82,9 +83,8 @@ class JsonArray {
   JsonArray& add(double value);  // null when not finite
   JsonArray& add(std::optional<double> value);
   template <std::integral T>
-  JsonArray& add(T value) {
-    if constexpr (std::same_as<T, bool>) return add_raw(value ? "true" : "false");
-    else return add_raw(std::to_string(value));
+  JsonArray& add(T value) {  // bool as true/false
+    return add_raw(json_integral(value));
   }
   JsonArray& add(std::string_view text);
   JsonArray& add(const char* text) { return add(std::string_view(text)); }

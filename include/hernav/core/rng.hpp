@@ -7,6 +7,9 @@
 
 namespace hernav {
 
+// splitmix64's finaliser of x + the golden ratio: well-spread seeds from neighbouring numbers.
+std::uint64_t splitmix64(std::uint64_t x);
+
 class Rng {
  public:
   explicit Rng(std::uint64_t seed = 1) : engine_(seed) {}
@@ -24,8 +27,8 @@ class Rng {
   // A fresh seed drawn from this stream, for a child stream that must not overlap it.
   std::uint64_t split() { return engine_(); }
 
-  // The seed of the index-th stream of a family named by `seed` (splitmix64's mix of both), so
-  // that member of the family can be drawn without drawing the others.
+  // The seed of the index-th stream of a family named by `seed`, so that member of the family
+  // can be drawn without drawing the others.
   static std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t index);
 
   std::mt19937_64& engine() { return engine_; }
