@@ -1,6 +1,7 @@
 #include "hernav/ae/autoencoder.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "hernav/nn/loss.hpp"
 
@@ -40,28 +41,55 @@ void Autoencoder<T>::set_need_input_grad(bool need) {
 
 template <class T>
 void Autoencoder<T>::set_precision(nn::Precision precision) {
-  // In bf16 the blocks pass activations to each other in oneDNN's nhwc order; the images, the
-  // dense layers and the loss see nchw.
-  const auto set = [&](auto& blocks) {
-    for (std::size_t i = 0; i < blocks.size(); ++i) {
-      const bool inner = precision == nn::Precision::bf16;
-      const nn::Layout in = inner && i > 0 ? nn::Layout::nhwc : nn::Layout::nchw;
-      const nn::Layout out = inner && i + 1 < blocks.size() ? nn::Layout::nhwc : nn::Layout::nchw;
-      blocks[i]->set_precision(precision, in, out);
-    }
-  };
-  set(encoder_);
-  set(decoder_);
+  nn::checked_bf16<T>("autoencoder", precision);
+  fc1_.set_precision(precision);
+  fc2_.set_precision(precision);
   precision_ = precision;
+}
+
+// In bf16 the blocks hand each other bf16 activations (nn/bf16.hpp); the images, the dense
+// layers and the loss see fp32, converted at the ends of the encoder's and the decoder's blocks.
+template <class T>
+const nn::Tensor<T>& Autoencoder<T>::run_blocks(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& x) {
+  if constexpr (std::is_same_v<T, float>) {
+    if (precision_ == nn::Precision::bf16) {
+      nn::to_bf16(x, io.in);
+      const nn::Tensor<nn::bfloat16>* h = &io.in;
+      for (auto& b : blocks) h = &b->forward(*h);
+      nn::to_fp32(*h, io.out);
+      return io.out;
+    }
+  }
+  const nn::Tensor<T>* h = &x;
+  for (auto& b : blocks) h = &b->forward(*h);
+  return *h;
+}
+
+template <class T>
+const nn::Tensor<T>& Autoencoder<T>::run_blocks_backward(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& dy) {
+  if constexpr (std::is_same_v<T, float>) {
+    if (precision_ == nn::Precision::bf16) {
+      nn::Tensor<nn::bfloat16>& dy16 = gradients_.spare(nullptr);
+      nn::to_bf16(dy, dy16);
+      const nn::Tensor<nn::bfloat16>* g = &dy16;
+      for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) g = &(*it)->backward(*g, gradients_);
+      if (g->size())
+        nn::to_fp32(*g, io.grad_out);
+      else
+        io.grad_out.resize({});  // the first layer computes no input gradient
+      return io.grad_out;
+    }
+  }
+  const nn::Tensor<T>* g = &dy;
+  for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) g = &(*it)->backward(*g);
+  return *g;
 }
 
 template <class T>
 nn::Tensor<T>& Autoencoder<T>::encode(const nn::Tensor<T>& x) {
   const nn::Shape expected{x.shape().rank() ? x.dim(0) : 0, config_.channels, config_.resolution, config_.resolution};
   if (x.shape() != expected) fail("autoencoder: expected images ", expected.str(), ", got ", x.shape().str());
-  const nn::Tensor<T>* h = &x;
-  for (auto& b : encoder_) h = &b->forward(*h);
-  return fc1_.forward(*h);
+  return fc1_.forward(run_blocks(encoder_, encoder_io_, x));
 }
 
 template <class T>
@@ -72,16 +100,12 @@ nn::Tensor<T>& Autoencoder<T>::forward(const nn::Tensor<T>& x) {
   act_.forward(z_act_);
   nn::Tensor<T>& d = fc2_.forward(z_act_);
   act_.forward(d);
-  const nn::Tensor<T>* h = &unflatten_.forward(d);
-  for (auto& b : decoder_) h = &b->forward(*h);
-  return const_cast<nn::Tensor<T>&>(*h);
+  return const_cast<nn::Tensor<T>&>(run_blocks(decoder_, decoder_io_, unflatten_.forward(d)));
 }
 
 template <class T>
 void Autoencoder<T>::backward(const nn::Tensor<T>& d_reconstruction, const nn::Tensor<T>* d_latent) {
-  const nn::Tensor<T>* g = &d_reconstruction;
-  for (auto it = decoder_.rbegin(); it != decoder_.rend(); ++it) g = &(*it)->backward(*g);
-  nn::Tensor<T>& d_fc2 = unflatten_.backward(*g);
+  nn::Tensor<T>& d_fc2 = unflatten_.backward(run_blocks_backward(decoder_, decoder_io_, d_reconstruction));
   act_.backward(fc2_.forward_output(), d_fc2);
   nn::Tensor<T>& d_z = fc2_.backward(d_fc2);
   act_.backward(z_act_, d_z);
@@ -90,9 +114,7 @@ void Autoencoder<T>::backward(const nn::Tensor<T>& d_reconstruction, const nn::T
       fail("autoencoder: latent gradient ", d_latent->shape().str(), " != latent ", d_z.shape().str());
     d_z.array() += d_latent->array();
   }
-  g = &fc1_.backward(d_z);
-  for (auto it = encoder_.rbegin(); it != encoder_.rend(); ++it) g = &(*it)->backward(*g);
-  input_grad_ = g;
+  input_grad_ = &run_blocks_backward(encoder_, encoder_io_, fc1_.backward(d_z));
 }
 
 template <class T>

@@ -36,7 +36,7 @@ void add_bench_nn(CLI::App& bench) {
       ->check(CLI::Range(32, 1024));
   nn->add_option("--threads", opt->bench.threads, "worker threads (default: the config's threads)")
       ->check(CLI::Range(1, 256));
-  nn->add_option("--precision", opt->precision, "the autoencoder's precision (default: the config's precision)")
+  nn->add_option("--precision", opt->precision, "the networks' precision (default: the config's precision)")
       ->check(CLI::IsMember(precision_words()));
   nn->add_option("--iters", opt->bench.iters, "timed autoencoder runs (median)")->check(CLI::Range(1, 1000));
   nn->add_option("--drqn-iters", opt->bench.drqn_iters, "timed DRQN updates (median)")->check(CLI::Range(1, 100000));

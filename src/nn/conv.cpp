@@ -119,28 +119,14 @@ void check_input(const char* layer, const Shape& s, int channels) {
     fail(layer, ": expected input [N, ", channels, ", H, W], got ", s.str());
 }
 
-template <class T>
-void check_precision(const char* layer, Precision precision, Layout in, Layout out) {
-  if (precision == Precision::automatic) fail(layer, ": resolve the precision before setting it");
-  if (precision == Precision::bf16 && !std::is_same_v<T, float>) fail(layer, ": bf16 runs float layers only");
-  if (precision != Precision::bf16 && (in != Layout::nchw || out != Layout::nchw))
-    fail(layer, ": only bf16 keeps activations in nhwc order");
-}
-
-// The oneDNN primitives of forward's input shape, for backward: they hold forward's input.
-DnnlConv& dnnl_of_forward(std::vector<std::unique_ptr<DnnlConv>>& made, const char* layer, const Shape& s) {
+// The oneDNN primitives for this input shape and epilogue, made the first time they are met
+// (training and evaluation batches differ; each keeps its own).
+DnnlConv& dnnl_for(std::vector<std::unique_ptr<DnnlConv>>& made, DnnlConv::Kind kind, const Shape& input, int out,
+                   int stride, const Epilogue& epilogue) {
   for (auto& d : made)
-    if (d->fits(s[0], s[2], s[3])) return *d;
-  fail(layer, ": backward without a forward pass at this precision");
-}
-
-// The oneDNN primitives for this input shape, made the first time it is met (training and
-// evaluation batches differ; each keeps its own).
-DnnlConv& dnnl_for(std::vector<std::unique_ptr<DnnlConv>>& made, DnnlConv::Kind kind, const Shape& s, int in,
-                   int out, int stride, Precision precision, Layout in_layout, Layout out_layout) {
-  for (auto& d : made)
-    if (d->fits(s[0], s[2], s[3])) return *d;
-  made.push_back(std::make_unique<DnnlConv>(kind, s[0], in, out, s[2], s[3], stride, precision, in_layout, out_layout));
+    if (d->fits(input, epilogue)) return *d;
+  std::erase_if(made, [&](const auto& d) { return d->fits_shape(input, epilogue); });  // another thread count
+  made.push_back(std::make_unique<DnnlConv>(kind, input, out, stride, epilogue));
   return *made.back();
 }
 
@@ -157,15 +143,6 @@ Conv2d<T>::Conv2d(Params<T>& params, const std::string& name, int in_channels, i
 
 template <class T>
 Conv2d<T>::~Conv2d() = default;
-
-template <class T>
-void Conv2d<T>::set_precision(Precision precision, Layout in, Layout out) {
-  check_precision<T>("conv2d", precision, in, out);
-  precision_ = precision;
-  in_layout_ = in;
-  out_layout_ = out;
-  dnnl_.clear();
-}
 
 template <class T>
 void Conv2d<T>::init(Rng& rng) {
@@ -198,13 +175,6 @@ template <class T>
 Tensor<T>& Conv2d<T>::forward(const Tensor<T>& x) {
   y_.resize(output_shape(x.shape()));
   input_ = &x;
-  if constexpr (std::is_same_v<T, float>) {
-    if (precision_ == Precision::bf16) {
-      dnnl_for(dnnl_, DnnlConv::Kind::conv, x.shape(), in_, out_, stride_, precision_, in_layout_, out_layout_)
-          .forward(x.data(), params_.value(weight_), params_.value(bias_), y_.data());
-      return y_;
-    }
-  }
   const ConvGeometry g = geometry(x.shape());
   const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
   const Plan plan = make_plan(g, n_images, sizeof(T));
@@ -248,15 +218,6 @@ template <class T>
 Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
   const Tensor<T>& x = *input_;
   if (dy.shape() != y_.shape()) fail("conv2d: gradient shape ", dy.shape().str(), " != output ", y_.shape().str());
-  if constexpr (std::is_same_v<T, float>) {
-    if (precision_ == Precision::bf16) {
-      dx_.resize(need_input_grad ? x.shape() : Shape{});
-      dnnl_of_forward(dnnl_, "conv2d", x.shape())
-          .backward(dy.data(), params_.value(weight_), need_input_grad ? dx_.data() : nullptr, params_.grad(weight_),
-                    params_.grad(bias_));
-      return dx_;
-    }
-  }
   const ConvGeometry g = geometry(x.shape());
   const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
   const Plan plan = make_plan(g, n_images, sizeof(T));
@@ -315,6 +276,29 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
   return dx_;
 }
 
+template <class T>
+Tensor<bfloat16>& Conv2d<T>::forward(const Tensor<bfloat16>& x, const Epilogue& epilogue) {
+  if constexpr (!std::is_same_v<T, float>) {
+    fail("conv2d: bf16 runs float layers only");
+  } else {
+    y16_.resize(output_shape(x.shape()));
+    last_forward_ = &dnnl_for(dnnl_, DnnlConv::Kind::conv, x.shape(), out_, stride_, epilogue);
+    last_forward_->forward(x, params_.value(weight_), params_.value(bias_), y16_, epilogue.skip);
+    input16_ = &x;
+    return y16_;
+  }
+}
+
+template <class T>
+void Conv2d<T>::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx) {
+  if (!last_forward_) fail("conv2d: bf16 backward without a bf16 forward");
+  if (dz.shape() != y16_.shape()) fail("conv2d: gradient shape ", dz.shape().str(), " != output ", y16_.shape().str());
+  if constexpr (std::is_same_v<T, float>) {
+    dx.resize(need_input_grad ? input16_->shape() : Shape{});
+    last_forward_->backward(dz, need_input_grad ? &dx : nullptr, params_.grad(weight_), params_.grad(bias_));
+  }
+}
+
 // -------------------------------------------------------------------------- ConvTranspose2d
 
 template <class T>
@@ -327,15 +311,6 @@ ConvTranspose2d<T>::ConvTranspose2d(Params<T>& params, const std::string& name, 
 
 template <class T>
 ConvTranspose2d<T>::~ConvTranspose2d() = default;
-
-template <class T>
-void ConvTranspose2d<T>::set_precision(Precision precision, Layout in, Layout out) {
-  check_precision<T>("conv_transpose2d", precision, in, out);
-  precision_ = precision;
-  in_layout_ = in;
-  out_layout_ = out;
-  dnnl_.clear();
-}
 
 template <class T>
 void ConvTranspose2d<T>::init(Rng& rng) {
@@ -369,13 +344,6 @@ template <class T>
 Tensor<T>& ConvTranspose2d<T>::forward(const Tensor<T>& x) {
   y_.resize(output_shape(x.shape()));
   input_ = &x;
-  if constexpr (std::is_same_v<T, float>) {
-    if (precision_ == Precision::bf16) {
-      dnnl_for(dnnl_, DnnlConv::Kind::deconv, x.shape(), in_, out_, stride_, precision_, in_layout_, out_layout_)
-          .forward(x.data(), params_.value(weight_), params_.value(bias_), y_.data());
-      return y_;
-    }
-  }
   const ConvGeometry g = geometry(x.shape());
   const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
   const Plan plan = make_plan(g, n_images, sizeof(T));
@@ -418,15 +386,6 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
   const Tensor<T>& x = *input_;
   if (dy.shape() != y_.shape())
     fail("conv_transpose2d: gradient shape ", dy.shape().str(), " != output ", y_.shape().str());
-  if constexpr (std::is_same_v<T, float>) {
-    if (precision_ == Precision::bf16) {
-      dx_.resize(need_input_grad ? x.shape() : Shape{});
-      dnnl_of_forward(dnnl_, "conv_transpose2d", x.shape())
-          .backward(dy.data(), params_.value(weight_), need_input_grad ? dx_.data() : nullptr, params_.grad(weight_),
-                    params_.grad(bias_));
-      return dx_;
-    }
-  }
   const ConvGeometry g = geometry(x.shape());
   const int n_images = x.dim(0), taps = g.taps(), pixels = g.out_pixels();
   const Plan plan = make_plan(g, n_images, sizeof(T));
@@ -486,6 +445,30 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
   }
   reduce_shares(grad_shares_, shares, params_.grad(weight_), n_grads);
   return dx_;
+}
+
+template <class T>
+Tensor<bfloat16>& ConvTranspose2d<T>::forward(const Tensor<bfloat16>& x, const Epilogue& epilogue) {
+  if constexpr (!std::is_same_v<T, float>) {
+    fail("conv_transpose2d: bf16 runs float layers only");
+  } else {
+    y16_.resize(output_shape(x.shape()));
+    const DnnlConv::Kind kind = stride_ == 1 ? DnnlConv::Kind::flipped : DnnlConv::Kind::deconv;
+    last_forward_ = &dnnl_for(dnnl_, kind, x.shape(), out_, stride_, epilogue);
+    last_forward_->forward(x, params_.value(weight_), params_.value(bias_), y16_, epilogue.skip);
+    input16_ = &x;
+    return y16_;
+  }
+}
+
+template <class T>
+void ConvTranspose2d<T>::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx) {
+  if (!last_forward_) fail("conv_transpose2d: bf16 backward without a bf16 forward");
+  if (dz.shape() != y16_.shape()) fail("conv_transpose2d: gradient shape ", dz.shape().str(), " != output ", y16_.shape().str());
+  if constexpr (std::is_same_v<T, float>) {
+    dx.resize(need_input_grad ? input16_->shape() : Shape{});
+    last_forward_->backward(dz, need_input_grad ? &dx : nullptr, params_.grad(weight_), params_.grad(bias_));
+  }
 }
 
 template class Conv2d<float>;

@@ -1,68 +1,56 @@
 // A 3x3 convolution or transposed convolution (padding 1; stride 1 or 2, a transposed one of
-// stride 2 with output_padding 1) run by oneDNN's primitives for one input shape. The tensors at
-// the interface stay fp32, NCHW or NHWC, with torch's weight layouts; inside, the operands are
-// converted into the layouts the primitives choose, as bf16 (fp32 accumulation, fp32 outputs and
-// gradients). Private to nn: conv.cpp's layers hold one per input shape.
+// stride 2 with output_padding 1) run in bf16 by oneDNN's primitives for one input shape:
+// activations and their gradients bf16 in NHWC order (nn/bf16.hpp), weights fp32 in torch's
+// layouts (converted to bf16 in the primitives' own layouts each pass), fp32 accumulation, fp32
+// weight and bias gradients. Private to nn: conv.cpp's layers hold one per input shape.
 #pragma once
 #include <oneapi/dnnl/dnnl.hpp>
 
+#include <optional>
 #include <vector>
 
 #include "hernav/nn/conv.hpp"
-#include "hernav/nn/precision.hpp"
 
 namespace hernav::nn {
 
-// The CPU engine and stream every oneDNN primitive of the process runs on.
-dnnl::engine& dnnl_engine();
-dnnl::stream& dnnl_stream();
-
 class DnnlConv {
  public:
-  enum class Kind { conv, deconv };
-  // x arrives and dL/dx leaves in `in`'s order, y is written and dL/dy arrives in `out`'s.
-  DnnlConv(Kind kind, int batch, int in_channels, int out_channels, int in_height, int in_width, int stride,
-           Precision precision, Layout in, Layout out);
+  // conv: a convolution. deconv: a transposed convolution of stride 2, run as the convolution it
+  // is the adjoint of. flipped: a transposed convolution of stride 1, which is the convolution
+  // with each kernel turned by 180 degrees and in and out swapped, run as that (so the epilogue
+  // rides on its output pass like a convolution's).
+  enum class Kind { conv, deconv, flipped };
+  DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, const Epilogue& epilogue);
 
-  bool fits(int batch, int in_height, int in_width) const {
-    return batch == batch_ && in_height == in_height_ && in_width == in_width_;
-  }
-  // y = conv(x, weights) + bias. Keeps the reordered x for backward_weights.
-  void forward(const float* x, const float* weights, const float* bias, float* y);
-  // From dy = dL/dy: dx = dL/dx (skipped when dx is null, as for a network's first layer), and
-  // dL/dweights (torch layout) and dL/dbias added to the gradient buffers, from forward's input.
-  void backward(const float* dy, const float* weights, float* dx, float* weight_grad, float* bias_grad);
+  // Whether these primitives serve this input and this epilogue (which is built into them) at
+  // the current thread count (which they keep from when they were made).
+  bool fits(const Shape& input, const Epilogue& epilogue) const;
+  bool fits_shape(const Shape& input, const Epilogue& epilogue) const;
+  // y = epilogue(conv(x, weights) + bias); y already has the output shape. Keeps x's address
+  // for backward_weights: x must live until backward.
+  void forward(const Tensor<bfloat16>& x, const float* weights, const float* bias, Tensor<bfloat16>& y,
+               const Tensor<bfloat16>* skip);
+  // From dz = dL/d(conv(x) + bias): dx = dL/dx (skipped when null, as for a network's first
+  // layer) with forward's weights (the optimiser steps after backward), and dL/dweights (torch
+  // layout) and dL/dbias added to the gradient buffers.
+  void backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>* dx, float* weight_grad, float* bias_grad);
 
  private:
-  // A reorder between a user buffer (fp32, plain layout) and a primitive's memory, or nothing
-  // when the primitive takes the user layout and type as they are.
-  struct Move {
-    dnnl::memory user, inner;
-    dnnl::reorder reorder;
-    bool needed = false;
-  };
-  static Move into(const dnnl::memory::desc& user, const dnnl::memory::desc& inner);
-  static Move out_of(const dnnl::memory::desc& inner, const dnnl::memory::desc& user, bool accumulate = false);
-  static void run_in(Move& m, const float* data);
-  static void run_out(Move& m, float* data);
-
-  // y += bias and dL/dbias += Σ dL/dy per channel, for the transposed kind (whose primitive,
-  // a convolution's backward data, has no bias).
-  void add_bias(const float* bias, float* y) const;
-  void add_bias_grad(const float* dy, float* bias_grad) const;
-
   Kind kind_;
-  int batch_, in_height_, in_width_, out_channels_ = 0;
-  Layout out_layout_;
-  long out_plane_ = 0;  // pixels per output channel
+  Shape input_;
+  int threads_;
+  std::optional<float> slope_;  // the epilogue's (nn/conv.hpp), built into the primitives
+  bool has_skip_ = false;
+  dnnl::memory::desc small_, large_, user_weights_, bias_;
   dnnl::primitive forward_, backward_data_, backward_weights_;
-  Move src_, weights_, dst_;                // forward: x, weights, y
-  Move diff_dst_, data_weights_, diff_src_;  // backward data: dL/dy, weights, dL/dx
-  // Backward weights' x and dL/dy, in their own layouts only where forward's and backward
-  // data's differ; dL/dweights is added into the user's gradient buffer.
-  Move x_for_weights_, dy_for_weights_, diff_weights_;
-  bool x_reused_ = false, dy_reused_ = false;
-  dnnl::memory bias_, diff_bias_;
+  // fp32 weights -> bf16 in the forward's and the backward data's layouts; the weight gradient
+  // out of backward weights' layout, added to the user's buffer.
+  dnnl::memory weights_, data_weights_, diff_weights_, diff_bias_;
+  dnnl::reorder to_weights_, to_data_weights_, add_weight_grad_;
+  bool reorder_weights_ = false, reorder_data_weights_ = false;
+  dnnl::memory x_;  // forward's input, for backward weights
+  // flipped: the turned kernels, and the weight gradient before it is turned back.
+  std::vector<float> turned_, turned_grad_;
 };
 
 }  // namespace hernav::nn

@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "hernav/nn/gemm.hpp"
+#include "hernav/nn/gemm_bf16.hpp"
 
 namespace hernav::nn {
 namespace {
@@ -45,6 +47,11 @@ void Lstm<T>::init(Rng& rng) {
 }
 
 template <class T>
+void Lstm<T>::set_precision(Precision precision) {
+  bf16_ = checked_bf16<T>("lstm", precision);
+}
+
+template <class T>
 double Lstm<T>::forward_flops(int steps, int batch) const {
   return 2.0 * steps * batch * 4.0 * hidden_ * (in_ + hidden_);
 }
@@ -69,14 +76,39 @@ Tensor<T>& Lstm<T>::forward(const Tensor<T>& x, const Tensor<T>* h0, const Tenso
   const T* w_hh = params_.value(w_hh_);
   const Eigen::Map<const Vec<T>> b(params_.value(bias_), G);
   const long cols = static_cast<long>(steps) * batch;
-  gemm<T>(false, false, G, cols, in_, T(1), w_ih, G, x.data(), in_, T(0), gates_.data(), G);  // all steps at once
+  // The input projection of all steps at once; each step then adds W_hh h_{t-1}.
+  const auto recurrence = [&](const T* h_prev, long offset, T* g) {
+    if constexpr (std::is_same_v<T, float>) {
+      if (bf16_) {
+        bfloat16* h16 = h16_.data() + offset * H;
+        round_to_bf16(h_prev, h16, static_cast<std::size_t>(batch) * H);
+        recurrence_.front()->run(h16, g);
+        return;
+      }
+    }
+    gemm<T>(false, false, G, batch, H, T(1), w_hh, G, h_prev, H, T(1), g, G);
+  };
+  if constexpr (std::is_same_v<T, float>) {
+    if (bf16_) {
+      Bf16Product& projection = product_for(projection_, false, G, cols, in_, 0.0f);
+      projection.pack(w_ih);
+      projection.run(x16_.of(x.data(), x.size()), gates_.data());
+      // The step's product first in its list, so the loop below need not look for it.
+      Bf16Product& recurrence = product_for(recurrence_, false, G, batch, H, 1.0f);
+      std::swap(recurrence_.front(), *std::find_if(recurrence_.begin(), recurrence_.end(),
+                                                   [&](const auto& p) { return p.get() == &recurrence; }));
+      recurrence.pack(w_hh);
+      h16_.resize(static_cast<std::size_t>(cols) * H);
+    }
+  }
+  if (!bf16_) gemm<T>(false, false, G, cols, in_, T(1), w_ih, G, x.data(), in_, T(0), gates_.data(), G);
   gates_.matrix(G, cols).colwise() += b;
   for (int t = 0; t < steps; ++t) {
     const std::size_t off = static_cast<std::size_t>(t) * batch;
     const T* h_prev = t ? h_.data() + (off - batch) * H : h0_.data();
     const T* c_prev = t ? c_.data() + (off - batch) * H : c0_.data();
     T* g = gates_.data() + off * G;
-    gemm<T>(false, false, G, batch, H, T(1), w_hh, G, h_prev, H, T(1), g, G);
+    recurrence(h_prev, static_cast<long>(off), g);
     auto i = rows_of(g, G, 0, H, batch), f = rows_of(g, G, H, H, batch);
     auto u = rows_of(g, G, 2 * H, H, batch), o = rows_of(g, G, 3 * H, H, batch);
     i = T(1) / (T(1) + (-i).exp());
@@ -113,6 +145,14 @@ Tensor<T>& Lstm<T>::backward(const Tensor<T>& dh, int steps) {
   d_gates_.resize({steps, batch, G});
   dh_next_.resize({batch, H}), dc_.resize({batch, H}), d_h_.resize({batch, H});
   dh_next_.zero(), dc_.zero();
+  Bf16Product* recurrence_back = nullptr;
+  if constexpr (std::is_same_v<T, float>) {
+    if (bf16_) {
+      dg16_.resize(static_cast<std::size_t>(cols) * G);
+      recurrence_back = &product_for(recurrence_back_, true, H, batch, G, 0.0f);
+      recurrence_back->pack(w_hh);
+    }
+  }
   using A = Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>;
   for (int t = steps - 1; t >= 0; --t) {
     const std::size_t off = static_cast<std::size_t>(t) * batch;
@@ -132,6 +172,14 @@ Tensor<T>& Lstm<T>::backward(const Tensor<T>& dh, int steps) {
     rows_of(dg, G, 2 * H, H, batch) = dc * i * (T(1) - u.square());
     rows_of(dg, G, 3 * H, H, batch) = d_h * tc * o * (T(1) - o);
     dc *= f;
+    if constexpr (std::is_same_v<T, float>) {
+      if (bf16_) {
+        bfloat16* dg16 = dg16_.data() + off * G;
+        round_to_bf16(dg, dg16, static_cast<std::size_t>(batch) * G);
+        recurrence_back->run(dg16, dh_next_.data());
+        continue;
+      }
+    }
     gemm<T>(true, false, H, batch, G, T(1), w_hh, G, dg, G, T(0), dh_next_.data(), H);
   }
   dh0_ = dh_next_;
@@ -142,11 +190,26 @@ Tensor<T>& Lstm<T>::backward(const Tensor<T>& dh, int steps) {
   }
   const T* dg = d_gates_.data();
   T* g_hh = params_.grad(w_hh_);
+  Eigen::Map<Vec<T>> g_b(params_.grad(bias_), G);
+  g_b += d_gates_.matrix(G, cols).rowwise().sum();
+  if constexpr (std::is_same_v<T, float>) {
+    if (bf16_) {
+      // h16_ holds each step's input state, h0 first: one product for W_hh's whole gradient.
+      const bfloat16* dg16 = dg16_.data();
+      gemm_bf16(false, true, G, in_, cols, dg16, G, x16_.data(), in_, 1.0f, params_.grad(w_ih_), G);
+      gemm_bf16(false, true, G, H, cols, dg16, G, h16_.data(), H, 1.0f, g_hh, G);
+      dx_.resize(need_input_grad ? Shape{steps, batch, in_} : Shape{});
+      if (need_input_grad) {
+        Bf16Product& back = product_for(projection_back_, true, in_, cols, G, 0.0f);
+        back.pack(w_ih);
+        back.run(dg16, dx_.data());
+      }
+      return dx_;
+    }
+  }
   gemm<T>(false, true, G, in_, cols, T(1), dg, G, x.data(), in_, T(1), params_.grad(w_ih_), G);
   gemm<T>(false, true, G, H, batch, T(1), dg, G, h0_.data(), H, T(1), g_hh, G);
   gemm<T>(false, true, G, H, cols - batch, T(1), dg + static_cast<long>(batch) * G, G, h_.data(), H, T(1), g_hh, G);
-  Eigen::Map<Vec<T>> g_b(params_.grad(bias_), G);
-  g_b += d_gates_.matrix(G, cols).rowwise().sum();
   if (need_input_grad) {
     dx_.resize({steps, batch, in_});
     gemm<T>(true, false, in_, cols, G, T(1), w_ih, G, dg, G, T(0), dx_.data(), in_);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "dnnl_eltwise.hpp"
+
 namespace hernav::nn {
 
 template <class T, template <class> class Layer>
@@ -59,6 +61,29 @@ Tensor<T>& ResidualBlock<T, Layer>::backward(const Tensor<T>& dy) {
 #pragma omp parallel for simd schedule(static) if (n > 1 << 16)
   for (long i = 0; i < n; ++i) d[i] = (a[i] > T(0) ? T(1) : slope) * (d[i] + skip[i]);
   return c1_.backward(d_a);
+}
+
+template <class T, template <class> class Layer>
+Tensor<bfloat16>& ResidualBlock<T, Layer>::forward(const Tensor<bfloat16>& x) {
+  const float slope = static_cast<float>(act_.slope);
+  Tensor<bfloat16>& a = c1_.forward(x, {slope});
+  Tensor<bfloat16>& b = c2_.forward(a, {slope});
+  return c3_.forward(b, {std::nullopt, &a});
+}
+
+template <class T, template <class> class Layer>
+Tensor<bfloat16>& ResidualBlock<T, Layer>::backward(const Tensor<bfloat16>& dy, GradientBuffers& buffers) {
+  const float slope = static_cast<float>(act_.slope);
+  Tensor<bfloat16>& d_b = buffers.spare(&dy);
+  c3_.backward(dy, d_b);
+  leaky_relu_backward(c2_.bf16_output(), d_b, slope);
+  // dL/da through c2 and through the skip, then through c1's LeakyReLU.
+  Tensor<bfloat16>& d_a = buffers.spare(&dy, &d_b);
+  c2_.backward(d_b, d_a);
+  leaky_relu_backward(c1_.bf16_output(), d_a, slope, &dy);
+  Tensor<bfloat16>& dx = buffers.spare(&d_a);  // dy and d_b are spent
+  c1_.backward(d_a, dx);
+  return dx;
 }
 
 template class ResidualBlock<float, Conv2d>;

@@ -53,7 +53,8 @@ rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs, rl
   rl.train.resume = false;
   rl::AgentTrainSummary loop;
   try {
-    loop = rl::train_agent(config.sim, config.ae.model, rl, run, static_cast<std::uint64_t>(config.seed));
+    loop = rl::train_agent(config.sim, config.ae.model, rl, run, static_cast<std::uint64_t>(config.seed), 0,
+                           nn::resolve_precision(config.precision));
   } catch (...) {
     std::filesystem::remove_all(run);
     throw;

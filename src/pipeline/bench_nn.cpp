@@ -83,6 +83,7 @@ NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options) {
   // DRQN: random sequences of tau + 1 = 9 steps, the thesis's sizes unless the config says otherwise.
   const rl::UpdateConfig update = options.config_networks ? config.rl.update : rl::UpdateConfig{};
   rl::DoubleQLearner learner(network, update, 1);
+  learner.set_precision(r.precision);
   const rl::SequenceBatch seq = rl::random_sequence_batch(network, r.drqn_sequence, r.batch, 11);
   double update_flops = 0;
   r.drqn_update_s = median_seconds(options.drqn_iters, [&] { update_flops = learner.update(seq).flops; });

@@ -24,14 +24,18 @@ ae::TrainSummary train_ae(Config config) {
 }
 
 rl::AgentTrainSummary train(Config config, int stop_after) {
-  set_thread_count(config.threads, config.adapt_threads);
+  const int threads = set_thread_count(config.threads, config.adapt_threads);
+  const nn::Precision precision = nn::resolve_precision(config.precision);
   const auto run = prepare_run_dir(config);
+  log::info("train: ", config.rl.train.episodes, " episodes, ", threads, " threads, ", config::name_of(precision),
+            " (", nn::cpu_isa(), ")");
   return rl::train_agent(config.sim, config.ae.model, config.rl, run, static_cast<std::uint64_t>(config.seed),
-                         stop_after);
+                         stop_after, precision);
 }
 
-rl::EvalResult eval(const Config& config, const rl::EvalRequest& request) {
+rl::EvalResult eval(const Config& config, rl::EvalRequest request) {
   set_thread_count(config.threads, config.adapt_threads);
+  request.precision = nn::resolve_precision(config.precision);
   return rl::evaluate_run(config.sim, config.ae.model, config.rl, std::filesystem::absolute(config.run_dir), request);
 }
 

@@ -26,6 +26,12 @@ DrqnNetwork::DrqnNetwork(const NetworkConfig& config, std::uint64_t seed)
   out_.init(rng);
 }
 
+void DrqnNetwork::set_precision(nn::Precision precision) {
+  lstm_.set_precision(precision);
+  fc_.set_precision(precision);
+  out_.set_precision(precision);
+}
+
 nn::Tensor<float>& DrqnNetwork::forward(const nn::Tensor<float>& x, const nn::Tensor<float>* h0,
                                         const nn::Tensor<float>* c0) {
   nn::Tensor<float>& h = lstm_.forward(x, h0, c0);
@@ -100,7 +106,8 @@ UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
   const nn::Tensor<float>* c0 = batch.c0.size() ? &batch.c0 : nullptr;
 
   // The two forward passes are independent: on two threads each runs serially, which beats
-  // splitting every one of their small per-step GEMMs.
+  // splitting every one of their small per-step GEMMs (in bf16 too: the matmuls there keep
+  // scratch memory of their own, nn/gemm_bf16.cpp).
   const nn::Tensor<float>* q_ptr = nullptr;
   const nn::Tensor<float>* qt_ptr = nullptr;
 #pragma omp parallel sections num_threads(2) if (omp_get_max_threads() > 1)

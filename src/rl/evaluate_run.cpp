@@ -21,6 +21,7 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const ae::ModelConfig&
   if (!std::filesystem::exists(file)) fail(file.string(), ": agent checkpoint not found (run `hernav train` first)");
   const nn::Checkpoint checkpoint = nn::Checkpoint::load(file);
   load_agent_network(checkpoint, file.string(), online, scaler);
+  online.set_precision(request.precision);
 
   ae::FrozenEncoder encoder(encoder_checkpoint(rl, run_dir), ae_model);
   const LatentTable latents = encode_scenes(env, encoder, network.latent, scaler);

@@ -36,7 +36,8 @@ using clock = std::chrono::steady_clock;
 class AgentTraining {
  public:
   AgentTraining(const sim::SimConfig& sim_config, const ae::ModelConfig& ae_model, const RlConfig& rl,
-                const std::filesystem::path& run_dir, std::uint64_t seed);
+                const std::filesystem::path& run_dir, std::uint64_t seed,
+                nn::Precision precision);
 
   AgentTrainSummary run(int stop_after);
 
@@ -93,7 +94,7 @@ class AgentTraining {
 };
 
 AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const ae::ModelConfig& ae_model, const RlConfig& rl,
-                             const std::filesystem::path& run_dir, std::uint64_t seed)
+                             const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision)
     : rl_(rl),
       tc_(rl.train),
       run_dir_(run_dir),
@@ -112,6 +113,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const ae::ModelCo
       checkpoint_file_(agent_rank_checkpoint(run_dir, mpi::rank())),
       eval_latents_(network_.latent) {
   if (envs_ < 1) fail("rl.train.envs: expected at least 1, got ", envs_);
+  learner_.set_precision(precision);
   env_rngs_.resize(static_cast<std::size_t>(envs_));
   if (mpi::active())
     learner_.set_gradient_hook([](std::span<float> grads) { mpi::allreduce_mean(grads.data(), grads.size()); });
@@ -289,9 +291,10 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
 }  // namespace
 
 AgentTrainSummary train_agent(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,
-                              const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after) {
+                              const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after,
+                              nn::Precision precision) {
   const auto began = clock::now();
-  AgentTraining training(sim, ae_model, rl, run_dir, seed);
+  AgentTraining training(sim, ae_model, rl, run_dir, seed, precision);
   AgentTrainSummary summary = training.run(stop_after);
   summary.seconds = std::chrono::duration<double>(clock::now() - began).count();
   return summary;

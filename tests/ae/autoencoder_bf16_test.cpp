@@ -1,5 +1,5 @@
-// The autoencoder in bf16 (its convolutions through oneDNN, activations passed between blocks in
-// nhwc order) against the same model in fp32: one training step's reconstruction, loss and
+// The autoencoder in bf16 (its convolutions through oneDNN, bf16 activations passed between
+// blocks) against the same model in fp32: one training step's reconstruction, loss and
 // gradient. Each layer's rounding is bounded in tests/nn/bf16_test.cpp; over the network's 36
 // convolutions the errors add up to about 1 % of the reconstruction, far below what a wrong
 // layout or weight order gives (the reconstruction of another input, errors of order 100 %).
@@ -56,8 +56,7 @@ TEST(AutoencoderBf16, TrainStepFollowsFp32) {
   EXPECT_LT(worst / largest, 0.03) << "reconstruction off by " << worst << " of " << largest;
   EXPECT_NEAR(bf16.loss, fp32.loss, 0.01 * fp32.loss);
 
-  // The gradient points the same way (cosine 0.992 measured; the same with every activation
-  // kept in nchw order, so the nhwc hand-over changes nothing), and has the same size.
+  // The gradient points the same way and has the same size.
   double dot = 0, a2 = 0, b2 = 0;
   for (std::size_t i = 0; i < fp32.grads.size(); ++i) {
     dot += double(fp32.grads[i]) * bf16.grads[i];

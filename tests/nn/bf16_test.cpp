@@ -1,177 +1,228 @@
-// The bf16 convolutions (oneDNN) against the fp32 ones (Eigen) on random inputs, forward and
-// backward, for every layer kind and stride the autoencoders use.
+// The bf16 layers (oneDNN) against the fp32 ones (Eigen) on random inputs, forward and backward,
+// for every layer kind, stride and epilogue the autoencoders use, and a whole residual block.
 //
-// Tolerance, from bf16's 8-bit mantissa: rounding an operand to bf16 changes it by at most
+// Tolerance, from bf16's 8-bit mantissa: rounding a value to bf16 changes it by at most
 // u = 2^-9 of its size, so a product of two rounded operands is off by at most (2u + u²)|a||b|,
 // and a sum of such products, accumulated in fp32 (2^-24 per addition, negligible here), by at
-// most 2u Σ|a_i||b_i|. Each output element y = Σ a_i b_i is therefore checked against
-//   |y_bf16 - y_fp32| <= 2^-7 Σ|a_i||b_i| + 1e-6      (2^-7 = 2 x 2u, for slack)
-// where Σ|a_i||b_i| is the same layer run in fp32 on the absolute values of its operands. Each
-// case runs with activations in nchw order and in nhwc (how the autoencoder's blocks hand them
-// over in bf16), the nhwc results put back into nchw for the comparison.
+// most 2u Σ|a_i||b_i|. A bf16 output is rounded once more, by at most u|y|. Each element is
+// therefore checked against
+//   |y_bf16 - y_fp32| <= 2^-7 Σ|a_i||b_i| + 2^-8 |y_fp32| + 1e-6      (2x slack on each term)
+// where Σ|a_i||b_i| is the same layer run in fp32 on the absolute values of its operands; the
+// weight and bias gradients stay fp32 and have no second term. A LeakyReLU does not widen an
+// error (its slope is at most 1); a residual sum adds the skip exactly before the last rounding.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "hernav/core/rng.hpp"
+#include "hernav/nn/bf16.hpp"
 #include "hernav/nn/conv.hpp"
 #include "hernav/nn/precision.hpp"
+#include "hernav/nn/residual_block.hpp"
 
 namespace hernav::nn {
 namespace {
 
-constexpr double kRelative = 1.0 / 128;  // 2^-7
+constexpr double kProducts = 1.0 / 128, kOutput = 1.0 / 256;  // 2^-7, 2^-8
+constexpr float kSlope = 0.01f;
 
 struct Case {
-  bool transposed;
   int in, out, stride, batch, height, width;
 };
+enum class Fused { none, leaky, skip };
 
-// (N, C, H, W) values in nhwc memory order, and back.
-Tensor<float> to_nhwc(const Tensor<float>& t) {
-  const Shape& s = t.shape();
-  Tensor<float> out(s);
-  for (int n = 0; n < s[0]; ++n)
-    for (int c = 0; c < s[1]; ++c)
-      for (int p = 0; p < s[2] * s[3]; ++p)
-        out.data()[(static_cast<std::size_t>(n) * s[2] * s[3] + p) * s[1] + c] =
-            t.data()[(static_cast<std::size_t>(n) * s[1] + c) * s[2] * s[3] + p];
-  return out;
+// Random values that bf16 holds exactly, so both paths see the same operands.
+Tensor<float> random_bf16_values(const Shape& s, Rng& rng) {
+  Tensor<float> t(s);
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<float>(bfloat16(static_cast<float>(rng.normal())));
+  return t;
 }
-Tensor<float> to_nchw(const Tensor<float>& t) {
-  const Shape& s = t.shape();
-  Tensor<float> out(s);
-  for (int n = 0; n < s[0]; ++n)
-    for (int c = 0; c < s[1]; ++c)
-      for (int p = 0; p < s[2] * s[3]; ++p)
-        out.data()[(static_cast<std::size_t>(n) * s[1] + c) * s[2] * s[3] + p] =
-            t.data()[(static_cast<std::size_t>(n) * s[2] * s[3] + p) * s[1] + c];
+
+Tensor<float> absolute(const Tensor<float>& t) {
+  Tensor<float> out(t.shape());
+  std::transform(t.data(), t.data() + t.size(), out.data(), [](float v) { return std::abs(v); });
   return out;
 }
 
-void fill(std::span<float> v, Rng& rng) {
-  for (auto& x : v) x = static_cast<float>(rng.normal());
-}
-
-template <template <class> class Layer>
-struct Run {
-  Params<float> params;
-  Layer<float> layer;
+// What the layers give for one input and output gradient: all fp32, in NCHW order.
+struct Result {
   Tensor<float> y, dx;
   std::vector<float> grads;
-  Layout layout;
-  Run(const Case& c, Precision precision, std::span<const float> weights, Layout order = Layout::nchw)
-      : layer(params, "c", c.in, c.out, c.stride), layout(order) {
-    std::copy(weights.begin(), weights.end(), params.values().begin());
-    layer.set_precision(precision, order, order);
-  }
-  // x and dy in nchw; y and dx come back in nchw whatever order the layer keeps.
-  void go(const Tensor<float>& x, const Tensor<float>& dy) {
-    params.zero_grad();
-    const bool nhwc = layout == Layout::nhwc;
-    const Tensor<float> x_in = nhwc ? to_nhwc(x) : x, dy_in = nhwc ? to_nhwc(dy) : dy;
-    y = layer.forward(x_in);
-    dx = layer.backward(dy_in);
-    if (nhwc) {
-      y = to_nchw(y);
-      dx = to_nchw(dx);
-    }
-    grads.assign(params.grads().begin(), params.grads().end());
-  }
 };
 
 template <template <class> class Layer>
-void check(const Case& c, Layout layout) {
+Result run_fp32(const Case& c, std::span<const float> weights, const Tensor<float>& x, const Tensor<float>& dz,
+                Fused fused, const Tensor<float>& skip) {
+  Params<float> params;
+  Layer<float> layer(params, "c", c.in, c.out, c.stride);
+  std::copy(weights.begin(), weights.end(), params.values().begin());
+  params.zero_grad();
+  Result r;
+  r.y = layer.forward(x);
+  for (std::size_t i = 0; i < r.y.size(); ++i) {
+    if (fused == Fused::leaky && r.y[i] < 0) r.y[i] *= kSlope;
+    if (fused == Fused::skip) r.y[i] += skip[i];
+  }
+  r.dx = layer.backward(dz);
+  r.grads.assign(params.grads().begin(), params.grads().end());
+  return r;
+}
+
+template <template <class> class Layer>
+Result run_bf16(const Case& c, std::span<const float> weights, const Tensor<float>& x, const Tensor<float>& dz,
+                Fused fused, const Tensor<float>& skip) {
+  Params<float> params;
+  Layer<float> layer(params, "c", c.in, c.out, c.stride);
+  std::copy(weights.begin(), weights.end(), params.values().begin());
+  params.zero_grad();
+  Tensor<bfloat16> x16, dz16, skip16;
+  to_bf16(x, x16);
+  to_bf16(dz, dz16);
+  Epilogue epilogue;
+  if (fused == Fused::leaky) epilogue.leaky_slope = kSlope;
+  if (fused == Fused::skip) {
+    to_bf16(skip, skip16);
+    epilogue.skip = &skip16;
+  }
+  Result r;
+  to_fp32(layer.forward(x16, epilogue), r.y);
+  Tensor<bfloat16> dx16;
+  layer.backward(dz16, dx16);
+  to_fp32(dx16, r.dx);
+  r.grads.assign(params.grads().begin(), params.grads().end());
+  return r;
+}
+
+void expect_within(const char* what, const float* got, const float* want, const float* products, bool rounded,
+                   std::size_t n) {
+  std::size_t bad = 0, worst = 0;
+  double worst_ratio = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double allowed = kProducts * products[i] + (rounded ? kOutput * std::abs(want[i]) : 0.0) + 1e-6;
+    const double ratio = std::abs(double(got[i]) - want[i]) / allowed;
+    if (ratio > 1) ++bad;
+    if (ratio > worst_ratio) worst_ratio = ratio, worst = i;
+  }
+  EXPECT_EQ(bad, 0u) << what << ": " << bad << " of " << n << " outside the bound; worst at " << worst << ": bf16 "
+                     << got[worst] << ", fp32 " << want[worst] << " (" << worst_ratio << " x the bound)";
+}
+
+template <template <class> class Layer>
+void check(const Case& c, Fused fused) {
   if (!cpu_has_bf16()) GTEST_SKIP() << "this CPU (" << cpu_isa() << ") has no bf16 instructions";
   Rng rng(7);
   Params<float> shape_only;
   Layer<float> probe(shape_only, "c", c.in, c.out, c.stride);
   std::vector<float> weights(shape_only.size());
-  fill(weights, rng);
-  Tensor<float> x({c.batch, c.in, c.height, c.width});
-  fill(std::span<float>(x.data(), x.size()), rng);
+  for (auto& w : weights) w = static_cast<float>(rng.normal());
+  const Tensor<float> x = random_bf16_values({c.batch, c.in, c.height, c.width}, rng);
   const Shape out = probe.output_shape(x.shape());
-  Tensor<float> dy(out);
-  fill(std::span<float>(dy.data(), dy.size()), rng);
+  const Tensor<float> dz = random_bf16_values(out, rng), skip = random_bf16_values(out, rng);
 
-  Run<Layer> fp32(c, Precision::fp32, weights), bf16(c, Precision::bf16, weights, layout);
-  fp32.go(x, dy);
-  bf16.go(x, dy);
-  // The bounds: the same fp32 layer on |x|, |W| and |dy| (its bias is zero).
+  const Result fp32 = run_fp32<Layer>(c, weights, x, dz, fused, skip);
+  const Result bf16 = run_bf16<Layer>(c, weights, x, dz, fused, skip);
+  // The products' sizes: the fp32 layer on |x|, |W| and |dz| with a zero bias (registered last).
   std::vector<float> abs_weights(weights.size());
   std::transform(weights.begin(), weights.end(), abs_weights.begin(), [](float v) { return std::abs(v); });
-  Tensor<float> abs_x(x.shape()), abs_dy(dy.shape());
-  std::transform(x.data(), x.data() + x.size(), abs_x.data(), [](float v) { return std::abs(v); });
-  std::transform(dy.data(), dy.data() + dy.size(), abs_dy.data(), [](float v) { return std::abs(v); });
-  Run<Layer> bound(c, Precision::fp32, abs_weights);
-  // The bias is registered after the weight: zero it, so the forward bound is Σ|x||w| alone.
-  std::fill(bound.params.values().end() - c.out, bound.params.values().end(), 0.0f);
-  bound.go(abs_x, abs_dy);
+  std::fill(abs_weights.end() - c.out, abs_weights.end(), 0.0f);
+  const Result sizes = run_fp32<Layer>(c, abs_weights, absolute(x), absolute(dz), Fused::none, skip);
 
-  const auto expect_close = [&](const char* what, const float* got, const float* want, const float* limit,
-                                std::size_t n) {
-    std::size_t bad = 0, worst = 0;
-    double worst_ratio = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double allowed = kRelative * limit[i] + 1e-6;
-      const double ratio = std::abs(double(got[i]) - want[i]) / allowed;
-      if (ratio > 1) ++bad;
-      if (ratio > worst_ratio) worst_ratio = ratio, worst = i;
-    }
-    EXPECT_EQ(bad, 0u) << what << ": " << bad << " of " << n << " outside the bound; worst at " << worst << ": bf16 "
-                       << got[worst] << ", fp32 " << want[worst] << ", bound " << kRelative * limit[worst];
-  };
-  expect_close("forward", bf16.y.data(), fp32.y.data(), bound.y.data(), fp32.y.size());
-  expect_close("dL/dx", bf16.dx.data(), fp32.dx.data(), bound.dx.data(), fp32.dx.size());
-  expect_close("dL/dW and dL/db", bf16.grads.data(), fp32.grads.data(), bound.grads.data(), fp32.grads.size());
+  expect_within("forward", bf16.y.data(), fp32.y.data(), sizes.y.data(), true, fp32.y.size());
+  expect_within("dL/dx", bf16.dx.data(), fp32.dx.data(), sizes.dx.data(), true, fp32.dx.size());
+  expect_within("dL/dW and dL/db", bf16.grads.data(), fp32.grads.data(), sizes.grads.data(), false,
+                fp32.grads.size());
   // And bf16 is not fp32 by accident: the rounding shows.
   double differ = 0;
-  for (std::size_t i = 0; i < fp32.y.size(); ++i) differ += fp32.y.data()[i] != bf16.y.data()[i];
+  for (std::size_t i = 0; i < fp32.y.size(); ++i) differ += fp32.y[i] != bf16.y[i];
   EXPECT_GT(differ, 0.5 * double(fp32.y.size()));
 }
 
+const char* name(Fused f) { return f == Fused::none ? "" : f == Fused::leaky ? ", LeakyReLU" : ", + skip"; }
+
 TEST(Bf16, ConvolutionsMatchFp32WithinTheirRounding) {
-  for (const Case c : {Case{false, 3, 16, 2, 4, 32, 32}, Case{false, 16, 16, 1, 4, 16, 16},
-                       Case{false, 64, 32, 1, 2, 8, 8}, Case{false, 8, 32, 2, 3, 12, 10},
-                       Case{false, 8, 16, 2, 2, 7, 7}})
-    for (const Layout layout : {Layout::nchw, Layout::nhwc}) {
+  for (const Case c : {Case{3, 16, 2, 4, 32, 32}, Case{16, 16, 1, 4, 16, 16}, Case{64, 32, 1, 2, 8, 8},
+                       Case{8, 32, 2, 3, 12, 10}, Case{8, 16, 2, 2, 7, 7}})
+    for (const Fused fused : {Fused::none, Fused::leaky, Fused::skip}) {
       SCOPED_TRACE(testing::Message() << "conv " << c.in << "->" << c.out << " stride " << c.stride << " at "
-                                      << c.height << "x" << c.width << (layout == Layout::nhwc ? ", nhwc" : ""));
-      check<Conv2d>(c, layout);
+                                      << c.height << "x" << c.width << name(fused));
+      check<Conv2d>(c, fused);
     }
 }
 
 TEST(Bf16, TransposedConvolutionsMatchFp32WithinTheirRounding) {
-  for (const Case c : {Case{true, 16, 16, 2, 4, 8, 8}, Case{true, 16, 3, 1, 4, 32, 32},
-                       Case{true, 64, 32, 2, 2, 4, 4}, Case{true, 8, 16, 2, 3, 6, 5}})
-    for (const Layout layout : {Layout::nchw, Layout::nhwc}) {
+  for (const Case c : {Case{16, 16, 2, 4, 8, 8}, Case{16, 3, 1, 4, 32, 32}, Case{64, 32, 2, 2, 4, 4},
+                       Case{8, 16, 2, 3, 6, 5}})
+    for (const Fused fused : {Fused::none, Fused::leaky, Fused::skip}) {
       SCOPED_TRACE(testing::Message() << "deconv " << c.in << "->" << c.out << " stride " << c.stride << " at "
-                                      << c.height << "x" << c.width << (layout == Layout::nhwc ? ", nhwc" : ""));
-      check<ConvTranspose2d>(c, layout);
+                                      << c.height << "x" << c.width << name(fused));
+      check<ConvTranspose2d>(c, fused);
     }
 }
 
-TEST(Bf16, BackwardWithoutItsForwardIsAnError) {
+// A whole block, where the LeakyReLUs' derivatives and the skip's gradient are applied between
+// the layers by separate bf16 passes. Element by element no tight bound holds: where rounding
+// moves a pre-activation near zero across it, the derivative there changes from 1 to the slope.
+// Such elements are few, so the results are checked in norm: the forward within 1 % of fp32
+// (0.4 % measured), the gradients within 6 % (up to 3.8 % measured; a wrong sign or a missing
+// skip term is of order 100 %).
+template <template <class> class Layer>
+void check_block(int in, int out, int stride) {
+  if (!cpu_has_bf16()) GTEST_SKIP() << "this CPU (" << cpu_isa() << ") has no bf16 instructions";
+  Rng rng(11);
+  Params<float> params;
+  ResidualBlock<float, Layer> block(params, "b", in, out, stride);
+  block.init(rng);
+  const Tensor<float> x = random_bf16_values({3, in, 12, 12}, rng);
+  const Tensor<float> dy = random_bf16_values(block.output_shape(x.shape()), rng);
+  params.zero_grad();
+  const Tensor<float> y32 = block.forward(x);
+  const Tensor<float> dx32 = block.backward(dy);
+  const std::vector<float> grads32(params.grads().begin(), params.grads().end());
+  params.zero_grad();
+  Tensor<bfloat16> x16, dy16;
+  to_bf16(x, x16);
+  to_bf16(dy, dy16);
+  Tensor<float> y16, dx16;
+  to_fp32(block.forward(x16), y16);
+  GradientBuffers buffers;
+  to_fp32(block.backward(dy16, buffers), dx16);
+  const auto relative_error = [](const float* got, const float* want, std::size_t n) {
+    double error = 0, size = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      error += (double(got[i]) - want[i]) * (double(got[i]) - want[i]);
+      size += double(want[i]) * want[i];
+    }
+    return std::sqrt(error / size);
+  };
+  EXPECT_LT(relative_error(y16.data(), y32.data(), y32.size()), 0.01);
+  EXPECT_LT(relative_error(dx16.data(), dx32.data(), dx32.size()), 0.06);
+  EXPECT_LT(relative_error(params.grads().data(), grads32.data(), grads32.size()), 0.06);
+}
+
+TEST(Bf16, ResidualBlocksMatchFp32) {
+  check_block<Conv2d>(8, 16, 2);
+  check_block<Conv2d>(16, 16, 1);
+  check_block<ConvTranspose2d>(16, 8, 2);
+  check_block<ConvTranspose2d>(16, 3, 1);
+}
+
+TEST(Bf16, BackwardWithoutAForwardIsAnError) {
   if (!cpu_has_bf16()) GTEST_SKIP() << "this CPU (" << cpu_isa() << ") has no bf16 instructions";
   Params<float> params;
   Conv2d<float> conv(params, "c", 3, 4, 1);
-  conv.set_precision(Precision::bf16);
-  Tensor<float> x({2, 3, 8, 8}), dy({2, 4, 8, 8});
-  x.zero();
-  dy.zero();
-  conv.forward(x);
-  conv.set_precision(Precision::bf16, Layout::nchw, Layout::nhwc);  // drops the primitives that held x
-  EXPECT_THROW(conv.backward(dy), Error);
+  Tensor<bfloat16> dz({2, 4, 8, 8}), dx;
+  dz.zero();
+  EXPECT_THROW(conv.backward(dz, dx), Error);
 }
 
-TEST(Bf16, DoubleLayersAndUnresolvedPrecisionsAreRefused) {
+TEST(Bf16, DoubleLayersAreRefused) {
   Params<double> params;
   Conv2d<double> conv(params, "c", 3, 4, 1);
-  EXPECT_THROW(conv.set_precision(Precision::bf16), Error);
-  Params<float> fparams;
-  Conv2d<float> fconv(fparams, "c", 3, 4, 1);
-  EXPECT_THROW(fconv.set_precision(Precision::automatic), Error);
+  Tensor<bfloat16> x({1, 3, 8, 8});
+  x.zero();
+  EXPECT_THROW(conv.forward(x), Error);
 }
 
 }  // namespace

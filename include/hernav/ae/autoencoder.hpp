@@ -10,8 +10,10 @@
 
 #include "hernav/ae/model_config.hpp"
 #include "hernav/nn/activation.hpp"
+#include "hernav/nn/bf16.hpp"
 #include "hernav/nn/dense.hpp"
 #include "hernav/nn/optim.hpp"
+#include "hernav/nn/precision.hpp"
 #include "hernav/nn/reshape.hpp"
 #include "hernav/nn/residual_block.hpp"
 
@@ -61,6 +63,17 @@ class Autoencoder {
   nn::Reshape<T> unflatten_;
   std::vector<std::unique_ptr<nn::DecoderBlock<T>>> decoder_;
   nn::LeakyRelu<T> act_;
+  // bf16: a chain of blocks' bf16 input, and the fp32 output and input gradient at its ends; the
+  // gradients in between live in gradients_, shared by both chains.
+  struct Bf16Ends {
+    nn::Tensor<nn::bfloat16> in;
+    nn::Tensor<T> out, grad_out;
+  };
+  // The blocks, run in fp32 or (float models) in bf16 between conversions at their ends.
+  const nn::Tensor<T>& run_blocks(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& x);
+  const nn::Tensor<T>& run_blocks_backward(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& dy);
+  Bf16Ends encoder_io_, decoder_io_;
+  nn::GradientBuffers gradients_;
   nn::Tensor<T> z_act_, loss_grad_;
   const nn::Tensor<T>* input_grad_ = nullptr;
   nn::Precision precision_ = nn::Precision::fp32;

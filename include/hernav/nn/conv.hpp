@@ -2,29 +2,30 @@
 // of large images, groups of small images stacked into one GEMM), OpenMP over the batch.
 // Conv2d has torch's weight layout (out, in, 3, 3); ConvTranspose2d has torch's (in, out, 3, 3)
 // and, for stride 2, output_padding 1, so it doubles the size exactly (8 -> 16).
-// Both cache a pointer to their forward input: keep it alive until backward. With
-// set_precision(bf16) (float layers only) both run through oneDNN instead (nn/precision.hpp).
+// Both cache a pointer to their forward input: keep it alive until backward. Float layers also
+// run in bf16 through oneDNN (nn/precision.hpp) when given bf16 activations (nn/bf16.hpp).
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hernav/core/rng.hpp"
+#include "hernav/nn/bf16.hpp"
 #include "hernav/nn/im2col.hpp"
 #include "hernav/nn/params.hpp"
-#include "hernav/nn/precision.hpp"
 #include "hernav/nn/tensor.hpp"
 
 namespace hernav::nn {
 
 class DnnlConv;  // src/nn/dnnl_conv.hpp
 
-// The order a bf16 layer keeps its activations in memory (the shape stays (N, C, H, W)): nchw at
-// a network's boundaries (images, the dense layers, the loss), nhwc between bf16 layers, the
-// order oneDNN's AMX convolutions take, so there the operands are only converted to bf16, not
-// also reordered. Elementwise layers (activations, residual sums) do not care which. A Tensor
-// does not record its order: the network that sets the layers' orders keeps them consistent.
-enum class Layout { nchw, nhwc };
+// What a bf16 layer applies to conv(x) + bias in the same pass, in this order: a LeakyReLU
+// (with a slope), then the sum with a residual input (with a skip, of the output's shape).
+struct Epilogue {
+  std::optional<float> leaky_slope;
+  const Tensor<bfloat16>* skip = nullptr;
+};
 
 // Per-thread scratch of the convolution kernels, reused across calls.
 template <class T>
@@ -43,17 +44,20 @@ class Conv2d {
   Conv2d(Params<T>& params, const std::string& name, int in_channels, int out_channels, int stride);
   ~Conv2d();
   void init(Rng& rng);
-  // fp32 (Eigen, the default) or bf16 (oneDNN, float layers only; resolved, never automatic),
-  // with the orders bf16 reads x and writes y in (fp32 is always nchw).
-  void set_precision(Precision precision, Layout in = Layout::nchw, Layout out = Layout::nchw);
 
   Shape output_shape(const Shape& input) const;
   Tensor<T>& forward(const Tensor<T>& x);
   // Adds dL/dweight and dL/dbias to the gradient buffer; returns dL/dx (empty when
   // need_input_grad is false, as for a network's first layer).
   Tensor<T>& backward(const Tensor<T>& dy);
+  // bf16 (float layers only): returns epilogue(conv(x) + bias). Its backward takes
+  // dz = dL/d(conv(x) + bias), the epilogue's derivative already applied by the caller, and
+  // writes dL/dx into dx (left empty when need_input_grad is false).
+  Tensor<bfloat16>& forward(const Tensor<bfloat16>& x, const Epilogue& epilogue = {});
+  void backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx);
   double forward_flops(const Shape& input) const;  // multiply-adds x 2
   const Tensor<T>& forward_output() const { return y_; }  // as changed in place by an activation
+  const Tensor<bfloat16>& bf16_output() const { return y16_; }
 
   bool need_input_grad = true;
 
@@ -66,9 +70,12 @@ class Conv2d {
   Tensor<T> y_, dx_;
   std::vector<ConvScratch<T>> scratch_;
   std::vector<GradShare<T>> grad_shares_;
-  Precision precision_ = Precision::fp32;
-  Layout in_layout_ = Layout::nchw, out_layout_ = Layout::nchw;
-  std::vector<std::unique_ptr<DnnlConv>> dnnl_;  // one per input shape met
+  // bf16: the input and output, and oneDNN's primitives, one per input shape (and epilogue)
+  // met, the last forward's for backward.
+  const Tensor<bfloat16>* input16_ = nullptr;
+  Tensor<bfloat16> y16_;
+  std::vector<std::unique_ptr<DnnlConv>> dnnl_;
+  DnnlConv* last_forward_ = nullptr;
 };
 
 template <class T>
@@ -77,15 +84,16 @@ class ConvTranspose2d {
   ConvTranspose2d(Params<T>& params, const std::string& name, int in_channels, int out_channels, int stride);
   ~ConvTranspose2d();
   void init(Rng& rng);
-  // fp32 (Eigen, the default) or bf16 (oneDNN, float layers only; resolved, never automatic),
-  // with the orders bf16 reads x and writes y in (fp32 is always nchw).
-  void set_precision(Precision precision, Layout in = Layout::nchw, Layout out = Layout::nchw);
 
   Shape output_shape(const Shape& input) const;
   Tensor<T>& forward(const Tensor<T>& x);
   Tensor<T>& backward(const Tensor<T>& dy);
+  // bf16, as Conv2d's.
+  Tensor<bfloat16>& forward(const Tensor<bfloat16>& x, const Epilogue& epilogue = {});
+  void backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx);
   double forward_flops(const Shape& input) const;
   const Tensor<T>& forward_output() const { return y_; }
+  const Tensor<bfloat16>& bf16_output() const { return y16_; }
 
   bool need_input_grad = true;
 
@@ -98,9 +106,12 @@ class ConvTranspose2d {
   Tensor<T> y_, dx_;
   std::vector<ConvScratch<T>> scratch_;
   std::vector<GradShare<T>> grad_shares_;
-  Precision precision_ = Precision::fp32;
-  Layout in_layout_ = Layout::nchw, out_layout_ = Layout::nchw;
-  std::vector<std::unique_ptr<DnnlConv>> dnnl_;  // one per input shape met
+  // bf16: the input and output, and oneDNN's primitives, one per input shape (and epilogue)
+  // met, the last forward's for backward.
+  const Tensor<bfloat16>* input16_ = nullptr;
+  Tensor<bfloat16> y16_;
+  std::vector<std::unique_ptr<DnnlConv>> dnnl_;
+  DnnlConv* last_forward_ = nullptr;
 };
 
 }  // namespace hernav::nn

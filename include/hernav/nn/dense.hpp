@@ -5,7 +5,9 @@
 #include <string>
 
 #include "hernav/core/rng.hpp"
+#include "hernav/nn/bf16.hpp"
 #include "hernav/nn/params.hpp"
+#include "hernav/nn/precision.hpp"
 #include "hernav/nn/tensor.hpp"
 
 namespace hernav::nn {
@@ -15,6 +17,9 @@ class Dense {
  public:
   Dense(Params<T>& params, const std::string& name, int in_features, int out_features);
   void init(Rng& rng);
+  // fp32 (Eigen, the default) or bf16 products (float layers only; nn/gemm_bf16.hpp). Inputs,
+  // outputs and gradients stay fp32 either way.
+  void set_precision(Precision precision);
 
   // Any input whose size is a multiple of in_features; rank-4 images are flattened to (N, C*H*W).
   Tensor<T>& forward(const Tensor<T>& x);
@@ -32,6 +37,8 @@ class Dense {
   ParamView weight_, bias_;
   const Tensor<T>* input_ = nullptr;
   Tensor<T> y_, dx_;
+  bool bf16_ = false;
+  Bf16Copy weight16_, x16_, dy16_;  // bf16: the operands, the weight's and x's from forward
 };
 
 }  // namespace hernav::nn

@@ -3,10 +3,15 @@
 // (for stored-state and burn-in replay). The input projection of all T steps is one GEMM; each
 // step adds one (4H x H)(H x B) GEMM for the recurrence.
 #pragma once
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "hernav/core/rng.hpp"
+#include "hernav/nn/bf16.hpp"
+#include "hernav/nn/gemm_bf16.hpp"
 #include "hernav/nn/params.hpp"
+#include "hernav/nn/precision.hpp"
 #include "hernav/nn/tensor.hpp"
 
 namespace hernav::nn {
@@ -18,6 +23,9 @@ class Lstm {
   // Weights truncated normal with std sqrt(1 / fan_in) (tanh/sigmoid units, not ReLU: He's factor 2
   // would saturate the gates); biases zero except the forget gate's, 1, so memory starts open.
   void init(Rng& rng);
+  // fp32 (Eigen, the default) or bf16 products (float layers only; nn/gemm_bf16.hpp); the
+  // gates, states and gradients stay fp32 either way.
+  void set_precision(Precision precision);
 
   // x: (T, B, input); h0, c0: (B, hidden), or nullptr for zeros. Returns every step's h: (T, B, hidden).
   Tensor<T>& forward(const Tensor<T>& x, const Tensor<T>* h0 = nullptr, const Tensor<T>* c0 = nullptr);
@@ -45,6 +53,13 @@ class Lstm {
   Tensor<T> c_, tanh_c_, h_;  // (T, B, H)
   Tensor<T> h0_, c0_, h_last_, c_last_;
   Tensor<T> d_gates_, dx_, dh0_, dc0_, dh_next_, dc_, d_h_;
+  // bf16: x, every step's input state (h0, h_0 .. h_{T-2}) and the gate gradients rounded, and
+  // the products with the weights packed (once per pass), one per batch shape met: W_ih x,
+  // W_hh h, W_hh^T dgates and W_ih^T dgates.
+  bool bf16_ = false;
+  Bf16Copy x16_;
+  std::vector<bfloat16, Eigen::aligned_allocator<bfloat16>> h16_, dg16_;
+  std::vector<std::unique_ptr<Bf16Product>> projection_, recurrence_, recurrence_back_, projection_back_;
 };
 
 }  // namespace hernav::nn

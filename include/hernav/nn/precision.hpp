@@ -6,8 +6,10 @@
 // (docs/nn.md). The top-level config key `precision` chooses.
 #pragma once
 #include <string>
+#include <type_traits>
 
 #include "hernav/core/config_schema.hpp"
+#include "hernav/core/error.hpp"
 
 namespace hernav::nn {
 
@@ -29,5 +31,14 @@ bool cpu_has_amx();
 // bf16 instructions is an Error (one line naming the instruction set), never an illegal
 // instruction.
 Precision resolve_precision(Precision requested);
+
+// For a layer's set_precision: whether it runs bf16, failing on an unresolved precision or on
+// bf16 for a layer that is not float.
+template <class T>
+bool checked_bf16(const char* layer, Precision precision) {
+  if (precision == Precision::automatic) fail(layer, ": resolve the precision before setting it");
+  if (precision == Precision::bf16 && !std::is_same_v<T, float>) fail(layer, ": bf16 runs float layers only");
+  return precision == Precision::bf16;
+}
 
 }  // namespace hernav::nn

@@ -19,17 +19,15 @@ class ResidualBlock {
   Shape output_shape(const Shape& input) const;
   Tensor<T>& forward(const Tensor<T>& x);
   Tensor<T>& backward(const Tensor<T>& dy);
+  // The same in bf16 (float blocks only; nn/bf16.hpp), the LeakyReLUs and the sum fused into
+  // the layers' passes where oneDNN can; the gradients live in the network's shared buffers
+  // (dy may be one of them), dL/dx in one that is returned.
+  Tensor<bfloat16>& forward(const Tensor<bfloat16>& x);
+  Tensor<bfloat16>& backward(const Tensor<bfloat16>& dy, GradientBuffers& buffers);
   double forward_flops(const Shape& input) const;
 
   // False for a network's first block: skips dL/dx of its first layer.
   void set_need_input_grad(bool need) { c1_.need_input_grad = need; }
-  // The layers' precision; with bf16, x arrives in `in`'s order and every layer writes `out`'s
-  // (the residual sum adds c1's output to c3's, so both keep one order).
-  void set_precision(Precision precision, Layout in = Layout::nchw, Layout out = Layout::nchw) {
-    c1_.set_precision(precision, in, out);
-    c2_.set_precision(precision, out, out);
-    c3_.set_precision(precision, out, out);
-  }
 
  private:
   Layer<T> c1_, c2_, c3_;

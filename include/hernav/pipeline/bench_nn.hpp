@@ -33,7 +33,7 @@ struct NnBenchResult {
     double train_step_gflops = 0;  // backward counted as twice the forward pass
   };
   int threads = 0;
-  nn::Precision precision = nn::Precision::fp32;  // the autoencoder's convolutions (resolved)
+  nn::Precision precision = nn::Precision::fp32;  // both networks' (resolved)
   int batch = 32;
   std::vector<Autoencoder> autoencoder;  // by increasing resolution
   int drqn_sequence = 8;

@@ -36,9 +36,10 @@ struct Config {
             "or on one thread, whichever is timed faster now (one is, several times, while other processes "
             "keep a core busy); no result depends on the thread count (docs/scaling.md)");
     v.field("precision", precision,
-            "arithmetic of the autoencoder's convolutions in train-ae: fp32 (Eigen, portable), bf16 (operands "
-            "in bfloat16 through oneDNN; fp32 accumulation, weights, Adam and loss), or auto (bf16 where the "
-            "CPU has AMX, else fp32); docs/nn.md");
+            "arithmetic of the networks' products (the autoencoder's convolutions and dense layers in "
+            "train-ae, the Q-network's LSTM and dense layers in train and eval): fp32 (Eigen, portable), "
+            "bf16 (operands and activations in bfloat16 through oneDNN; fp32 accumulation, weights, Adam and "
+            "loss), or auto (bf16 where the CPU has AMX, else fp32); docs/nn.md");
     v.section("sim", sim);
     v.section("dataset", dataset);
     v.section("ae", ae);

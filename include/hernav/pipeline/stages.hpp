@@ -21,7 +21,8 @@ ae::TrainSummary train_ae(Config config);
 // Stops after `stop_after` episodes of this call when > 0 (benchmarks, tests of resuming).
 rl::AgentTrainSummary train(Config config, int stop_after = 0);
 
-// Greedy episodes of the run's agent (or request.checkpoint), metrics and figures in request.output.
-rl::EvalResult eval(const Config& config, const rl::EvalRequest& request);
+// Greedy episodes of the run's agent (or request.checkpoint), metrics and figures in request.output,
+// in the config's precision.
+rl::EvalResult eval(const Config& config, rl::EvalRequest request);
 
 }  // namespace hernav::pipeline

@@ -27,6 +27,8 @@ class DrqnNetwork {
                              const nn::Tensor<float>* c0 = nullptr);
   // dq: (T, B, actions). Back-propagates through the first `steps` steps (all when < 0).
   void backward(const nn::Tensor<float>& dq, int steps = -1);
+  // The products' arithmetic (nn/precision.hpp; resolved): fp32 by default, or bf16.
+  void set_precision(nn::Precision precision);
 
   const NetworkConfig& config() const { return config_; }
   nn::Params<float>& params() { return params_; }
@@ -81,6 +83,11 @@ class DoubleQLearner {
   // One update: online forward over tau + 1 steps (once), target forward, targets, masked TD loss,
   // BPTT over tau steps, clipping, Adam, Polyak averaging of the target.
   UpdateStats update(const SequenceBatch& batch);
+  // Both networks' products (nn/precision.hpp; resolved).
+  void set_precision(nn::Precision precision) {
+    online_.set_precision(precision);
+    target_.set_precision(precision);
+  }
 
   DrqnNetwork& online() { return online_; }
   DrqnNetwork& target() { return target_; }

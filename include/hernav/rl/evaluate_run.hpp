@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hernav/ae/model_config.hpp"
+#include "hernav/nn/precision.hpp"
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
@@ -17,6 +18,7 @@ struct EvalRequest {
   std::vector<std::filesystem::path> scenes;  // empty: rl.eval.scenes, else sim.scenes
   int episodes = 0;                           // 0: rl.eval.episodes
   std::filesystem::path output;               // figures and eval.json; empty: <run_dir>/eval
+  nn::Precision precision = nn::Precision::fp32;  // the Q-network's products (resolved)
 };
 
 struct EvalResult {

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "hernav/ae/model_config.hpp"
+#include "hernav/nn/precision.hpp"
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
@@ -26,9 +27,11 @@ struct AgentTrainSummary {
   EvalMetrics last_eval;
 };
 
-// Stops after `stop_after` episodes of this call when > 0 (benchmarks, tests of resuming).
+// Stops after `stop_after` episodes of this call when > 0 (benchmarks, tests of resuming). The
+// Q-networks' products run in `precision` (nn/precision.hpp; resolved).
 AgentTrainSummary train_agent(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,
-                              const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after = 0);
+                              const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after = 0,
+                              nn::Precision precision = nn::Precision::fp32);
 
 // The seed of the rank's episode/replay stream: episodes, replay sampling and HER draw from an
 // Rng seeded with this (the networks use `seed` itself, the same on every rank).

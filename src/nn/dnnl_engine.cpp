@@ -1,0 +1,36 @@
+#include "dnnl_engine.hpp"
+
+#include "hernav/core/error.hpp"
+
+namespace hernav::nn {
+
+using dnnl::memory;
+
+dnnl::engine& dnnl_engine() {
+  static dnnl::engine engine(dnnl::engine::kind::cpu, 0);
+  return engine;
+}
+
+dnnl::stream& dnnl_stream() {
+  thread_local dnnl::stream stream(dnnl_engine());  // one per thread: the update's two forward passes run side by side
+  return stream;
+}
+
+memory::dims dnnl_dims(const Shape& s) {
+  if (s.rank() != 4) fail("bf16: expected an (N, C, H, W) tensor, got ", s.str());
+  return {s[0], s[1], s[2], s[3]};
+}
+
+memory::desc bf16_activation(const Shape& s) {
+  return memory::desc(dnnl_dims(s), memory::data_type::bf16, memory::format_tag::nhwc);
+}
+
+memory::desc fp32_nchw(const Shape& s) {
+  return memory::desc(dnnl_dims(s), memory::data_type::f32, memory::format_tag::nchw);
+}
+
+memory memory_of(const memory::desc& desc, const void* data) {
+  return memory(desc, dnnl_engine(), const_cast<void*>(data));
+}
+
+}  // namespace hernav::nn
