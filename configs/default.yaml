@@ -1,11 +1,14 @@
 # hernav's default preset: small and fast, for a laptop's CPU. The whole pipeline
-# (collect -> train-ae -> train -> eval) is sized to finish in about 20 minutes on 2 cores.
+# (collect -> train-ae -> train -> eval) takes about 6 minutes on 2 cores with AMX, where
+# `precision: auto` runs the networks in bf16; elsewhere auto means fp32 and the autoencoder's
+# 6,000 iterations take about 4x as long (docs/nn.md).
 # Paths are relative to this file; run_dir is relative to the folder you run hernav from.
 # `hernav config show` lists every key with its default and meaning.
 run_dir: runs/default
 seed: 1
 threads: 2
 adapt_threads: true  # drop to one thread while that is faster (a busy machine); results are the same
+precision: auto  # bf16 where the CPU has AMX, else fp32
 sim:
   scenes: [../scenes/living_room/scene.yaml]  # thesis scale: about 781 reachable cells
   grid_size: 0.18
@@ -17,7 +20,7 @@ sim:
 dataset:
   frames_per_scene: 160
   include_sim_scenes: true
-  generated: {train_per_category: 5, val_per_category: 2, seed: 7}
+  generated: {train_per_category: 20, val_per_category: 2, seed: 7}
 ae:
   model:
     resolution: 64
@@ -28,9 +31,10 @@ ae:
     decoder_widths: [64, 64, 32, 16, 8, 3]
     decoder_strides: [2, 2, 2, 2, 1, 1]
   train:
-    iterations: 1500
-    eval_every: 100
-    checkpoint_every: 250
+    iterations: 6000
+    lr_schedule: cosine
+    eval_every: 500
+    checkpoint_every: 500
     # Mirrored and colour-jittered training images: validation/training loss 1.13 instead of ~1.3.
     augment: {flip: true, brightness: 0.2, contrast: 0.2}
 rl:

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The default pipeline on the bundled default scene: collect -> train-ae -> train -> eval,
-# all in one run folder, then where to look. About 15-20 minutes on 2 cores.
+# all in one run folder, then where to look. About 6 minutes on 2 cores with AMX (bf16), longer
+# where `precision: auto` falls back to fp32 (docs/nn.md).
 set -euo pipefail
 hernav=${1:-build/bin/hernav}
 run=${2:-runs/demo}

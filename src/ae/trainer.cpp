@@ -194,6 +194,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
       for (auto& i : batch) i = rng.below(train.size());
       normalizer.to_input(frames_at(train, batch), train.width, train.height, config.model.resolution, x);
       augment_batch(x, tc.augment, rng);
+      adam.set_learning_rate(learning_rate_at(tc.lr_schedule, tc.learning_rate, it, tc.iterations));
       loss = model.train_step(x, adam, tc.clip_value);
       return 1.0;
     });

@@ -82,7 +82,7 @@ Tensor<T>& Lstm<T>::forward(const Tensor<T>& x, const Tensor<T>* h0, const Tenso
       if (bf16_) {
         bfloat16* h16 = h16_.data() + offset * H;
         round_to_bf16(h_prev, h16, static_cast<std::size_t>(batch) * H);
-        recurrence_.front()->run(h16, g);
+        step_product_->run(h16, g);
         return;
       }
     }
@@ -93,11 +93,8 @@ Tensor<T>& Lstm<T>::forward(const Tensor<T>& x, const Tensor<T>* h0, const Tenso
       Bf16Product& projection = product_for(projection_, false, G, cols, in_, 0.0f);
       projection.pack(w_ih);
       projection.run(x16_.of(x.data(), x.size()), gates_.data());
-      // The step's product first in its list, so the loop below need not look for it.
-      Bf16Product& recurrence = product_for(recurrence_, false, G, batch, H, 1.0f);
-      std::swap(recurrence_.front(), *std::find_if(recurrence_.begin(), recurrence_.end(),
-                                                   [&](const auto& p) { return p.get() == &recurrence; }));
-      recurrence.pack(w_hh);
+      step_product_ = &product_for(recurrence_, false, G, batch, H, 1.0f);
+      step_product_->pack(w_hh);
       h16_.resize(static_cast<std::size_t>(cols) * H);
     }
   }

@@ -10,6 +10,8 @@ std::filesystem::path run_folder(const Config& config) {
 }
 
 std::filesystem::path prepare_run_dir(Config& config) {
+  // The precision as this machine runs it (auto becomes fp32 or bf16), so the file says what ran.
+  config.precision = nn::resolve_precision(config.precision);
   const std::filesystem::path dir = run_folder(config);
   make_directories(dir);
   if (mpi::rank() != 0) return dir;  // under MPI rank 0 alone writes the run's files

@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "../ae/ae_test_support.hpp"
+#include "../support/test_precision.hpp"
 #include "hernav/ae/trainer.hpp"
 #include "hernav/core/json_writer.hpp"
 #include "hernav/nn/checkpoint.hpp"
@@ -20,7 +21,7 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   s.dataset.frames_per_scene = 64;
   ae::collect(s.dataset, s.sim, s.dir, 3);
   s.ae.train.iterations = 400;
-  const auto full = ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 11);
+  const auto full = ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 11, test::precision());
   std::ifstream csv(s.dir / "ae_loss.csv");
   std::string header, row;
   std::getline(csv, header);
@@ -51,15 +52,15 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   r.ae.train.augment.brightness = 0.2;
   ae::collect(r.dataset, r.sim, r.dir, 3);
   r.ae.train.iterations = 100;
-  ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11);
+  ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11, test::precision());
   r.ae.train.iterations = 150;
-  EXPECT_TRUE(ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11).resumed);
+  EXPECT_TRUE(ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11, test::precision()).resumed);
   AeRun straight("straight");
   straight.dataset = s.dataset;
   straight.ae.train.augment = r.ae.train.augment;
   ae::collect(straight.dataset, straight.sim, straight.dir, 3);
   straight.ae.train.iterations = 150;
-  ae::train_autoencoder(straight.ae, straight.data_dir(), straight.dir, 11);
+  ae::train_autoencoder(straight.ae, straight.data_dir(), straight.dir, 11, test::precision());
   const auto a = nn::Checkpoint::load(ae::latest_checkpoint(r.dir));
   const auto b = nn::Checkpoint::load(ae::latest_checkpoint(straight.dir));
   EXPECT_TRUE(a.get("adam.m").bytes == b.get("adam.m").bytes);

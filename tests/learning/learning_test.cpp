@@ -13,10 +13,10 @@ namespace {
 // Greedy success over 500 episodes: a 95 % interval of about ±3 points at 85 %, where 100 gave ±7
 // and the same agent scored 0.93 on one set of 100 and 0.86 on another.
 double greedy_success(test::TinyAgentSetup& s) {
-  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 5);
+  test::train_agent(s, 5);
   rl::EvalRequest request;
   request.episodes = 500;
-  return rl::evaluate_run(s.sim, s.ae_model, s.rl, s.run_dir, request).metrics.success_rate;
+  return test::evaluate(s, request).metrics.success_rate;
 }
 
 // The sparse-reward task of these tests: short episodes (20 steps), where random walks rarely

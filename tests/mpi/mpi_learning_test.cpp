@@ -20,10 +20,10 @@ TEST(MpiLearning, TwoRanksLearnTheSmallRoom) {
   s.rl.train.episodes = 600;  // over both ranks: 300 each, the single-process test's updates
   s.rl.train.updates_per_episode = 16;
   s.rl.train.eval_episodes = s.rl.eval.episodes = 100;
-  const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 5);
+  const auto summary = test::train_agent(s, 5);
   if (mpi::rank() == 0) {
     rl::EvalRequest request;
-    const double unsplit = rl::evaluate_run(s.sim, s.ae_model, s.rl, s.run_dir, request).metrics.success_rate;
+    const double unsplit = test::evaluate(s, request).metrics.success_rate;
     std::printf("2 ranks: greedy success %.2f (split evaluation %.2f)\n", unsplit, summary.last_eval.success_rate);
     EXPECT_EQ(summary.last_eval.success_rate, unsplit);
     EXPECT_GE(unsplit, 0.80);

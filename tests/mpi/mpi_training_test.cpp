@@ -51,7 +51,7 @@ TEST(MpiTraining, ParametersStayBitIdenticalAcrossRanks) {
   s.rl.train.episodes = 12;
   s.rl.train.warmup_transitions = 50;
   s.rl.train.updates_per_episode = 4;
-  const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 7);
+  const auto summary = test::train_agent(s, 7);
   EXPECT_EQ(summary.episodes, 12);
   // Each rank wrote its own checkpoint (rank 0 the run's, rank 1 agent_latest.rank1.ckpt), and
   // only rank 0 the run's files: the ranks' run folders differ here (the set-up's name has the pid).
@@ -116,10 +116,10 @@ TEST(MpiTraining, ResumesWithTheSameNextUpdates) {
     s->rl.train.updates_per_episode = 3;
     s->rl.train.envs = 2;
   }
-  rl::train_agent(straight.sim, straight.ae_model, straight.rl, straight.run_dir, 9);
-  const auto first = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9, /*stop_after=*/4);
+  test::train_agent(straight, 9);
+  const auto first = test::train_agent(resumed, 9, /*stop_after=*/4);
   EXPECT_EQ(first.episodes, 4);
-  const auto second = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9);
+  const auto second = test::train_agent(resumed, 9);
   EXPECT_EQ(second.start_episode, 4);
   EXPECT_GT(second.updates, 0);  // the resumed call made updates of its own, which are compared below
   const nn::Checkpoint a = own_checkpoint(straight), b = own_checkpoint(resumed);

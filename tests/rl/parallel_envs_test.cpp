@@ -28,13 +28,14 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   s.rl.train.updates_per_episode = 3;
   s.rl.epsilon.decay_per = rl::EpsilonDecay::step;
   const std::uint64_t seed = 4;
-  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, seed);
+  test::train_agent(s, seed);
 
   sim::Env env(s.sim);
   const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model, env.action_count());
   const rl::ObservationLayout layout = rl::layout_for(network);
   const rl::TaskRules rules = rl::rules_for(s.sim, s.rl);
   rl::DoubleQLearner learner(network, s.rl.update, seed);
+  learner.set_precision(s.precision);
   rl::SequenceReplay replay(s.rl.replay, s.rl.her, rules);
   rl::EpsilonSchedule epsilon(s.rl.epsilon);
   Rng rng(rl::episode_stream_seed(seed, 0));
@@ -75,7 +76,7 @@ TEST(ParallelEnvs, SeveralEnvsMakeValidEpisodesAndBatchedUpdates) {
   s.rl.train.envs = 3;
   s.rl.train.warmup_transitions = 0;
   s.rl.train.updates_per_episode = 2;
-  const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 3);
+  const auto summary = test::train_agent(s, 3);
   EXPECT_EQ(summary.episodes, 10);
   EXPECT_EQ(summary.updates, 4 * 2);  // updates_per_episode after each round
   EXPECT_EQ(summary.sequences, summary.updates * 3 * s.rl.replay.batch_size);  // update_batch: scaled
@@ -130,7 +131,7 @@ TEST(ParallelEnvs, FixedUpdateBatchKeepsTheBatchSize) {
   s.rl.train.update_batch = rl::UpdateBatch::fixed;
   s.rl.train.warmup_transitions = 0;
   s.rl.train.updates_per_episode = 2;
-  const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 3);
+  const auto summary = test::train_agent(s, 3);
   EXPECT_EQ(summary.episodes, 10);
   EXPECT_EQ(summary.updates, 4 * 2);
   EXPECT_EQ(summary.sequences, summary.updates * s.rl.replay.batch_size);
@@ -144,9 +145,9 @@ TEST(ParallelEnvs, ResumesExactlyAtTheEndOfARound) {
     s->rl.train.warmup_transitions = 50;
     s->rl.train.updates_per_episode = 3;
   }
-  rl::train_agent(straight.sim, straight.ae_model, straight.rl, straight.run_dir, 9);
-  rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9, /*stop_after=*/4);
-  const auto second = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9);
+  test::train_agent(straight, 9);
+  test::train_agent(resumed, 9, /*stop_after=*/4);
+  const auto second = test::train_agent(resumed, 9);
   EXPECT_EQ(second.start_episode, 4);
   EXPECT_GT(second.updates, 0);  // the resumed call made updates of its own, which are compared below
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
@@ -162,20 +163,20 @@ TEST(ParallelEnvs, ResumingWithOtherEnvsSaysSo) {
   s.rl.train.envs = 2;
   s.rl.train.warmup_transitions = 0;
   s.rl.train.updates_per_episode = 1;
-  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 1);
+  test::train_agent(s, 1);
   const auto c = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
   EXPECT_EQ(c.get_int("train.envs"), 2);
   EXPECT_EQ(c.get_text("train.update_batch"), "scaled");
 
   s.rl.train.episodes = 6;  // the same envs: no warning
   testing::internal::CaptureStderr();
-  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 1);
+  test::train_agent(s, 1);
   EXPECT_EQ(testing::internal::GetCapturedStderr().find("warning"), std::string::npos);
 
   s.rl.train.episodes = 8;
   s.rl.train.envs = 1;
   testing::internal::CaptureStderr();
-  const auto summary = rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 1);
+  const auto summary = test::train_agent(s, 1);
   const std::string said = testing::internal::GetCapturedStderr();
   EXPECT_NE(said.find("was written with rl.train.envs 2 and update_batch scaled; this run goes on with 1"),
             std::string::npos)
@@ -193,7 +194,7 @@ TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
     s->rl.train.warmup_transitions = 0;
     s->rl.train.updates_per_episode = 1;
     s->rl.replay.stored_state = true;
-    rl::train_agent(s->sim, s->ae_model, s->rl, s->run_dir, 2);
+    test::train_agent(*s, 2);
   }
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(first.run_dir));
   const auto b = nn::Checkpoint::load(rl::agent_checkpoint(second.run_dir));

@@ -18,10 +18,10 @@ TEST(AgentResume, ContinuesWithTheSameNextUpdates) {
     s->rl.train.updates_per_episode = 4;
     s->rl.her.strategy = rl::HerStrategy::future;
   }
-  rl::train_agent(straight.sim, straight.ae_model, straight.rl, straight.run_dir, 9);
-  const auto first = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9, /*stop_after=*/5);
+  test::train_agent(straight, 9);
+  const auto first = test::train_agent(resumed, 9, /*stop_after=*/5);
   EXPECT_EQ(first.episodes, 5);
-  const auto second = rl::train_agent(resumed.sim, resumed.ae_model, resumed.rl, resumed.run_dir, 9);
+  const auto second = test::train_agent(resumed, 9);
   EXPECT_EQ(second.start_episode, 5);
   EXPECT_EQ(second.episodes, 8);
   EXPECT_GT(second.updates, 0);  // the resumed call made updates of its own, which are compared below

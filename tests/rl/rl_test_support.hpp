@@ -10,8 +10,11 @@
 
 #include "hernav/ae/ae_checkpoint.hpp"
 #include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/evaluate_run.hpp"
 #include "hernav/rl/rl_config.hpp"
+#include "hernav/rl/trainer.hpp"
 #include "hernav/sim/sim_config.hpp"
+#include "../support/test_precision.hpp"
 
 namespace hernav::test {
 
@@ -20,12 +23,14 @@ struct TinyAgentSetup {
   sim::SimConfig sim;
   ae::ModelConfig ae_model;
   rl::RlConfig rl;
+  nn::Precision precision = test::precision();  // the Q-networks' (test_precision.hpp)
 
   explicit TinyAgentSetup(const std::string& name) {
     run_dir = std::filesystem::temp_directory_path() / ("hernav_rl_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(run_dir);
     std::filesystem::create_directories(run_dir);
     sim.scenes = {config::Path{(std::filesystem::path(HERNAV_TEST_DATA) / "small_room" / "scene.yaml").string()}};
+
     sim.camera.width = sim.camera.height = 32;
     sim.max_steps = 60;
     // The hernav variant: a blocked move fails and costs -2 (the thesis's terminal -1 makes
@@ -56,6 +61,15 @@ struct TinyAgentSetup {
   }
   ~TinyAgentSetup() { std::filesystem::remove_all(run_dir); }
 };
+
+// Training and evaluation of a set-up, in its precision.
+inline rl::AgentTrainSummary train_agent(const TinyAgentSetup& s, std::uint64_t seed, int stop_after = 0) {
+  return rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, seed, stop_after, s.precision);
+}
+inline rl::EvalResult evaluate(const TinyAgentSetup& s, rl::EvalRequest request) {
+  request.precision = s.precision;
+  return rl::evaluate_run(s.sim, s.ae_model, s.rl, s.run_dir, request);
+}
 
 // Expects `a` and `b` to hold the same entries (no name in one only) with the same bytes (two
 // runs that must be bit-identical); returns how many entries were compared, which is all of a's

@@ -26,7 +26,7 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
   s.rl.train.envs = envs;
   s.rl.train.updates_per_episode = 0;  // the network that acted is the one the checkpoint holds
   s.rl.replay.stored_state = true;
-  rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, 3);
+  test::train_agent(s, 3);
 
   const nn::Checkpoint checkpoint = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
   sim::Env env(s.sim);
@@ -34,6 +34,7 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
   rl::DrqnNetwork online(network, 1);
   rl::LatentScaler scaler;
   rl::load_agent_network(checkpoint, "agent checkpoint", online, scaler);
+  online.set_precision(s.precision);
   ae::FrozenEncoder encoder(rl::encoder_checkpoint(s.rl, s.run_dir), s.ae_model);
   const rl::LatentTable latents = rl::encode_scenes(env, encoder, network.latent, scaler);
   const rl::ObservationLayout layout = rl::layout_for(network);

@@ -5,6 +5,15 @@
 
 namespace hernav::ae {
 
+// How the step size moves over the iterations: constant (the thesis), or a half cosine from
+// learning_rate down to a hundredth of it at the last iteration (fine detail comes late).
+enum class LrSchedule { constant, cosine };
+constexpr auto enum_names(LrSchedule) {
+  return config::names<LrSchedule>({{LrSchedule::constant, "constant"}, {LrSchedule::cosine, "cosine"}});
+}
+// The step size at iteration `it` (0-based) of `iterations`.
+double learning_rate_at(LrSchedule schedule, double learning_rate, long it, long iterations);
+
 struct TrainConfig {
   int iterations = 40000;
   int batch_size = 32;
@@ -13,6 +22,7 @@ struct TrainConfig {
   int eval_frames = 512;  // a fixed validation subset, so every evaluation measures the same thing
   int checkpoint_every = 500;
   double learning_rate = 1e-3;
+  LrSchedule lr_schedule = LrSchedule::constant;
   double clip_value = 1.0;  // gradients clipped to [-1, 1] (thesis)
   bool resume = true;
   AugmentConfig augment;  // off by default, as in the thesis
@@ -26,6 +36,9 @@ struct TrainConfig {
     v.field("eval_frames", eval_frames, "validation frames per evaluation (a fixed subset)", config::Range{1, 1e9});
     v.field("checkpoint_every", checkpoint_every, "write ae_latest.ckpt every N iterations", config::Range{1, 1e9});
     v.field("learning_rate", learning_rate, "Adam step size (thesis: 1e-3)", config::Range{0.0, 1.0});
+    v.field("lr_schedule", lr_schedule,
+            "step size over the run: constant (thesis), or cosine from learning_rate to 1 % of it at the last "
+            "iteration");
     v.field("clip_value", clip_value, "clip gradients to [-v, v] (thesis: 1; 0: off)", config::Range{0.0, 1e6});
     v.field("resume", resume, "continue from the run folder's ae_latest.ckpt when there is one");
     v.section("augment", augment);

@@ -26,7 +26,7 @@ struct TrainSummary {
   bool resumed = false;
 };
 
-// `precision` (resolved: fp32 or bf16) is the convolutions' arithmetic, in training and in its
+// `precision` (resolved: fp32 or bf16) is the networks' arithmetic, in training and in its
 // validations; weights, Adam and the loss stay fp32, and checkpoints are the same either way.
 TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::path& dataset_dir,
                                const std::filesystem::path& run_dir, std::uint64_t seed,

@@ -60,6 +60,7 @@ class Lstm {
   Bf16Copy x16_;
   std::vector<bfloat16, Eigen::aligned_allocator<bfloat16>> h16_, dg16_;
   std::vector<std::unique_ptr<Bf16Product>> projection_, recurrence_, recurrence_back_, projection_back_;
+  Bf16Product* step_product_ = nullptr;  // this forward pass's W_hh h
 };
 
 }  // namespace hernav::nn

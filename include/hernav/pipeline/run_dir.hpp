@@ -9,8 +9,9 @@ namespace hernav::pipeline {
 // The run folder a config names, absolute (run_dir is relative to the current folder).
 std::filesystem::path run_folder(const Config& config);
 
-// Creates config.run_dir if needed and writes config.resolved.yaml into it (atomically), so a
-// run can always be reproduced from its folder. Returns the folder.
+// Resolves config.precision for this CPU (an Error where it cannot run bf16), creates
+// config.run_dir if needed and writes config.resolved.yaml into it (atomically), so a run can
+// always be reproduced from its folder and says what it ran. Returns the folder.
 std::filesystem::path prepare_run_dir(Config& config);
 
 }  // namespace hernav::pipeline
