@@ -15,7 +15,7 @@ for round in $(seq "$rounds"); do
   echo "=== round $round $(date -u +%H:%M:%S) load $(cut -d' ' -f1-3 /proc/loadavg)"
   for r in 64 128 256; do
     echo "--- res $r $(date -u +%H:%M:%S) load $(cut -d' ' -f1 /proc/loadavg)"
-    "$python" "$reference" ae --res "$r" --threads 2 "${torch_flags[@]}" 2>/dev/null
+    "$python" "$reference" ae --res "$r" --threads 2 ${torch_flags[@]+"${torch_flags[@]}"} 2>/dev/null
     "$hernav" -q bench nn --res "$r" --threads 2 --precision "$precision" --json
   done
   echo "--- drqn $(date -u +%H:%M:%S) load $(cut -d' ' -f1 /proc/loadavg)"

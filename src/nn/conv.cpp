@@ -282,6 +282,7 @@ Tensor<bfloat16>& Conv2d<T>::forward(const Tensor<bfloat16>& x, const Epilogue& 
     fail("conv2d: bf16 runs float layers only");
   } else {
     y16_.resize(output_shape(x.shape()));
+    last_forward_ = nullptr;  // dnnl_for may drop the old primitives before it makes new ones
     last_forward_ = &dnnl_for(dnnl_, DnnlConv::Kind::conv, x.shape(), out_, stride_, epilogue);
     last_forward_->forward(x, params_.value(weight_), params_.value(bias_), y16_, epilogue.skip);
     input16_ = &x;
@@ -454,6 +455,7 @@ Tensor<bfloat16>& ConvTranspose2d<T>::forward(const Tensor<bfloat16>& x, const E
   } else {
     y16_.resize(output_shape(x.shape()));
     const DnnlConv::Kind kind = stride_ == 1 ? DnnlConv::Kind::flipped : DnnlConv::Kind::deconv;
+    last_forward_ = nullptr;  // dnnl_for may drop the old primitives before it makes new ones
     last_forward_ = &dnnl_for(dnnl_, kind, x.shape(), out_, stride_, epilogue);
     last_forward_->forward(x, params_.value(weight_), params_.value(bias_), y16_, epilogue.skip);
     input16_ = &x;
@@ -464,7 +466,8 @@ Tensor<bfloat16>& ConvTranspose2d<T>::forward(const Tensor<bfloat16>& x, const E
 template <class T>
 void ConvTranspose2d<T>::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx) {
   if (!last_forward_) fail("conv_transpose2d: bf16 backward without a bf16 forward");
-  if (dz.shape() != y16_.shape()) fail("conv_transpose2d: gradient shape ", dz.shape().str(), " != output ", y16_.shape().str());
+  if (dz.shape() != y16_.shape())
+    fail("conv_transpose2d: gradient shape ", dz.shape().str(), " != output ", y16_.shape().str());
   if constexpr (std::is_same_v<T, float>) {
     dx.resize(need_input_grad ? input16_->shape() : Shape{});
     last_forward_->backward(dz, need_input_grad ? &dx : nullptr, params_.grad(weight_), params_.grad(bias_));

@@ -46,6 +46,7 @@ Tensor<T>& Dense<T>::forward(const Tensor<T>& x) {
   else if (s.rank() == 2 || s.rank() == 4) y_.resize({s[0], out_});
   else y_.resize({s[0], s[1], out_});
   input_ = &x;
+  forward_bf16_ = bf16_;
   const Eigen::Map<const Vec<T>> b(params_.value(bias_), out_);
   if constexpr (std::is_same_v<T, float>) {
     if (bf16_) {
@@ -69,11 +70,12 @@ Tensor<T>& Dense<T>::backward(const Tensor<T>& dy) {
   Eigen::Map<Vec<T>> gb(params_.grad(bias_), out_);
   gb += d.rowwise().sum();
   if constexpr (std::is_same_v<T, float>) {
-    if (bf16_) {
+    if (forward_bf16_) {
       const bfloat16* dy16 = dy16_.of(dy.data(), dy.size());
       gemm_bf16(false, true, out_, in_, rows, dy16, out_, x16_.data(), in_, 1.0f, params_.grad(weight_), out_);
       dx_.resize(need_input_grad ? x.shape() : Shape{});
-      if (need_input_grad) gemm_bf16(true, false, in_, rows, out_, weight16_.data(), out_, dy16, out_, 0.0f, dx_.data(), in_);
+      if (need_input_grad)
+        gemm_bf16(true, false, in_, rows, out_, weight16_.data(), out_, dy16, out_, 0.0f, dx_.data(), in_);
       return dx_;
     }
   }

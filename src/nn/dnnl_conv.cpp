@@ -1,7 +1,5 @@
 #include "dnnl_conv.hpp"
 
-#include <omp.h>
-
 #include <unordered_map>
 
 #include "dnnl_eltwise.hpp"
@@ -27,7 +25,11 @@ using dt = memory::data_type;
 using tag = memory::format_tag;
 
 DnnlConv::DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, const Epilogue& epilogue)
-    : kind_(kind), input_(input), threads_(omp_get_max_threads()), slope_(epilogue.leaky_slope), has_skip_(epilogue.skip != nullptr) {
+    : kind_(kind),
+      input_(input),
+      threads_(dnnl_threads()),
+      slope_(epilogue.leaky_slope),
+      has_skip_(epilogue.skip != nullptr) {
   // A transposed convolution runs as the convolution it is the adjoint of (oneDNN's own
   // deconvolutions were 2-4x slower on our shapes): that convolution maps our output (the large
   // side) to our input, and torch's (in, out, 3, 3) weights are its (out, in, 3, 3) ones.
@@ -116,12 +118,16 @@ bool DnnlConv::fits_shape(const Shape& input, const Epilogue& epilogue) const {
 }
 
 bool DnnlConv::fits(const Shape& input, const Epilogue& epilogue) const {
-  return fits_shape(input, epilogue) && threads_ == omp_get_max_threads();
+  return fits_shape(input, epilogue) && threads_ == dnnl_threads();
 }
 
 void DnnlConv::forward(const Tensor<bfloat16>& x, const float* weights, const float* bias, Tensor<bfloat16>& y,
                        const Tensor<bfloat16>* skip) {
-  if ((skip != nullptr) != has_skip_) fail("bf16 convolution: the residual input is missing or unexpected");
+  if ((skip != nullptr) != has_skip_)
+    fail("bf16 convolution: made ", has_skip_ ? "with" : "without", " a residual input, called ",
+         skip ? "with one" : "without");
+  if (skip && skip->shape() != y.shape())
+    fail("bf16 convolution: residual input ", skip->shape().str(), " != output ", y.shape().str());
   if (kind_ == Kind::flipped) {
     turn_kernels(weights, turned_.data(), turned_.size());
     weights = turned_.data();
@@ -157,7 +163,8 @@ void DnnlConv::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>* dx, float*
       backward_data_.execute(dnnl_stream(),
                              {{DNNL_ARG_DIFF_DST, grad}, {DNNL_ARG_WEIGHTS, data_weights_}, {DNNL_ARG_DIFF_SRC, out}});
     else
-      backward_data_.execute(dnnl_stream(), {{DNNL_ARG_SRC, grad}, {DNNL_ARG_WEIGHTS, data_weights_}, {DNNL_ARG_DST, out}});
+      backward_data_.execute(dnnl_stream(),
+                             {{DNNL_ARG_SRC, grad}, {DNNL_ARG_WEIGHTS, data_weights_}, {DNNL_ARG_DST, out}});
   }
   // Backward weights takes the large side as its source and the small side as its output
   // gradient: for a convolution x and dL/dz, for a transposed one dL/dz and x.

@@ -24,7 +24,8 @@ void check_same(const char* what, const Shape& a, const Shape& b) {
 
 }  // namespace
 
-void add_bias_in_place(Tensor<bfloat16>& y, const float* bias, std::optional<float> slope, const Tensor<bfloat16>* skip) {
+void add_bias_in_place(Tensor<bfloat16>& y, const float* bias, std::optional<float> slope,
+                       const Tensor<bfloat16>* skip) {
   if (skip) check_same("bf16 residual sum", y.shape(), skip->shape());
   const memory::desc data = bf16_activation(y.shape()), channels = per_channel(y.shape());
   dnnl::post_ops ops;
@@ -37,7 +38,8 @@ void add_bias_in_place(Tensor<bfloat16>& y, const float* bias, std::optional<flo
   memory y_memory = memory_of(data, y.data());
   std::unordered_map<int, memory> args{
       {DNNL_ARG_SRC_0, y_memory}, {DNNL_ARG_SRC_1, memory_of(channels, bias)}, {DNNL_ARG_DST, y_memory}};
-  if (skip) args.insert({DNNL_ARG_ATTR_MULTIPLE_POST_OP(slope ? 1 : 0) | DNNL_ARG_SRC_1, memory_of(data, skip->data())});
+  if (skip)
+    args.insert({DNNL_ARG_ATTR_MULTIPLE_POST_OP(slope ? 1 : 0) | DNNL_ARG_SRC_1, memory_of(data, skip->data())});
   dnnl::binary(pd).execute(dnnl_stream(), args);
   dnnl_stream().wait();
 }

@@ -1,5 +1,7 @@
 #include "dnnl_engine.hpp"
 
+#include <omp.h>
+
 #include "hernav/core/error.hpp"
 
 namespace hernav::nn {
@@ -15,6 +17,8 @@ dnnl::stream& dnnl_stream() {
   thread_local dnnl::stream stream(dnnl_engine());  // one per thread: the update's two forward passes run side by side
   return stream;
 }
+
+int dnnl_threads() { return omp_in_parallel() ? 1 : omp_get_max_threads(); }
 
 memory::dims dnnl_dims(const Shape& s) {
   if (s.rank() != 4) fail("bf16: expected an (N, C, H, W) tensor, got ", s.str());

@@ -16,6 +16,10 @@ dnnl::memory::dims dnnl_dims(const Shape& s);
 dnnl::memory::desc bf16_activation(const Shape& s);
 dnnl::memory::desc fp32_nchw(const Shape& s);
 
+// The threads a primitive made now would plan for: one inside an OpenMP parallel region (where
+// oneDNN runs serially, as in the update's two side-by-side forward passes), else the count.
+int dnnl_threads();
+
 // A oneDNN memory over a tensor's storage (no copy).
 dnnl::memory memory_of(const dnnl::memory::desc& desc, const void* data);
 

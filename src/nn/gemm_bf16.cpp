@@ -1,7 +1,5 @@
 #include "hernav/nn/gemm_bf16.hpp"
 
-#include <omp.h>
-
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -39,8 +37,8 @@ struct Made {
   dnnl::matmul product;
   memory::desc scratchpad;
 };
-std::mutex made_mutex;
-std::map<Key, Made> made;
+std::mutex matmuls_mutex;
+std::map<Key, Made> matmuls;
 
 dnnl::primitive_attr attributes(float beta) {
   dnnl::primitive_attr attr;
@@ -67,14 +65,13 @@ void gemm_bf16(bool ta, bool tb, long m, long n, long k, const bfloat16* a, long
   const memory::desc dst_desc({n, m}, memory::data_type::f32, memory::dims{ldc, 1});
   Made product;
   {
-    const std::lock_guard<std::mutex> lock(made_mutex);
-    const Key key{src.dims,  src.strides, weights.dims,       weights.strides, {n, m},
-                  {ldc, 1}, beta != 0.0f, omp_get_max_threads()};
-    auto it = made.find(key);
-    if (it == made.end()) {
+    const std::lock_guard<std::mutex> lock(matmuls_mutex);
+    const Key key{src.dims, src.strides, weights.dims, weights.strides, {n, m}, {ldc, 1}, beta != 0.0f, dnnl_threads()};
+    auto it = matmuls.find(key);
+    if (it == matmuls.end()) {
       const dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(src_desc, weights_desc, dst_desc), attributes(beta),
                                             dnnl_engine());
-      it = made.emplace(key, Made{dnnl::matmul(pd), pd.scratchpad_desc()}).first;
+      it = matmuls.emplace(key, Made{dnnl::matmul(pd), pd.scratchpad_desc()}).first;
     }
     product = it->second;
   }
@@ -95,7 +92,7 @@ struct Bf16Product::Primitives {
 };
 
 Bf16Product::Bf16Product(bool ta, long m, long n, long k, float beta)
-    : p_(std::make_unique<Primitives>()), n_(n), threads_(omp_get_max_threads()) {
+    : p_(std::make_unique<Primitives>()), n_(n), threads_(dnnl_threads()) {
   if (beta != 0.0f && beta != 1.0f) fail("bf16 product: beta must be 0 or 1, got ", beta);
   // As in gemm_bf16: src op(B)^T (n x k), weights op(A)^T (k x m), dst C^T (n x m).
   const View weights = transposed_view(ta, m, k, ta ? k : m);
@@ -114,7 +111,7 @@ Bf16Product::Bf16Product(bool ta, long m, long n, long k, float beta)
 
 Bf16Product::~Bf16Product() = default;
 
-bool Bf16Product::fits(long n) const { return n == n_ && threads_ == omp_get_max_threads(); }
+bool Bf16Product::fits(long n) const { return n == n_ && threads_ == dnnl_threads(); }
 
 void Bf16Product::pack(const float* a) {
   memory user = memory_of(p_->user_weights, a);

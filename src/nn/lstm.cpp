@@ -65,6 +65,7 @@ Tensor<T>& Lstm<T>::forward(const Tensor<T>& x, const Tensor<T>* h0, const Tenso
   for (const Tensor<T>* t : {h0, c0})
     if (t && t->shape() != state) fail("lstm: initial state must be ", state.str(), ", got ", t->shape().str());
   input_ = &x;
+  forward_bf16_ = bf16_ && steps > 0;  // no product to round for an empty sequence
   h0_.resize(state), c0_.resize(state);
   if (h0) std::copy_n(h0->data(), h0->size(), h0_.data()); else h0_.zero();
   if (c0) std::copy_n(c0->data(), c0->size(), c0_.data()); else c0_.zero();
@@ -79,7 +80,7 @@ Tensor<T>& Lstm<T>::forward(const Tensor<T>& x, const Tensor<T>* h0, const Tenso
   // The input projection of all steps at once; each step then adds W_hh h_{t-1}.
   const auto recurrence = [&](const T* h_prev, long offset, T* g) {
     if constexpr (std::is_same_v<T, float>) {
-      if (bf16_) {
+      if (forward_bf16_) {
         bfloat16* h16 = h16_.data() + offset * H;
         round_to_bf16(h_prev, h16, static_cast<std::size_t>(batch) * H);
         step_product_->run(h16, g);
@@ -89,7 +90,7 @@ Tensor<T>& Lstm<T>::forward(const Tensor<T>& x, const Tensor<T>* h0, const Tenso
     gemm<T>(false, false, G, batch, H, T(1), w_hh, G, h_prev, H, T(1), g, G);
   };
   if constexpr (std::is_same_v<T, float>) {
-    if (bf16_) {
+    if (forward_bf16_) {
       Bf16Product& projection = product_for(projection_, false, G, cols, in_, 0.0f);
       projection.pack(w_ih);
       projection.run(x16_.of(x.data(), x.size()), gates_.data());
@@ -98,7 +99,7 @@ Tensor<T>& Lstm<T>::forward(const Tensor<T>& x, const Tensor<T>* h0, const Tenso
       h16_.resize(static_cast<std::size_t>(cols) * H);
     }
   }
-  if (!bf16_) gemm<T>(false, false, G, cols, in_, T(1), w_ih, G, x.data(), in_, T(0), gates_.data(), G);
+  if (!forward_bf16_) gemm<T>(false, false, G, cols, in_, T(1), w_ih, G, x.data(), in_, T(0), gates_.data(), G);
   gates_.matrix(G, cols).colwise() += b;
   for (int t = 0; t < steps; ++t) {
     const std::size_t off = static_cast<std::size_t>(t) * batch;
@@ -144,7 +145,7 @@ Tensor<T>& Lstm<T>::backward(const Tensor<T>& dh, int steps) {
   dh_next_.zero(), dc_.zero();
   Bf16Product* recurrence_back = nullptr;
   if constexpr (std::is_same_v<T, float>) {
-    if (bf16_) {
+    if (forward_bf16_) {
       dg16_.resize(static_cast<std::size_t>(cols) * G);
       recurrence_back = &product_for(recurrence_back_, true, H, batch, G, 0.0f);
       recurrence_back->pack(w_hh);
@@ -170,7 +171,7 @@ Tensor<T>& Lstm<T>::backward(const Tensor<T>& dh, int steps) {
     rows_of(dg, G, 3 * H, H, batch) = d_h * tc * o * (T(1) - o);
     dc *= f;
     if constexpr (std::is_same_v<T, float>) {
-      if (bf16_) {
+      if (forward_bf16_) {
         bfloat16* dg16 = dg16_.data() + off * G;
         round_to_bf16(dg, dg16, static_cast<std::size_t>(batch) * G);
         recurrence_back->run(dg16, dh_next_.data());
@@ -190,7 +191,7 @@ Tensor<T>& Lstm<T>::backward(const Tensor<T>& dh, int steps) {
   Eigen::Map<Vec<T>> g_b(params_.grad(bias_), G);
   g_b += d_gates_.matrix(G, cols).rowwise().sum();
   if constexpr (std::is_same_v<T, float>) {
-    if (bf16_) {
+    if (forward_bf16_) {
       // h16_ holds each step's input state, h0 first: one product for W_hh's whole gradient.
       const bfloat16* dg16 = dg16_.data();
       gemm_bf16(false, true, G, in_, cols, dg16, G, x16_.data(), in_, 1.0f, params_.grad(w_ih_), G);

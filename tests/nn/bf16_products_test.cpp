@@ -35,7 +35,8 @@ Bf16Vector random_bf16(std::size_t n, std::mt19937& rng) {
 }
 
 double value(const Bf16Vector& x, bool transposed, long ld, long i, long p) {
-  return static_cast<double>(transposed ? x[static_cast<std::size_t>(i * ld + p)] : x[static_cast<std::size_t>(p * ld + i)]);
+  const long at = transposed ? i * ld + p : p * ld + i;
+  return static_cast<double>(x[static_cast<std::size_t>(at)]);
 }
 
 // C (m x n, leading dimension ldc) = op(A) op(B) + beta C_before in double, and Σ|a||b|.
@@ -136,7 +137,8 @@ TEST(Bf16Products, DenseLayersMatchFp32WithinTheirRounding) {
     return r;
   };
   const Run fp32 = run(Precision::fp32, false), bf16 = run(Precision::bf16, false), sizes = run(Precision::fp32, true);
-  const auto expect_within = [](const char* what, const float* got, const float* want, const float* size, std::size_t n) {
+  const auto expect_within = [](const char* what, const float* got, const float* want, const float* size,
+                                std::size_t n) {
     std::size_t bad = 0, differ = 0;
     for (std::size_t i = 0; i < n; ++i) {
       bad += std::abs(double(got[i]) - want[i]) > size[i] / 128 + 1e-6;
@@ -183,7 +185,10 @@ TEST(Bf16Products, LstmFollowsFp32) {
   const Run fp32 = run(Precision::fp32), bf16 = run(Precision::bf16);
   const auto relative = [](const float* got, const float* want, std::size_t n) {
     double error = 0, size = 0;
-    for (std::size_t i = 0; i < n; ++i) error += std::pow(double(got[i]) - want[i], 2), size += double(want[i]) * want[i];
+    for (std::size_t i = 0; i < n; ++i) {
+      error += std::pow(double(got[i]) - want[i], 2);
+      size += double(want[i]) * want[i];
+    }
     return std::sqrt(error / size);
   };
   EXPECT_LT(relative(bf16.h.data(), fp32.h.data(), fp32.h.size()), 0.01);
@@ -200,7 +205,8 @@ TEST(Bf16Products, SameBitsOnOneThreadOrTwo) {
   SKIP_WITHOUT_BF16();
   std::mt19937 rng(7);
   const long m = 1024, n = 288, k = 519;
-  const Bf16Vector a = random_bf16(static_cast<std::size_t>(m * k), rng), b = random_bf16(static_cast<std::size_t>(k * n), rng);
+  const Bf16Vector a = random_bf16(static_cast<std::size_t>(m * k), rng);
+  const Bf16Vector b = random_bf16(static_cast<std::size_t>(k * n), rng);
   std::vector<float> one(static_cast<std::size_t>(m * n)), two(one.size());
   {
     const test::ScopedThreads scoped(1);

@@ -1,6 +1,7 @@
 // The precision the tests that train networks run in: HERNAV_TEST_PRECISION (fp32, bf16 or auto;
-// fp32 when unset), resolved for this CPU. CI runs those tests once as they are and once with bf16
-// (.ci/run), so each precision keeps passing the same resume, thread-count and learning tests.
+// fp32 when unset), resolved for this CPU. CI runs those tests as they are, with bf16, and with
+// auto on a CPU capped at AVX2 (.ci/run), so each precision keeps passing the same resume,
+// thread-count and learning tests.
 #pragma once
 #include <cstdlib>
 #include <string>

@@ -41,8 +41,8 @@ class Autoencoder {
   // dL/dx after backward, when set_need_input_grad(true) (off by default: training never needs it).
   const nn::Tensor<T>& input_grad() const { return *input_grad_; }
   void set_need_input_grad(bool need);
-  // The convolutions' arithmetic (nn/precision.hpp; resolved): fp32 by default, bf16 through
-  // oneDNN for float models. The dense layers stay fp32.
+  // The layers' arithmetic (nn/precision.hpp; resolved): fp32 by default, or bf16 through
+  // oneDNN for float models (activations between the blocks in bf16, nn/bf16.hpp).
   void set_precision(nn::Precision precision);
   nn::Precision precision() const { return precision_; }
 

@@ -37,7 +37,7 @@ class Dense {
   ParamView weight_, bias_;
   const Tensor<T>* input_ = nullptr;
   Tensor<T> y_, dx_;
-  bool bf16_ = false;
+  bool bf16_ = false, forward_bf16_ = false;  // backward follows the last forward's precision
   Bf16Copy weight16_, x16_, dy16_;  // bf16: the operands, the weight's and x's from forward
 };
 

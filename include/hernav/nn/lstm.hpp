@@ -56,7 +56,7 @@ class Lstm {
   // bf16: x, every step's input state (h0, h_0 .. h_{T-2}) and the gate gradients rounded, and
   // the products with the weights packed (once per pass), one per batch shape met: W_ih x,
   // W_hh h, W_hh^T dgates and W_ih^T dgates.
-  bool bf16_ = false;
+  bool bf16_ = false, forward_bf16_ = false;  // backward follows the last forward's precision
   Bf16Copy x16_;
   std::vector<bfloat16, Eigen::aligned_allocator<bfloat16>> h16_, dg16_;
   std::vector<std::unique_ptr<Bf16Product>> projection_, recurrence_, recurrence_back_, projection_back_;

@@ -1,9 +1,10 @@
 // Which arithmetic the networks' products run in. fp32: Eigen everywhere (portable, and the
 // reference the tests compare against). bf16: the products' operands (and the autoencoder's
 // activations between layers, nn/bf16.hpp) in bfloat16 with fp32 accumulation, through oneDNN
-// on AMX or AVX512-BF16; master weights, weight gradients, Adam and the losses stay fp32. `auto` picks bf16 where the CPU has AMX tiles and fp32 elsewhere:
-// with AVX512-BF16 alone oneDNN's bf16 convolutions ran slower than its fp32 ones on AVX-512
-// (docs/nn.md). The top-level config key `precision` chooses.
+// on AMX or AVX512-BF16; master weights, weight gradients, Adam and the losses stay fp32.
+// `auto` picks bf16 where the CPU has AMX tiles and fp32 elsewhere: with AVX512-BF16 alone
+// oneDNN's bf16 convolutions ran slower than its fp32 ones on AVX-512 (docs/nn.md). The top-level
+// config key `precision` chooses.
 #pragma once
 #include <string>
 #include <type_traits>
