@@ -119,18 +119,41 @@ void check_input(const char* layer, const Shape& s, int channels) {
     fail(layer, ": expected input [N, ", channels, ", H, W], got ", s.str());
 }
 
-// The oneDNN primitives for this input shape and epilogue, made the first time they are met
-// (training and evaluation batches differ; each keeps its own).
-DnnlConv& dnnl_for(std::vector<std::unique_ptr<DnnlConv>>& made, DnnlConv::Kind kind, const Shape& input, int out,
-                   int stride, const Epilogue& epilogue) {
-  for (auto& d : made)
-    if (d->fits(input, epilogue)) return *d;
-  std::erase_if(made, [&](const auto& d) { return d->fits_shape(input, epilogue); });  // another thread count
-  made.push_back(std::make_unique<DnnlConv>(kind, input, out, stride, epilogue));
-  return *made.back();
-}
 
 }  // namespace
+
+// ------------------------------------------------------------------------------- Bf16Pass
+
+Tensor<bfloat16>& Bf16Pass::forward(bool transposed, const Tensor<bfloat16>& x, const Shape& out, int stride,
+                                    const Epilogue& epilogue, const float* weight, const float* bias) {
+  // A stride-1 transposed convolution runs flipped, a stride-2 one as its adjoint (dnnl_conv.hpp).
+  const DnnlConv::Kind kind = !transposed ? DnnlConv::Kind::conv
+                              : stride == 1 ? DnnlConv::Kind::flipped
+                                            : DnnlConv::Kind::deconv;
+  y.resize(out);
+  // The primitives for this input shape and epilogue, made the first time they are met
+  // (training and evaluation batches differ; each keeps its own); those of this shape made for
+  // another thread count are dropped first, so `last` is cleared before.
+  last = nullptr;
+  for (auto& d : made)
+    if (d->fits(x.shape(), epilogue)) last = d.get();
+  if (!last) {
+    std::erase_if(made, [&](const auto& d) { return d->fits_shape(x.shape(), epilogue); });
+    made.push_back(std::make_unique<DnnlConv>(kind, x.shape(), out[1], stride, epilogue));
+    last = made.back().get();
+  }
+  last->forward(x, weight, bias, y, epilogue.skip);
+  input = &x;
+  return y;
+}
+
+void Bf16Pass::backward(const char* layer, const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx, bool need_input_grad,
+                        float* weight_grad, float* bias_grad) {
+  if (!last) fail(layer, ": bf16 backward without a bf16 forward");
+  if (dz.shape() != y.shape()) fail(layer, ": gradient shape ", dz.shape().str(), " != output ", y.shape().str());
+  dx.resize(need_input_grad ? input->shape() : Shape{});
+  last->backward(dz, need_input_grad ? &dx : nullptr, weight_grad, bias_grad);
+}
 
 // ---------------------------------------------------------------------------------- Conv2d
 
@@ -281,23 +304,17 @@ Tensor<bfloat16>& Conv2d<T>::forward(const Tensor<bfloat16>& x, const Epilogue& 
   if constexpr (!std::is_same_v<T, float>) {
     fail("conv2d: bf16 runs float layers only");
   } else {
-    y16_.resize(output_shape(x.shape()));
-    last_forward_ = nullptr;  // dnnl_for may drop the old primitives before it makes new ones
-    last_forward_ = &dnnl_for(dnnl_, DnnlConv::Kind::conv, x.shape(), out_, stride_, epilogue);
-    last_forward_->forward(x, params_.value(weight_), params_.value(bias_), y16_, epilogue.skip);
-    input16_ = &x;
-    return y16_;
+    return bf16_.forward(false, x, output_shape(x.shape()), stride_, epilogue, params_.value(weight_),
+                         params_.value(bias_));
   }
 }
 
 template <class T>
 void Conv2d<T>::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx) {
-  if (!last_forward_) fail("conv2d: bf16 backward without a bf16 forward");
-  if (dz.shape() != y16_.shape()) fail("conv2d: gradient shape ", dz.shape().str(), " != output ", y16_.shape().str());
-  if constexpr (std::is_same_v<T, float>) {
-    dx.resize(need_input_grad ? input16_->shape() : Shape{});
-    last_forward_->backward(dz, need_input_grad ? &dx : nullptr, params_.grad(weight_), params_.grad(bias_));
-  }
+  if constexpr (std::is_same_v<T, float>)
+    bf16_.backward("conv2d", dz, dx, need_input_grad, params_.grad(weight_), params_.grad(bias_));
+  else
+    fail("conv2d: bf16 runs float layers only");
 }
 
 // -------------------------------------------------------------------------- ConvTranspose2d
@@ -453,25 +470,17 @@ Tensor<bfloat16>& ConvTranspose2d<T>::forward(const Tensor<bfloat16>& x, const E
   if constexpr (!std::is_same_v<T, float>) {
     fail("conv_transpose2d: bf16 runs float layers only");
   } else {
-    y16_.resize(output_shape(x.shape()));
-    const DnnlConv::Kind kind = stride_ == 1 ? DnnlConv::Kind::flipped : DnnlConv::Kind::deconv;
-    last_forward_ = nullptr;  // dnnl_for may drop the old primitives before it makes new ones
-    last_forward_ = &dnnl_for(dnnl_, kind, x.shape(), out_, stride_, epilogue);
-    last_forward_->forward(x, params_.value(weight_), params_.value(bias_), y16_, epilogue.skip);
-    input16_ = &x;
-    return y16_;
+    return bf16_.forward(true, x, output_shape(x.shape()), stride_, epilogue, params_.value(weight_),
+                         params_.value(bias_));
   }
 }
 
 template <class T>
 void ConvTranspose2d<T>::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx) {
-  if (!last_forward_) fail("conv_transpose2d: bf16 backward without a bf16 forward");
-  if (dz.shape() != y16_.shape())
-    fail("conv_transpose2d: gradient shape ", dz.shape().str(), " != output ", y16_.shape().str());
-  if constexpr (std::is_same_v<T, float>) {
-    dx.resize(need_input_grad ? input16_->shape() : Shape{});
-    last_forward_->backward(dz, need_input_grad ? &dx : nullptr, params_.grad(weight_), params_.grad(bias_));
-  }
+  if constexpr (std::is_same_v<T, float>)
+    bf16_.backward("conv_transpose2d", dz, dx, need_input_grad, params_.grad(weight_), params_.grad(bias_));
+  else
+    fail("conv_transpose2d: bf16 runs float layers only");
 }
 
 template class Conv2d<float>;

@@ -14,8 +14,8 @@ ae::CollectSummary collect(Config config) {
 
 ae::TrainSummary train_ae(Config config) {
   const int threads = set_thread_count(config.threads, config.adapt_threads);
-  const nn::Precision precision = nn::resolve_precision(config.precision);
-  const auto run = prepare_run_dir(config);
+  const auto run = prepare_run_dir(config);  // resolves config.precision
+  const nn::Precision precision = config.precision;
   log::info("train-ae: ", config.ae.train.iterations, " iterations at ", config.ae.model.resolution, "x",
             config.ae.model.resolution, ", ", threads, " threads, ", config::name_of(precision), " (",
             nn::cpu_isa(), ")");
@@ -25,8 +25,8 @@ ae::TrainSummary train_ae(Config config) {
 
 rl::AgentTrainSummary train(Config config, int stop_after) {
   const int threads = set_thread_count(config.threads, config.adapt_threads);
-  const nn::Precision precision = nn::resolve_precision(config.precision);
-  const auto run = prepare_run_dir(config);
+  const auto run = prepare_run_dir(config);  // resolves config.precision
+  const nn::Precision precision = config.precision;
   log::info("train: ", config.rl.train.episodes, " episodes, ", threads, " threads, ", config::name_of(precision),
             " (", nn::cpu_isa(), ")");
   return rl::train_agent(config.sim, config.ae.model, config.rl, run, static_cast<std::uint64_t>(config.seed),

@@ -27,6 +27,23 @@ struct Epilogue {
   const Tensor<bfloat16>* skip = nullptr;
 };
 
+// What both layer kinds keep for bf16 and the passes they share (conv.cpp): the input and
+// output, and oneDNN's primitives, one per input shape (and epilogue) met, the last forward's
+// for backward.
+struct Bf16Pass {
+  const Tensor<bfloat16>* input = nullptr;
+  Tensor<bfloat16> y;
+  std::vector<std::unique_ptr<DnnlConv>> made;
+  DnnlConv* last = nullptr;
+
+  // y (of shape `out`) = epilogue(conv(x) + bias), of a convolution or a transposed one.
+  Tensor<bfloat16>& forward(bool transposed, const Tensor<bfloat16>& x, const Shape& out, int stride,
+                            const Epilogue& epilogue, const float* weight, const float* bias);
+  // dx (empty unless need_input_grad), and the parameter gradients added to.
+  void backward(const char* layer, const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx, bool need_input_grad,
+                float* weight_grad, float* bias_grad);
+};
+
 // Per-thread scratch of the convolution kernels, reused across calls.
 template <class T>
 struct ConvScratch {
@@ -57,7 +74,7 @@ class Conv2d {
   void backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx);
   double forward_flops(const Shape& input) const;  // multiply-adds x 2
   const Tensor<T>& forward_output() const { return y_; }  // as changed in place by an activation
-  const Tensor<bfloat16>& bf16_output() const { return y16_; }
+  const Tensor<bfloat16>& bf16_output() const { return bf16_.y; }
 
   bool need_input_grad = true;
 
@@ -70,12 +87,7 @@ class Conv2d {
   Tensor<T> y_, dx_;
   std::vector<ConvScratch<T>> scratch_;
   std::vector<GradShare<T>> grad_shares_;
-  // bf16: the input and output, and oneDNN's primitives, one per input shape (and epilogue)
-  // met, the last forward's for backward.
-  const Tensor<bfloat16>* input16_ = nullptr;
-  Tensor<bfloat16> y16_;
-  std::vector<std::unique_ptr<DnnlConv>> dnnl_;
-  DnnlConv* last_forward_ = nullptr;
+  Bf16Pass bf16_;
 };
 
 template <class T>
@@ -93,7 +105,7 @@ class ConvTranspose2d {
   void backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx);
   double forward_flops(const Shape& input) const;
   const Tensor<T>& forward_output() const { return y_; }
-  const Tensor<bfloat16>& bf16_output() const { return y16_; }
+  const Tensor<bfloat16>& bf16_output() const { return bf16_.y; }
 
   bool need_input_grad = true;
 
@@ -106,12 +118,7 @@ class ConvTranspose2d {
   Tensor<T> y_, dx_;
   std::vector<ConvScratch<T>> scratch_;
   std::vector<GradShare<T>> grad_shares_;
-  // bf16: the input and output, and oneDNN's primitives, one per input shape (and epilogue)
-  // met, the last forward's for backward.
-  const Tensor<bfloat16>* input16_ = nullptr;
-  Tensor<bfloat16> y16_;
-  std::vector<std::unique_ptr<DnnlConv>> dnnl_;
-  DnnlConv* last_forward_ = nullptr;
+  Bf16Pass bf16_;
 };
 
 }  // namespace hernav::nn
