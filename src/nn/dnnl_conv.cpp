@@ -57,7 +57,10 @@ DnnlConv::DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, 
   // A convolution's bias, LeakyReLU and residual sum ride on its forward primitive's output
   // pass; a transposed one's forward (a backward data primitive) takes none, so add_bias_in_place
   // applies them after it.
-  dnnl::primitive_attr attr;
+  // Every primitive's scratch memory is the calling thread's (thread_scratchpad).
+  dnnl::primitive_attr attr, plain;
+  attr.set_scratchpad_mode(dnnl::scratchpad_mode::user);
+  plain.set_scratchpad_mode(dnnl::scratchpad_mode::user);
   if (!deconv) {
     dnnl::post_ops ops;
     if (epilogue.leaky_slope) ops.append_eltwise(1.0f, algorithm::eltwise_relu, *epilogue.leaky_slope, 0.0f);
@@ -70,28 +73,31 @@ DnnlConv::DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, 
       deconv ? convolution_forward::primitive_desc(
                    convolution_forward::desc(prop_kind::forward_training, algorithm::convolution_direct, large_,
                                              any_weights, small_, strides, pad, pad),
-                   engine)
+                   plain, engine)
              : convolution_forward::primitive_desc(
                    convolution_forward::desc(prop_kind::forward_training, algorithm::convolution_direct, large_,
                                              any_weights, bias_desc, small_, strides, pad, pad),
                    attr, engine);
   const convolution_backward_data::primitive_desc d(
       convolution_backward_data::desc(algorithm::convolution_direct, large_, any_weights, small_, strides, pad, pad),
-      engine, f);
+      plain, engine, f);
   const convolution_backward_weights::primitive_desc w =
       deconv ? convolution_backward_weights::primitive_desc(
                    convolution_backward_weights::desc(algorithm::convolution_direct, large_, any_diff_weights, small_,
                                                       strides, pad, pad),
-                   engine, f)
+                   plain, engine, f)
              : convolution_backward_weights::primitive_desc(
                    convolution_backward_weights::desc(algorithm::convolution_direct, large_, any_diff_weights,
                                                       bias_desc, small_, strides, pad, pad),
-                   engine, f);
+                   plain, engine, f);
   // Which primitive plays which part of this layer: a convolution's forward is `f` and its
   // backward data `d`; a transposed one's the other way round.
   forward_ = deconv ? primitive(convolution_backward_data(d)) : primitive(convolution_forward(f));
   backward_data_ = deconv ? primitive(convolution_forward(f)) : primitive(convolution_backward_data(d));
   backward_weights_ = convolution_backward_weights(w);
+  forward_scratch_ = deconv ? d.scratchpad_desc() : f.scratchpad_desc();
+  backward_data_scratch_ = deconv ? f.scratchpad_desc() : d.scratchpad_desc();
+  backward_weights_scratch_ = w.scratchpad_desc();
   const memory::desc forward_weights = deconv ? d.weights_desc() : f.weights_desc();
   const memory::desc data_weights = deconv ? f.weights_desc() : d.weights_desc();
   const memory user(user_weights_, engine, DNNL_MEMORY_NONE);
@@ -142,13 +148,17 @@ void DnnlConv::forward(const Tensor<bfloat16>& x, const float* weights, const fl
     std::unordered_map<int, memory> args{{DNNL_ARG_SRC, x_},
                                          {DNNL_ARG_WEIGHTS, weights_},
                                          {DNNL_ARG_BIAS, memory_of(bias_, bias)},
-                                         {DNNL_ARG_DST, out}};
+                                         {DNNL_ARG_DST, out},
+                                         {DNNL_ARG_SCRATCHPAD, thread_scratchpad(forward_scratch_)}};
     if (skip) args.insert({DNNL_ARG_ATTR_MULTIPLE_POST_OP(slope_ ? 1 : 0) | DNNL_ARG_SRC_1,
                            memory_of(small_, skip->data())});
     forward_.execute(dnnl_stream(), args);
     dnnl_stream().wait();
   } else {
-    forward_.execute(dnnl_stream(), {{DNNL_ARG_DIFF_DST, x_}, {DNNL_ARG_WEIGHTS, weights_}, {DNNL_ARG_DIFF_SRC, out}});
+    forward_.execute(dnnl_stream(), {{DNNL_ARG_DIFF_DST, x_},
+                                     {DNNL_ARG_WEIGHTS, weights_},
+                                     {DNNL_ARG_DIFF_SRC, out},
+                                     {DNNL_ARG_SCRATCHPAD, thread_scratchpad(forward_scratch_)}});
     dnnl_stream().wait();
     add_bias_in_place(y, bias, slope_, skip);
   }
@@ -159,23 +169,32 @@ void DnnlConv::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>* dx, float*
   const memory grad = memory_of(conv ? small_ : large_, dz.data());
   if (dx) {
     const memory out = memory_of(conv ? large_ : small_, dx->data());
+    const memory scratch = thread_scratchpad(backward_data_scratch_);
     if (conv)
-      backward_data_.execute(dnnl_stream(),
-                             {{DNNL_ARG_DIFF_DST, grad}, {DNNL_ARG_WEIGHTS, data_weights_}, {DNNL_ARG_DIFF_SRC, out}});
+      backward_data_.execute(dnnl_stream(), {{DNNL_ARG_DIFF_DST, grad},
+                                             {DNNL_ARG_WEIGHTS, data_weights_},
+                                             {DNNL_ARG_DIFF_SRC, out},
+                                             {DNNL_ARG_SCRATCHPAD, scratch}});
     else
-      backward_data_.execute(dnnl_stream(),
-                             {{DNNL_ARG_SRC, grad}, {DNNL_ARG_WEIGHTS, data_weights_}, {DNNL_ARG_DST, out}});
+      backward_data_.execute(dnnl_stream(), {{DNNL_ARG_SRC, grad},
+                                             {DNNL_ARG_WEIGHTS, data_weights_},
+                                             {DNNL_ARG_DST, out},
+                                             {DNNL_ARG_SCRATCHPAD, scratch}});
   }
   // Backward weights takes the large side as its source and the small side as its output
   // gradient: for a convolution x and dL/dz, for a transposed one dL/dz and x.
+  const memory scratch = thread_scratchpad(backward_weights_scratch_);
   if (conv)
     backward_weights_.execute(dnnl_stream(), {{DNNL_ARG_SRC, x_},
                                               {DNNL_ARG_DIFF_DST, grad},
                                               {DNNL_ARG_DIFF_WEIGHTS, diff_weights_},
-                                              {DNNL_ARG_DIFF_BIAS, diff_bias_}});
+                                              {DNNL_ARG_DIFF_BIAS, diff_bias_},
+                                              {DNNL_ARG_SCRATCHPAD, scratch}});
   else
-    backward_weights_.execute(dnnl_stream(),
-                              {{DNNL_ARG_SRC, grad}, {DNNL_ARG_DIFF_DST, x_}, {DNNL_ARG_DIFF_WEIGHTS, diff_weights_}});
+    backward_weights_.execute(dnnl_stream(), {{DNNL_ARG_SRC, grad},
+                                              {DNNL_ARG_DIFF_DST, x_},
+                                              {DNNL_ARG_DIFF_WEIGHTS, diff_weights_},
+                                              {DNNL_ARG_SCRATCHPAD, scratch}});
   // A flipped layer's gradient comes out for the turned kernels: turned back as it is added.
   memory user = memory_of(user_weights_, kind_ == Kind::flipped ? turned_grad_.data() : weight_grad);
   add_weight_grad_.execute(dnnl_stream(), diff_weights_, user);

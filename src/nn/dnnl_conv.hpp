@@ -43,6 +43,7 @@ class DnnlConv {
   bool has_skip_ = false;
   dnnl::memory::desc small_, large_, user_weights_, bias_;
   dnnl::primitive forward_, backward_data_, backward_weights_;
+  dnnl::memory::desc forward_scratch_, backward_data_scratch_, backward_weights_scratch_;  // their scratchpads' sizes
   // fp32 weights -> bf16 in the forward's and the backward data's layouts; the weight gradient
   // out of backward weights' layout, added to the user's buffer.
   dnnl::memory weights_, data_weights_, diff_weights_, diff_bias_;

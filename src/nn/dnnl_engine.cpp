@@ -2,6 +2,9 @@
 
 #include <omp.h>
 
+#include <cstdlib>
+#include <memory>
+
 #include "hernav/core/error.hpp"
 
 namespace hernav::nn {
@@ -35,6 +38,23 @@ memory::desc fp32_nchw(const Shape& s) {
 
 memory memory_of(const memory::desc& desc, const void* data) {
   return memory(desc, dnnl_engine(), const_cast<void*>(data));
+}
+
+memory thread_scratchpad(const memory::desc& desc) {
+  struct Buffer {
+    std::unique_ptr<void, decltype(&std::free)> data{nullptr, &std::free};
+    std::size_t size = 0;
+  };
+  thread_local Buffer buffer;
+  const std::size_t size = desc.get_size();
+  if (size > buffer.size) {
+    constexpr std::size_t page = 4096;  // the alignment oneDNN gives its own scratchpads
+    buffer.data.reset();
+    buffer.data.reset(std::aligned_alloc(page, (size + page - 1) / page * page));
+    if (!buffer.data) fail("bf16: cannot allocate ", size, " bytes of scratch memory");
+    buffer.size = size;
+  }
+  return memory_of(desc, buffer.data.get());
 }
 
 }  // namespace hernav::nn

@@ -23,4 +23,10 @@ int dnnl_threads();
 // A oneDNN memory over a tensor's storage (no copy).
 dnnl::memory memory_of(const dnnl::memory::desc& desc, const void* data);
 
+// Scratch memory for a primitive made with scratchpad_mode::user: the calling thread's one
+// buffer, grown to the largest asked for. One buffer serves every primitive a thread runs (they
+// run one after another), so the autoencoder's layers no longer hold one each (~120 MB at 256²),
+// and two threads may still run one primitive at once (the update's two forward passes do).
+dnnl::memory thread_scratchpad(const dnnl::memory::desc& desc);
+
 }  // namespace hernav::nn

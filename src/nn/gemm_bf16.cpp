@@ -1,6 +1,5 @@
 #include "hernav/nn/gemm_bf16.hpp"
 
-#include <cstdint>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -30,8 +29,8 @@ View transposed_view(bool transposed, long rows, long cols, long ld) {
 // The matmuls made so far, by shape and thread count (a primitive keeps the thread count it was
 // made with): making a primitive descriptor costs tens of microseconds, the order of an LSTM
 // step's product.
-// Their scratch memory is the caller's (thread_local below), so that two threads may run one
-// matmul at once (the update's two forward passes do): oneDNN's own is one buffer for all.
+// Their scratch memory is the calling thread's (thread_scratchpad), so that two threads may run
+// one matmul at once (the update's two forward passes do): oneDNN's own is one buffer for all.
 using Key = std::tuple<memory::dims, memory::dims, memory::dims, memory::dims, memory::dims, memory::dims, bool, int>;
 struct Made {
   dnnl::matmul product;
@@ -75,19 +74,18 @@ void gemm_bf16(bool ta, bool tb, long m, long n, long k, const bfloat16* a, long
     }
     product = it->second;
   }
-  thread_local std::vector<std::uint8_t> scratch;
-  if (scratch.size() < product.scratchpad.get_size()) scratch.resize(product.scratchpad.get_size());
   product.product.execute(dnnl_stream(), {{DNNL_ARG_SRC, memory_of(src_desc, b)},
                                           {DNNL_ARG_WEIGHTS, memory_of(weights_desc, a)},
                                           {DNNL_ARG_DST, memory_of(dst_desc, c)},
-                                          {DNNL_ARG_SCRATCHPAD, memory_of(product.scratchpad, scratch.data())}});
+                                          {DNNL_ARG_SCRATCHPAD, thread_scratchpad(product.scratchpad)}});
   dnnl_stream().wait();
 }
 
 struct Bf16Product::Primitives {
   dnnl::matmul product;
   memory::desc src, dst, user_weights;
-  memory weights, scratchpad;  // its own scratch memory, as gemm_bf16's matmuls
+  memory::desc scratchpad;  // the calling thread's scratch memory, as gemm_bf16's matmuls
+  memory weights;
   dnnl::reorder pack;
 };
 
@@ -103,7 +101,7 @@ Bf16Product::Bf16Product(bool ta, long m, long n, long k, float beta)
   const dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(p_->src, any_weights, p_->dst), attributes(beta),
                                         dnnl_engine());
   p_->product = dnnl::matmul(pd);
-  p_->scratchpad = memory(pd.scratchpad_desc(), dnnl_engine());
+  p_->scratchpad = pd.scratchpad_desc();
   p_->weights = memory(pd.weights_desc(), dnnl_engine());
   const memory user(p_->user_weights, dnnl_engine(), DNNL_MEMORY_NONE);
   p_->pack = dnnl::reorder(user, p_->weights);
@@ -123,7 +121,7 @@ void Bf16Product::run(const bfloat16* b, float* c) {
   p_->product.execute(dnnl_stream(), {{DNNL_ARG_SRC, memory_of(p_->src, b)},
                                       {DNNL_ARG_WEIGHTS, p_->weights},
                                       {DNNL_ARG_DST, memory_of(p_->dst, c)},
-                                      {DNNL_ARG_SCRATCHPAD, p_->scratchpad}});
+                                      {DNNL_ARG_SCRATCHPAD, thread_scratchpad(p_->scratchpad)}});
   dnnl_stream().wait();
 }
 
