@@ -18,7 +18,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   const int code = hernav::cli::run_cli(argc, argv);
-  // A failure on one rank would leave the others waiting in a collective: end them all.
-  if (code != 0 && hernav::mpi::active()) hernav::mpi::abort(code);
+  // A failure on one rank would leave the others waiting in a collective: end them all. A
+  // graceful stop (exit code 128 + the signal) was agreed by every rank, which all saved.
+  const bool stopped = code > 128;
+  if (code != 0 && !stopped && hernav::mpi::active()) hernav::mpi::abort(code);
   return code;
 }

@@ -9,6 +9,7 @@
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
 #include "hernav/core/rng.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/sim/env.hpp"
 #include "hernav/scenegen/scene_generator.hpp"
 
@@ -107,6 +108,11 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
   Rng rng(seed);
   for (const auto& [names, set] : {std::pair{&train, &train_set}, std::pair{&val, &val_set}}) {
     for (std::size_t i = 0; i < names->size(); ++i) {
+      if (stop_requested()) {
+        std::filesystem::remove_all(staging);
+        progress.finish();
+        throw_stopped("collect: stopped before the dataset was complete; nothing was written (a dataset is collected in one go)");
+      }
       // Paths inside the staging folder are recorded as they will be after the rename.
       std::string recorded = (*names)[i];
       if (recorded.rfind(staging.string(), 0) == 0) recorded = dir.string() + recorded.substr(staging.string().size());

@@ -14,6 +14,7 @@
 #include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/core/thread_tuner.hpp"
 #include "hernav/nn/loss.hpp"
 #include "hernav/report/plot.hpp"
@@ -213,8 +214,14 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     history.iteration.push_back(it + 1);
     history.train.push_back(loss);
     history.val.push_back(val_loss);
-    if ((it + 1) % tc.checkpoint_every == 0 || it + 1 == tc.iterations) save_latest(it + 1);
+    const bool saved = (it + 1) % tc.checkpoint_every == 0 || it + 1 == tc.iterations;
+    if (saved) save_latest(it + 1);
     progress.update(it + 1, {{"loss", loss}, {"val", last_val}});
+    if (stop_requested() && it + 1 < tc.iterations) {
+      if (!saved) save_latest(it + 1);
+      progress.finish();
+      throw_stopped(cat("train-ae: stopped at iteration ", it + 1, " of ", tc.iterations, ", saved in ", latest.string()));
+    }
   }
   progress.finish();
   if (start >= tc.iterations) {

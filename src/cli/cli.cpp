@@ -4,6 +4,7 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/stop_request.hpp"
 
 namespace hernav::cli {
 
@@ -21,6 +22,26 @@ void add_config_options(CLI::App& command, ConfigOptions& options, bool with_run
   if (with_run_dir)
     command.add_option("--run-dir", options.run_dir, "run folder shared by collect, train-ae, train and eval");
 }
+
+namespace {
+
+// The command line that continues a stopped command: the same words, less --restart (which
+// would start over), each quoted for the shell where it needs it.
+std::string resume_command(int argc, const char* const* argv) {
+  std::string line;
+  for (int i = 0; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--restart") continue;
+    const bool plain = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                               "0123456789_-+=.,/:@%") == std::string::npos;
+    std::string quoted = "'";
+    for (const char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += (line.empty() ? "" : " ") + (plain ? word : quoted + "'");
+  }
+  return line;
+}
+
+}  // namespace
 
 int run_cli(int argc, const char* const* argv) {
   CLI::App app{"hernav: indoor visual navigation with a recurrent double-Q network and hindsight replay"};
@@ -57,6 +78,10 @@ int run_cli(int argc, const char* const* argv) {
     // CLI11 errors (unknown command or option, missing value): exit code 2, as usage errors do.
     app.exit(e);
     return 2;
+  } catch (const Stopped& e) {
+    // A graceful stop (core/stop_request.hpp): what was saved, how to go on, 128 + the signal.
+    std::fprintf(stderr, "hernav: %s; resume with: %s\n", e.what(), resume_command(argc, argv).c_str());
+    return 128 + e.signal();
   } catch (const Error& e) {
     std::fprintf(stderr, "hernav: error: %s\n", e.what());
     return 1;

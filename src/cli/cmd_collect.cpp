@@ -1,6 +1,7 @@
 // `hernav collect [config.yaml]`: the autoencoder's frame dataset, from random-policy rollouts.
 #include "hernav/cli/cli.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/pipeline/stages.hpp"
 
 namespace hernav::cli {
@@ -15,6 +16,7 @@ void add_collect_command(CLI::App& app) {
   add_config_options(*command, options->config, /*with_run_dir=*/true);
   command->add_flag("--force", options->force, "replace an existing dataset (same as --set dataset.overwrite=true)");
   command->callback([options] {
+    const StopOnSignal graceful_stop;  // Ctrl-C or SIGTERM: stop between scenes, leaving no partial dataset
     Config config = options->config.load();
     if (options->force) config.dataset.overwrite = true;
     const auto summary = pipeline::collect(config);

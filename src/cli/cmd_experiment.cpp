@@ -7,6 +7,7 @@
 #include "hernav/core/log.hpp"
 #include "hernav/core/mpi.hpp"
 #include "hernav/core/source_revision.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/exp/experiment.hpp"
 
 namespace hernav::cli {
@@ -30,6 +31,7 @@ void add_experiment_command(CLI::App& app) {
   command->add_flag("--report-only", options->report_only, "rebuild the report from the finished runs, run nothing");
   command->add_flag("--list", options->list, "print the planned runs and whether each is finished, run nothing");
   command->callback([options] {
+    const StopOnSignal graceful_stop;  // Ctrl-C or SIGTERM: checkpoint, then say how to resume
     // Ranks would each run every configuration into the same folders.
     if (mpi::active()) fail("experiment: run it without mpirun (it runs its configurations one after another)");
     exp::ExperimentConfig experiment = exp::load_experiment(options->file, options->overrides);

@@ -1,6 +1,7 @@
 // `hernav train [config.yaml]`: trains the DRQN agent with hindsight replay.
 #include "hernav/cli/cli.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/pipeline/run_dir.hpp"
 #include "hernav/pipeline/stages.hpp"
 
@@ -16,6 +17,7 @@ void add_train_command(CLI::App& app) {
   add_config_options(*command, options->config, /*with_run_dir=*/true);
   command->add_flag("--restart", options->restart, "start from scratch even if the run folder has agent_latest.ckpt");
   command->callback([options] {
+    const StopOnSignal graceful_stop;  // Ctrl-C or SIGTERM: checkpoint, then say how to resume
     Config config = options->config.load();
     if (options->restart) config.rl.train.resume = false;
     const auto s = pipeline::train(config);

@@ -1,6 +1,7 @@
 // `hernav train-ae [config.yaml]`: trains the autoencoder on the run's dataset.
 #include "hernav/cli/cli.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/pipeline/run_dir.hpp"
 #include "hernav/pipeline/stages.hpp"
 
@@ -16,6 +17,7 @@ void add_train_ae_command(CLI::App& app) {
   add_config_options(*command, options->config, /*with_run_dir=*/true);
   command->add_flag("--restart", options->restart, "start from scratch even if the run folder has ae_latest.ckpt");
   command->callback([options] {
+    const StopOnSignal graceful_stop;  // Ctrl-C or SIGTERM: checkpoint, then say how to resume
     Config config = options->config.load();
     if (options->restart) config.ae.train.resume = false;
     const auto s = pipeline::train_ae(config);

@@ -8,9 +8,11 @@
 #include "hernav/ae/frame_dataset.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/core/folder_lock.hpp"
 #include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/exp/report.hpp"
 #include "hernav/pipeline/run_dir.hpp"
 #include "hernav/pipeline/stages.hpp"
@@ -169,6 +171,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
   ExperimentSummary summary;
   summary.runs = static_cast<int>(runs.size());
   make_directories(root);
+  // The experiment's own files (calls.csv, the report) have one writer; each run's stages lock
+  // the run's folder.
+  const FolderLock lock(root, "experiment");
   if (!options.report_only) {
     int ran = 0;
     try {
@@ -187,6 +192,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
         const bool selected = options.only.empty() ||
                               std::find(options.only.begin(), options.only.end(), entry.name) != options.only.end();
         if (!selected || std::filesystem::exists(result_file(run))) continue;
+        if (stop_requested()) throw_stopped("experiment: stopped between runs; the finished ones are kept");
         log::info("experiment: run ", done + 1, " of ", summary.runs, ": ", entry.name, ", ", run.rules, " rules, seed ",
                   run.seed);
         execute_run(e, run, configs[index], scenes);

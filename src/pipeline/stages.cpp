@@ -3,33 +3,39 @@
 #include "hernav/core/log.hpp"
 #include "hernav/core/threads.hpp"
 #include "hernav/pipeline/run_dir.hpp"
+#include "hernav/pipeline/set_aside.hpp"
+#include "hernav/rl/agent_setup.hpp"
 
 namespace hernav::pipeline {
 
 ae::CollectSummary collect(Config config) {
   set_thread_count(config.threads, config.adapt_threads);
-  const auto run = prepare_run_dir(config);
-  return ae::collect(config.dataset, config.sim, run, static_cast<std::uint64_t>(config.seed));
+  const auto run = prepare_run_dir(config, "collect");
+  return ae::collect(config.dataset, config.sim, run.dir, static_cast<std::uint64_t>(config.seed));
 }
 
 ae::TrainSummary train_ae(Config config) {
   const int threads = set_thread_count(config.threads, config.adapt_threads);
-  const auto run = prepare_run_dir(config);  // resolves config.precision
+  const auto run = prepare_run_dir(config, "train-ae");  // resolves config.precision
   const nn::Precision precision = config.precision;
+  if (!config.ae.train.resume || !std::filesystem::exists(ae::latest_checkpoint(run.dir)))
+    set_aside_outputs(run.dir, Stage::train_ae);
   log::info("train-ae: ", config.ae.train.iterations, " iterations at ", config.ae.model.resolution, "x",
             config.ae.model.resolution, ", ", threads, " threads, ", config::name_of(precision), " (",
             nn::cpu_isa(), ")");
-  return ae::train_autoencoder(config.ae, ae::dataset_dir(config.dataset, run), run,
+  return ae::train_autoencoder(config.ae, ae::dataset_dir(config.dataset, run.dir), run.dir,
                                static_cast<std::uint64_t>(config.seed), precision);
 }
 
 rl::AgentTrainSummary train(Config config, int stop_after) {
   const int threads = set_thread_count(config.threads, config.adapt_threads);
-  const auto run = prepare_run_dir(config);  // resolves config.precision
+  const auto run = prepare_run_dir(config, "train");  // resolves config.precision
   const nn::Precision precision = config.precision;
+  if (!config.rl.train.resume || !std::filesystem::exists(rl::agent_checkpoint(run.dir)))
+    set_aside_outputs(run.dir, Stage::train);
   log::info("train: ", config.rl.train.episodes, " episodes, ", threads, " threads, ", config::name_of(precision),
             " (", nn::cpu_isa(), ")");
-  return rl::train_agent(config.sim, config.ae.model, config.rl, run, static_cast<std::uint64_t>(config.seed),
+  return rl::train_agent(config.sim, config.ae.model, config.rl, run.dir, static_cast<std::uint64_t>(config.seed),
                          stop_after, precision);
 }
 

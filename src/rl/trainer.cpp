@@ -11,6 +11,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/mpi.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/core/progress.hpp"
 #include "hernav/core/thread_tuner.hpp"
 #include "hernav/rl/agent_checkpoint.hpp"
@@ -272,9 +273,22 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
     const int before = episode;
     episode += round;
     if (episode / tc_.eval_every > before / tc_.eval_every || episode == tc_.episodes) evaluate(episode);
-    if (episode / tc_.checkpoint_every > before / tc_.checkpoint_every || episode == end_episode) save(episode);
+    const bool saved = episode / tc_.checkpoint_every > before / tc_.checkpoint_every || episode == end_episode;
+    if (saved) save(episode);
     const double rate = std::accumulate(recent_.begin(), recent_.end(), 0.0) / double(recent_.size());
     progress.update(episode, {{"success", rate}, {"eps", epsilon_.value()}, {"loss", mean_loss}});
+    if (episode < end_episode) {
+      // Every rank stops at the same round, or the others would wait in its collectives.
+      double signal = stop_signal();
+      mpi::allreduce_max(std::span<double>(&signal, 1));
+      if (signal != 0) {
+        if (!saved) save(episode);
+        progress.finish();
+        throw_stopped(cat("train: stopped at episode ", episode, " of ", tc_.episodes, ", saved in ",
+                          checkpoint_file_.string()),
+                      static_cast<int>(signal));
+      }
+    }
   }
   progress.finish();
   mpi::barrier();  // episodes/s over all ranks: the loop ends when the slowest rank's does

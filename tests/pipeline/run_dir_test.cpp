@@ -11,8 +11,8 @@ TEST(RunDir, WritesAResolvedConfigThatLoadsBackTheSame) {
   std::filesystem::remove_all(dir);
   pipeline::Config config = pipeline::load_config("", {"sim.grid_size=0.25", "seed=9"});
   config.run_dir = (dir / "nested" / "run").string();
-  const auto made = pipeline::prepare_run_dir(config);
-  const auto resolved = made / "config.resolved.yaml";
+  const auto made = pipeline::prepare_run_dir(config, "test");
+  const auto resolved = made.dir / "config.resolved.yaml";
   ASSERT_TRUE(std::filesystem::exists(resolved));
   const pipeline::Config back = pipeline::load_config(resolved.string(), {});
   EXPECT_EQ(back.seed, 9);

@@ -1,7 +1,8 @@
 // The pipeline's four stages, collect -> train_ae -> train -> eval, as functions of the run's whole
 // config. The CLI's commands and the experiments call these and nothing below them, so a stage
 // runs the same way from either. Each stage sets the thread count the config asks for; the
-// writing stages also create the run folder and write config.resolved.yaml into it.
+// writing stages also create the run folder, lock it while they run (pipeline/run_dir.hpp) and
+// write config.resolved.yaml into it.
 #pragma once
 #include "hernav/ae/collect.hpp"
 #include "hernav/ae/trainer.hpp"

@@ -1,0 +1,68 @@
+#include "hernav/core/folder_lock.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+#include <utility>
+
+#include "hernav/core/error.hpp"
+
+namespace hernav {
+
+namespace {
+
+// What the holder wrote into the lock file: "<pid> <command>", or empty while it is writing.
+std::string holder_of(int fd) {
+  std::string text(256, '\0');
+  const ssize_t n = ::pread(fd, text.data(), text.size(), 0);
+  text.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\0')) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+std::filesystem::path FolderLock::file_in(const std::filesystem::path& folder) { return folder / ".hernav.lock"; }
+
+FolderLock::FolderLock(const std::filesystem::path& folder, std::string_view command) {
+  const std::filesystem::path file = file_in(folder);
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail(file.string(), ": cannot open the run folder's lock file: ", std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    const std::string holder = holder_of(fd_);
+    ::close(fd_);
+    fd_ = -1;
+    if (error != EWOULDBLOCK) fail(file.string(), ": cannot lock the run folder: ", std::strerror(error));
+    const std::size_t space = holder.find(' ');
+    const std::string who = holder.empty() ? "another hernav process"
+                            : space == std::string::npos
+                                ? "hernav (process " + holder + ")"
+                                : "hernav " + holder.substr(space + 1) + " (process " + holder.substr(0, space) + ")";
+    fail(folder.string(), ": in use by ", who, "; wait for it to finish, stop it, or use another --run-dir");
+  }
+  const std::string holder = std::to_string(::getpid()) + " " + std::string(command) + "\n";
+  // Only a note for the next writer's error: the lock holds whether or not it could be written.
+  [[maybe_unused]] const bool noted =
+      ::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, holder.data(), holder.size(), 0) == static_cast<ssize_t>(holder.size());
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the only descriptor releases the flock
+}
+
+FolderLock::FolderLock(FolderLock&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+
+FolderLock& FolderLock::operator=(FolderLock&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = std::exchange(other.fd_, -1);
+  }
+  return *this;
+}
+
+}  // namespace hernav

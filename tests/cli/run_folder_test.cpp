@@ -1,0 +1,164 @@
+// A run folder has one writer, and a long command stopped by a signal saves, says how to resume,
+// and resumes: tried as a user would, with the binary in the background and real signals.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "../support/hernav_command.hpp"
+
+extern char** environ;
+
+namespace hernav {
+namespace {
+
+namespace fs = std::filesystem;
+using test::CommandRun;
+using test::hernav;
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// `hernav ARGS`, started in the background with its output in `log`; returns its process id.
+pid_t start(const std::string& args, const fs::path& log) {
+  const std::string line = "exec " + std::string(HERNAV_BINARY) + " " + args + " > '" + log.string() + "' 2>&1";
+  const char* argv[] = {"/bin/sh", "-c", line.c_str(), nullptr};
+  pid_t pid = -1;
+  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return -1;
+  return pid;
+}
+
+// Waits until `log` holds `text` (true) or 60 s have passed (false).
+bool wait_for(const fs::path& log, const std::string& text) {
+  for (int i = 0; i < 1200; ++i) {
+    if (slurp(log).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+// Waits for the process to end (SIGKILL after 60 s); returns its exit code, -signal if a signal ended it.
+int finish(pid_t pid) {
+  int status = 0;
+  for (int i = 0; i < 1200 && ::waitpid(pid, &status, WNOHANG) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (::waitpid(pid, &status, WNOHANG) == 0) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    return -SIGKILL;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+class RunFolderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hernav_folder_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    args_ = std::string(HERNAV_TEST_DATA) + "/tiny.yaml --run-dir " + (dir_ / "run").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+  std::string args_;  // the tiny config and the run folder
+};
+
+TEST_F(RunFolderTest, OneWriterAtATimeAndASignalSavesAndSaysHowToResume) {
+  const CommandRun collect = hernav("collect " + args_);
+  ASSERT_EQ(collect.exit_code, 0) << collect.out;
+
+  // train-ae, long, in the background; no periodic checkpoint, so any is the stop's own.
+  const fs::path log = dir_ / "train-ae.log";
+  const std::string long_ae = " --set ae.train.iterations=1000000 --set ae.train.checkpoint_every=1000000"
+                              " --set ae.train.eval_every=1000000";
+  const pid_t ae = start("train-ae " + args_ + long_ae, log);
+  ASSERT_GT(ae, 0);
+  ASSERT_TRUE(wait_for(log, "train-ae: 1000000 iterations")) << slurp(log);
+
+  // Every other writer of the folder stops at once, naming the holder; the dataset is untouched.
+  const std::string holder = "in use by hernav train-ae (process " + std::to_string(ae) + ")";
+  for (const std::string& command : {"train-ae " + args_, "collect " + args_ + " --force", "train " + args_}) {
+    const CommandRun second = hernav(command);
+    EXPECT_EQ(second.exit_code, 1) << command << ": " << second.out;
+    EXPECT_NE(second.out.find(holder), std::string::npos) << command << ": " << second.out;
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "dataset" / "train.frames"));
+
+  ::kill(ae, SIGINT);
+  EXPECT_EQ(finish(ae), 128 + SIGINT) << slurp(log);
+  const std::string stopped = slurp(log);
+  std::smatch at;
+  ASSERT_TRUE(std::regex_search(stopped, at, std::regex("stopped at iteration ([0-9]+) of 1000000"))) << stopped;
+  EXPECT_NE(stopped.find("resume with: " + std::string(HERNAV_BINARY) + " train-ae"), std::string::npos) << stopped;
+  ASSERT_TRUE(fs::exists(dir_ / "run" / "ae_latest.ckpt"));
+
+  // The folder is free again, and the saved iteration is where training goes on.
+  const long iteration = std::stol(at[1]);
+  const CommandRun resumed = hernav("train-ae " + args_ + " --set ae.train.iterations=" + std::to_string(iteration + 2));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find("at iteration " + std::to_string(iteration)), std::string::npos) << resumed.out;
+
+  // train, stopped by SIGTERM: its checkpoint, and a resume command without --restart.
+  const fs::path train_log = dir_ / "train.log";
+  const pid_t train = start("train " + args_ + " --restart --set rl.train.episodes=1000000"
+                            " --set rl.train.checkpoint_every=1000000 --set rl.train.eval_every=1000000",
+                            train_log);
+  ASSERT_GT(train, 0);
+  ASSERT_TRUE(wait_for(train_log, "train: 1000000 episodes")) << slurp(train_log);
+  ::kill(train, SIGTERM);
+  EXPECT_EQ(finish(train), 128 + SIGTERM) << slurp(train_log);
+  const std::string train_out = slurp(train_log);
+  EXPECT_NE(train_out.find("stopped at episode "), std::string::npos) << train_out;
+  const std::size_t resume = train_out.find("resume with: ");
+  ASSERT_NE(resume, std::string::npos) << train_out;
+  EXPECT_EQ(train_out.find("--restart", resume), std::string::npos) << train_out;
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "agent_latest.ckpt"));
+}
+
+// The case: `train-ae --restart` killed before its first checkpoint, then `train-ae`. The
+// second call must start over, not resume (or call finished) the run the restart replaced.
+TEST_F(RunFolderTest, ARestartKilledBeforeItsFirstCheckpointLeavesNoMixedFolder) {
+  const CommandRun collect = hernav("collect " + args_);
+  ASSERT_EQ(collect.exit_code, 0) << collect.out;
+  const CommandRun first = hernav("train-ae " + args_);
+  ASSERT_EQ(first.exit_code, 0) << first.out;
+
+  const fs::path log = dir_ / "restart.log";
+  const pid_t restart = start("train-ae " + args_ + " --restart --set ae.train.iterations=1000000"
+                              " --set ae.train.checkpoint_every=1000000 --set ae.train.eval_every=1000000", log);
+  ASSERT_GT(restart, 0);
+  ASSERT_TRUE(wait_for(log, "train-ae: 1000000 iterations")) << slurp(log);
+  ::kill(restart, SIGKILL);
+  EXPECT_EQ(finish(restart), -SIGKILL);
+  const std::string said = slurp(log);
+  EXPECT_NE(said.find("the previous run's files"), std::string::npos) << said;
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "ae_latest.ckpt")) << "the replaced run's checkpoint is still in place";
+
+  const CommandRun after = hernav("train-ae " + args_);
+  ASSERT_EQ(after.exit_code, 0) << after.out;
+  EXPECT_EQ(after.out.find("resuming"), std::string::npos) << after.out;
+  EXPECT_EQ(after.out.find("already trained"), std::string::npos) << after.out;
+  int previous = 0;
+  for (const auto& entry : fs::directory_iterator(dir_ / "run"))
+    if (entry.path().filename().string().starts_with("previous-")) {
+      ++previous;
+      EXPECT_TRUE(fs::exists(entry.path() / "ae_latest.ckpt")) << entry.path();
+    }
+  EXPECT_EQ(previous, 1) << "the first run's files, set aside once";
+}
+
+}  // namespace
+}  // namespace hernav
