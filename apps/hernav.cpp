@@ -1,5 +1,6 @@
 // The hernav executable: everything lives in the library; this only hands over the arguments,
 // inside an MPI session when mpirun or srun started the process (docs/scaling.md).
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <optional>
@@ -10,6 +11,9 @@
 
 int main(int argc, char** argv) {
   hernav::flush_subnormals_to_zero();  // why: include/hernav/core/float_mode.hpp
+  // Past a file-size limit (ulimit -f) a write then fails with EFBIG, which the writers report
+  // as one line naming the file, instead of the process dying of SIGXFSZ mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::optional<hernav::mpi::Session> mpi;
   try {
     mpi.emplace(&argc, &argv);

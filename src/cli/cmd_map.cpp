@@ -1,9 +1,9 @@
 // `hernav map scene.yaml -o map.png`: the top-down map with obstacles, reachable cells, start.
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "hernav/cli/cli.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/report/plot.hpp"
 #include "hernav/sim/top_down_map.hpp"
 
 namespace hernav::cli {
@@ -30,7 +30,7 @@ void add_map_command(CLI::App& app) {
                                 " reachable cells at " + std::to_string(config.sim.grid_size).substr(0, 4) + " m";
     cv::putText(drawn.image, caption, {14, drawn.image.rows - 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
-    if (!cv::imwrite(options->output, drawn.image)) fail(options->output, ": cannot write PNG");
+    report::write_png(options->output, drawn.image);
     log::info("wrote ", options->output, ": ", world->grid->cell_count(), " reachable cells");
   });
 }

@@ -1,9 +1,10 @@
 // `hernav render scene.yaml --pose x,z,heading -o view.png`: one camera view as a PNG.
-#include <opencv2/imgcodecs.hpp>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "hernav/cli/cli.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/report/plot.hpp"
 #include "hernav/sim/renderer.hpp"
 
 namespace hernav::cli {
@@ -33,6 +34,8 @@ void add_render_command(CLI::App& app) {
     const sim::Scene scene = sim::load_scene(options->scene);
     sim::CameraPose pose{scene.start, 0.0};
     if (!options->pose.empty()) {
+      for (const double v : options->pose)
+        if (!std::isfinite(v)) fail("--pose: x, z and heading must be finite numbers, got ", v);
       const double heading = options->pose[2];
       if (heading != std::floor(heading) || heading < 0 || heading > 3)
         fail("--pose: heading must be 0, 1, 2 or 3, got ", heading);
@@ -44,13 +47,13 @@ void add_render_command(CLI::App& app) {
     cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
     cv::Mat bgr;
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    if (!cv::imwrite(options->output, bgr)) fail(options->output, ": cannot write PNG");
+    report::write_png(options->output, bgr);
     log::info("wrote ", options->output, " (", frame.width, "x", frame.height, ", ", context.description(), ")");
     if (camera.depth) {
       cv::Mat depth(frame.height, frame.width, CV_32F, const_cast<float*>(frame.depth.data()));
       cv::Mat millimetres;
       depth.convertTo(millimetres, CV_16U, 1000.0);
-      if (!cv::imwrite(options->depth_output, millimetres)) fail(options->depth_output, ": cannot write PNG");
+      report::write_png(options->depth_output, millimetres);
       log::info("wrote ", options->depth_output);
     }
   });

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
 
 namespace hernav::report {
 namespace {
@@ -134,8 +135,12 @@ cv::Scalar palette(int i) {
 }
 
 void write_png(const std::filesystem::path& png, const cv::Mat& image) {
-  // Full compression: figures are small and often committed (docs/results/), so bytes matter more than time.
-  if (!cv::imwrite(png.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 9})) fail(png.string(), ": cannot write PNG");
+  // Full compression: figures are small and often committed (docs/results/), so bytes matter more
+  // than time. Encoded in memory, then written atomically: a failed write (a full disk) keeps the
+  // previous file and says why.
+  std::vector<std::uint8_t> bytes;
+  if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 9})) fail(png.string(), ": cannot encode PNG");
+  write_file_atomic(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 cv::Mat LinePlot::draw() const {

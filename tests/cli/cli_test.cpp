@@ -108,6 +108,12 @@ TEST(Cli, RenderAndMapWritePngs) {
   const CommandRun bad_pose = hernav("render " + scene + " --pose 0,0,7 -o " + (dir / "w.png").string());
   EXPECT_EQ(bad_pose.exit_code, 1);
   EXPECT_NE(bad_pose.out.find("heading must be 0, 1, 2 or 3"), std::string::npos) << bad_pose.out;
+  for (const char* pose : {"1.0,nan,0", "inf,0,0"}) {
+    const CommandRun not_a_number = hernav("render " + scene + " --pose " + pose + " -o " + (dir / "n.png").string());
+    EXPECT_EQ(not_a_number.exit_code, 1) << pose << ": " << not_a_number.out;
+    EXPECT_NE(not_a_number.out.find("must be finite numbers"), std::string::npos) << pose << ": " << not_a_number.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "n.png")) << pose;
+  }
   const CommandRun map = hernav("map " + scene + " -o " + (dir / "m.png").string());
   EXPECT_EQ(map.exit_code, 0) << map.out;
   EXPECT_NE(map.out.find("99 reachable cells"), std::string::npos) << map.out;

@@ -1,8 +1,10 @@
 // A run folder has one writer, and a long command stopped by a signal saves, says how to resume,
 // and resumes: tried as a user would, with the binary in the background and real signals.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -158,6 +160,42 @@ TEST_F(RunFolderTest, ARestartKilledBeforeItsFirstCheckpointLeavesNoMixedFolder)
       EXPECT_TRUE(fs::exists(entry.path() / "ae_latest.ckpt")) << entry.path();
     }
   EXPECT_EQ(previous, 1) << "the first run's files, set aside once";
+}
+
+// A write that fails (here past a file-size limit, as a full disk would) is one line naming the
+// file and the reason, and the checkpoint from before stays whole and loadable.
+TEST_F(RunFolderTest, AFailedWriteIsOneLineNamingTheFileAndKeepsThePreviousCheckpoint) {
+  const CommandRun collect = hernav("collect " + args_);
+  ASSERT_EQ(collect.exit_code, 0) << collect.out;
+  const CommandRun first = hernav("train-ae " + args_);  // 20 iterations, a checkpoint every 10
+  ASSERT_EQ(first.exit_code, 0) << first.out;
+  const fs::path latest = dir_ / "run" / "ae_latest.ckpt";
+  const std::string before = slurp(latest);
+  ASSERT_GT(before.size(), 150000u) << "the limit below must fall between the small files and this checkpoint";
+
+  const fs::path log = dir_ / "limited.log";
+  const std::string line = "exec " + std::string(HERNAV_BINARY) + " train-ae " + args_ + " --set ae.train.iterations=40";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const rlimit limit{150000, 150000};
+    const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || ::setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(99);
+    ::dup2(out, 1);
+    ::dup2(out, 2);
+    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+    _exit(98);
+  }
+  EXPECT_EQ(finish(child), 1) << slurp(log);
+  const std::string said = slurp(log);
+  EXPECT_NE(said.find("hernav: error: " + latest.string() + ": cannot write: File too large"), std::string::npos) << said;
+  EXPECT_EQ(said.find("hernav: error"), said.rfind("hernav: error")) << "more than one error line: " << said;
+  EXPECT_EQ(slurp(latest), before) << "the previous checkpoint changed";
+  for (const auto& entry : fs::directory_iterator(dir_ / "run"))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << entry.path();
+  const CommandRun loads = hernav("train-ae " + args_);
+  EXPECT_EQ(loads.exit_code, 0) << loads.out;
+  EXPECT_NE(loads.out.find("already trained for 20 iterations"), std::string::npos) << loads.out;
 }
 
 }  // namespace
