@@ -7,7 +7,7 @@ notes: >-
   The thesis's sizes (256x256 frames, table A.3, 15,000 episodes x 40 updates) cost about 30 hours
   per configuration on a 2-core CPU, so this run uses hernav's default preset: 64x64 frames, a
   128-d latent, LSTM 128 and dense 256, 1,500 episodes x 20 updates (3,000 for the multi-scene
-  agent), epsilon decaying per episode with n = 150. Every run is evaluated on 100 greedy episodes
+  agent), epsilon decaying per episode with n = 150. Every run is evaluated on 500 greedy episodes
   of the thesis's protocol (a collision fails the episode). For the thesis's sizes, set
   `base: thesis.yaml`.
 run_dir: runs/table-a4
@@ -24,6 +24,8 @@ shared:
   # One thread per run: on a shared or small machine two runs side by side (`--only`, see
   # docs/experiments.md) use the cores better than two OpenMP threads in one run.
   - threads=1
+  # 500 episodes per evaluation set: a 95 % rate is then known to about ±2 points (docs/experiments.md).
+  - rl.eval.episodes=500
 rules:
   # The thesis's rules: a collision ends the episode at -1; HER copies whole episodes (algorithm 6).
   thesis: [sim.collision_ends_episode=true, rl.her.strategy=thesis]

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "hernav/cli/cli.hpp"
+#include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/pipeline/stages.hpp"
 
@@ -35,9 +36,11 @@ void add_eval_command(CLI::App& app) {
     if (options->json) {
       std::cout << rl::metrics_json(m) << "\n";
     } else {
-      std::cout << "episodes " << m.episodes << ": success " << m.success_rate << ", collision " << m.collision_rate
-                << ", time-out " << m.timeout_rate << ", SPL " << m.spl << ", F1 " << m.f1
-                << ", mean steps of successes " << m.mean_steps_success << "\n";
+      // Each rate with its 95 % Wilson interval.
+      const auto rate = [](double r, const Interval& ci) { return cat(r, " [", ci.low, ", ", ci.high, "]"); };
+      std::cout << "episodes " << m.episodes << ": success " << rate(m.success_rate, m.success_ci95) << ", collision "
+                << rate(m.collision_rate, m.collision_ci95) << ", time-out " << rate(m.timeout_rate, m.timeout_ci95)
+                << ", SPL " << m.spl << ", F1 " << m.f1 << ", mean steps of successes " << m.mean_steps_success << "\n";
     }
     log::info("eval: figures and eval.json in ", result.output.string());
   });

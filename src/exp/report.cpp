@@ -12,6 +12,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/json_writer.hpp"
+#include "hernav/core/statistics.hpp"
 #include "hernav/report/plot.hpp"
 #include "hernav/rl/evaluation.hpp"
 
@@ -46,6 +47,18 @@ struct Cell {
         if (auto m = s->second.find(metric); m != s->second.end() && std::isfinite(m->second)) v.push_back(m->second);
     return v;
   }
+  // A rate of `set` pooled over the finished seeds' episodes, as its 95 % Wilson interval.
+  Interval pooled(const std::string& set, const std::string& rate) const {
+    double hits = 0, trials = 0;
+    for (const auto& r : results)
+      if (auto s = r.evals.find(set); s != r.evals.end()) {
+        const auto n = s->second.find("episodes"), v = s->second.find(rate);
+        if (n == s->second.end() || v == s->second.end() || !std::isfinite(v->second)) continue;
+        hits += std::round(v->second * n->second);
+        trials += n->second;
+      }
+    return wilson_interval(hits, trials);
+  }
 };
 
 double mean(const std::vector<double>& v) {
@@ -79,6 +92,16 @@ std::string percent_spread(const std::vector<double>& v) {
   else
     std::snprintf(buffer, sizeof buffer, "%.1f ± %.1f %%", 100 * mean(v), 100 * spread(v));
   return buffer;
+}
+
+// "95.0 ± 1.2 % (93.1–96.4)": the mean ± sd over seeds, then the pooled 95 % Wilson interval.
+std::string rate_cell(const Cell& c, const std::string& set, const std::string& rate) {
+  const auto v = c.values(set, rate);
+  if (v.empty()) return "not run";
+  const Interval ci = c.pooled(set, rate);
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, " (%.1f–%.1f)", 100 * ci.low, 100 * ci.high);
+  return percent_spread(v) + (std::isfinite(ci.low) ? buffer : "");
 }
 
 std::string duration(double seconds) {
@@ -178,17 +201,23 @@ JsonObject cell_json(const Cell& c) {
   const auto headline = c.values(c.headline(), "success_rate");
   // The metrics rl::for_each_metric marks for a summary over seeds.
   static const std::vector<std::string> summarised = rl::summarised_metrics();
-  JsonObject means, spreads;
+  JsonObject means, spreads, intervals;
   for (const auto& set : e.evaluate) {
-    JsonObject m, s;
+    JsonObject m, s, ci;
     for (const auto& key : summarised) {
       const auto v = c.values(set, key);
       m.add(key, mean(v));
       s.add(key, spread(v));
     }
+    rl::for_each_rate(rl::EvalMetrics{}, [&](const char* rate, double, const Interval&) {
+      const Interval pooled = c.pooled(set, rate);
+      ci.add(rate, std::vector<double>{pooled.low, pooled.high});
+    });
     means.add(set, m);
     spreads.add(set, s);
+    intervals.add(set, ci);
   }
+  const Interval headline_ci = c.pooled(c.headline(), "success_rate");
   JsonArray runs({.open = "\n      ", .separator = ",\n      ", .close = ""});
   for (const auto& r : c.results) {
     JsonObject evals;
@@ -215,6 +244,7 @@ JsonObject cell_json(const Cell& c) {
       .add("headline_set", c.headline())
       .add("val_success_mean", mean(headline))
       .add("val_success_std", spread(headline))
+      .add("val_success_ci95", std::vector<double>{headline_ci.low, headline_ci.high})
       .add("seeds_planned", c.runs.size())
       .add("seeds_finished", c.results.size());
   if (e.thesis_success >= 0) cell.add("thesis_success", e.thesis_success);
@@ -225,6 +255,7 @@ JsonObject cell_json(const Cell& c) {
   else cell.add_null("target_met");
   cell.break_line("     ").add("mean", means);
   cell.break_line("     ").add("std", spreads);
+  cell.break_line("     ").add("pooled_ci95", intervals);
   cell.break_line("     ").add("runs", runs);
   return cell;
 }
@@ -320,7 +351,8 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
 
   if (const auto table = section("table"); !table.empty()) {
     md << "## Table A.4: validation success\n\n"
-       << "Success over the greedy evaluation episodes, mean ± sample standard deviation over seeds.\n\n"
+       << "Success over the greedy evaluation episodes: mean ± sample standard deviation over seeds, and in "
+          "brackets the 95 % Wilson interval of the success rate pooled over the seeds' episodes.\n\n"
        << "| row | configuration | thesis | hernav, thesis rules | hernav, hernav rules | target (hernav rules) |\n"
        << "|---|---|---|---|---|---|\n";
     for (const auto* entry : table) {
@@ -328,8 +360,8 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
       const Cell* h = find_cell(cells, *entry, "hernav");
       md << "| " << entry->row << " | " << entry->name << (entry->description.empty() ? "" : ": " + entry->description)
          << " | " << (entry->thesis_success >= 0 ? percent(entry->thesis_success) : "–") << " | "
-         << (t ? percent_spread(t->values(t->headline(), "success_rate")) : "–") << " | "
-         << (h ? percent_spread(h->values(h->headline(), "success_rate")) : "–") << " | "
+         << (t ? rate_cell(*t, t->headline(), "success_rate") : "–") << " | "
+         << (h ? rate_cell(*h, h->headline(), "success_rate") : "–") << " | "
          << (entry->target >= 0 ? "≥ " + percent(entry->target) + " " + verdict(h) : "–") << " |\n";
     }
     md << "\n";
@@ -366,7 +398,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
       for (const auto& rules : entry->rules)
         if (const Cell* c = find_cell(cells, *entry, rules))
           md << "| " << entry->name << (entry->description.empty() ? "" : ": " + entry->description) << " | " << rules
-             << " | " << percent_spread(c->values(c->headline(), "success_rate")) << " |\n";
+             << " | " << rate_cell(*c, c->headline(), "success_rate") << " |\n";
     md << "\n";
   }
 
@@ -386,7 +418,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
       std::snprintf(spl, sizeof spl, "%.2f", mean(c->values("held-out", "spl")));
       const bool headline = c->headline() == "held-out";
       md << "| " << c->entry->name << " | " << c->rules << " | " << scenes << " | "
-         << percent_spread(c->values("held-out", "success_rate")) << " | " << spl << " | "
+         << rate_cell(*c, "held-out", "success_rate") << " | " << spl << " | "
          << (headline && c->entry->target >= 0 ? "≥ " + percent(c->entry->target) + " " + verdict(c) : "–") << " |\n";
     }
     md << "\n";

@@ -56,6 +56,9 @@ EvalMetrics summarize(const std::vector<EpisodeOutcome>& outcomes, const std::ve
   m.success_rate = successes / n;
   m.collision_rate = collisions / n;
   m.timeout_rate = timeouts / n;
+  m.success_ci95 = wilson_interval(successes, n);
+  m.collision_ci95 = wilson_interval(collisions, n);
+  m.timeout_ci95 = wilson_interval(timeouts, n);
   const int failures = static_cast<int>(outcomes.size()) - successes;
   if (failures > 0) m.success_failure_ratio = double(successes) / failures;
   std::sort(steps.begin(), steps.end());
@@ -102,6 +105,9 @@ std::vector<std::string> summarised_metrics() {
 std::string metrics_json(const EvalMetrics& m) {
   JsonObject json;
   for_each_metric(m, [&](const EvalMetricInfo& info, const auto& value) { json.add(info.name, value); });
+  for_each_rate(m, [&](const char* name, double, const Interval& ci) {
+    json.add(std::string(name) + "_ci95", std::vector<double>{ci.low, ci.high});
+  });
   return json.add("action_counts", m.action_counts).str();
 }
 

@@ -35,6 +35,15 @@ std::string percent(double v) {
   return buffer;
 }
 
+// The report's Table A.4 cell of one seed: its rate, then the 95 % Wilson interval eval.json gives
+// ("72 % (60.1–81.2)").
+std::string table_cell(const YAML::Node& eval) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, " (%.1f–%.1f)", 100 * eval["success_rate_ci95"][0].as<double>(),
+                100 * eval["success_rate_ci95"][1].as<double>());
+  return percent(eval["success_rate"].as<double>()) + buffer;
+}
+
 // The metrics the report aggregates (exp/report.cpp), all present in every eval.json.
 const char* const kMetrics[] = {"success_rate", "collision_rate", "timeout_rate", "spl", "f1", "mean_steps_success"};
 
@@ -133,7 +142,7 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
   EXPECT_FALSE(results["revision"].as<std::string>().empty());
   EXPECT_NE(results["command"].as<std::string>().find("experiment"), std::string::npos);
   int thesis = 0, ours = 0;
-  std::map<std::string, double> headline;  // "name/rules" -> the success the report gives it
+  std::map<std::string, std::string> cells;  // "name/rules" -> the Table A.4 cell the report gives it
   for (const auto& c : results["configs"]) {
     const std::string name = c["name"].as<std::string>(), rules = c["rules"].as<std::string>();
     thesis += rules == "thesis";
@@ -159,11 +168,23 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
         expect_same_number(c["mean"][set][metric], eval[metric], where + ": results.json mean " + metric);
       }
       EXPECT_DOUBLE_EQ(c["std"][set]["success_rate"].as<double>(), 0.0) << where;
+      // Over one seed the pooled interval is the run's own, and it holds the rate.
+      for (const char* rate : {"success_rate", "collision_rate", "timeout_rate"}) {
+        const YAML::Node ci = eval[std::string(rate) + "_ci95"];
+        ASSERT_TRUE(ci.IsSequence() && ci.size() == 2) << where << ": " << rate;
+        EXPECT_LE(ci[0].as<double>(), eval[rate].as<double>()) << where << ": " << rate;
+        EXPECT_GE(ci[1].as<double>(), eval[rate].as<double>()) << where << ": " << rate;
+        EXPECT_LT(ci[0].as<double>(), ci[1].as<double>()) << where << ": " << rate;
+        for (int k = 0; k < 2; ++k)
+          EXPECT_DOUBLE_EQ(c["pooled_ci95"][set][rate][k].as<double>(), ci[k].as<double>()) << where << ": " << rate;
+      }
     }
     const double success = YAML::LoadFile((run / "eval-train" / "eval.json").string())["success_rate"].as<double>();
     EXPECT_DOUBLE_EQ(c["val_success_mean"].as<double>(), success) << name << "/" << rules;
     EXPECT_DOUBLE_EQ(c["val_success_std"].as<double>(), 0.0) << name << "/" << rules;
-    headline[name + "/" + rules] = success;
+    const YAML::Node train_eval = YAML::LoadFile((run / "eval-train" / "eval.json").string());
+    EXPECT_DOUBLE_EQ(c["val_success_ci95"][1].as<double>(), train_eval["success_rate_ci95"][1].as<double>());
+    cells[name + "/" + rules] = table_cell(train_eval);
   }
   EXPECT_EQ(thesis, 1);
   EXPECT_EQ(ours, 2);
@@ -171,8 +192,7 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
   const std::string report = slurp(root / "report" / "report.md");
   EXPECT_NE(report.find("A tiny run of the test suite."), std::string::npos) << report;
   // Table A.4's row shows the runs' own successes, under thesis rules and under hernav rules.
-  EXPECT_NE(report.find("| 1 | shaped | 72 % | " + percent(headline["shaped/thesis"]) + " | " +
-                        percent(headline["shaped/hernav"]) + " | "),
+  EXPECT_NE(report.find("| 1 | shaped | 72 % | " + cells["shaped/thesis"] + " | " + cells["shaped/hernav"] + " | "),
             std::string::npos)
       << report;
   EXPECT_NE(report.find("72 %"), std::string::npos) << report;  // the thesis's column

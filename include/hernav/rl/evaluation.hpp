@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hernav/core/statistics.hpp"
 #include "hernav/rl/agent.hpp"
 #include "hernav/sim/nav_grid.hpp"
 
@@ -16,6 +17,7 @@ struct EvalMetrics {
   double success_rate = 0;
   double collision_rate = 0;
   double timeout_rate = 0;
+  Interval success_ci95, collision_ci95, timeout_ci95;  // Wilson intervals of the three rates
   std::optional<double> success_failure_ratio;  // none when nothing failed
   double mean_steps_success = 0;                // NaN when nothing succeeded
   double median_steps_success = 0;
@@ -46,6 +48,15 @@ void for_each_metric(const EvalMetrics& m, F&& f) {
   f(EvalMetricInfo{"median_steps_success", 0}, m.median_steps_success);
   f(EvalMetricInfo{"spl", 4}, m.spl);
   f(EvalMetricInfo{"f1", 5}, m.f1);
+}
+
+// Calls f(name, rate, interval) for each rate with a 95 % Wilson interval; metrics_json writes
+// the interval as "<name>_ci95": [low, high].
+template <class F>
+void for_each_rate(const EvalMetrics& m, F&& f) {
+  f("success_rate", m.success_rate, m.success_ci95);
+  f("collision_rate", m.collision_rate, m.collision_ci95);
+  f("timeout_rate", m.timeout_rate, m.timeout_ci95);
 }
 
 // The names of the metrics the experiment report summarises over seeds, by summary_rank.
