@@ -8,10 +8,12 @@
 namespace hernav::ae {
 
 FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint, const ModelConfig& model)
-    : model_(std::make_unique<Autoencoder<float>>(model)) {
+    : model_(std::make_unique<Autoencoder<float>>(model)), file_(checkpoint) {
   if (!std::filesystem::exists(checkpoint))
     fail(checkpoint.string(), ": autoencoder checkpoint not found (run `hernav train-ae` first)");
-  normalizer_ = get_model(nn::Checkpoint::load(checkpoint), checkpoint.string(), *model_);
+  const nn::Checkpoint c = nn::Checkpoint::load(checkpoint);
+  normalizer_ = get_model(c, checkpoint.string(), *model_);
+  if (c.has("lineage.run")) run_id_ = c.get_text("lineage.run");
 }
 
 void FrozenEncoder::encode(const std::vector<const std::uint8_t*>& frames, int width, int height, float* out) {

@@ -14,6 +14,7 @@
 #include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/run_id.hpp"
 #include "hernav/core/stop_request.hpp"
 #include "hernav/core/thread_tuner.hpp"
 #include "hernav/nn/loss.hpp"
@@ -132,6 +133,11 @@ void write_loss_files(const LossHistory& h, const std::filesystem::path& run_dir
 }  // namespace
 
 std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "ae_latest.ckpt"; }
+
+std::string run_id_of(const std::filesystem::path& checkpoint) {
+  const nn::Checkpoint c = nn::Checkpoint::load(checkpoint);
+  return c.has("lineage.run") ? c.get_text("lineage.run") : "";
+}
 std::filesystem::path best_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "ae_best.ckpt"; }
 
 TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::path& dataset_dir,
@@ -154,6 +160,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   std::int64_t start = 0;
   double best_val = INFINITY;
   TrainSummary summary;
+  std::string run_id;  // this run's, kept across resumes
 
   const auto latest = latest_checkpoint(run_dir);
   if (tc.resume && std::filesystem::exists(latest)) {
@@ -164,12 +171,15 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     rng.load_state(c.get_text("rng"));
     history = get_history(c);
     c.read_array<double>("best_val", std::span<double>(&best_val, 1));
+    if (c.has("lineage.run")) run_id = c.get_text("lineage.run");
     summary.resumed = true;
     log::info("train-ae: resuming from ", latest.string(), " at iteration ", start);
   }
 
+  if (run_id.empty()) run_id = new_run_id();
   const auto save_latest = [&](std::int64_t iteration) {
     nn::Checkpoint c;
+    c.put_text("lineage.run", run_id);
     put_model(c, model, normalizer);
     nn::put_adam(c, "adam.", adam);
     c.put_int("iteration", iteration);
@@ -206,6 +216,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
       if (val_loss < best_val) {
         best_val = val_loss;
         nn::Checkpoint c;
+        c.put_text("lineage.run", run_id);
         put_model(c, model, normalizer);
         c.put_int("iteration", it + 1);
         c.save(best_checkpoint(run_dir));
@@ -238,6 +249,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   summary.train_psnr_db = final_train.psnr_db;
   summary.val_psnr_db = final_val.psnr_db;
   const JsonObject ae_summary = JsonObject()
+                                    .add("run_id", run_id)
                                     .add("iteration", std::max<std::int64_t>(start, tc.iterations))
                                     .add("train_loss", summary.final_train_eval_loss)
                                     .add("val_loss", summary.final_val_eval_loss)

@@ -42,7 +42,9 @@ void add_eval_command(CLI::App& app) {
                 << rate(m.collision_rate, m.collision_ci95) << ", time-out " << rate(m.timeout_rate, m.timeout_ci95)
                 << ", SPL " << m.spl << ", F1 " << m.f1 << ", mean steps of successes " << m.mean_steps_success << "\n";
     }
-    log::info("eval: figures and eval.json in ", result.output.string());
+    const auto run = [](const std::string& id) { return id.empty() ? std::string() : " (run " + id + ")"; };
+    log::info("eval: ", result.agent.string(), run(result.agent_run), " on the encoder ", result.encoder.string(),
+              run(result.encoder_run), "; figures and eval.json in ", result.output.string());
   });
 }
 

@@ -27,6 +27,10 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const ae::ModelConfig&
   const LatentTable latents = encode_scenes(env, encoder, network.latent, scaler);
   Agent agent(online, layout_for(network), latents);
   EvalResult result;
+  result.agent = std::filesystem::absolute(file);
+  result.agent_run = checkpoint.has("lineage.run") ? checkpoint.get_text("lineage.run") : "";
+  result.encoder = std::filesystem::absolute(encoder.file());
+  result.encoder_run = encoder.run_id();
   std::vector<double> shortest;
   const int episodes = request.episodes > 0 ? request.episodes : rl.eval.episodes;
   result.outcomes = evaluate_greedy(env, agent, episodes, static_cast<std::uint64_t>(rl.eval.seed),
@@ -34,7 +38,12 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const ae::ModelConfig&
   result.metrics = summarize(result.outcomes, shortest, env.action_count());
   result.output = request.output.empty() ? run_dir / "eval" : request.output;
   make_directories(result.output);
-  write_file_atomic(result.output / "eval.json", metrics_json(result.metrics) + "\n");
+  const JsonObject used = JsonObject()
+                              .add("agent", result.agent.string())
+                              .add("agent_run", result.agent_run)
+                              .add("encoder", result.encoder.string())
+                              .add("encoder_run", result.encoder_run);
+  write_file_atomic(result.output / "eval.json", metrics_object(result.metrics).add("used", used).str() + "\n");
   plot_evaluation(result.outcomes, result.metrics, env.worlds(), config.agent_height, result.output);
   if (checkpoint.has("log.episode")) {
     TrainingLog log;

@@ -102,13 +102,16 @@ std::vector<std::string> summarised_metrics() {
   return names;
 }
 
-std::string metrics_json(const EvalMetrics& m) {
+std::string metrics_json(const EvalMetrics& m) { return metrics_object(m).str(); }
+
+JsonObject metrics_object(const EvalMetrics& m) {
   JsonObject json;
   for_each_metric(m, [&](const EvalMetricInfo& info, const auto& value) { json.add(info.name, value); });
   for_each_rate(m, [&](const char* name, double, const Interval& ci) {
     json.add(std::string(name) + "_ci95", std::vector<double>{ci.low, ci.high});
   });
-  return json.add("action_counts", m.action_counts).str();
+  json.add("action_counts", m.action_counts);
+  return json;
 }
 
 }  // namespace hernav::rl

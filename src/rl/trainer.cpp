@@ -8,11 +8,13 @@
 #include <numeric>
 
 #include "hernav/ae/encoder.hpp"
+#include "hernav/ae/trainer.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/mpi.hpp"
-#include "hernav/core/stop_request.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/run_id.hpp"
+#include "hernav/core/stop_request.hpp"
 #include "hernav/core/thread_tuner.hpp"
 #include "hernav/rl/agent_checkpoint.hpp"
 #include "hernav/rl/agent_setup.hpp"
@@ -28,6 +30,19 @@ std::uint64_t episode_stream_seed(std::uint64_t seed, int rank) {
 namespace {
 
 using clock = std::chrono::steady_clock;
+
+// The run folder's own encoder (ae_best.ckpt) must come from the autoencoder run that the
+// folder's ae_latest.ckpt continues: otherwise the folder mixes two autoencoder runs
+// (docs/reliability.md). Checkpoints from before run ids carry none and pass.
+void check_encoder_lineage(const RlConfig& rl, const std::filesystem::path& run_dir, const ae::FrozenEncoder& encoder) {
+  const std::filesystem::path latest = ae::latest_checkpoint(run_dir);
+  if (!rl.train.encoder.empty() || encoder.run_id().empty() || !std::filesystem::exists(latest)) return;
+  const std::string folder_run = ae::run_id_of(latest);
+  if (!folder_run.empty() && folder_run != encoder.run_id())
+    fail(encoder.file().string(), " is from autoencoder run ", encoder.run_id(), " but ", latest.string(), " from run ",
+         folder_run, "; finish that run with `hernav train-ae` (it rewrites ae_best.ckpt) or start it again with "
+         "`hernav train-ae --restart`");
+}
 
 // One training run (thesis algorithm 5) in its parts: the set-up, resuming from the rank's
 // checkpoint, a round of episodes, the updates after it, and the evaluation and checkpoint that
@@ -88,6 +103,7 @@ class AgentTraining {
   SequenceBatch batch_;
   std::vector<SequenceSample> samples_;
   std::int64_t updates_ = 0, sequences_ = 0;
+  std::string run_id_;  // this agent run's (core/run_id.hpp), kept across resumes
   std::deque<int> recent_;  // successes of the last 100 episodes
   EvalMetrics last_eval_;
   // The thread count changes no result (docs/nn.md), so each phase may follow the machine's load.
@@ -118,8 +134,10 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const ae::ModelCo
   env_rngs_.resize(static_cast<std::size_t>(envs_));
   if (mpi::active())
     learner_.set_gradient_hook([](std::span<float> grads) { mpi::allreduce_mean(grads.data(), grads.size()); });
+  check_encoder_lineage(rl, run_dir, encoder_);
   if (tc_.normalize_latents) scaler_ = LatentScaler::fit(latents_, latents_.scenes());
   if (tc_.resume && std::filesystem::exists(checkpoint_file_)) resume();
+  if (run_id_.empty()) run_id_ = new_run_id();
   check_ranks_agree();
   if (!scaler_.empty()) scaler_.apply(latents_);
 
@@ -140,6 +158,12 @@ void AgentTraining::resume() {
   if (written_by != ranks_)
     fail(checkpoint_file_.string(), ": written by a run with ", written_by, " MPI rank(s), this one has ", ranks_,
          "; resume with as many, or start again with --restart");
+  // An agent goes on only with the encoder it was trained on.
+  const std::string trained_on = c.has("lineage.encoder_run") ? c.get_text("lineage.encoder_run") : "";
+  if (!trained_on.empty() && !encoder_.run_id().empty() && trained_on != encoder_.run_id())
+    fail(checkpoint_file_.string(), ": trained on the encoder of autoencoder run ", trained_on, ", but ",
+         encoder_.file().string(), " is from run ", encoder_.run_id(), "; start the agent again with `hernav train --restart`");
+  if (c.has("lineage.run")) run_id_ = c.get_text("lineage.run");
   AgentState state{learner_, replay_, epsilon_, rng_, history_, scaler_};
   start_episode_ = load_agent_state(c, checkpoint_file_.string(), network_, state);
   log::info("train: resuming from ", checkpoint_file_.string(), " at episode ", start_episode_);
@@ -239,6 +263,8 @@ void AgentTraining::evaluate(int episode) {
 
 void AgentTraining::save(int episode) {
   nn::Checkpoint c;
+  c.put_text("lineage.run", run_id_);
+  if (!encoder_.run_id().empty()) c.put_text("lineage.encoder_run", encoder_.run_id());
   AgentState state{learner_, replay_, epsilon_, rng_, history_, scaler_};
   save_agent_state(c, network_, rl_.inputs, episode, state);
   if (ranks_ > 1) c.put_int("train.ranks", ranks_);

@@ -16,7 +16,10 @@
 #include <string>
 #include <thread>
 
+#include <yaml-cpp/yaml.h>
+
 #include "../support/hernav_command.hpp"
+#include "hernav/nn/checkpoint.hpp"
 
 extern char** environ;
 
@@ -196,6 +199,55 @@ TEST_F(RunFolderTest, AFailedWriteIsOneLineNamingTheFileAndKeepsThePreviousCheck
   const CommandRun loads = hernav("train-ae " + args_);
   EXPECT_EQ(loads.exit_code, 0) << loads.out;
   EXPECT_NE(loads.out.find("already trained for 20 iterations"), std::string::npos) << loads.out;
+}
+
+// Every file names the run that made it; train refuses an encoder of another autoencoder run
+// than the folder's, and an agent resumed on another encoder than it was trained on; eval says
+// what it evaluated.
+TEST_F(RunFolderTest, RunIdsTieEachFileToItsRunAndTrainRefusesAForeignEncoder) {
+  const std::string other = std::string(HERNAV_TEST_DATA) + "/tiny.yaml --run-dir " + (dir_ / "other").string();
+  for (const std::string& args : {args_, other}) {
+    for (const char* command : {"collect ", "train-ae "}) {
+      const CommandRun run = hernav(command + args);
+      ASSERT_EQ(run.exit_code, 0) << command << args << ": " << run.out;
+    }
+  }
+  const fs::path run = dir_ / "run";
+  const YAML::Node summary = YAML::LoadFile((run / "ae_summary.json").string());
+  const std::string ae_run = summary["run_id"].as<std::string>();
+  EXPECT_EQ(ae_run.size(), 16u) << ae_run;
+  EXPECT_EQ(nn::Checkpoint::load(run / "ae_best.ckpt").get_text("lineage.run"), ae_run);
+  EXPECT_EQ(nn::Checkpoint::load(run / "ae_latest.ckpt").get_text("lineage.run"), ae_run);
+  const std::string other_run = YAML::LoadFile((dir_ / "other" / "ae_summary.json").string())["run_id"].as<std::string>();
+  EXPECT_NE(other_run, ae_run);
+
+  const CommandRun train = hernav("train " + args_);
+  ASSERT_EQ(train.exit_code, 0) << train.out;
+  const nn::Checkpoint agent = nn::Checkpoint::load(run / "agent_latest.ckpt");
+  EXPECT_EQ(agent.get_text("lineage.encoder_run"), ae_run);
+  const CommandRun eval = hernav("eval " + args_ + " --episodes 3");
+  ASSERT_EQ(eval.exit_code, 0) << eval.out;
+  const YAML::Node used = YAML::LoadFile((run / "eval" / "eval.json").string())["used"];
+  EXPECT_EQ(used["agent"].as<std::string>(), (run / "agent_latest.ckpt").string());
+  EXPECT_EQ(used["agent_run"].as<std::string>(), agent.get_text("lineage.run"));
+  EXPECT_EQ(used["encoder"].as<std::string>(), (run / "ae_best.ckpt").string());
+  EXPECT_EQ(used["encoder_run"].as<std::string>(), ae_run);
+
+  // The agent, resumed on another run's encoder: refused, one line, with what to do.
+  const CommandRun swapped = hernav("train " + args_ + " --set rl.train.episodes=24 --set rl.train.encoder=" +
+                                    (dir_ / "other" / "ae_best.ckpt").string());
+  EXPECT_EQ(swapped.exit_code, 1) << swapped.out;
+  EXPECT_NE(swapped.out.find("trained on the encoder of autoencoder run " + ae_run), std::string::npos) << swapped.out;
+  EXPECT_NE(swapped.out.find("hernav train --restart"), std::string::npos) << swapped.out;
+
+  // The folder's ae_best.ckpt replaced by another run's: the folder mixes two runs, and train says so.
+  fs::copy_file(dir_ / "other" / "ae_best.ckpt", run / "ae_best.ckpt", fs::copy_options::overwrite_existing);
+  const CommandRun mixed = hernav("train " + args_ + " --restart");
+  EXPECT_EQ(mixed.exit_code, 1) << mixed.out;
+  EXPECT_NE(mixed.out.find("is from autoencoder run " + other_run + " but " + (run / "ae_latest.ckpt").string() +
+                           " from run " + ae_run),
+            std::string::npos)
+      << mixed.out;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -73,10 +74,12 @@ inline rl::EvalResult evaluate(const TinyAgentSetup& s, rl::EvalRequest request)
 
 // Expects `a` and `b` to hold the same entries (no name in one only) with the same bytes (two
 // runs that must be bit-identical); returns how many entries were compared, which is all of a's
-// when nothing is missing. `where` is added to each failure (e.g. the MPI rank).
+// when nothing is missing. `where` is added to each failure (e.g. the MPI rank). The run ids
+// (lineage.*, core/run_id.hpp) are each run's own, so two runs differ there by design.
 inline int expect_identical_checkpoints(const nn::Checkpoint& a, const nn::Checkpoint& b, const std::string& where = "") {
   int compared = 0;
   for (const auto& entry : a.entries()) {
+    if (entry.name.starts_with("lineage.")) continue;
     if (!b.has(entry.name)) {
       ADD_FAILURE() << entry.name << " is missing from the second checkpoint" << where;
       continue;
@@ -110,7 +113,9 @@ inline int expect_identical_agent_checkpoints(const nn::Checkpoint& a, const nn:
                                               const std::string& where = "") {
   for (const auto& name : agent_state_entries()) EXPECT_TRUE(a.has(name)) << name << " is not in the checkpoint" << where;
   const int compared = expect_identical_checkpoints(a, b, where);
-  EXPECT_EQ(static_cast<std::size_t>(compared), a.entries().size()) << where;
+  const auto lineage = std::count_if(a.entries().begin(), a.entries().end(),
+                                     [](const auto& entry) { return entry.name.starts_with("lineage."); });
+  EXPECT_EQ(static_cast<std::size_t>(compared + lineage), a.entries().size()) << where;
   EXPECT_GE(static_cast<std::size_t>(compared), agent_state_entries().size()) << where;
   return compared;
 }

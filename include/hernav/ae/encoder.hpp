@@ -3,6 +3,7 @@
 #pragma once
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "hernav/ae/autoencoder.hpp"
 #include "hernav/ae/normalizer.hpp"
@@ -15,6 +16,9 @@ class FrozenEncoder {
   FrozenEncoder(const std::filesystem::path& checkpoint, const ModelConfig& model);
 
   int latent_size() const { return model_->config().latent; }
+  // The autoencoder run that wrote the checkpoint (ae/trainer.hpp's run_id_of); may be empty.
+  const std::string& run_id() const { return run_id_; }
+  const std::filesystem::path& file() const { return file_; }
   // Encodes frames (RGB8, width x height, resized as needed) into `out`: frames.size() x latent.
   void encode(const std::vector<const std::uint8_t*>& frames, int width, int height, float* out);
 
@@ -22,6 +26,8 @@ class FrozenEncoder {
   std::unique_ptr<Autoencoder<float>> model_;
   Normalizer normalizer_;
   nn::Tensor<float> input_;
+  std::string run_id_;
+  std::filesystem::path file_;
 };
 
 }  // namespace hernav::ae

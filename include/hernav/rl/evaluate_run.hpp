@@ -25,6 +25,10 @@ struct EvalResult {
   EvalMetrics metrics;
   std::vector<EpisodeOutcome> outcomes;
   std::filesystem::path output;
+  // What was evaluated, as eval.json's "used" says: the agent and encoder checkpoints and the ids
+  // of the runs that wrote them (empty for checkpoints from before run ids).
+  std::filesystem::path agent, encoder;
+  std::string agent_run, encoder_run;
 };
 
 EvalResult evaluate_run(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,

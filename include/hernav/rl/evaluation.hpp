@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hernav/core/json_writer.hpp"
 #include "hernav/core/statistics.hpp"
 #include "hernav/rl/agent.hpp"
 #include "hernav/sim/nav_grid.hpp"
@@ -77,7 +78,9 @@ std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int epi
                                             const TaskRules& rules, std::vector<double>* shortest_m = nullptr,
                                             int part = 0, int parts = 1);
 
-// The metrics as one JSON object (the keys `hernav eval --json` prints).
+// The metrics as one JSON object (the keys `hernav eval --json` prints), and as a JsonObject
+// that more members may follow.
 std::string metrics_json(const EvalMetrics& m);
+JsonObject metrics_object(const EvalMetrics& m);
 
 }  // namespace hernav::rl
