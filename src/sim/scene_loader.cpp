@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 #include <map>
+#include <optional>
+#include <tuple>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -68,17 +70,65 @@ class TextureTable {
   std::map<std::string, int> by_path_;
 };
 
-Eigen::Matrix4f object_transform(const SceneObjectFile& object) {
+// Metres per unit of a unit the scene file names (`file` is applied by assimp instead).
+float metres_per_unit(MeshUnits units) {
+  switch (units) {
+    case MeshUnits::cm: return 0.01f;
+    case MeshUnits::mm: return 0.001f;
+    case MeshUnits::in: return 0.0254f;
+    case MeshUnits::ft: return 0.3048f;
+    default: return 1.0f;
+  }
+}
+
+// The object's rotation and scale (with its unit), then the translation that puts the point
+// `align` names at `position`; that point is taken from the rotated, scaled triangle meshes.
+Eigen::Matrix4f object_transform(const SceneObjectFile& object, const aiScene& ai) {
   const auto rad = [](double deg) { return static_cast<float>(deg * kPi / 180.0); };
-  Eigen::Affine3f t = Eigen::Affine3f::Identity();
-  t.translate(Eigen::Vector3f(static_cast<float>(object.position[0]), static_cast<float>(object.position[1]),
-                              static_cast<float>(object.position[2])));
-  t.rotate(Eigen::AngleAxisf(rad(object.rotation_deg[2]), Eigen::Vector3f::UnitZ()));
-  t.rotate(Eigen::AngleAxisf(rad(object.rotation_deg[1]), Eigen::Vector3f::UnitY()));
-  t.rotate(Eigen::AngleAxisf(rad(object.rotation_deg[0]), Eigen::Vector3f::UnitX()));
-  t.scale(Eigen::Vector3f(static_cast<float>(object.scale[0]), static_cast<float>(object.scale[1]),
-                          static_cast<float>(object.scale[2])));
-  return t.matrix();
+  Eigen::Affine3f linear = Eigen::Affine3f::Identity();
+  linear.rotate(Eigen::AngleAxisf(rad(object.rotation_deg[2]), Eigen::Vector3f::UnitZ()));
+  linear.rotate(Eigen::AngleAxisf(rad(object.rotation_deg[1]), Eigen::Vector3f::UnitY()));
+  linear.rotate(Eigen::AngleAxisf(rad(object.rotation_deg[0]), Eigen::Vector3f::UnitX()));
+  linear.scale(Eigen::Vector3f(static_cast<float>(object.scale[0]), static_cast<float>(object.scale[1]),
+                               static_cast<float>(object.scale[2])) *
+               metres_per_unit(object.units));
+  Eigen::Vector3f anchor = Eigen::Vector3f::Zero();
+  if (object.align != MeshAlign::origin) {
+    Eigen::AlignedBox3f box;
+    for (unsigned k = 0; k < ai.mNumMeshes; ++k)
+      if (ai.mMeshes[k]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)
+        for (unsigned v = 0; v < ai.mMeshes[k]->mNumVertices; ++v) {
+          const aiVector3D& p = ai.mMeshes[k]->mVertices[v];
+          box.extend(linear * Eigen::Vector3f(p.x, p.y, p.z));
+        }
+    if (!box.isEmpty()) {
+      anchor = box.center();
+      if (object.align == MeshAlign::floor_centre) anchor.y() = box.min().y();
+    }
+  }
+  const Eigen::Vector3f position(static_cast<float>(object.position[0]), static_cast<float>(object.position[1]),
+                                 static_cast<float>(object.position[2]));
+  return (Eigen::Translation3f(position - anchor) * linear).matrix();
+}
+
+// The colour a material shows: its diffuse colour, or, where that is black or missing, the first
+// lit one of its PBR base colour (glTF 2.0), emissive, specular and ambient colours (a black
+// diffuse with only an emissive or specular colour, as in the Cornell box, rendered black).
+std::optional<Eigen::Vector3f> material_color(const aiMaterial& m) {
+  const auto lit = [](float r, float g, float b) { return r + g + b > 1e-6f; };
+  aiColor3D diffuse;
+  const bool has_diffuse = m.Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS;
+  if (has_diffuse && lit(diffuse.r, diffuse.g, diffuse.b)) return Eigen::Vector3f(diffuse.r, diffuse.g, diffuse.b);
+  aiColor4D base;
+  if (m.Get(AI_MATKEY_BASE_COLOR, base) == AI_SUCCESS && lit(base.r, base.g, base.b))
+    return Eigen::Vector3f(base.r, base.g, base.b);
+  for (const auto& [key, type, index] : {std::tuple{AI_MATKEY_COLOR_EMISSIVE}, std::tuple{AI_MATKEY_COLOR_SPECULAR},
+                                         std::tuple{AI_MATKEY_COLOR_AMBIENT}}) {
+    aiColor3D c;
+    if (m.Get(key, type, index, c) == AI_SUCCESS && lit(c.r, c.g, c.b)) return Eigen::Vector3f(c.r, c.g, c.b);
+  }
+  if (has_diffuse) return Eigen::Vector3f(diffuse.r, diffuse.g, diffuse.b);  // black indeed
+  return std::nullopt;
 }
 
 void load_object(const SceneObjectFile& object, const std::string& where, Scene& scene, TextureTable& textures) {
@@ -89,9 +139,12 @@ void load_object(const SceneObjectFile& object, const std::string& where, Scene&
   Assimp::Importer importer;
   // Points and lines are dropped; only triangles matter for rendering and collision.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // units: file lets assimp scale by the file's own unit (aiProcess_GlobalScale: FBX's
+  // UnitScaleFactor, centimetres unless it says otherwise); other units are applied below.
+  const unsigned file_units = object.units == MeshUnits::file ? aiProcess_GlobalScale : 0u;
   const aiScene* ai = importer.ReadFile(
       mesh_path.string(), aiProcess_Triangulate | aiProcess_GenNormals | aiProcess_PreTransformVertices |
-                              aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+                              aiProcess_SortByPType | aiProcess_ValidateDataStructure | file_units);
   if (!ai || !ai->mRootNode)
     fail(mesh_path.string(), ": assimp cannot load this mesh: ", importer.GetErrorString());
 
@@ -102,11 +155,13 @@ void load_object(const SceneObjectFile& object, const std::string& where, Scene&
     Material material;
     if (m < ai->mNumMaterials) {
       const aiMaterial* am = ai->mMaterials[m];
-      aiColor3D diffuse(0.8f, 0.8f, 0.8f);
-      if (am->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS) material.color = {diffuse.r, diffuse.g, diffuse.b};
+      if (const auto color = material_color(*am)) material.color = *color;
+      // The diffuse texture, or a glTF material's base colour texture.
+      const aiTextureType kind = am->GetTextureCount(aiTextureType_DIFFUSE) > 0 ? aiTextureType_DIFFUSE
+                                                                                : aiTextureType_BASE_COLOR;
       aiString texture_path;
-      if (am->GetTextureCount(aiTextureType_DIFFUSE) > 0 &&
-          am->GetTexture(aiTextureType_DIFFUSE, 0, &texture_path) == AI_SUCCESS && texture_path.length > 0) {
+      if (am->GetTextureCount(kind) > 0 && am->GetTexture(kind, 0, &texture_path) == AI_SUCCESS &&
+          texture_path.length > 0) {
         if (const aiTexture* embedded = ai->GetEmbeddedTexture(texture_path.C_Str()))
           material.texture = textures.from_embedded(*embedded, mesh_path.string() + texture_path.C_Str(),
                                                     mesh_path.string());
@@ -124,7 +179,7 @@ void load_object(const SceneObjectFile& object, const std::string& where, Scene&
     scene.materials.push_back(material);
   }
 
-  const Eigen::Matrix4f transform = object_transform(object);
+  const Eigen::Matrix4f transform = object_transform(object, *ai);
   const Eigen::Matrix3f normal_transform = transform.topLeftCorner<3, 3>().inverse().transpose();
   std::size_t triangles = 0;
   for (unsigned k = 0; k < ai->mNumMeshes; ++k) {

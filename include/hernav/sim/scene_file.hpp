@@ -10,9 +10,11 @@
 //   light: {direction: [0.3, -1.0, 0.2], ambient: 0.35}
 //   objects:
 //     - mesh: meshes/table.obj         # anything assimp reads; relative to this file
-//       position: [1.0, 0.0, -0.5]
+//       units: file                    # file: the file's own unit (FBX's); or m, cm, mm, in, ft
+//       align: origin                  # origin, or floor_centre / centre of its bounding box
+//       position: [1.0, 0.0, -0.5]     # where that point goes
 //       rotation_deg: [0, 90, 0]       # Euler angles about x, y, z, applied in that order
-//       scale: [1, 1, 1]
+//       scale: [1, 1, 1]               # on top of the units
 //       render: true                   # drawn by the camera
 //       collide: true                  # an obstacle for the agent
 //       color: []                      # optional [r, g, b] in 0..1 replacing the mesh's colour
@@ -36,8 +38,31 @@ constexpr auto enum_names(RoomCategory) {
                                       {RoomCategory::other, "other"}});
 }
 
+// The length unit of a mesh file's coordinates. `file` takes the file's own word for it
+// (assimp's global scale: an FBX file's UnitScaleFactor; glTF is metres by its specification;
+// OBJ, PLY and STL say nothing and are read as metres).
+enum class MeshUnits { file, m, cm, mm, in, ft };
+constexpr auto enum_names(MeshUnits) {
+  return config::names<MeshUnits>({{MeshUnits::file, "file"},
+                                   {MeshUnits::m, "m"},
+                                   {MeshUnits::cm, "cm"},
+                                   {MeshUnits::mm, "mm"},
+                                   {MeshUnits::in, "in"},
+                                   {MeshUnits::ft, "ft"}});
+}
+
+// Which point of a model `position` places: its file's origin (models often sit far from it),
+// or a point of its bounding box after rotation and scale.
+enum class MeshAlign { origin, floor_centre, centre };
+constexpr auto enum_names(MeshAlign) {
+  return config::names<MeshAlign>(
+      {{MeshAlign::origin, "origin"}, {MeshAlign::floor_centre, "floor_centre"}, {MeshAlign::centre, "centre"}});
+}
+
 struct SceneObjectFile {
   config::Path mesh;
+  MeshUnits units = MeshUnits::file;
+  MeshAlign align = MeshAlign::origin;
   std::vector<double> position{0.0, 0.0, 0.0};
   std::vector<double> rotation_deg{0.0, 0.0, 0.0};
   std::vector<double> scale{1.0, 1.0, 1.0};
@@ -49,7 +74,10 @@ struct SceneObjectFile {
   template <class V>
   void visit(V& v) {
     v.field("mesh", mesh, "mesh file (glTF/GLB, OBJ, PLY, FBX, ... anything assimp reads)");
-    v.field("position", position, "translation [x, y, z] in metres", config::Size{3});
+    v.field("units", units, "the mesh's length unit: file (the file's own: FBX's unit scale; others metres), m, cm, mm, in, ft");
+    v.field("align", align,
+            "the point `position` places: origin (the file's), floor_centre (the bounding box's bottom centre) or centre");
+    v.field("position", position, "where the aligned point goes [x, y, z], metres", config::Size{3});
     v.field("rotation_deg", rotation_deg, "Euler angles [x, y, z] in degrees, applied x then y then z",
             config::Size{3});
     v.field("scale", scale, "scale [x, y, z]", config::Size{3}, config::Range{1e-6, 1e6});
