@@ -13,6 +13,7 @@ option(HERNAV_NATIVE "Optimise for this machine's CPU (-march=native); turn off 
 option(HERNAV_MPI "Build data-parallel training with Open MPI" OFF)
 option(HERNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HERNAV_TESTS "Build the GoogleTest suites" ON)
+option(HERNAV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HernavWarnings)
@@ -57,4 +58,7 @@ set_target_properties(hernav PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY
 if(HERNAV_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HERNAV_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -67,7 +67,8 @@ Reader::Reader(const YAML::Node& node, const Origin& origin, std::string prefix)
     : node_(node), origin_(origin), prefix_(std::move(prefix)) {}
 
 std::string Reader::where(const YAML::Node& node, const std::string& key) const {
-  const std::string path = join(key);
+  // No key: the section itself.
+  const std::string path = !key.empty() ? join(key) : prefix_.empty() ? "top level" : prefix_;
   // A key given with --set (or inside a section given with --set) has no line in any file.
   for (const auto& set_path : origin_.set_paths)
     if (path == set_path || path.rfind(set_path + ".", 0) == 0) return "--set " + path;
@@ -86,7 +87,9 @@ std::string Reader::describe(const YAML::Node& node) {
 
 void Reader::finish() const {
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    // A key that is a list or a section (`[1, 2]: 3`, or a stray comma in a flow map) is no name.
+    if (!item.first.IsScalar()) error(item.first, "", "expected a key name, got ", describe(item.first), " as a key");
+    const std::string key = item.first.Scalar();
     if (seen_.count(key)) continue;
     std::string best;
     std::size_t best_distance = std::numeric_limits<std::size_t>::max();

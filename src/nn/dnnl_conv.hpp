@@ -48,7 +48,7 @@ class DnnlConv {
   // out of backward weights' layout, added to the user's buffer.
   dnnl::memory weights_, data_weights_, diff_weights_, diff_bias_;
   dnnl::reorder to_weights_, to_data_weights_, add_weight_grad_;
-  bool reorder_weights_ = false, reorder_data_weights_ = false;
+  bool reorder_data_weights_ = false;
   dnnl::memory x_;  // forward's input, for backward weights
   // flipped: the turned kernels, and the weight gradient before it is turned back.
   std::vector<float> turned_, turned_grad_;

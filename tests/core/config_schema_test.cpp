@@ -92,6 +92,15 @@ TEST_F(ConfigSchema, UnknownKeyNamesFileLineAndSuggests) {
   EXPECT_NE(e.find("test.yaml:3: inner.sise: unknown key (did you mean 'size'?)"), std::string::npos) << e;
 }
 
+// Found by fuzzing (tests/fuzz): a list or a section used as a key, here from a stray comma in a
+// flow map, once escaped as yaml-cpp's "bad conversion" (an internal error, not one clear line).
+TEST_F(ConfigSchema, AKeyThatIsNoNameIsOneClearError) {
+  const std::string e = error_of("inner: {size :,[0.3, 1]}\n");
+  EXPECT_NE(e.find("test.yaml:1: inner: "), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a key name, got a list as a key"), std::string::npos) << e;
+  EXPECT_NE(error_of("{a: 1}: 2\n").find("expected a key name, got a section as a key"), std::string::npos);
+}
+
 TEST_F(ConfigSchema, WrongTypeSaysWhatWasExpected) {
   const std::string e = error_of("count: many\n");
   EXPECT_NE(e.find("test.yaml:1: count: expected an integer, got 'many'"), std::string::npos) << e;

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz (clang, ASan + UBSan) into build-fuzz and runs each
+# on its seed corpus: `scripts/fuzz.sh SECONDS` runs each that long (CI: 30), `scripts/fuzz.sh
+# --runs N` that many inputs (docs/reliability.md: 1,000,000). New inputs go to
+# build-fuzz/corpus-work/, so the committed corpus stays as it is; a finding (crash, sanitizer
+# report, an exception that is not hernav::Error, an input slower than 10 s) leaves its input in
+# build-fuzz/findings/<target>/ and fails the script.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+limit=(-max_total_time="${1:-30}")
+if [ "${1:-}" = "--runs" ]; then limit=(-runs="${2:?--runs needs a count}"); fi
+missing=()
+for p in clang libomp-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "fuzz: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DHERNAV_FUZZ=ON -DHERNAV_TESTS=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+targets=(config scene checkpoint frames)
+cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
+export ASAN_OPTIONS=detect_leaks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+failed=0
+for t in "${targets[@]}"; do
+  work=build-fuzz/corpus-work/$t findings=build-fuzz/findings/$t log=build-fuzz/fuzz_$t.log
+  mkdir -p "$work" "$findings"
+  if build-fuzz/tests/fuzz/fuzz_"$t" "$work" tests/fuzz/corpus/"$t" "${limit[@]}" -timeout=10 \
+       -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; then
+    echo "fuzz: $t: $(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}') inputs," \
+         "$(grep -E '^stat::peak_rss_mb' "$log" | awk '{print $2}') MB peak, no finding"
+  else
+    echo "fuzz: $t: FINDING (input in $findings/, log $log):"
+    grep -E "ERROR|SUMMARY|fuzz:|Test unit written" "$log" | head -20
+    failed=1
+  fi
+done
+exit $failed
