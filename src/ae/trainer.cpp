@@ -194,7 +194,9 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   nn::Tensor<float> x;
   std::vector<std::size_t> batch(static_cast<std::size_t>(tc.batch_size));
   Progress progress("train-ae", tc.iterations, start);
-  double last_val = history.val.empty() ? NAN : history.val.back();
+  // The last validation loss measured (a resumed run's last iteration may have had none).
+  double last_val = NAN;
+  for (auto v = history.val.rbegin(); v != history.val.rend() && std::isnan(last_val); ++v) last_val = *v;
   // In fp32 no result depends on the thread count (nn/conv.cpp), so each step may follow the
   // machine's load. oneDNN's bf16 weight gradients do depend on it, and its primitives keep the
   // count they were made with (docs/nn.md), so bf16 stays on `threads`.
