@@ -36,7 +36,7 @@ for t in "${targets[@]}"; do
          "$(grep -E '^stat::peak_rss_mb' "$log" | awk '{print $2}') MB peak, no finding"
   else
     echo "fuzz: $t: FINDING (input in $findings/, log $log):"
-    grep -E "ERROR|SUMMARY|fuzz:|Test unit written" "$log" | head -20
+    grep -m 20 -E "ERROR|SUMMARY|fuzz:|Test unit written" "$log" || true
     failed=1
   fi
 done

@@ -233,7 +233,8 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     if (stop_requested() && it + 1 < tc.iterations) {
       if (!saved) save_latest(it + 1);
       progress.finish();
-      throw_stopped(cat("train-ae: stopped at iteration ", it + 1, " of ", tc.iterations, ", saved in ", latest.string()));
+      throw_stopped(cat("train-ae: stopped at iteration ", it + 1, " of ", tc.iterations, ", saved in ", latest.string()),
+                    0, tc.resume ? "" : "--set ae.train.resume=true");
     }
   }
   progress.finish();

@@ -80,7 +80,8 @@ int run_cli(int argc, const char* const* argv) {
     return 2;
   } catch (const Stopped& e) {
     // A graceful stop (core/stop_request.hpp): what was saved, how to go on, 128 + the signal.
-    std::fprintf(stderr, "hernav: %s; resume with: %s\n", e.what(), resume_command(argc, argv).c_str());
+    const std::string resume = resume_command(argc, argv) + (e.resume_args().empty() ? "" : " " + e.resume_args());
+    std::fprintf(stderr, "hernav: %s; resume with: %s\n", e.what(), resume.c_str());
     return 128 + e.signal();
   } catch (const Error& e) {
     std::fprintf(stderr, "hernav: error: %s\n", e.what());

@@ -35,6 +35,9 @@ StopOnSignal::StopOnSignal() {
   action.sa_flags = SA_RESTART;  // reads and writes in progress carry on
   sigaction(SIGINT, &action, &previous_int);
   sigaction(SIGTERM, &action, &previous_term);
+  // A signal the process was started ignoring (a background job of a script, nohup) stays ignored.
+  if (previous_int.sa_handler == SIG_IGN) sigaction(SIGINT, &previous_int, nullptr);
+  if (previous_term.sa_handler == SIG_IGN) sigaction(SIGTERM, &previous_term, nullptr);
 }
 
 StopOnSignal::~StopOnSignal() {
@@ -46,8 +49,8 @@ bool stop_requested() { return requested.load() != 0; }
 
 int stop_signal() { return requested.load(); }
 
-void throw_stopped(const std::string& message, int signal) {
-  throw Stopped(message, signal != 0 ? signal : stop_signal());
+void throw_stopped(const std::string& message, int signal, const std::string& resume_args) {
+  throw Stopped(message, signal != 0 ? signal : stop_signal(), resume_args);
 }
 
 }  // namespace hernav

@@ -352,7 +352,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   if (const auto table = section("table"); !table.empty()) {
     md << "## Table A.4: validation success\n\n"
        << "Success over the greedy evaluation episodes: mean ± sample standard deviation over seeds, and in "
-          "brackets the 95 % Wilson interval of the success rate pooled over the seeds' episodes.\n\n"
+          "parentheses the 95 % Wilson interval of the success rate pooled over the seeds' episodes.\n\n"
        << "| row | configuration | thesis | hernav, thesis rules | hernav, hernav rules | target (hernav rules) |\n"
        << "|---|---|---|---|---|---|\n";
     for (const auto* entry : table) {

@@ -1,11 +1,11 @@
 #include "hernav/pipeline/set_aside.hpp"
 
 #include <ctime>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "hernav/core/error.hpp"
-#include "hernav/core/folder_lock.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/mpi.hpp"
 
@@ -17,13 +17,15 @@ namespace {
 
 const char* name_of(Stage stage) { return stage == Stage::train_ae ? "train-ae" : "train"; }
 
-// Whether a run-folder entry is an output of `stage` or of a later one. What no stage writes
-// stays: collect's dataset, the resolved config, the lock, earlier set-asides.
+// Whether a run-folder entry is an output of `stage` or of a later one: only the names the
+// stages write (their temporary files included) are moved. The rest stays: collect's dataset,
+// the resolved config, the lock, earlier set-asides and whatever the user keeps there.
 bool belongs_to(const std::string& name, Stage stage) {
-  if (name == "dataset" || name == "config.resolved.yaml" || name == FolderLock::file_in("").string()) return false;
-  if (name.starts_with("previous-") || name.starts_with(".previous-")) return false;
   const bool autoencoder = name.starts_with("ae_") || name.starts_with("recon_");
-  return stage == Stage::train_ae || !autoencoder;
+  // train's checkpoints and logs, eval's folder, an experiment's evaluations and result.
+  const bool agent = name.starts_with("agent_") || name.starts_with("train.csv") || name.starts_with("eval.csv") ||
+                     name == "eval" || name.starts_with("eval-") || name.starts_with("result.json");
+  return agent || (stage == Stage::train_ae && autoencoder);
 }
 
 // The move is made in a staging folder named for its stage, renamed once every file is in: a
@@ -66,9 +68,35 @@ fs::path finish(const fs::path& run_dir, const fs::path& staging, const std::str
   return done;
 }
 
-fs::path set_aside_here(const fs::path& run_dir, Stage stage) {
-  if (!fs::exists(run_dir)) return {};
-  // A move cut short (by a kill) is finished first, under the rule of the stage that began it.
+// Whether a file is a temporary of an atomic write (core/files.hpp: <name>.tmp<pid>).
+bool is_temporary(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp");
+  return at != std::string::npos && at + 4 < name.size() &&
+         name.find_first_not_of("0123456789", at + 4) == std::string::npos;
+}
+
+}  // namespace
+
+void remove_stale_temporaries(const fs::path& run_dir) {
+  if (!fs::exists(run_dir)) return;
+  int removed = 0;
+  for (auto it = fs::recursive_directory_iterator(run_dir); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory() && name.starts_with("previous-")) {
+      it.disable_recursion_pending();  // a set-aside run stays as it was
+      continue;
+    }
+    if (it->is_regular_file() && is_temporary(name)) {
+      std::error_code ec;
+      removed += fs::remove(it->path(), ec) ? 1 : 0;
+    }
+  }
+  if (removed > 0) log::debug("removed ", removed, " temporary file(s) of writes cut short in ", run_dir.string());
+}
+
+void finish_cut_short(const fs::path& run_dir) {
+  if (!fs::exists(run_dir)) return;
+  // Each under the rule of the stage that began it.
   const std::string prefix = ".previous-";
   for (const std::string& name : entries_of(run_dir)) {
     if (!name.starts_with(prefix) || !name.ends_with(staging_suffix)) continue;
@@ -77,8 +105,12 @@ fs::path set_aside_here(const fs::path& run_dir, Stage stage) {
     if (dot == std::string::npos) continue;
     const Stage began = middle.substr(dot + 1) == name_of(Stage::train_ae) ? Stage::train_ae : Stage::train;
     const fs::path done = finish(run_dir, run_dir / name, middle.substr(0, dot), began);
-    log::info(name_of(stage), ": finished setting aside an earlier run's files in ", done.string());
+    log::info(name_of(began), ": finished setting aside an earlier run's files, cut short before, in ", done.string());
   }
+}
+
+fs::path set_aside_outputs(const fs::path& run_dir, Stage stage) {
+  if (!fs::exists(run_dir)) return {};
   int found = 0;
   for (const std::string& name : entries_of(run_dir)) found += belongs_to(name, stage);
   if (found == 0) return {};
@@ -92,13 +124,16 @@ fs::path set_aside_here(const fs::path& run_dir, Stage stage) {
   return done;
 }
 
-}  // namespace
-
-fs::path set_aside_outputs(const fs::path& run_dir, Stage stage) {
-  fs::path done;
-  if (mpi::rank() == 0) done = set_aside_here(run_dir, stage);
-  mpi::barrier();  // no rank looks for its checkpoint before they are gone
-  return done;
+bool settle_run_folder(const fs::path& run_dir, Stage stage, bool resume, const fs::path& checkpoint) {
+  double fresh = 0;  // rank 0's decision, for all: the others contribute 0 to the maximum
+  if (mpi::rank() == 0) {
+    remove_stale_temporaries(run_dir);
+    finish_cut_short(run_dir);
+    fresh = !resume || !fs::exists(checkpoint) ? 1 : 0;
+    if (fresh != 0) set_aside_outputs(run_dir, stage);
+  }
+  mpi::allreduce_max(std::span<double>(&fresh, 1));  // also: no rank goes on before rank 0 is done
+  return fresh != 0;
 }
 
 }  // namespace hernav::pipeline

@@ -18,8 +18,7 @@ ae::TrainSummary train_ae(Config config) {
   const int threads = set_thread_count(config.threads, config.adapt_threads);
   const auto run = prepare_run_dir(config, "train-ae");  // resolves config.precision
   const nn::Precision precision = config.precision;
-  if (!config.ae.train.resume || !std::filesystem::exists(ae::latest_checkpoint(run.dir)))
-    set_aside_outputs(run.dir, Stage::train_ae);
+  settle_run_folder(run.dir, Stage::train_ae, config.ae.train.resume, ae::latest_checkpoint(run.dir));
   log::info("train-ae: ", config.ae.train.iterations, " iterations at ", config.ae.model.resolution, "x",
             config.ae.model.resolution, ", ", threads, " threads, ", config::name_of(precision), " (",
             nn::cpu_isa(), ")");
@@ -31,8 +30,7 @@ rl::AgentTrainSummary train(Config config, int stop_after) {
   const int threads = set_thread_count(config.threads, config.adapt_threads);
   const auto run = prepare_run_dir(config, "train");  // resolves config.precision
   const nn::Precision precision = config.precision;
-  if (!config.rl.train.resume || !std::filesystem::exists(rl::agent_checkpoint(run.dir)))
-    set_aside_outputs(run.dir, Stage::train);
+  settle_run_folder(run.dir, Stage::train, config.rl.train.resume, rl::agent_checkpoint(run.dir));
   log::info("train: ", config.rl.train.episodes, " episodes, ", threads, " threads, ", config::name_of(precision),
             " (", nn::cpu_isa(), ")");
   return rl::train_agent(config.sim, config.ae.model, config.rl, run.dir, static_cast<std::uint64_t>(config.seed),

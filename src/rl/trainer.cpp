@@ -312,7 +312,7 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
         progress.finish();
         throw_stopped(cat("train: stopped at episode ", episode, " of ", tc_.episodes, ", saved in ",
                           checkpoint_file_.string()),
-                      static_cast<int>(signal));
+                      static_cast<int>(signal), tc_.resume ? "" : "--set rl.train.resume=true");
       }
     }
   }

@@ -112,8 +112,8 @@ Eigen::Matrix4f object_transform(const SceneObjectFile& object, const aiScene& a
 }
 
 // The colour a material shows: its diffuse colour, or, where that is black or missing, the first
-// lit one of its PBR base colour (glTF 2.0), emissive, specular and ambient colours (a black
-// diffuse with only an emissive or specular colour, as in the Cornell box, rendered black).
+// lit one of its PBR base colour (glTF 2.0), emissive, specular and ambient colours. Materials
+// with only an emissive or specular colour (the Cornell box's blocks) once rendered black.
 std::optional<Eigen::Vector3f> material_color(const aiMaterial& m) {
   const auto lit = [](float r, float g, float b) { return r + g + b > 1e-6f; };
   aiColor3D diffuse;

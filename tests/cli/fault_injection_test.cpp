@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "hernav/nn/checkpoint.hpp"
 
@@ -62,15 +63,26 @@ std::string as_first(std::string text, const fs::path& first, const fs::path& se
   return text;
 }
 
-// What must match between two runs of one config: every file under `want` but the lock (it
-// names a process) and set-aside folders, checkpoints entry by entry less their run ids, the
-// autoencoder summary less its run id.
+// Whether a run-folder path is left out of the comparison: the lock (it names a process) and
+// the set-asides of killed fresh starts.
+bool left_out(const fs::path& relative) {
+  return relative.filename() == ".hernav.lock" || relative.string().starts_with("previous-");
+}
+
+// What must match between two runs of one config: the same files (no file in one only), every
+// one byte for byte, checkpoints entry by entry less their run ids, the autoencoder summary less
+// its run id.
 void expect_same_folders(const fs::path& want, const fs::path& got) {
+  for (const auto& entry : fs::recursive_directory_iterator(got)) {
+    const fs::path relative = fs::relative(entry.path(), got);
+    if (entry.is_regular_file() && !left_out(relative) && !fs::exists(want / relative))
+      ADD_FAILURE() << relative << " is left behind by the faults (an uninterrupted run has no such file)";
+  }
   int compared = 0;
   for (const auto& entry : fs::recursive_directory_iterator(want)) {
     const fs::path relative = fs::relative(entry.path(), want);
     const std::string name = relative.filename().string();
-    if (!entry.is_regular_file() || name == ".hernav.lock" || relative.string().starts_with("previous-")) continue;
+    if (!entry.is_regular_file() || left_out(relative)) continue;
     const fs::path other = got / relative;
     if (!fs::exists(other)) {
       ADD_FAILURE() << relative << " is missing after the faults";
@@ -110,21 +122,34 @@ TEST(FaultInjection, KilledAtRandomAndRerunEachStageEndsAsAnUninterruptedRun) {
                              "/tiny.yaml --set precision=fp32 --set ae.train.iterations=60"
                              " --set ae.train.checkpoint_every=7 --set rl.train.episodes=24 --set rl.train.checkpoint_every=5";
   const char* stages[] = {"collect", "train-ae", "train"};
-  for (const char* stage : stages)
+  std::vector<int> straight_ms;  // each stage's time, so the kills land inside it on any machine
+  for (const char* stage : stages) {
+    const auto began = std::chrono::steady_clock::now();
     ASSERT_EQ(run(std::string(stage) + " " + config + " --run-dir " + (dir / "run-a").string(), dir / "straight.log",
                   600000),
               0)
         << slurp(dir / "straight.log");
+    straight_ms.push_back(static_cast<int>(
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - began).count()));
+  }
 
   int kills = 0;
-  for (const char* stage : stages) {
-    const std::string command = std::string(stage) + " " + config + " --run-dir " + (dir / "run-b").string();
-    std::uniform_int_distribution<int> delay(20, 900);  // ms: from start-up into the stage's work
+  for (std::size_t s = 0; s < std::size(stages); ++s) {
+    const std::string stage = stages[s];
+    const std::string command = stage + " " + config + " --run-dir " + (dir / "run-b").string();
+    // From start-up to the end of the stage's work.
+    std::uniform_int_distribution<int> delay(10, std::max(20, straight_ms[s] * 9 / 10));
     int code = -SIGKILL;
     for (int attempt = 0; attempt < 6 && code == -SIGKILL; ++attempt) {
+      // A collect killed after its dataset was in place (the rename is its last step) is done.
+      if (stage == "collect" && attempt > 0 && fs::exists(dir / "run-b" / "dataset" / "train.frames")) {
+        code = 0;
+        break;
+      }
       code = run(command, dir / "faulty.log", delay(random));
       kills += code == -SIGKILL;
     }
+    if (code == -SIGKILL && stage == "collect" && fs::exists(dir / "run-b" / "dataset" / "train.frames")) code = 0;
     if (code == -SIGKILL) code = run(command, dir / "faulty.log", 600000);  // then let it finish
     ASSERT_EQ(code, 0) << stage << ": " << slurp(dir / "faulty.log");
   }

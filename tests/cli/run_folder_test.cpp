@@ -130,6 +130,8 @@ TEST_F(RunFolderTest, OneWriterAtATimeAndASignalSavesAndSaysHowToResume) {
   const std::size_t resume = train_out.find("resume with: ");
   ASSERT_NE(resume, std::string::npos) << train_out;
   EXPECT_EQ(train_out.find("--restart", resume), std::string::npos) << train_out;
+  // --restart turned resuming off for that call; the command that goes on turns it back on.
+  EXPECT_NE(train_out.find("--set rl.train.resume=true", resume), std::string::npos) << train_out;
   EXPECT_TRUE(fs::exists(dir_ / "run" / "agent_latest.ckpt"));
 }
 

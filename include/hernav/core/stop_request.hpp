@@ -7,6 +7,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace hernav {
 
@@ -24,17 +25,22 @@ bool stop_requested();
 int stop_signal();
 
 // Thrown by a loop that stopped on request after saving what it had; `what()` says where it
-// stopped and what was written. Not an Error: nothing was wrong.
+// stopped and what was written, `resume_args` what the command line must add to resume (a run
+// whose config turned resuming off). Not an Error: nothing was wrong.
 class Stopped : public std::runtime_error {
  public:
-  Stopped(const std::string& message, int signal) : std::runtime_error(message), signal_(signal) {}
+  Stopped(const std::string& message, int signal, std::string resume_args)
+      : std::runtime_error(message), signal_(signal), resume_args_(std::move(resume_args)) {}
   int signal() const { return signal_; }
+  const std::string& resume_args() const { return resume_args_; }
 
  private:
   int signal_;
+  std::string resume_args_;
 };
 
-// Throws Stopped with `message` and the signal that asked (`signal`, 0: this process's).
-[[noreturn]] void throw_stopped(const std::string& message, int signal = 0);
+// Throws Stopped with `message`, the signal that asked (`signal`, 0: this process's) and
+// `resume_args`.
+[[noreturn]] void throw_stopped(const std::string& message, int signal = 0, const std::string& resume_args = "");
 
 }  // namespace hernav
