@@ -35,7 +35,8 @@ StopOnSignal::StopOnSignal() {
   action.sa_flags = SA_RESTART;  // reads and writes in progress carry on
   sigaction(SIGINT, &action, &previous_int);
   sigaction(SIGTERM, &action, &previous_term);
-  // A signal the process was started ignoring (a background job of a script, nohup) stays ignored.
+  // A signal the process was started ignoring stays ignored (a non-interactive shell starts its
+  // background jobs with SIGINT ignored).
   if (previous_int.sa_handler == SIG_IGN) sigaction(SIGINT, &previous_int, nullptr);
   if (previous_term.sa_handler == SIG_IGN) sigaction(SIGTERM, &previous_term, nullptr);
 }
