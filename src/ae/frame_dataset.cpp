@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 
 namespace hernav::ae {
@@ -38,7 +39,9 @@ void FrameDataset::save(const std::filesystem::path& file) const {
 }
 
 FrameDataset FrameDataset::load(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) fail(file.string(), ": dataset not found (run `hernav collect` first)");
+  std::string why;
+  if (!is_file(file, &why))
+    fail(file.string(), ": dataset not found (run `hernav collect` first)", why.empty() ? "" : " (" + why + ")");
   const nn::Checkpoint c = nn::Checkpoint::load(file);
   if (!c.has("kind") || c.get_text("kind") != "hernav frames") fail(file.string(), ": not a hernav frame dataset");
   FrameDataset d;

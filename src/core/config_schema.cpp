@@ -6,6 +6,8 @@
 #include <limits>
 #include <numeric>
 
+#include "hernav/core/files.hpp"
+
 namespace hernav::config {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -191,7 +193,8 @@ Document Document::load(const std::filesystem::path& file, const std::vector<std
   Document doc;
   if (!file.empty()) {
     doc.origin_.file = file.string();
-    if (!std::filesystem::is_regular_file(file)) fail(file.string(), ": config file not found");
+    std::string why;
+    if (!is_file(file, &why)) fail(file.string(), ": config file not found", why.empty() ? "" : " (" + why + ")");
     try {
       doc.root_ = YAML::LoadFile(file.string());
     } catch (const YAML::ParserException& e) {

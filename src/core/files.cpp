@@ -63,6 +63,13 @@ std::uint32_t crc32_of(const void* data, std::size_t size, std::uint32_t seed) {
   return static_cast<std::uint32_t>(crc);
 }
 
+bool is_file(const std::filesystem::path& path, std::string* why) {
+  std::error_code ec;
+  const bool file = std::filesystem::is_regular_file(path, ec);
+  if (why) *why = ec && ec != std::errc::no_such_file_or_directory ? ec.message() : "";
+  return file;
+}
+
 void make_directories(const std::filesystem::path& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/sim/scene.hpp"
 #include "hernav/sim/scene_file.hpp"
@@ -39,9 +40,10 @@ class TextureTable {
   explicit TextureTable(Scene& scene) : scene_(scene) {}
 
   int from_file(const std::filesystem::path& path, const std::string& named_by) {
+    std::string why;
+    if (!is_file(path, &why)) fail(named_by, ": texture not found: ", path.string(), why.empty() ? "" : " (" + why + ")");
     const std::string key = std::filesystem::weakly_canonical(path).string();
     if (auto it = by_path_.find(key); it != by_path_.end()) return it->second;
-    if (!std::filesystem::is_regular_file(path)) fail(named_by, ": texture not found: ", path.string());
     const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
     if (image.empty()) fail(path.string(), ": not an image OpenCV can read (named by ", named_by, ")");
     return by_path_[key] = add(to_rgb(image));
@@ -134,7 +136,9 @@ std::optional<Eigen::Vector3f> material_color(const aiMaterial& m) {
 void load_object(const SceneObjectFile& object, const std::string& where, Scene& scene, TextureTable& textures) {
   const std::filesystem::path mesh_path = object.mesh.path();
   if (object.mesh.empty()) fail(where, ".mesh: missing (every object needs a mesh file)");
-  if (!std::filesystem::is_regular_file(mesh_path)) fail(where, ".mesh: file not found: ", mesh_path.string());
+  std::string why;
+  if (!is_file(mesh_path, &why))
+    fail(where, ".mesh: file not found: ", mesh_path.string(), why.empty() ? "" : " (" + why + ")");
 
   Assimp::Importer importer;
   // Points and lines are dropped; only triangles matter for rendering and collision.

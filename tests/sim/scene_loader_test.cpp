@@ -40,6 +40,16 @@ TEST(SceneLoader, MissingMeshNamesTheObject) {
   EXPECT_NE(e.find("nowhere.obj"), std::string::npos) << e;
 }
 
+// Found by fuzzing (tests/fuzz): a mesh name longer than the file system allows escaped as
+// std::filesystem's "File name too long" (an internal error, not one clear line).
+TEST(SceneLoader, AMeshNameTooLongIsOneClearError) {
+  test::ScratchDir dir("long_mesh_name");
+  const auto scene = dir.write("scene.yaml", "start: [0, 0]\nobjects:\n  - mesh: " + std::string(400, 'm') + ".obj\n");
+  const std::string e = load_error(scene);
+  EXPECT_NE(e.find("objects[0].mesh: file not found"), std::string::npos) << e;
+  EXPECT_NE(e.find("File name too long"), std::string::npos) << e;
+}
+
 TEST(SceneLoader, MissingTextureNamesTheFile) {
   test::ScratchDir dir("missing_texture");
   dir.write("cube.obj", std::string("mtllib cube.mtl\nusemtl m\n") + kCube);

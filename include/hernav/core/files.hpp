@@ -17,6 +17,10 @@ std::string read_file(const std::filesystem::path& path);
 // CRC-32 (zlib) of a byte range.
 std::uint32_t crc32_of(const void* data, std::size_t size, std::uint32_t seed = 0);
 
+// Whether `path` is a regular file, never throwing: a path the system rejects (a name too long,
+// a loop of links) is no file. `why`, when given, gets the system's reason, or is left empty.
+bool is_file(const std::filesystem::path& path, std::string* why = nullptr);
+
 // Creates the folder (and its parents); an Error if it cannot.
 void make_directories(const std::filesystem::path& path);
 
