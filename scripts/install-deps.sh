@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages hernav builds and runs with. Does nothing when all are present.
+# Installs the Debian packages hernav builds and runs with (or, given names, those packages:
+# scripts/fuzz.sh asks for clang). Does nothing when all are present.
 set -euo pipefail
-packages=(
+packages=("$@")
+[ ${#packages[@]} -gt 0 ] || packages=(
   build-essential cmake pkg-config ccache
   libeigen3-dev libbullet-dev libopencv-dev libassimp-dev libyaml-cpp-dev libcli11-dev
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
