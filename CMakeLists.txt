@@ -14,6 +14,11 @@ option(HERNAV_MPI "Build data-parallel training with Open MPI" OFF)
 option(HERNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HERNAV_TESTS "Build the GoogleTest suites" ON)
 option(HERNAV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies the sanitizers)" OFF)
+option(HERNAV_PYTHON "Build the Python extension of python/ (nanobind; needs Python's headers)" OFF)
+
+# The module libraries are linked into the Python extension too, a shared object, so they are
+# compiled as position-independent code in every build (one set of objects for both).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HernavWarnings)
@@ -61,4 +66,7 @@ if(HERNAV_TESTS)
 endif()
 if(HERNAV_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+if(HERNAV_PYTHON)
+  add_subdirectory(python)
 endif()

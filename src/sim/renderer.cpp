@@ -15,8 +15,8 @@ namespace hernav::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr float kNear = 0.05f;
-constexpr float kFar = 100.0f;
+constexpr float kNear = kNearPlane;
+constexpr float kFar = kFarPlane;
 
 // Lighting and the material colour are computed per vertex: the meshes are flat-shaded
 // (assimp's flat normals), so the result is the same on the whole face, and llvmpipe's

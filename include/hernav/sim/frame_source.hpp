@@ -13,6 +13,7 @@ namespace hernav::sim {
 
 struct FrameView {
   const std::uint8_t* rgb = nullptr;  // height rows of width*3 bytes, top row first
+  const float* depth = nullptr;       // width*height metres, same layout; only with camera.depth
   int width = 0;
   int height = 0;
   std::size_t bytes() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3; }
@@ -35,8 +36,11 @@ class FrameSource {
   std::shared_ptr<const SceneWorld> world_;
   Renderer renderer_;
   bool cache_;
+  bool depth_;
   std::vector<std::uint8_t> live_;
+  std::vector<float> live_depth_;
   std::vector<std::vector<std::uint8_t>> frames_;  // per pose; empty until first rendered
+  std::vector<std::vector<float>> depths_;         // per pose, with camera.depth
   std::size_t cached_ = 0;
 };
 

@@ -14,6 +14,11 @@
 
 namespace hernav::sim {
 
+// The camera's clipping planes in metres: depth lies in [kNearPlane, kFarPlane], and a pixel that
+// sees nothing reads kFarPlane.
+constexpr float kNearPlane = 0.05f;
+constexpr float kFarPlane = 100.0f;
+
 struct CameraPose {
   Eigen::Vector2d position;  // (x, z)
   double yaw_rad = 0.0;      // 0 looks along +z; positive turns right (towards -x)

@@ -1,0 +1,145 @@
+"""hernav.Env: one room and the navigation task of the thesis as a gymnasium.Env."""
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from . import _hernav
+from .scenes import resolve_scene
+from .settings import config_path, override_list
+
+_MARGIN = 1.0  # metres around the reachable cells in which positions and goals are declared to lie
+
+
+class Env(gym.Env):
+    """The navigation task: from a random start cell and heading, reach a random goal cell.
+
+    scene: a bundled room's name ("living_room", ...), a scene.yaml or its folder, or a generated
+        room {"category": "kitchen", "seed": 3}; None keeps the config's sim.scenes.
+    config: a hernav YAML config (None: the bundled default, configs/default.yaml).
+    overrides / keyword arguments: config keys as for `--set` ({"sim.max_steps": 100}, or
+        sim__max_steps=100). Rewards, ends and actions follow the config (rl.reward, sim.*).
+    depth: also observe a depth image (metres).
+    latents_from: a run folder; observations then carry its frozen encoder's code of the frame
+        ("latent") instead of the pixels ("rgb"). standardize_latents scales each dimension to
+        zero mean and unit variance over the room's poses (what `hernav train` feeds its agent).
+
+    Observations are a Dict of "rgb" (H x W x 3 uint8; with zero_copy=True a read-only view into
+    the pose cache instead of a copy, when sim.pose_cache is on) or "latent", optionally "depth", "position" and "goal" (x, z in
+    metres, float64: the values the rewards are computed from) and "previous_action". A collision under the thesis's rule and reaching the goal
+    terminate; sim.max_steps truncates.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(self, scene=None, config=None, overrides=None, *, depth=False, latents_from=None,
+                 standardize_latents=False, zero_copy=False, render_mode=None, **settings):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise _hernav.HernavError(f"render_mode: expected 'rgb_array' or None, got {render_mode!r}")
+        if depth:
+            settings["sim__camera__depth"] = True
+        sets = override_list(overrides, settings, resolve_scene(scene))
+        self._task = _hernav.Task(config_path(config), sets,
+                                  str(latents_from) if latents_from is not None else "", bool(standardize_latents))
+        self._env = _hernav.TaskEnv(self._task)
+        self.render_mode = render_mode
+        self._zero_copy = bool(zero_copy)
+        self.action_space = spaces.Discrete(self._task.action_count)
+        self.observation_space = spaces.Dict(self._observation_spaces())
+        self._seeded = False
+
+    # --- spaces -------------------------------------------------------------------------
+    def _place_space(self):
+        low = np.asarray(self._task.low, dtype=np.float64) - _MARGIN
+        high = np.asarray(self._task.high, dtype=np.float64) + _MARGIN
+        return spaces.Box(low, high, dtype=np.float64)
+
+    def _image_space(self):
+        t = self._task
+        if t.has_latents:
+            low, high = np.array(t.latent_low, np.float32), np.array(t.latent_high, np.float32)
+            return "latent", spaces.Box(low, high, dtype=np.float32)
+        return "rgb", spaces.Box(0, 255, (t.height, t.width, 3), dtype=np.uint8)
+
+    def _observation_spaces(self):
+        name, space = self._image_space()
+        out = {name: space}
+        if self._task.depth:
+            out["depth"] = spaces.Box(0.0, _hernav.depth_far_m, (self._task.height, self._task.width),
+                                      dtype=np.float32)
+        out["position"] = self._place_space()
+        out["goal"] = self._place_space()
+        out["previous_action"] = spaces.Discrete(self._task.action_count)
+        return out
+
+    # --- observations -----------------------------------------------------------------------
+    def _image(self):
+        return self._env.latent() if self._task.has_latents else self._env.rgb(self._zero_copy)
+
+    def _observation(self):
+        e = self._env
+        name = "latent" if self._task.has_latents else "rgb"
+        out = {name: self._image()}
+        if self._task.depth:
+            out["depth"] = e.depth()
+        out["position"] = np.asarray(e.position, dtype=np.float64)
+        out["goal"] = np.asarray(e.goal, dtype=np.float64)
+        out["previous_action"] = e.previous_action
+        return out
+
+    def _info(self, outcome=None):
+        e = self._env
+        x, z = e.position
+        return {
+            "success": bool(outcome.reached) if outcome else False,
+            "collision": bool(outcome.collided) if outcome else False,
+            "distance": e.distance,
+            "pose": np.array([x, z, e.heading], dtype=np.float64),
+            "shortest_path_m": e.shortest_path_m,
+            "steps": e.steps,
+        }
+
+    # --- the Gymnasium API ------------------------------------------------------------------
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        # Unseeded first resets draw from Gymnasium's own (randomly seeded) generator.
+        if seed is None and not self._seeded:
+            seed = int(self.np_random.integers(0, 2**63 - 1))
+        self._seeded = True
+        options = dict(options or {})
+        start, goal = options.pop("start_pose", -1), options.pop("goal_cell", -1)
+        scene = options.pop("scene", -1)
+        if options:
+            raise _hernav.HernavError(f"reset: unknown option(s) {', '.join(map(str, options))} "
+                                      "(known: start_pose, goal_cell, scene)")
+        self._env.reset(seed, scene, start, goal)
+        return self._observation(), self._info()
+
+    def step(self, action):
+        outcome = self._env.step(_action_index(action))
+        return self._observation(), outcome.reward, outcome.terminated, outcome.truncated, self._info(outcome)
+
+    def render(self):
+        if self.render_mode is None:
+            gym.logger.warn("render() without render_mode; make the env with render_mode='rgb_array'")
+            return None
+        return np.array(self._env.rgb())
+
+    def close(self):
+        pass
+
+    # --- for users and wrappers -----------------------------------------------------------
+    @property
+    def resolved_config(self):
+        """The whole config the env runs with, as YAML (what config.resolved.yaml would hold)."""
+        return self._task.resolved_config
+
+
+def _action_index(action):
+    """An int from whatever holds one action (int, NumPy scalar, 0-d or 1-element array)."""
+    try:
+        array = np.asarray(action)
+        if array.size != 1 or not np.issubdtype(array.dtype, np.integer):
+            raise TypeError
+        return int(array.reshape(()))
+    except (TypeError, ValueError):
+        raise _hernav.HernavError(f"step: an action is one integer, got {action!r}") from None

@@ -1,0 +1,73 @@
+#include "batch_env.hpp"
+
+#include <algorithm>
+
+#include "hernav/core/error.hpp"
+
+namespace hernav::python {
+
+BatchEnv::BatchEnv(std::shared_ptr<Task> task, int count) : task_(std::move(task)) {
+  if (count < 1) fail("VectorEnv: num_envs must be at least 1, got ", count);
+  for (int i = 0; i < count; ++i) envs_.push_back(std::make_unique<TaskEnv>(task_));
+}
+
+void BatchEnv::reset(std::optional<std::uint64_t> seed, const BatchOutput& out) {
+  for (int i = 0; i < count(); ++i) {
+    env(i).reset(seed ? std::optional<std::uint64_t>(*seed + static_cast<std::uint64_t>(i)) : std::nullopt);
+    write_observation(i, out);
+    if (out.reward) out.reward[i] = 0;
+    if (out.terminated) out.terminated[i] = false;
+    if (out.truncated) out.truncated[i] = false;
+    if (out.success) out.success[i] = false;
+    if (out.collision) out.collision[i] = false;
+    if (out.reset) out.reset[i] = true;
+  }
+}
+
+void BatchEnv::step(const std::int64_t* actions, const BatchOutput& out) {
+  // Check every action first, so a bad one leaves no env stepped.
+  const int n = task_->action_count();
+  for (int i = 0; i < count(); ++i)
+    if (!env(i).over() && (actions[i] < 0 || actions[i] >= n))
+      fail("step: action ", actions[i], " of env ", i, " is out of range 0..", n - 1);
+  for (int i = 0; i < count(); ++i) {
+    TaskEnv& e = env(i);
+    StepOutcome r;
+    const bool restart = e.over();
+    if (restart) {
+      e.reset(std::nullopt);
+    } else {
+      r = e.step(static_cast<int>(actions[i]));
+    }
+    write_observation(i, out);
+    if (out.reward) out.reward[i] = r.reward;
+    if (out.terminated) out.terminated[i] = r.terminated;
+    if (out.truncated) out.truncated[i] = r.truncated;
+    if (out.success) out.success[i] = r.reached;
+    if (out.collision) out.collision[i] = r.collided;
+    if (out.reset) out.reset[i] = restart;
+  }
+}
+
+void BatchEnv::write_observation(int i, const BatchOutput& out) {
+  TaskEnv& e = env(i);
+  const sim::Observation& o = e.observation();
+  const auto row = static_cast<std::size_t>(i);
+  if (out.rgb || out.depth) {
+    const sim::FrameView f = e.frame();
+    const std::size_t pixels = static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
+    if (out.rgb) std::copy_n(f.rgb, pixels * 3, out.rgb + row * pixels * 3);
+    if (out.depth) std::copy_n(f.depth, pixels, out.depth + row * pixels);
+  }
+  if (out.latent) {
+    const auto dim = static_cast<std::size_t>(task_->latent_size());
+    std::copy_n(e.latent(), dim, out.latent + row * dim);
+  }
+  if (out.position) out.position[2 * row] = o.position.x(), out.position[2 * row + 1] = o.position.y();
+  if (out.goal) out.goal[2 * row] = o.goal.x(), out.goal[2 * row + 1] = o.goal.y();
+  if (out.previous_action) out.previous_action[i] = e.previous_action();
+  if (out.distance) out.distance[i] = o.distance;
+  if (out.shortest_path_m) out.shortest_path_m[i] = e.shortest_path_m();
+}
+
+}  // namespace hernav::python

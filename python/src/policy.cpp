@@ -1,0 +1,76 @@
+#include "policy.hpp"
+
+#include <algorithm>
+
+#include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
+#include "hernav/nn/checkpoint.hpp"
+#include "hernav/nn/precision.hpp"
+#include "hernav/rl/agent_checkpoint.hpp"
+#include "hernav/rl/agent_setup.hpp"
+#include "task.hpp"
+
+namespace hernav::python {
+
+Encoder::Encoder(const std::filesystem::path& run_dir) {
+  const pipeline::Config config = run_config(run_dir);
+  encoder_ = std::make_unique<ae::FrozenEncoder>(run_encoder(config, run_dir), config.ae.model);
+}
+
+void Encoder::encode(const std::uint8_t* frames, int count, int width, int height, float* out) {
+  const std::size_t bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
+  std::vector<const std::uint8_t*> batch;
+  constexpr int kBatch = 64;  // bounds the encoder's activations, whatever `count` is
+  for (int begin = 0; begin < count; begin += kBatch) {
+    batch.clear();
+    for (int i = begin; i < std::min(count, begin + kBatch); ++i) batch.push_back(frames + bytes * static_cast<std::size_t>(i));
+    encoder_->encode(batch, width, height, out + static_cast<std::size_t>(begin) * static_cast<std::size_t>(latent_size()));
+  }
+}
+
+Policy::Policy(const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint) : encoder_(run_dir) {
+  const pipeline::Config config = run_config(run_dir);
+  const rl::NetworkConfig network =
+      rl::network_for(config.rl, config.ae.model, sim::action_count(config.sim.actions));
+  const std::filesystem::path file = checkpoint.empty() ? rl::agent_checkpoint(run_dir) : checkpoint;
+  if (!is_file(file)) fail(file.string(), ": agent checkpoint not found (run `hernav train` first)");
+  network_ = std::make_unique<rl::DrqnNetwork>(network, 1);
+  rl::load_agent_network(nn::Checkpoint::load(file), file.string(), *network_, scaler_);
+  network_->set_precision(nn::resolve_precision(config.precision));
+  layout_ = rl::layout_for(network);
+  x_.resize({1, 1, layout_.size()});
+  h_.resize({1, network.lstm_units});
+  c_.resize({1, network.lstm_units});
+  code_.resize(static_cast<std::size_t>(layout_.latent));
+  q_.resize(static_cast<std::size_t>(layout_.actions));
+  begin_episode(0);
+}
+
+void Policy::begin_episode(int previous_action) {
+  if (previous_action < 0 || previous_action >= layout_.actions)
+    fail("reset: previous action ", previous_action, " is out of range 0..", layout_.actions - 1);
+  h_.zero();
+  c_.zero();
+  previous_action_ = previous_action;
+}
+
+int Policy::act(const float* latent, const Eigen::Vector2f& position, const Eigen::Vector2f& goal) {
+  std::copy_n(latent, code_.size(), code_.data());
+  for (std::size_t d = 0; d < code_.size() && !scaler_.empty(); ++d) code_[d] = (code_[d] - scaler_.mean[d]) / scaler_.stddev[d];
+  rl::write_observation(layout_, code_.data(), position, goal, previous_action_, x_.data());
+  const nn::Tensor<float>& q = network_->forward(x_, &h_, &c_);
+  std::copy_n(network_->lstm().final_h().data(), h_.size(), h_.data());
+  std::copy_n(network_->lstm().final_c().data(), c_.size(), c_.data());
+  std::copy_n(q.data(), q_.size(), q_.data());
+  previous_action_ = static_cast<int>(std::max_element(q_.begin(), q_.end()) - q_.begin());
+  return previous_action_;
+}
+
+int Policy::act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position,
+                      const Eigen::Vector2f& goal) {
+  std::vector<float> latent(static_cast<std::size_t>(encoder_.latent_size()));
+  encoder_.encode(rgb, 1, width, height, latent.data());
+  return act(latent.data(), position, goal);
+}
+
+}  // namespace hernav::python

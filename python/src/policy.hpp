@@ -1,0 +1,61 @@
+// The trained pieces of a run folder, for Python: the frozen encoder (frames to codes) and the
+// agent acting greedily, one LSTM state carried through an episode, on the same inputs the
+// trainer built (code standardised by the agent's scaler, position, goal, previous action).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hernav/ae/encoder.hpp"
+#include "hernav/nn/tensor.hpp"
+#include "hernav/rl/drqn_network.hpp"
+#include "hernav/rl/latent_cache.hpp"
+#include "hernav/rl/observation.hpp"
+
+namespace hernav::python {
+
+class Encoder {
+ public:
+  Encoder(const Encoder&) = delete;
+  Encoder& operator=(const Encoder&) = delete;
+  explicit Encoder(const std::filesystem::path& run_dir);
+  int latent_size() const { return encoder_->latent_size(); }
+  // `count` RGB8 frames of width x height, one after another, into count x latent_size floats.
+  void encode(const std::uint8_t* frames, int count, int width, int height, float* out);
+  const std::string& run_id() const { return encoder_->run_id(); }
+
+ private:
+  std::unique_ptr<ae::FrozenEncoder> encoder_;
+};
+
+class Policy {
+ public:
+  Policy(const Policy&) = delete;
+  Policy& operator=(const Policy&) = delete;
+  // The run's agent_latest.ckpt, or `checkpoint` when given, and the encoder it was trained on.
+  explicit Policy(const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint = {});
+  int action_count() const { return layout_.actions; }
+  int latent_size() const { return layout_.latent; }
+  bool sees_position() const { return layout_.position; }
+  // Zeroes the LSTM state; `previous_action` is the episode's first previous action.
+  void begin_episode(int previous_action);
+  // One greedy step from a raw (unstandardised) code: returns the action, keeps the Q-values.
+  int act(const float* latent, const Eigen::Vector2f& position, const Eigen::Vector2f& goal);
+  // The same from an RGB8 frame, encoded first.
+  int act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position,
+                const Eigen::Vector2f& goal);
+  const std::vector<float>& q_values() const { return q_; }
+
+ private:
+  std::unique_ptr<rl::DrqnNetwork> network_;
+  rl::ObservationLayout layout_;
+  rl::LatentScaler scaler_;
+  Encoder encoder_;
+  nn::Tensor<float> x_, h_, c_;
+  std::vector<float> code_, q_;
+  int previous_action_ = 0;
+};
+
+}  // namespace hernav::python

@@ -1,0 +1,115 @@
+#include "task.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <random>
+
+#include "hernav/ae/encoder.hpp"
+#include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
+#include "hernav/rl/agent_setup.hpp"
+#include "hernav/rl/evaluation.hpp"
+#include "hernav/rl/reward.hpp"
+
+namespace hernav::python {
+
+pipeline::Config run_config(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = run_dir / "config.resolved.yaml";
+  if (!is_file(file)) fail(run_dir.string(), ": not a run folder (no config.resolved.yaml; run `hernav train` there first)");
+  return pipeline::load_config(file.string(), {});
+}
+
+std::filesystem::path run_encoder(const pipeline::Config& config, const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = rl::encoder_checkpoint(config.rl, run_dir);
+  if (!is_file(file)) fail(file.string(), ": encoder checkpoint not found (run `hernav train-ae` first)");
+  return file;
+}
+
+Task::Task(const std::string& config_file, const std::vector<std::string>& overrides,
+           const std::filesystem::path& latents_from, bool standardize)
+    : config_(pipeline::load_config(config_file, overrides)), frames_(std::make_unique<sim::Env>(config_.sim)) {
+  low_.setConstant(std::numeric_limits<double>::infinity());
+  high_ = -low_;
+  for (const auto& world : frames_->worlds())
+    for (int cell = 0; cell < world->grid->cell_count(); ++cell) {
+      low_ = low_.cwiseMin(world->grid->position(cell));
+      high_ = high_.cwiseMax(world->grid->position(cell));
+    }
+  if (latents_from.empty()) return;
+  const pipeline::Config run = run_config(latents_from);
+  ae::FrozenEncoder encoder(run_encoder(run, latents_from), run.ae.model);
+  latents_ = std::make_unique<rl::LatentTable>(encoder.latent_size());
+  rl::encode_all_poses(*frames_, encoder, *latents_);
+  if (standardize) rl::LatentScaler::fit(*latents_, latents_->scenes()).apply(*latents_);
+  const auto dim = static_cast<std::size_t>(latents_->dim());
+  latent_low_.assign(dim, std::numeric_limits<float>::infinity());
+  latent_high_.assign(dim, -std::numeric_limits<float>::infinity());
+  for (int s = 0; s < latents_->scenes(); ++s)
+    for (int p = 0; p < latents_->poses(s); ++p)
+      for (std::size_t d = 0; d < dim; ++d) {
+        latent_low_[d] = std::min(latent_low_[d], latents_->code(s, p)[d]);
+        latent_high_[d] = std::max(latent_high_[d], latents_->code(s, p)[d]);
+      }
+}
+
+double Task::reward(const Eigen::Vector2d& from, const Eigen::Vector2d& to, const Eigen::Vector2d& goal,
+                    bool collided) const {
+  return rl::reward(config_.rl.reward, (from - goal).norm(), (to - goal).norm(), collided,
+                    config_.sim.success_distance);
+}
+
+TaskEnv::TaskEnv(std::shared_ptr<Task> task) : task_(std::move(task)), env_(task_->config().sim, task_->worlds()) {}
+
+void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose, int goal_cell) {
+  if (seed) {
+    rng_ = Rng(*seed);
+  } else if (!started_) {
+    rng_ = Rng((static_cast<std::uint64_t>(std::random_device{}()) << 32) ^ std::random_device{}());
+  }
+  if (start_pose >= 0 || goal_cell >= 0) {
+    if (start_pose < 0 || goal_cell < 0) fail("reset: give both start_pose and goal_cell, or neither");
+    env_.reset_to(scene < 0 ? 0 : scene, start_pose, goal_cell);
+  } else {
+    env_.reset(rng_);
+  }
+  previous_action_ = static_cast<int>(rng_.below(static_cast<std::uint64_t>(env_.action_count())));
+  const sim::Observation& o = env_.observation();
+  previous_position_ = o.position;
+  shortest_m_ = rl::shortest_path_m(*env_.world(o.scene).grid, o.cell, o.goal, env_.config().success_distance);
+  steps_ = 0;
+  started_ = true;
+  over_ = false;
+}
+
+StepOutcome TaskEnv::step(int action) {
+  if (!started_) fail("step: call reset before the first step");
+  if (over_) fail("step: the episode is over; call reset first");
+  if (action < 0 || action >= env_.action_count())
+    fail("step: action ", action, " is out of range: the ", config::name_of(env_.config().actions),
+         " action set has actions 0..", env_.action_count() - 1);
+  previous_position_ = env_.observation().position;
+  const sim::StepResult r = env_.step(static_cast<sim::Action>(action));
+  previous_action_ = action;
+  ++steps_;
+  over_ = r.over();
+  StepOutcome out;
+  out.reward = task_->reward(previous_position_, r.observation.position, r.observation.goal, r.collided);
+  out.terminated = r.done;
+  out.truncated = r.timed_out;
+  out.collided = r.collided;
+  out.reached = r.reached;
+  return out;
+}
+
+sim::FrameView TaskEnv::frame() {
+  const sim::Observation& o = env_.observation();
+  return task_->frames().frames(o.scene).frame(o.pose);
+}
+
+const float* TaskEnv::latent() const {
+  if (!task_->has_latents()) fail("latent: this environment was made without latents_from (a run folder)");
+  const sim::Observation& o = env_.observation();
+  return task_->latent(o.scene, o.pose);
+}
+
+}  // namespace hernav::python

@@ -1,0 +1,51 @@
+"""A run's agent from Python: replayed on hernav eval's own episodes (the same seeds), it takes
+the same actions and reaches the same metrics as the command line."""
+import numpy as np
+
+import hernav
+from hernav import _hernav
+from conftest import SMALL_ROOM, TINY
+
+
+def replay_eval(run, episodes, observation):
+    """hernav eval's episodes (rl.eval.seed 12345, the thesis's protocol) acted by load_agent."""
+    kwargs = {"latents_from": run} if observation == "latent" else {}
+    env = hernav.Env(SMALL_ROOM, TINY, sim__collision_ends_episode=True, **kwargs)
+    agent = hernav.load_agent(run)
+    outcomes, actions = [], np.zeros(agent.action_count, int)
+    for k in range(episodes):
+        obs, _ = env.reset(seed=_hernav.stream_seed(12345, k))
+        agent.reset()
+        while True:
+            action = agent.act(obs)
+            actions[action] += 1
+            obs, _, terminated, truncated, info = env.step(action)
+            if terminated or truncated:
+                outcomes.append((info["success"], info["collision"] and not info["success"], truncated))
+                break
+    return np.array(outcomes, dtype=float), actions
+
+
+def test_the_agent_replays_hernav_evals_episodes_exactly(tiny_run):
+    run, metrics = tiny_run
+    for observation in ("rgb", "latent"):
+        outcomes, actions = replay_eval(run, metrics["episodes"], observation)
+        success, collision, timeout = outcomes.mean(0)
+        assert (success, collision, timeout) == (metrics["success_rate"], metrics["collision_rate"],
+                                                 metrics["timeout_rate"])
+        assert actions.tolist() == metrics["action_counts"]
+
+
+def test_the_agents_state_carries_through_an_episode_and_reset_clears_it(tiny_run):
+    run, _ = tiny_run
+    env = hernav.Env(SMALL_ROOM, TINY)
+    agent = hernav.load_agent(run)
+    obs, _ = env.reset(seed=3)
+    agent.reset()
+    agent.act(obs)
+    first = agent.q_values
+    agent.act(obs)
+    assert not np.array_equal(first, agent.q_values)  # the LSTM moved on
+    agent.reset()
+    agent.act(obs)
+    assert np.array_equal(first, agent.q_values)
