@@ -128,6 +128,10 @@ class Env(gym.Env):
         pass
 
     # --- for users and wrappers -----------------------------------------------------------
+    def fill_pose_cache(self):
+        """Renders every pose now rather than on first sight (with sim.pose_cache, the default)."""
+        self._task.fill_pose_cache()
+
     @property
     def resolved_config(self):
         """The whole config the env runs with, as YAML (what config.resolved.yaml would hold)."""

@@ -91,5 +91,9 @@ class VectorEnv(_GymVectorEnv):
         take = (lambda x: x.copy()) if self._copy else (lambda x: x)
         return observation, take(a["reward"]), take(a["terminated"]), take(a["truncated"]), info
 
+    def fill_pose_cache(self):
+        """Renders every pose now rather than on first sight (with sim.pose_cache, the default)."""
+        self._task.fill_pose_cache()
+
     def close_extras(self, **kwargs):
         pass

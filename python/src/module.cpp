@@ -71,6 +71,7 @@ void bind_task(nb::module_& m) {
                      for (const auto& w : t.worlds()) names.push_back(w->scene.file.string());
                      return names;
                    })
+      .def("fill_pose_cache", &Task::fill_pose_cache, nb::call_guard<nb::gil_scoped_release>())
       .def_prop_ro("resolved_config", [](const Task& t) { return config::to_yaml(t.config()); })
       // Rewards of many transitions at once (HER relabelling): the same function as the env's.
       .def(

@@ -52,6 +52,10 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
       }
 }
 
+void Task::fill_pose_cache() {
+  for (int s = 0; s < frames_->scene_count(); ++s) frames_->frames(s).fill_cache();
+}
+
 double Task::reward(const Eigen::Vector2d& from, const Eigen::Vector2d& to, const Eigen::Vector2d& goal,
                     bool collided) const {
   return rl::reward(config_.rl.reward, (from - goal).norm(), (to - goal).norm(), collided,

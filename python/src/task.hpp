@@ -35,6 +35,8 @@ class Task {
 
   const pipeline::Config& config() const { return config_; }
   sim::Env& frames() { return *frames_; }
+  // Renders every pose of every scene into the pose cache now (no-op without the cache).
+  void fill_pose_cache();
   const std::vector<std::shared_ptr<const sim::SceneWorld>>& worlds() const { return frames_->worlds(); }
   bool has_latents() const { return latents_ != nullptr; }
   int latent_size() const { return latents_ ? latents_->dim() : 0; }
