@@ -4,6 +4,7 @@ vectorised compute_reward that scores a transition for any goal with the env's o
 import numpy as np
 from gymnasium import spaces
 
+from ._hernav import HernavError
 from .env import Env
 
 
@@ -38,6 +39,9 @@ class GoalEnv(Env):
         desired = np.asarray(desired_goal, dtype=np.float64)
         single = isinstance(info, dict)
         infos = [info] if single else list(np.asarray(info, dtype=object).reshape(-1))
+        if not all(isinstance(i, dict) and "previous_achieved_goal" in i and "collision" in i for i in infos):
+            raise HernavError("compute_reward: needs each step's info (previous_achieved_goal, collision); "
+                              "with SB3 give HerReplayBuffer copy_info_dict=True")
         previous = np.array([i["previous_achieved_goal"] for i in infos], dtype=np.float64).reshape(-1, 2)
         collided = np.array([bool(i["collision"]) for i in infos], dtype=bool)
         shape = achieved.shape[:-1]

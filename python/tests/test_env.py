@@ -163,3 +163,14 @@ def test_depth_is_metres_along_the_view_axis():
     # The bottom row sees the floor 0.9 m below the camera, along rays (1 - 1/32) tan 45 deg down
     # from the view axis (fov 90 deg): depth 0.9 / (1 - 1/32), where nothing stands nearer.
     assert np.median(depth[-1]) == pytest.approx(0.9 / (1 - 1 / 32), abs=2e-3)
+
+
+def test_pytorchs_compiler_loads_after_a_frame_was_rendered():
+    """triton (torch._dynamo, which SB3's optimisers import) crashed loading after Mesa's LLVM."""
+    import subprocess
+    import sys
+
+    pytest.importorskip("torch")
+    code = "import hernav; e = hernav.Env('living_room'); e.reset(seed=1); import torch._dynamo; print('ok')"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr[-1000:]

@@ -85,3 +85,10 @@ def test_a_damaged_agent_checkpoint_is_an_error(tiny_run, tmp_path):
     data = open(f"{run}/agent_latest.ckpt", "rb").read()
     damaged.write_bytes(data[: len(data) // 2])
     assert "agent.ckpt" in python_error(lambda: hernav.load_agent(run, checkpoint=damaged))
+
+
+def test_compute_reward_without_the_steps_info_says_what_it_needs():
+    env = hernav.GoalEnv(SMALL_ROOM, TINY)
+    obs, _ = env.reset(seed=1)
+    message = python_error(lambda: env.compute_reward(obs["achieved_goal"][None], obs["desired_goal"][None], [{}]))
+    assert "copy_info_dict=True" in message

@@ -1,6 +1,7 @@
 """A run's agent from Python: replayed on hernav eval's own episodes (the same seeds), it takes
 the same actions and reaches the same metrics as the command line."""
 import numpy as np
+import pytest
 
 import hernav
 from hernav import _hernav
@@ -49,3 +50,17 @@ def test_the_agents_state_carries_through_an_episode_and_reset_clears_it(tiny_ru
     agent.reset()
     agent.act(obs)
     assert np.array_equal(first, agent.q_values)
+
+
+def test_the_sb3_example_of_docs_python_md_runs(tiny_run):
+    """python/examples/sb3_her.py, shortened to a few hundred steps on the tiny run's encoder."""
+    import os
+    import subprocess
+    import sys
+
+    pytest.importorskip("stable_baselines3")
+    run, _ = tiny_run
+    example = os.path.join(os.path.dirname(__file__), "..", "examples", "sb3_her.py")
+    out = subprocess.run([sys.executable, example, run, "400"], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert "greedy success:" in out.stdout and "of 100 episodes" in out.stdout

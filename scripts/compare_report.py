@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""The figure and table of scripts/compare_sb3.py's results: greedy success against training
+wall time and against environment steps, per method (median over seeds, each seed faint), and
+for each method its final success and when it first reached the best peer's final success.
+
+    scripts/compare_report.py runs/compare/results.json --figure docs/figures/python/compare.png
+"""
+import argparse
+import json
+import statistics
+
+LABELS = {"hernav": "hernav train (DRQN + HER)", "dqn_her": "SB3 DQN + HER", "recurrent_ppo": "sb3-contrib RecurrentPPO"}
+
+
+def first_time(curve, level):
+    """(wall_s, env_steps) of the first evaluation at or above `level`, or None."""
+    for point in curve:
+        if point["success"] >= level - 1e-9:
+            return point["wall_s"], point["env_steps"]
+    return None
+
+
+def final(curve, last=3):
+    """The mean of the last `last` evaluations: one evaluation of 100 episodes is noisy."""
+    tail = [p["success"] for p in curve[-last:]]
+    return sum(tail) / len(tail) if tail else float("nan")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("results")
+    parser.add_argument("--figure")
+    args = parser.parse_args()
+    runs = json.load(open(args.results))["runs"].values()
+    by_method = {}
+    for run in runs:
+        by_method.setdefault(run["name"], []).append(run)
+    finals = {m: statistics.median(final(r["curve"]) for r in rs) for m, rs in by_method.items()}
+    peers = [m for m in finals if m != "hernav"]
+    best_peer = max(peers, key=lambda m: finals[m]) if peers else None
+    print("| method | seeds | final greedy success (median; mean of last 3 evaluations) | training wall time | "
+          f"first reached {LABELS.get(best_peer, best_peer)}'s final (median wall s / env steps) |")
+    print("|---|---|---|---|---|")
+    for m, rs in by_method.items():
+        reached = [first_time(r["curve"], finals[best_peer]) for r in rs] if best_peer else []
+        got = [x for x in reached if x]
+        when = (f"{statistics.median(x[0] for x in got):,.0f} s / {statistics.median(x[1] for x in got):,.0f} "
+                f"({len(got)} of {len(rs)} seeds)") if got else "never"
+        wall = statistics.median(r["curve"][-1]["wall_s"] for r in rs if r["curve"])
+        print(f"| {LABELS.get(m, m)} | {len(rs)} | {finals[m]:.2f} | {wall:,.0f} s | {when} |")
+    if args.figure:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+        for m, rs in by_method.items():
+            for i, r in enumerate(sorted(rs, key=lambda r: r["seed"])):
+                xs = [[p["wall_s"] for p in r["curve"]], [p["env_steps"] for p in r["curve"]]]
+                ys = [p["success"] for p in r["curve"]]
+                for ax, x in zip(axes, xs):
+                    ax.plot(x, ys, color=f"C{list(by_method).index(m)}", alpha=0.8 if i == 0 else 0.35,
+                            label=LABELS.get(m, m) if i == 0 else None)
+        axes[0].set_xscale("log")
+        axes[0].set_xlabel("training wall time, s (2 cores; log scale)")
+        axes[1].set_xlabel("environment steps")
+        for ax in axes:
+            ax.set_ylabel("greedy success (100 episodes)")
+            ax.set_ylim(0, 1)
+            ax.grid(alpha=0.3)
+        axes[0].legend(loc="upper left")
+        fig.suptitle("living room, default task; the same frozen encoder's codes; one line per seed")
+        fig.tight_layout()
+        fig.savefig(args.figure, dpi=120)
+
+
+if __name__ == "__main__":
+    main()
