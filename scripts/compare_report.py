@@ -48,6 +48,17 @@ def main():
                 f"({len(got)} of {len(rs)} seeds)") if got else "never"
         wall = statistics.median(r["curve"][-1]["wall_s"] for r in rs if r["curve"])
         print(f"| {LABELS.get(m, m)} | {len(rs)} | {finals[m]:.2f} | {wall:,.0f} s | {when} |")
+    if best_peer and "hernav" in by_method:
+        # Per seed: how much sooner hernav got to the best peer's final success than that peer did.
+        level = finals[best_peer]
+        print(f"\nper seed, time to {level:.2f} greedy success (the best peer's final):")
+        for seed in sorted({r["seed"] for r in runs}):
+            h = [first_time(r["curve"], level) for r in by_method["hernav"] if r["seed"] == seed]
+            p = [first_time(r["curve"], level) for r in by_method[best_peer] if r["seed"] == seed]
+            if h and p and h[0]:
+                peer = f"{p[0][0]:,.0f} s / {p[0][1]:,} steps" if p[0] else "not reached"
+                ratio = f", {p[0][0] / h[0][0]:.1f}x sooner, {p[0][1] / h[0][1]:.1f}x fewer steps" if p[0] else ""
+                print(f"- seed {seed}: hernav {h[0][0]:,.0f} s / {h[0][1]:,} steps; {LABELS[best_peer]} {peer}{ratio}")
     if args.figure:
         import matplotlib
 
@@ -69,7 +80,7 @@ def main():
             ax.set_ylabel("greedy success (100 episodes)")
             ax.set_ylim(0, 1)
             ax.grid(alpha=0.3)
-        axes[0].legend(loc="upper left")
+        axes[1].legend(loc="lower right")
         fig.suptitle("living room, default task; the same frozen encoder's codes; one line per seed")
         fig.tight_layout()
         fig.savefig(args.figure, dpi=120)

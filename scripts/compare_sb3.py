@@ -7,8 +7,8 @@ the same two cores, one run at a time.
     scripts/compare_sb3.py --encoder-run runs/compare/encoder --out runs/compare \
         [--seeds 1 2 3] [--peer-minutes 10] [--only hernav|dqn_her|recurrent_ppo]
 
-- hernav: `hernav train` (DRQN + HER, the default preset), timed from the lines it prints at each
-  of its evaluations.
+- hernav: `hernav train` (DRQN + HER, the default preset; evaluated every 50 episodes instead of
+  250), timed from the lines it prints at each evaluation, its clock running on through them.
 - dqn_her: SB3 DQN with HerReplayBuffer (future, k = 4) on hernav.GoalEnv: the code as
   "observation", position as "achieved_goal", goal as "desired_goal".
 - recurrent_ppo: sb3-contrib RecurrentPPO (LSTM policy) on hernav.Env: code, position, goal,
@@ -70,10 +70,11 @@ def evaluate(act, make_env, start_episode):
     return successes / EVAL_EPISODES
 
 
-def run_hernav(seed, encoder_run, out, minutes):
+def run_hernav(seed, encoder_run, out, minutes, eval_every):
     run = os.path.join(out, f"hernav-s{seed}")
     binary = os.environ.get("HERNAV_BINARY", "build/bin/hernav")
     cmd = [binary, "train", "--run-dir", run, "--restart", "--set", f"seed={seed}",
+           "--set", f"rl.train.eval_every={eval_every}",
            "--set", f"rl.train.encoder={os.path.abspath(os.path.join(encoder_run, 'ae_best.ckpt'))}"]
     began = time.perf_counter()
     marks = []
@@ -185,6 +186,8 @@ def main():
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
     parser.add_argument("--peer-minutes", type=float, default=10.0, help="training wall time of each peer run")
     parser.add_argument("--eval-every", type=int, default=10_000, help="peer environment steps between evaluations")
+    parser.add_argument("--hernav-eval-every", type=int, default=50,
+                        help="hernav episodes between evaluations (its clock runs on through them)")
     parser.add_argument("--only", choices=["hernav", "dqn_her", "recurrent_ppo"], action="append")
     parser.add_argument("--threads", type=int, default=2, help="PyTorch threads (hernav uses the config's, 2)")
     args = parser.parse_args()
@@ -200,7 +203,7 @@ def main():
     for seed in args.seeds:
         for name in args.only or ["hernav", "dqn_her", "recurrent_ppo"]:
             runner = {"hernav": run_hernav, "dqn_her": run_dqn_her, "recurrent_ppo": run_recurrent_ppo}[name]
-            extra = () if name == "hernav" else (args.eval_every,)
+            extra = (args.hernav_eval_every if name == "hernav" else args.eval_every,)
             curve = runner(seed, args.encoder_run, args.out, args.peer_minutes, *extra)
             results["runs"][f"{name}/{seed}"] = {"name": name, "seed": seed, "curve": curve,
                                                  "peer_minutes": args.peer_minutes, "threads": args.threads}

@@ -15,8 +15,6 @@ namespace hernav::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr float kNear = kNearPlane;
-constexpr float kFar = kFarPlane;
 
 // Lighting and the material colour are computed per vertex: the meshes are flat-shaded
 // (assimp's flat normals), so the result is the same on the whole face, and llvmpipe's
@@ -237,8 +235,8 @@ void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
   Eigen::Matrix4f projection = Eigen::Matrix4f::Zero();
   projection(0, 0) = f / aspect;
   projection(1, 1) = -f;  // flipped so that framebuffer row 0 is the top of the image
-  projection(2, 2) = (kFar + kNear) / (kNear - kFar);
-  projection(2, 3) = 2 * kFar * kNear / (kNear - kFar);
+  projection(2, 2) = (kFarPlane + kNearPlane) / (kNearPlane - kFarPlane);
+  projection(2, 3) = 2 * kFarPlane * kNearPlane / (kNearPlane - kFarPlane);
   projection(3, 2) = -1;
   const Eigen::Matrix4f view_projection = projection * view;
 
@@ -282,7 +280,7 @@ void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
     const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
     for (std::size_t i = 0; i < n; ++i) {
       const float z = 2.0f * depth[i] - 1.0f;
-      depth[i] = 2.0f * kNear * kFar / (kFar + kNear - z * (kFar - kNear));
+      depth[i] = 2.0f * kNearPlane * kFarPlane / (kFarPlane + kNearPlane - z * (kFarPlane - kNearPlane));
     }
   }
 }

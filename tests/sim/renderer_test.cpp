@@ -8,6 +8,8 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/sim/env.hpp"
+#include "hernav/sim/gl_context.hpp"
+#include "hernav/sim/renderer.hpp"
 #include "sim_test_support.hpp"
 
 namespace hernav {
@@ -61,6 +63,73 @@ TEST(Renderer, PoseCacheMatchesLiveRendering) {
     EXPECT_EQ(cached.frame().rgb, b.rgb);  // a stored view, not a new render
   }
   EXPECT_EQ(cached.frames(0).cached_poses(), 5u);
+}
+
+TEST(Renderer, PoseCacheKeepsDepthBesideColour) {
+  auto live_config = test::small_room_config();
+  live_config.pose_cache = false;
+  live_config.camera.depth = true;
+  auto cached_config = live_config;
+  cached_config.pose_cache = true;
+  sim::Env live(live_config), cached(cached_config), plain(test::small_room_config());
+  for (int pose : {3, 40, 123}) {
+    live.reset_to(0, pose, 0);
+    cached.reset_to(0, pose, 0);
+    plain.reset_to(0, pose, 0);
+    const auto a = live.frame();
+    ASSERT_NE(a.depth, nullptr);
+    const std::vector<float> copy(a.depth, a.depth + a.width * a.height);
+    const auto b = cached.frame();
+    ASSERT_NE(b.depth, nullptr);
+    EXPECT_EQ(std::memcmp(copy.data(), b.depth, copy.size() * sizeof(float)), 0) << pose;
+    EXPECT_EQ(cached.frame().depth, b.depth);
+    EXPECT_EQ(plain.frame().depth, nullptr);  // no depth unless the camera asks for it
+  }
+}
+
+// A vertical quad facing the camera (which looks along +z) at z = 1, from x0 to x1, y 0..2, or
+// the floor from z 0 to 1 when `floor`.
+sim::MeshPart quad(float x0, float x1, int material, bool floor = false) {
+  sim::MeshPart p;
+  if (floor) {
+    p.positions = {{x0, 0, 0}, {x1, 0, 0}, {x1, 0, 1}, {x0, 0, 1}};
+    p.normals.assign(4, Eigen::Vector3f(0, 1, 0));
+  } else {
+    p.positions = {{x0, 0, 1}, {x1, 0, 1}, {x1, 2, 1}, {x0, 2, 1}};
+    p.normals.assign(4, Eigen::Vector3f(0, 0, -1));
+  }
+  p.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  p.indices = {0, 1, 2, 0, 2, 3};
+  p.material = material;
+  return p;
+}
+
+// Textures of different sizes go to different array textures and those of the same size to
+// layers of one: every part must still show its own texture. Screen left is world +x.
+TEST(Renderer, EachPartShowsItsOwnTextureWhateverTheTextureSizes) {
+  sim::Scene scene;
+  scene.textures = {cv::Mat(4, 4, CV_8UC3, cv::Scalar(220, 20, 20)),    // red, 4x4
+                    cv::Mat(8, 8, CV_8UC3, cv::Scalar(20, 20, 220)),    // blue, 8x8
+                    cv::Mat(4, 4, CV_8UC3, cv::Scalar(20, 200, 200))};  // cyan, 4x4: red's array
+  scene.materials = {{{1, 1, 1}, 0}, {{0.1f, 0.9f, 0.1f}, -1}, {{1, 1, 1}, 1}, {{1, 1, 1}, 2}};
+  scene.parts = {quad(0.4f, 1.5f, 0), quad(-0.4f, 0.4f, 1), quad(-1.5f, -0.4f, 2), quad(-1.5f, 1.5f, 3, true)};
+  scene.light_direction = {0, 0, 1};  // straight at the walls and grazing the floor
+  scene.ambient = 0.5f;
+  sim::CameraConfig camera;
+  camera.width = camera.height = 64;
+  const sim::GlContext context;
+  sim::Renderer renderer(context, scene, camera);
+  const sim::Frame frame = renderer.render(sim::CameraPose{{0.0, 0.0}, 0.0});
+  const auto pixel = [&](int row, int col) {
+    const std::uint8_t* p = frame.rgb.data() + 3 * (static_cast<std::size_t>(row) * 64 + static_cast<std::size_t>(col));
+    return cv::Vec3i(p[0], p[1], p[2]);
+  };
+  const auto dominant = [](cv::Vec3i c) { return c[0] > c[1] && c[0] > c[2] ? 0 : c[1] > c[2] ? 1 : 2; };
+  EXPECT_EQ(dominant(pixel(32, 5)), 0) << "left: red texture " << pixel(32, 5);
+  EXPECT_EQ(dominant(pixel(32, 32)), 1) << "centre: green, untextured " << pixel(32, 32);
+  EXPECT_EQ(dominant(pixel(32, 58)), 2) << "right: blue texture " << pixel(32, 58);
+  const cv::Vec3i floor = pixel(63, 32);
+  EXPECT_TRUE(floor[1] > 2 * floor[0] && floor[2] > 2 * floor[0]) << "bottom: cyan texture " << floor;
 }
 
 // A room where many places look alike cannot be learned from pixels: the default scene, at the
