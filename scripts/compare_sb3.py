@@ -36,9 +36,12 @@ EVAL_EPISODES = 100
 # (γ 0.98, step size 1e-3 for the Q-learner, batch 32, replay 2e5, HER future k = 4, hidden 256,
 # LSTM 128); SB3's documented defaults elsewhere. docs/python.md says what was tried.
 PEERS = {
+    # planned_steps sets the length of SB3's schedules (ε decays over exploration_fraction of it:
+    # 30,000 steps, about where hernav's ε of 1 - 1/150 per episode is down to 0.05); the wall-clock
+    # budget ends the run, usually before it.
     "dqn_her": dict(learning_rate=1e-3, buffer_size=200_000, learning_starts=2_000, batch_size=32, gamma=0.98,
                     train_freq=1, gradient_steps=1, target_update_interval=1_000, exploration_fraction=0.2,
-                    exploration_final_eps=0.01, net_arch=[256, 256], n_sampled_goal=4),
+                    exploration_final_eps=0.01, net_arch=[256, 256], n_sampled_goal=4, planned_steps=150_000),
     "recurrent_ppo": dict(n_envs=8, n_steps=128, batch_size=256, n_epochs=4, learning_rate=3e-4, gamma=0.98,
                           gae_lambda=0.95, ent_coef=0.01, lstm_hidden_size=128, net_arch=[256]),
 }
@@ -131,6 +134,7 @@ def run_dqn_her(seed, encoder_run, out, minutes, eval_every):
     from stable_baselines3 import DQN, HerReplayBuffer
 
     p = dict(PEERS["dqn_her"])
+    planned = p.pop("planned_steps")
     env = hernav.GoalEnv(**env_kwargs(encoder_run))
     model = DQN("MultiInputPolicy", env, seed=seed, verbose=0, replay_buffer_class=HerReplayBuffer,
                 replay_buffer_kwargs=dict(n_sampled_goal=p.pop("n_sampled_goal"), goal_selection_strategy="future",
@@ -142,8 +146,8 @@ def run_dqn_her(seed, encoder_run, out, minutes, eval_every):
         return evaluate(lambda obs, first: int(m.predict(obs, deterministic=True)[0]),
                         lambda: hernav.GoalEnv(**env_kwargs(encoder_run, evaluation=True)), lambda: None)
 
-    model.learn(total_timesteps=10**9, callback=_callback(evaluate_now, eval_every, 60 * minutes, curve, clock,
-                                                          f"dqn_her s{seed}"))
+    model.learn(total_timesteps=planned, callback=_callback(evaluate_now, eval_every, 60 * minutes, curve, clock,
+                                                            f"dqn_her s{seed}"))
     return curve
 
 
