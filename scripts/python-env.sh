@@ -5,6 +5,8 @@
 set -euo pipefail
 dir=${1:?usage: scripts/python-env.sh DIR [REQUIREMENTS]}
 requirements=${2:-"$(dirname "$0")/../python/requirements-test.txt"}
+mkdir -p "$dir"
+dir=$(cd "$dir" && pwd)  # absolute: pip runs from the requirements file's folder
 stamp="$dir/.hernav-requirements"
 if [ -f "$stamp" ] && cmp -s "$stamp" "$requirements"; then exit 0; fi
 python=$(command -v python3 || true)

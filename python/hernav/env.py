@@ -1,4 +1,6 @@
 """hernav.Env: one room and the navigation task of the thesis as a gymnasium.Env."""
+import os
+
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
@@ -24,9 +26,10 @@ class Env(gym.Env):
         zero mean and unit variance over the room's poses (what `hernav train` feeds its agent).
 
     Observations are a Dict of "rgb" (H x W x 3 uint8; with zero_copy=True a read-only view into
-    the pose cache instead of a copy, when sim.pose_cache is on) or "latent", optionally "depth", "position" and "goal" (x, z in
-    metres, float64: the values the rewards are computed from) and "previous_action". A collision under the thesis's rule and reaching the goal
-    terminate; sim.max_steps truncates.
+    the pose cache instead of a copy, when sim.pose_cache is on) or "latent", optionally "depth",
+    "position" and "goal" (x, z in metres, float64: the values the rewards are computed from) and
+    "previous_action". Reaching the goal and a collision under the thesis's rule terminate;
+    sim.max_steps truncates.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -38,8 +41,7 @@ class Env(gym.Env):
         if depth:
             settings["sim__camera__depth"] = True
         sets = override_list(overrides, settings, resolve_scene(scene))
-        self._task = _hernav.Task(config_path(config), sets,
-                                  str(latents_from) if latents_from is not None else "", bool(standardize_latents))
+        self._task = make_task(config, sets, latents_from, standardize_latents)
         self._env = _hernav.TaskEnv(self._task)
         self.render_mode = render_mode
         self._zero_copy = bool(zero_copy)
@@ -48,28 +50,8 @@ class Env(gym.Env):
         self._seeded = False
 
     # --- spaces -------------------------------------------------------------------------
-    def _place_space(self):
-        low = np.asarray(self._task.low, dtype=np.float64) - _MARGIN
-        high = np.asarray(self._task.high, dtype=np.float64) + _MARGIN
-        return spaces.Box(low, high, dtype=np.float64)
-
-    def _image_space(self):
-        t = self._task
-        if t.has_latents:
-            low, high = np.array(t.latent_low, np.float32), np.array(t.latent_high, np.float32)
-            return "latent", spaces.Box(low, high, dtype=np.float32)
-        return "rgb", spaces.Box(0, 255, (t.height, t.width, 3), dtype=np.uint8)
-
     def _observation_spaces(self):
-        name, space = self._image_space()
-        out = {name: space}
-        if self._task.depth:
-            out["depth"] = spaces.Box(0.0, _hernav.depth_far_m, (self._task.height, self._task.width),
-                                      dtype=np.float32)
-        out["position"] = self._place_space()
-        out["goal"] = self._place_space()
-        out["previous_action"] = spaces.Discrete(self._task.action_count)
-        return out
+        return observation_spaces(self._task)
 
     # --- observations -----------------------------------------------------------------------
     def _image(self):
@@ -136,6 +118,39 @@ class Env(gym.Env):
     def resolved_config(self):
         """The whole config the env runs with, as YAML (what config.resolved.yaml would hold)."""
         return self._task.resolved_config
+
+
+def make_task(config, sets, latents_from, standardize_latents):
+    """The C++ task of an env (or of all of a vector env's envs)."""
+    return _hernav.Task(config_path(config), sets, os.fspath(latents_from) if latents_from is not None else "",
+                        bool(standardize_latents))
+
+
+def place_space(task):
+    """Where positions and goals lie: the reachable cells' bounding box and a margin."""
+    low = np.asarray(task.low, dtype=np.float64) - _MARGIN
+    high = np.asarray(task.high, dtype=np.float64) + _MARGIN
+    return spaces.Box(low, high, dtype=np.float64)
+
+
+def image_space(task):
+    """The frame's key and space: the code of every pose lies within its table's bounds."""
+    if task.has_latents:
+        low, high = np.array(task.latent_low, np.float32), np.array(task.latent_high, np.float32)
+        return "latent", spaces.Box(low, high, dtype=np.float32)
+    return "rgb", spaces.Box(0, 255, (task.height, task.width, 3), dtype=np.uint8)
+
+
+def observation_spaces(task):
+    """hernav.Env's observation keys and their spaces (hernav.VectorEnv's per env)."""
+    name, space = image_space(task)
+    out = {name: space}
+    if task.depth:
+        out["depth"] = spaces.Box(0.0, _hernav.depth_far_m, (task.height, task.width), dtype=np.float32)
+    out["position"] = place_space(task)
+    out["goal"] = place_space(task)
+    out["previous_action"] = spaces.Discrete(task.action_count)
+    return out
 
 
 def _action_index(action):

@@ -5,7 +5,7 @@ import numpy as np
 from gymnasium import spaces
 
 from ._hernav import HernavError
-from .env import Env
+from .env import Env, image_space, place_space
 
 
 class GoalEnv(Env):
@@ -15,8 +15,8 @@ class GoalEnv(Env):
     (eq. 3.2) depends on the distance before the step as well as after it."""
 
     def _observation_spaces(self):
-        _, image = self._image_space()
-        return {"observation": image, "achieved_goal": self._place_space(), "desired_goal": self._place_space()}
+        _, image = image_space(self._task)
+        return {"observation": image, "achieved_goal": place_space(self._task), "desired_goal": place_space(self._task)}
 
     def _observation(self):
         e = self._env

@@ -24,7 +24,5 @@ def override_list(overrides=None, keywords=None, scene=None):
 
 
 def config_path(config):
-    if config is None:
-        return ""
-    path = os.fspath(config)
-    return path
+    """The config file for the C++ reader: "" means the bundled default."""
+    return "" if config is None else os.fspath(config)

@@ -7,9 +7,9 @@ from gymnasium.vector import AutoresetMode, VectorEnv as _GymVectorEnv
 from gymnasium.vector.utils import batch_space
 
 from . import _hernav
-from .env import Env, _action_index  # noqa: F401  (Env documents the arguments)
+from .env import make_task, observation_spaces
 from .scenes import resolve_scene
-from .settings import config_path, override_list
+from .settings import override_list
 
 
 class VectorEnv(_GymVectorEnv):
@@ -25,14 +25,11 @@ class VectorEnv(_GymVectorEnv):
         if depth:
             settings["sim__camera__depth"] = True
         sets = override_list(overrides, settings, resolve_scene(scene))
-        self._task = _hernav.Task(config_path(config), sets,
-                                  str(latents_from) if latents_from is not None else "", bool(standardize_latents))
+        self._task = make_task(config, sets, latents_from, standardize_latents)
         self._batch = _hernav.BatchEnv(self._task, int(num_envs))
         self.num_envs = int(num_envs)
         self._copy = copy
-        single = Env.__new__(Env)  # only for its spaces, which depend on the task alone
-        single._task = self._task
-        self.single_observation_space = spaces.Dict(single._observation_spaces())
+        self.single_observation_space = spaces.Dict(observation_spaces(self._task))
         self.single_action_space = spaces.Discrete(self._task.action_count)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
