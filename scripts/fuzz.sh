@@ -9,7 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 limit=(-max_total_time="${1:-30}")
 if [ "${1:-}" = "--runs" ]; then limit=(-runs="${2:?--runs needs a count}"); fi
-scripts/install-deps.sh clang libomp-dev
+# libFuzzer's runtime is in libclang-rt-14-dev, which clang only recommends.
+scripts/install-deps.sh clang libclang-rt-14-dev libomp-dev
 cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DHERNAV_FUZZ=ON -DHERNAV_TESTS=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 targets=(config scene checkpoint frames)
