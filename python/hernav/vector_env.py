@@ -58,11 +58,13 @@ class VectorEnv(_GymVectorEnv):
 
     _OBSERVATION_KEYS = ("rgb", "latent", "depth", "position", "goal", "previous_action")
 
+    def _take(self, name):
+        """An output array: a copy, or with copy=False the array itself."""
+        return self._arrays[name].copy() if self._copy else self._arrays[name]
+
     def _results(self):
-        a = self._arrays
-        take = (lambda x: x.copy()) if self._copy else (lambda x: x)
-        observation = {k: take(a[k]) for k in self._OBSERVATION_KEYS if k in a}
-        info = {k: take(a[k]) for k in ("success", "collision", "distance", "shortest_path_m")}
+        observation = {k: self._take(k) for k in self._OBSERVATION_KEYS if k in self._arrays}
+        info = {k: self._take(k) for k in ("success", "collision", "distance", "shortest_path_m")}
         info.update({"_" + k: np.ones(self.num_envs, bool) for k in list(info)})
         return observation, info
 
@@ -84,9 +86,7 @@ class VectorEnv(_GymVectorEnv):
         actions = np.ascontiguousarray(actions.reshape(-1), dtype=np.int64)
         self._batch.step(actions, self._outputs)
         observation, info = self._results()
-        a = self._arrays
-        take = (lambda x: x.copy()) if self._copy else (lambda x: x)
-        return observation, take(a["reward"]), take(a["terminated"]), take(a["truncated"]), info
+        return observation, self._take("reward"), self._take("terminated"), self._take("truncated"), info
 
     def fill_pose_cache(self):
         """Renders every pose now rather than on first sight (with sim.pose_cache, the default)."""

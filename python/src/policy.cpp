@@ -12,10 +12,10 @@
 
 namespace hernav::python {
 
-Encoder::Encoder(const std::filesystem::path& run_dir) {
-  const pipeline::Config config = run_config(run_dir);
-  encoder_ = std::make_unique<ae::FrozenEncoder>(run_encoder(config, run_dir), config.ae.model);
-}
+Encoder::Encoder(const std::filesystem::path& run_dir) : Encoder(run_config(run_dir), run_dir) {}
+
+Encoder::Encoder(const pipeline::Config& config, const std::filesystem::path& run_dir)
+    : encoder_(std::make_unique<ae::FrozenEncoder>(run_encoder(config, run_dir), config.ae.model)) {}
 
 void Encoder::encode(const std::uint8_t* frames, int count, int width, int height, float* out) {
   const std::size_t bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
@@ -28,8 +28,12 @@ void Encoder::encode(const std::uint8_t* frames, int count, int width, int heigh
   }
 }
 
-Policy::Policy(const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint) : encoder_(run_dir) {
-  const pipeline::Config config = run_config(run_dir);
+Policy::Policy(const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint)
+    : Policy(run_config(run_dir), run_dir, checkpoint) {}
+
+Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_dir,
+               const std::filesystem::path& checkpoint)
+    : encoder_(config, run_dir) {
   const rl::NetworkConfig network =
       rl::network_for(config.rl, config.ae.model, sim::action_count(config.sim.actions));
   const std::filesystem::path file = checkpoint.empty() ? rl::agent_checkpoint(run_dir) : checkpoint;
@@ -42,6 +46,7 @@ Policy::Policy(const std::filesystem::path& run_dir, const std::filesystem::path
   h_.resize({1, network.lstm_units});
   c_.resize({1, network.lstm_units});
   code_.resize(static_cast<std::size_t>(layout_.latent));
+  frame_code_.resize(code_.size());
   q_.resize(static_cast<std::size_t>(layout_.actions));
   begin_episode(0);
 }
@@ -56,7 +61,7 @@ void Policy::begin_episode(int previous_action) {
 
 int Policy::act(const float* latent, const Eigen::Vector2f& position, const Eigen::Vector2f& goal) {
   std::copy_n(latent, code_.size(), code_.data());
-  for (std::size_t d = 0; d < code_.size() && !scaler_.empty(); ++d) code_[d] = (code_[d] - scaler_.mean[d]) / scaler_.stddev[d];
+  if (!scaler_.empty()) scaler_.apply(code_.data());
   rl::write_observation(layout_, code_.data(), position, goal, previous_action_, x_.data());
   const nn::Tensor<float>& q = network_->forward(x_, &h_, &c_);
   std::copy_n(network_->lstm().final_h().data(), h_.size(), h_.data());
@@ -68,9 +73,8 @@ int Policy::act(const float* latent, const Eigen::Vector2f& position, const Eige
 
 int Policy::act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position,
                       const Eigen::Vector2f& goal) {
-  std::vector<float> latent(static_cast<std::size_t>(encoder_.latent_size()));
-  encoder_.encode(rgb, 1, width, height, latent.data());
-  return act(latent.data(), position, goal);
+  encoder_.encode(rgb, 1, width, height, frame_code_.data());
+  return act(frame_code_.data(), position, goal);
 }
 
 }  // namespace hernav::python

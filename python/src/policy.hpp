@@ -10,6 +10,7 @@
 
 #include "hernav/ae/encoder.hpp"
 #include "hernav/nn/tensor.hpp"
+#include "hernav/pipeline/config.hpp"
 #include "hernav/rl/drqn_network.hpp"
 #include "hernav/rl/latent_cache.hpp"
 #include "hernav/rl/observation.hpp"
@@ -21,6 +22,8 @@ class Encoder {
   Encoder(const Encoder&) = delete;
   Encoder& operator=(const Encoder&) = delete;
   explicit Encoder(const std::filesystem::path& run_dir);
+  // The same from the run's config, already read.
+  Encoder(const pipeline::Config& config, const std::filesystem::path& run_dir);
   int latent_size() const { return encoder_->latent_size(); }
   // `count` RGB8 frames of width x height, one after another, into count x latent_size floats.
   void encode(const std::uint8_t* frames, int count, int width, int height, float* out);
@@ -36,6 +39,7 @@ class Policy {
   Policy& operator=(const Policy&) = delete;
   // The run's agent_latest.ckpt, or `checkpoint` when given, and the encoder it was trained on.
   explicit Policy(const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint = {});
+  Policy(const pipeline::Config& config, const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint);
   int action_count() const { return layout_.actions; }
   int latent_size() const { return layout_.latent; }
   bool sees_position() const { return layout_.position; }
@@ -54,7 +58,7 @@ class Policy {
   rl::LatentScaler scaler_;
   Encoder encoder_;
   nn::Tensor<float> x_, h_, c_;
-  std::vector<float> code_, q_;
+  std::vector<float> code_, frame_code_, q_;  // the standardised input code; a frame's raw code
   int previous_action_ = 0;
 };
 

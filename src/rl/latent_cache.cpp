@@ -26,12 +26,12 @@ LatentScaler LatentScaler::fit(const LatentTable& table, int scenes) {
 }
 
 void LatentScaler::apply(LatentTable& table) const {
-  const auto dim = static_cast<std::size_t>(table.dim());
   for (int s = 0; s < table.scenes(); ++s)
-    for (int p = 0; p < table.poses(s); ++p) {
-      float* z = table.code(s, p);
-      for (std::size_t d = 0; d < dim; ++d) z[d] = (z[d] - mean[d]) / stddev[d];
-    }
+    for (int p = 0; p < table.poses(s); ++p) apply(table.code(s, p));
+}
+
+void LatentScaler::apply(float* z) const {
+  for (std::size_t d = 0; d < mean.size(); ++d) z[d] = (z[d] - mean[d]) / stddev[d];
 }
 
 void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, LatentTable& table) {

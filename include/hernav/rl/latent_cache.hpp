@@ -17,6 +17,8 @@ struct LatentScaler {
   bool empty() const { return mean.empty(); }
   static LatentScaler fit(const LatentTable& table, int scenes);
   void apply(LatentTable& table) const;
+  // One code of table.dim() floats, in place (an agent acting on codes it was handed).
+  void apply(float* code) const;
 };
 
 // Adds one table entry per scene of `env` and fills it.
