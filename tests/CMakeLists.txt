@@ -70,6 +70,11 @@ if(HERNAV_HAVE_MPI AND HERNAV_MPIRUN)
   add_test(NAME mpi.learning COMMAND ${HERNAV_MPIRUN} ${mpirun_args} $<TARGET_FILE:test_mpi>
                                      --gtest_filter=MpiLearning.*)
   set_tests_properties(mpi.learning PROPERTIES LABELS "mpi;learning" TIMEOUT 600)
+  # `mpirun -np 2 hernav experiment`: one shard per rank (the test launches mpirun itself).
+  list(JOIN mpirun_args " " mpirun_line)
+  add_test(NAME mpi.experiment_shards COMMAND $<TARGET_FILE:test_exp> --gtest_filter=ExperimentMpi.*)
+  set_tests_properties(mpi.experiment_shards PROPERTIES LABELS mpi TIMEOUT 600
+                       ENVIRONMENT "HERNAV_MPIRUN_COMMAND=${HERNAV_MPIRUN} ${mpirun_line}")
 elseif(HERNAV_MPI)
   message(STATUS "hernav: no mpirun found; the MPI tests are skipped (install the Debian package openmpi-bin)")
 else()

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "hernav/core/error.hpp"
+#include "hernav/core/log.hpp"
 
 namespace hernav {
 
@@ -24,26 +25,40 @@ std::string holder_of(int fd) {
   return text;
 }
 
+// "hernav train (process 12)" from the lock file's note.
+std::string describe(const std::string& holder) {
+  const std::size_t space = holder.find(' ');
+  if (holder.empty()) return "another hernav process";
+  if (space == std::string::npos) return "hernav (process " + holder + ")";
+  return "hernav " + holder.substr(space + 1) + " (process " + holder.substr(0, space) + ")";
+}
+
 }  // namespace
 
-std::filesystem::path FolderLock::file_in(const std::filesystem::path& folder) { return folder / ".hernav.lock"; }
+std::filesystem::path FolderLock::file_in(const std::filesystem::path& folder, std::string_view name) {
+  return folder / name;
+}
 
-FolderLock::FolderLock(const std::filesystem::path& folder, std::string_view command) {
-  const std::filesystem::path file = file_in(folder);
+FolderLock::FolderLock(const std::filesystem::path& folder, std::string_view command, LockMode mode,
+                       std::string_view name) {
+  const std::filesystem::path file = file_in(folder, name);
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) fail(file.string(), ": cannot open the run folder's lock file: ", std::strerror(errno));
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    const int error = errno;
+  const int kind = mode == LockMode::shared ? LOCK_SH : LOCK_EX;
+  if (::flock(fd_, kind | LOCK_NB) != 0) {
+    int error = errno;
     const std::string holder = holder_of(fd_);
-    ::close(fd_);
-    fd_ = -1;
-    if (error != EWOULDBLOCK) fail(file.string(), ": cannot lock the run folder: ", std::strerror(error));
-    const std::size_t space = holder.find(' ');
-    const std::string who = holder.empty() ? "another hernav process"
-                            : space == std::string::npos
-                                ? "hernav (process " + holder + ")"
-                                : "hernav " + holder.substr(space + 1) + " (process " + holder.substr(0, space) + ")";
-    fail(folder.string(), ": in use by ", who, "; wait for it to finish, stop it, or use another --run-dir");
+    if (error == EWOULDBLOCK && mode == LockMode::wait) {
+      log::info(folder.string(), ": waiting for ", describe(holder), " to finish there");
+      while ((error = ::flock(fd_, LOCK_EX) == 0 ? 0 : errno) == EINTR) {
+      }
+    }
+    if (error != 0) {
+      ::close(fd_);
+      fd_ = -1;
+      if (error != EWOULDBLOCK) fail(file.string(), ": cannot lock the run folder: ", std::strerror(error));
+      fail(folder.string(), ": in use by ", describe(holder), "; wait for it to finish, stop it, or use another --run-dir");
+    }
   }
   const std::string holder = std::to_string(::getpid()) + " " + std::string(command) + "\n";
   // Only a note for the next writer's error: the lock holds whether or not it could be written.

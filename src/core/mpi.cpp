@@ -63,6 +63,16 @@ Session::~Session() {
   size_ = 1;
 }
 
+Solo::Solo() : saved_rank_(rank_), saved_size_(size_) {
+  rank_ = 0;
+  size_ = 1;
+}
+
+Solo::~Solo() {
+  rank_ = saved_rank_;
+  size_ = saved_size_;
+}
+
 int rank() { return rank_; }
 int size() { return size_; }
 bool active() { return size_ > 1; }

@@ -5,6 +5,8 @@
 #include <ctime>
 #include <optional>
 
+#include <yaml-cpp/yaml.h>
+
 #include "hernav/ae/frame_dataset.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
@@ -44,8 +46,10 @@ std::vector<config::Path> as_paths(const std::vector<std::string>& files) {
   return paths;
 }
 
-// Collects the dataset unless it is there, then trains (or resumes, or finds finished) the autoencoder.
+// Collects the dataset unless it is there, then trains (or resumes, or finds finished) the
+// autoencoder. Shards started together take turns: the first prepares, the others wait for it.
 void prepare_shared(const ExperimentConfig& e, const std::filesystem::path& root) {
+  const FolderLock turn(root, "experiment (shared stage)", LockMode::wait, ".shared-stage.lock");
   const pipeline::Config c = shared_config(e, root);
   const auto run = pipeline::run_folder(c);
   const auto dataset = ae::dataset_dir(c.dataset, run);
@@ -74,7 +78,8 @@ class SharedScenes {
 
 // Trains one run (resuming it when it was interrupted), evaluates it on each of its sets and
 // writes result.json last, so a run with a result is complete.
-void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Config c, SharedScenes& scenes) {
+void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Config c, SharedScenes& scenes,
+                 const ExperimentOptions& options) {
   const ExperimentEntry& entry = e.configs[run.entry];
   const auto began = clock::now();
   if (entry.train_scenes == TrainScenes::dataset) c.sim.scenes = as_paths(scenes.get("train"));
@@ -105,19 +110,88 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
                                 .add("episodes", trained.episodes)
                                 .add("train_scenes", c.sim.scenes.size())
                                 .add("seconds", seconds)
+                                .add("revision", options.revision)
+                                .add("experiment_digest", e.digest)
+                                .add("shard", options.shard.active() ? options.shard.str() : "")
                                 .add("evals", evals);
   write_file_atomic(result_file(run), result.str() + "\n");
 }
 
+// The experiment's own files (shards.json, calls.csv, the report), which every shard writes: one
+// writer at a time.
+FolderLock lock_experiment_files(const std::filesystem::path& root) {
+  return FolderLock(root, "experiment", LockMode::wait, ".experiment-files.lock");
+}
+
 // One line per call in calls.csv, so the report can state the experiment's whole run time.
 void record_call(const std::filesystem::path& root, std::time_t started, double seconds, int ran) {
+  const auto lock = lock_experiment_files(root);
   const auto file = root / "calls.csv";
   std::string text = std::filesystem::exists(file) ? read_file(file) : "started_unix,seconds,runs_finished\n";
   text += cat(static_cast<long long>(started), ",", seconds, ",", ran, "\n");
   write_file_atomic(file, text);
 }
 
+std::filesystem::path shard_plan_file(const std::filesystem::path& root) { return root / "shards.json"; }
+
+// A shard joins the folder's split (recorded in shards.json by the first shard): the same count,
+// experiment file and revision, or shards would overlap or mix two experiments.
+void join_shard_plan(const ExperimentConfig& e, const ExperimentOptions& options, const std::filesystem::path& root) {
+  const auto lock = lock_experiment_files(root);
+  const auto file = shard_plan_file(root);
+  const std::string me = cat("experiment: --shard ", options.shard.str(), ": ");
+  if (!std::filesystem::exists(file)) {
+    const JsonObject plan =
+        JsonObject().add("count", options.shard.count).add("experiment_digest", e.digest).add("revision", options.revision);
+    write_file_atomic(file, plan.str() + "\n");
+    return;
+  }
+  YAML::Node plan;
+  try {
+    plan = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& error) {
+    fail(file.string(), ": cannot read the shard plan: ", error.what());
+  }
+  const int count = plan["count"].as<int>(0);
+  if (count != options.shard.count)
+    fail(me, root.string(), " is already split into ", count, " shards (", file.filename().string(),
+         "); shards of another count would overlap: use --shard I/", count, " or another --run-dir");
+  if (plan["experiment_digest"].as<std::string>("") != e.digest)
+    fail(me, "the shards in ", root.string(), " run another experiment file, base preset or --set keys (digest ",
+         plan["experiment_digest"].as<std::string>(""), ", this call ", e.digest,
+         "); give every shard the same ones, or use another --run-dir");
+  if (plan["revision"].as<std::string>("") != options.revision)
+    fail(me, "the shards in ", root.string(), " run hernav revision ", plan["revision"].as<std::string>(""),
+         ", this is ", options.revision, "; run every shard with one build, or use another --run-dir");
+}
+
 }  // namespace
+
+std::string Shard::str() const { return cat(index, "/", count); }
+
+Shard parse_shard(const std::string& spec) {
+  const auto slash = spec.find('/');
+  const auto number = [](const std::string& t) {
+    if (t.empty() || t.size() > 6 || t.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stoi(t);
+  };
+  const int index = slash == std::string::npos ? -1 : number(spec.substr(0, slash));
+  const int count = slash == std::string::npos ? -1 : number(spec.substr(slash + 1));
+  if (index < 0 || count < 0) fail("--shard ", spec, ": expected I/N, the I-th of N parts (e.g. --shard 1/4)");
+  if (count < 1 || index < 1 || index > count) fail("--shard ", spec, ": I must be between 1 and N, and N at least 1");
+  return {index, count};
+}
+
+std::vector<std::size_t> run_order(const std::vector<PlannedRun>& runs) {
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return runs[a].seed < runs[b].seed; });
+  return order;
+}
+
+bool in_shard(std::size_t position, const Shard& shard) {
+  return !shard.active() || position % static_cast<std::size_t>(shard.count) == static_cast<std::size_t>(shard.index - 1);
+}
 
 std::filesystem::path result_file(const PlannedRun& run) { return run.folder / "result.json"; }
 
@@ -171,31 +245,52 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
   ExperimentSummary summary;
   summary.runs = static_cast<int>(runs.size());
   make_directories(root);
-  // The experiment's own files (calls.csv, the report) have one writer; each run's stages lock
-  // the run's folder.
-  const FolderLock lock(root, "experiment");
+  // A whole call is the folder's only writer. Shards share the folder with one another (each run's
+  // stages lock the run's own folder); report-only and shared-only calls work beside them.
+  const Shard& shard = options.shard;
+  const bool sharing = shard.active() || options.report_only || options.shared_only;
+  const FolderLock lock(root, shard.active() ? "experiment --shard " + shard.str() : "experiment",
+                        sharing ? LockMode::shared : LockMode::exclusive);
+  std::optional<FolderLock> shard_lock;
+  if (shard.active()) {
+    shard_lock.emplace(root, "experiment --shard " + shard.str(), LockMode::exclusive,
+                       cat(".shard-", shard.index, "-of-", shard.count, ".lock"));
+    join_shard_plan(e, options, root);
+  } else if (!options.report_only && !options.shared_only && std::filesystem::exists(shard_plan_file(root))) {
+    fail("experiment: ", root.string(), " is split into shards (shards.json): run each with --shard I/N and merge with "
+         "--report-only, or delete shards.json to run it whole");
+  }
+  const auto order = run_order(runs);
+  const auto selected = [&](std::size_t position) {
+    const auto& name = e.configs[runs[order[position]].entry].name;
+    return in_shard(position, shard) &&
+           (options.only.empty() || std::find(options.only.begin(), options.only.end(), name) != options.only.end());
+  };
+  if (options.shared_only) {
+    prepare_shared(e, root);
+    summary.seconds = std::chrono::duration<double>(clock::now() - began).count();
+    return summary;
+  }
   if (!options.report_only) {
     int ran = 0;
     try {
       prepare_shared(e, root);
       SharedScenes scenes(ae::dataset_dir(shared_config(e, root).dataset, root / "shared"));
-      int done = 0;
-      for (const auto& run : runs) done += std::filesystem::exists(result_file(run));
-      Progress progress("experiment", summary.runs, done);
-      // Seed 1 of every configuration first, so an experiment cut short still covers every row.
-      std::vector<std::size_t> order(runs.size());
-      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return runs[a].seed < runs[b].seed; });
-      for (const std::size_t index : order) {
+      int mine = 0, done = 0;
+      for (std::size_t p = 0; p < order.size(); ++p)
+        if (selected(p)) {
+          ++mine;
+          done += std::filesystem::exists(result_file(runs[order[p]]));
+        }
+      Progress progress(shard.active() ? "experiment shard " + shard.str() : "experiment", mine, done);
+      for (std::size_t p = 0; p < order.size(); ++p) {
+        const std::size_t index = order[p];
         const PlannedRun& run = runs[index];
-        const auto& entry = e.configs[run.entry];
-        const bool selected = options.only.empty() ||
-                              std::find(options.only.begin(), options.only.end(), entry.name) != options.only.end();
-        if (!selected || std::filesystem::exists(result_file(run))) continue;
+        if (!selected(p) || std::filesystem::exists(result_file(run))) continue;
         if (stop_requested()) throw_stopped("experiment: stopped between runs; the finished ones are kept");
-        log::info("experiment: run ", done + 1, " of ", summary.runs, ": ", entry.name, ", ", run.rules, " rules, seed ",
-                  run.seed);
-        execute_run(e, run, configs[index], scenes);
+        log::info("experiment: run ", done + 1, " of ", mine, shard.active() ? " in shard " + shard.str() : "", ": ",
+                  e.configs[run.entry].name, ", ", run.rules, " rules, seed ", run.seed);
+        execute_run(e, run, configs[index], scenes, options);
         ++ran;
         progress.update(++done);
       }
@@ -208,7 +303,11 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
     record_call(root, started, std::chrono::duration<double>(clock::now() - began).count(), ran);
   }
   for (const auto& run : runs) summary.finished += std::filesystem::exists(result_file(run));
-  summary.report_dir = write_report(e, runs, root, options);
+  // A shard merges the report only once every shard's runs are done; before that, --report-only does.
+  if (!shard.active() || summary.finished == summary.runs) {
+    const auto files = lock_experiment_files(root);
+    summary.report_dir = write_report(e, runs, root, options);
+  }
   summary.seconds = std::chrono::duration<double>(clock::now() - began).count();
   return summary;
 }

@@ -1,8 +1,10 @@
 #include "hernav/exp/experiment_config.hpp"
 
+#include <cstdio>
 #include <set>
 
 #include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
 
 namespace hernav::exp {
 namespace {
@@ -38,6 +40,12 @@ ExperimentConfig load_experiment(const std::filesystem::path& file, const std::v
     for (const auto& s : c.evaluate)
       if (s != "train" && s != "held-out") fail(key, ".evaluate: '", s, "' is not one of train, held-out");
   }
+  // Shards of one experiment must plan the same runs: the digest says whether two calls read the same.
+  std::string text = read_file(file) + '\0' + read_file(e.base.path());
+  for (const auto& o : overrides) text += '\0' + o;
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%08x", crc32_of(text.data(), text.size()));
+  e.digest = hex;
   return e;
 }
 

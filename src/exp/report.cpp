@@ -25,6 +25,8 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kFigures{"learning_curves", "loss", "steps", "trajectories", "actions"};
 
 struct RunResult {
+  fs::path file;
+  std::string revision, experiment_digest, shard;  // who made it ("" in results older than shards)
   int seed = 0;
   double seconds = 0;
   int episodes = 0;
@@ -119,6 +121,10 @@ RunResult read_result(const fs::path& file) {
     fail(file.string(), ": cannot read the run's result: ", e.what());
   }
   RunResult r;
+  r.file = file;
+  r.revision = root["revision"].as<std::string>("");
+  r.experiment_digest = root["experiment_digest"].as<std::string>("");
+  r.shard = root["shard"].as<std::string>("");
   r.seed = root["seed"].as<int>(0);
   r.seconds = root["seconds"].as<double>(0);
   r.episodes = root["episodes"].as<int>(0);
@@ -142,6 +148,30 @@ std::vector<Cell> gather(const ExperimentConfig& e, const std::vector<PlannedRun
     if (fs::exists(result_file(run))) cells.back().results.push_back(read_result(result_file(run)));
   }
   return cells;
+}
+
+// A report over shards merges runs of one experiment file and one revision (shards.json, written
+// by the first shard), or it would put two experiments into one table.
+void check_shards_match(const std::vector<Cell>& cells, const fs::path& root) {
+  const fs::path file = root / "shards.json";
+  if (!fs::exists(file)) return;
+  YAML::Node plan;
+  try {
+    plan = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    fail(file.string(), ": cannot read the shard plan: ", e.what());
+  }
+  const std::string digest = plan["experiment_digest"].as<std::string>(""), revision = plan["revision"].as<std::string>("");
+  for (const auto& c : cells)
+    for (const auto& r : c.results) {
+      const std::string run = fs::relative(r.file.parent_path(), root).string();
+      if (r.experiment_digest != digest)
+        fail("report: ", run, " was run from another experiment file, base preset or --set keys (digest '",
+             r.experiment_digest, "', the shards' '", digest, "'); remove that run's folder to run it again");
+      if (r.revision != revision)
+        fail("report: ", run, " was run by hernav revision '", r.revision, "', the shards by '", revision,
+             "'; remove that run's folder to run it again with the shards' build");
+    }
 }
 
 const Cell* find_cell(const std::vector<Cell>& cells, const ExperimentEntry& entry, const std::string& rules) {
@@ -454,6 +484,7 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
   const fs::path report = root / "report";
   make_directories(report);
   const auto cells = gather(e, runs);
+  check_shards_match(cells, root);
   const RunTime time = run_time(root);
   int finished = 0;
   for (const auto& c : cells) finished += static_cast<int>(c.results.size());

@@ -8,9 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include "hernav/core/folder_lock.hpp"
 
 #include "../support/hernav_command.hpp"
 
@@ -20,12 +24,32 @@ namespace fs = std::filesystem;
 
 using hernav::test::CommandRun;
 using hernav::test::hernav;
+using hernav::test::run_command;
 
 std::string slurp(const fs::path& file) {
   std::ifstream in(file);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The run folders `--list` prints (the last field of each line).
+std::set<std::string> listed_folders(const std::string& out) {
+  std::set<std::string> folders;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line))
+    if (const auto at = line.rfind("  "); at != std::string::npos) folders.insert(line.substr(at + 2));
+  return folders;
+}
+
+// Replaces the first `from` in `file` by `to`.
+void edit(const fs::path& file, const std::string& from, const std::string& to) {
+  std::string text = slurp(file);
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from << " not in " << file;
+  text.replace(at, from.size(), to);
+  std::ofstream(file) << text;
 }
 
 // The report's way of writing a rate of one seed ("72 %").
@@ -207,6 +231,137 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
   const CommandRun list = hernav("experiment " + (dir_ / "two.yaml").string() + " --list");
   EXPECT_EQ(list.exit_code, 0);
   EXPECT_EQ(list.out.find("to run"), std::string::npos) << list.out;
+}
+
+// Two shards started together on one folder: each runs exactly the runs `--list --shard` gives it,
+// together they run every run once, and the report merges them. Then every way of mixing shards
+// that would overlap or merge two experiments is refused with one line.
+TEST_F(ExperimentTest, ShardsSplitTheRunsMergeTheReportAndRefuseToMix) {
+  const std::string file = (dir_ / "two.yaml").string();
+  const fs::path root = dir_ / "experiment";
+  const std::set<std::string> all = listed_folders(hernav("experiment " + file + " --list").out);
+  const std::set<std::string> first = listed_folders(hernav("experiment " + file + " --list --shard 1/2").out);
+  const std::set<std::string> second = listed_folders(hernav("experiment " + file + " --list --shard 2/2").out);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(first.size() + second.size(), all.size());
+  std::set<std::string> both = first;
+  both.insert(second.begin(), second.end());
+  EXPECT_EQ(both, all) << "the shards are disjoint and cover every run";
+
+  CommandRun one, two;
+  std::thread a([&] { one = hernav("experiment " + file + " --shard 1/2"); });
+  std::thread b([&] { two = hernav("experiment " + file + " --shard 2/2"); });
+  a.join();
+  b.join();
+  ASSERT_EQ(one.exit_code, 0) << one.out;
+  ASSERT_EQ(two.exit_code, 0) << two.out;
+  for (const auto& [shard, folders] : {std::pair{"1/2", first}, std::pair{"2/2", second}})
+    for (const auto& folder : folders) {
+      const YAML::Node result = YAML::LoadFile((fs::path(folder) / "result.json").string());
+      EXPECT_EQ(result["shard"].as<std::string>(), shard) << folder;
+    }
+  const YAML::Node results = YAML::LoadFile((root / "report" / "results.json").string());
+  EXPECT_EQ(results["runs_finished"].as<int>(), 3) << "the shard that finished last merged every run";
+  EXPECT_EQ(results["calls"].as<int>(), 2);
+  const YAML::Node plan = YAML::LoadFile((root / "shards.json").string());
+  EXPECT_EQ(plan["count"].as<int>(), 2);
+  EXPECT_EQ(plan["revision"].as<std::string>(), results["revision"].as<std::string>());
+  const CommandRun again = hernav("experiment " + file + " --shard 1/2");
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  EXPECT_NE(again.out.find("(0 in this call"), std::string::npos) << again.out;
+
+  const auto refused = [&](const std::string& args, const std::string& says) {
+    const CommandRun run = hernav("experiment " + file + " " + args);
+    EXPECT_EQ(run.exit_code, 1) << args << ": " << run.out;
+    EXPECT_NE(run.out.find(says), std::string::npos) << args << ": " << run.out;
+  };
+  refused("--shard 0/2", "I must be between 1 and N");
+  refused("--shard 3/2", "I must be between 1 and N");
+  refused("--shard 1/0", "I must be between 1 and N");
+  refused("--shard two", "expected I/N");
+  refused("--shard 1/2/3", "expected I/N");
+  refused("--shard 1/3", "already split into 2 shards");
+  refused("", "is split into shards");
+  {
+    const hernav::FolderLock whole(root, "experiment");  // a whole call holding the folder
+    refused("--shard 1/2", "in use by hernav experiment (process " + std::to_string(::getpid()) + ")");
+  }
+  {
+    const hernav::FolderLock same(root, "experiment --shard 2/2", hernav::LockMode::exclusive, ".shard-2-of-2.lock");
+    refused("--shard 2/2", "in use by hernav experiment --shard 2/2");
+  }
+  edit(dir_ / "two.yaml", "notes: A tiny run", "notes: An edited tiny run");
+  refused("--shard 1/2", "another experiment file");
+  edit(dir_ / "two.yaml", "notes: An edited tiny run", "notes: A tiny run");
+  const std::string revision = plan["revision"].as<std::string>();
+  edit(root / "shards.json", revision, "0000000");
+  refused("--shard 1/2", "run hernav revision 0000000");
+  edit(root / "shards.json", "0000000", revision);
+  // A run made by another build cannot be merged into the shards' report.
+  const fs::path made_elsewhere = fs::path(*first.begin()) / "result.json";
+  edit(made_elsewhere, revision, "1111111");
+  refused("--report-only", "by hernav revision '1111111'");
+}
+
+// --shared-only prepares what every shard needs (a job array waits for it) and trains no agent.
+TEST_F(ExperimentTest, SharedOnlyPreparesTheAutoencoderAndRunsNothing) {
+  const CommandRun run = hernav("experiment " + (dir_ / "two.yaml").string() + " --shared-only");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("the shared dataset and autoencoder are ready"), std::string::npos) << run.out;
+  const fs::path root = dir_ / "experiment";
+  EXPECT_TRUE(fs::exists(root / "shared" / "ae_best.ckpt"));
+  EXPECT_TRUE(fs::exists(root / "shared" / "dataset"));
+  EXPECT_FALSE(fs::exists(root / "runs"));
+  EXPECT_FALSE(fs::exists(root / "report"));
+}
+
+// `mpirun -np 2 hernav experiment FILE`: each rank runs one shard on its own (not data-parallel
+// training across the ranks), and the report merges both. ctest runs it as mpi.experiment_shards.
+TEST(ExperimentMpi, EachRankRunsOneShard) {
+  const char* mpirun = std::getenv("HERNAV_MPIRUN_COMMAND");
+  if (!mpirun) GTEST_SKIP() << "run by ctest's mpi.experiment_shards (an MPI build with mpirun)";
+  const fs::path dir = fs::temp_directory_path() / ("hernav_exp_mpi_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "tiny.yaml") << "threads: 1\n"
+                                      "sim:\n"
+                                      "  scenes: [" << HERNAV_TEST_DATA << "/small_room/scene.yaml]\n"
+                                      "  max_steps: 30\n"
+                                      "  camera: {width: 32, height: 32}\n"
+                                      "dataset:\n"
+                                      "  frames_per_scene: 24\n"
+                                      "  generated: {train_per_category: 0, val_per_category: 1, categories: [bathroom], seed: 3}\n"
+                                      "ae:\n"
+                                      "  model: {resolution: 32, latent: 16, bottleneck_channels: 4,\n"
+                                      "          encoder_widths: [4, 8, 8, 8, 8, 8], encoder_strides: [2, 2, 2, 2, 1, 1],\n"
+                                      "          decoder_widths: [8, 8, 8, 8, 4, 3], decoder_strides: [2, 2, 2, 2, 1, 1]}\n"
+                                      "  train: {iterations: 20, eval_every: 10, checkpoint_every: 10, batch_size: 8, eval_batch_size: 8}\n"
+                                      "rl:\n"
+                                      "  network: {lstm_units: 16, fc_units: 16}\n"
+                                      "  replay: {batch_size: 4}\n"
+                                      "  train: {episodes: 12, updates_per_episode: 2, warmup_transitions: 20, eval_every: 6,\n"
+                                      "          eval_episodes: 4, checkpoint_every: 6}\n"
+                                      "  eval: {episodes: 5}\n";
+  std::ofstream(dir / "pair.yaml") << "base: tiny.yaml\n"
+                                      "run_dir: " << (dir / "experiment").string() << "\n"
+                                      "seeds: 2\n"
+                                      "rules: {thesis: [], hernav: []}\n"
+                                      "configs:\n"
+                                      "  - {name: shaped, rules: [hernav]}\n";
+  const CommandRun run = run_command(std::string(mpirun) + " " + HERNAV_BINARY + " experiment " + (dir / "pair.yaml").string());
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  std::set<std::string> shards;
+  for (int seed : {1, 2}) {
+    const fs::path folder = dir / "experiment" / "runs" / "shaped" / "hernav" / ("seed-" + std::to_string(seed));
+    const YAML::Node result = YAML::LoadFile((folder / "result.json").string());
+    shards.insert(result["shard"].as<std::string>());
+    // Trained alone, as rank 0 of one: data-parallel training would have left rank 1's checkpoint.
+    EXPECT_TRUE(fs::exists(folder / "agent_latest.ckpt")) << folder;
+    EXPECT_FALSE(fs::exists(folder / "agent_latest.rank1.ckpt")) << folder;
+  }
+  EXPECT_EQ(shards, (std::set<std::string>{"1/2", "2/2"}));
+  EXPECT_EQ(YAML::LoadFile((dir / "experiment" / "report" / "results.json").string())["runs_finished"].as<int>(), 2);
+  fs::remove_all(dir);
 }
 
 TEST_F(ExperimentTest, BadFilesGiveOneClearError) {

@@ -14,17 +14,21 @@ struct CommandRun {
   std::string out;  // stdout and stderr together
 };
 
-// `env` ("NAME=value ...") is set for this run only.
-inline CommandRun hernav(const std::string& args, const std::string& env = "") {
-  const std::string command = (env.empty() ? "" : "env " + env + " ") + std::string(HERNAV_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line: its exit code and everything it printed.
+inline CommandRun run_command(const std::string& command_line) {
   CommandRun run{-1, ""};
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command_line + " 2>&1").c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buffer{};
   while (std::fgets(buffer.data(), buffer.size(), pipe)) run.out += buffer.data();
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
+}
+
+// `env` ("NAME=value ...") is set for this run only.
+inline CommandRun hernav(const std::string& args, const std::string& env = "") {
+  return run_command((env.empty() ? "" : "env " + env + " ") + std::string(HERNAV_BINARY) + " " + args);
 }
 
 }  // namespace hernav::test

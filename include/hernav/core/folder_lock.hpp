@@ -8,18 +8,26 @@
 
 namespace hernav {
 
+// exclusive: the only holder, or an Error at once. shared: one of several holders that exclude an
+// exclusive one (the shards of an experiment against a whole call), or an Error at once. wait:
+// exclusive, waiting (and saying so) while another process holds it.
+enum class LockMode { exclusive, shared, wait };
+
 class FolderLock {
  public:
-  // Locks `folder` (which must exist) for `command`; an Error naming the holder, at once, when
-  // another process (or another FolderLock of this one) holds it.
-  FolderLock(const std::filesystem::path& folder, std::string_view command);
+  // Locks `folder` (which must exist) for `command` through its lock file `name`; an Error naming
+  // the holder, at once, when another process (or another FolderLock of this one) holds it and
+  // the mode does not allow both.
+  FolderLock(const std::filesystem::path& folder, std::string_view command, LockMode mode = LockMode::exclusive,
+             std::string_view name = kDefaultName);
   ~FolderLock();
   FolderLock(FolderLock&& other) noexcept;
   FolderLock& operator=(FolderLock&& other) noexcept;
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
 
-  static std::filesystem::path file_in(const std::filesystem::path& folder);
+  static constexpr std::string_view kDefaultName = ".hernav.lock";
+  static std::filesystem::path file_in(const std::filesystem::path& folder, std::string_view name = kDefaultName);
 
  private:
   int fd_ = -1;

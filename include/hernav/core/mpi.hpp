@@ -25,6 +25,20 @@ class Session {
   bool initialised_ = false;
 };
 
+// While it lives, this process works as a rank of its own: rank() 0, size() 1, collectives
+// no-ops. For ranks that do independent work (`hernav experiment` under mpirun runs one shard per
+// rank), so the stages they call train alone instead of with the other ranks.
+class Solo {
+ public:
+  Solo();
+  ~Solo();
+  Solo(const Solo&) = delete;
+  Solo& operator=(const Solo&) = delete;
+
+ private:
+  int saved_rank_, saved_size_;
+};
+
 int rank();
 int size();
 bool active();  // size() > 1

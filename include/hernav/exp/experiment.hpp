@@ -6,6 +6,11 @@
 //   <run_dir>/shared/                       dataset and autoencoder (collect + train-ae)
 //   <run_dir>/runs/<name>/<rules>/seed-<s>/  one training run, its evaluations and result.json
 //   <run_dir>/report/                        results.json, report.md, figures
+//   <run_dir>/shards.json                    the shard count, file digest and revision, once sharded
+//
+// `--shard I/N` runs the I-th of N disjoint parts of the runs, so N machines (a Slurm job array,
+// mpirun ranks) share one experiment folder; the call that finishes the last run writes the
+// merged report (docs/experiments.md).
 #pragma once
 #include <filesystem>
 #include <string>
@@ -23,9 +28,23 @@ struct PlannedRun {
   std::filesystem::path folder;
 };
 
+// The I-th of N parts of an experiment's runs (1 <= index <= count); count 0: all of them.
+struct Shard {
+  int index = 0;
+  int count = 0;
+
+  bool active() const { return count > 0; }
+  std::string str() const;  // "2/4"
+};
+
+// "I/N" as given to --shard; an Error for anything else.
+Shard parse_shard(const std::string& spec);
+
 struct ExperimentOptions {
   std::vector<std::string> only;  // run just these configurations (empty: all)
   bool report_only = false;       // write the report from the finished runs, run nothing
+  bool shared_only = false;       // prepare the shared dataset and autoencoder, run nothing else
+  Shard shard;                    // run only this part of the runs (inactive: all)
   std::string command_line;       // recorded in results.json
   std::string revision;           // the source revision, recorded in results.json
 };
@@ -39,6 +58,11 @@ struct ExperimentSummary {
 };
 
 std::vector<PlannedRun> plan_runs(const ExperimentConfig& experiment, const std::filesystem::path& root);
+
+// The order runs are run in: seed 1 of every configuration first, so an experiment cut short still
+// covers every row. Indices into plan_runs(); shard I of N takes the positions p with p % N == I - 1.
+std::vector<std::size_t> run_order(const std::vector<PlannedRun>& runs);
+bool in_shard(std::size_t position, const Shard& shard);
 
 // The config of one run (shared keys, then the rules' keys, then the configuration's own keys),
 // with the run folder, seed, shared dataset and encoder filled in.

@@ -73,6 +73,7 @@ struct ExperimentConfig {
   RulesConfig rules;
   std::vector<ExperimentEntry> configs;
   std::string notes;               // a paragraph for the top of the report (the budget, the preset)
+  std::string digest;              // CRC-32 of the file, its base preset and the overrides (not a key)
 
   template <class V>
   void visit(V& v) {
