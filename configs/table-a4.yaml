@@ -8,7 +8,9 @@ notes: >-
   per configuration on a 2-core CPU, so this run uses hernav's default preset: 64x64 frames, a
   128-d latent, LSTM 128 and dense 256, 1,500 episodes x 20 updates (3,000 for the multi-scene
   agent), epsilon decaying per episode with n = 150. Every run is evaluated on 500 greedy episodes
-  of the thesis's protocol (a collision fails the episode). For the thesis's sizes, set
+  of the thesis's protocol (a collision fails the episode) per evaluation set: validation (goals in
+  held-out blocks of the training room), train (its training goals), test (rooms never seen). For
+  the thesis's sizes, set
   `base: thesis.yaml`.
 run_dir: runs/table-a4
 seeds: 3
@@ -43,7 +45,7 @@ configs:
     row: "2"
     description: shaped reward, HER, images and positions
     set: [rl.reward.kind=shaped, rl.inputs=images_and_positions]
-    evaluate: [train, held-out]   # also the single-scene baseline of the generalisation section
+    evaluate: [validation, train, test]   # test: also the single-scene baseline of the generalisation section
     thesis_success: 0.72
     target: 0.95
   - name: sparse-images
@@ -111,5 +113,5 @@ configs:
     rules: [hernav]
     train_scenes: dataset
     set: [rl.reward.kind=shaped, rl.inputs=images_and_positions, sim.pose_cache=false, rl.train.episodes=3000]
-    evaluate: [held-out]
+    evaluate: [test]
     target: 0.50

@@ -90,10 +90,13 @@ class Env(gym.Env):
         options = dict(options or {})
         start, goal = options.pop("start_pose", -1), options.pop("goal_cell", -1)
         scene = options.pop("scene", -1)
+        # Which goals a drawn episode asks for: "train", "validation" (the held-out goal blocks,
+        # sim.goal_split) or "any".
+        goals = options.pop("goals", "train")
         if options:
             raise _hernav.HernavError(f"reset: unknown option(s) {', '.join(map(str, options))} "
-                                      "(known: start_pose, goal_cell, scene)")
-        self._env.reset(seed, scene, start, goal)
+                                      "(known: start_pose, goal_cell, scene, goals)")
+        self._env.reset(seed, scene, start, goal, goals)
         return self._observation(), self._info()
 
     def step(self, action):

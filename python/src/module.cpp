@@ -99,7 +99,8 @@ void bind_task_env(nb::module_& m) {
       .def_ro("reached", &StepOutcome::reached);
   nb::class_<TaskEnv>(m, "TaskEnv")
       .def(nb::init<std::shared_ptr<Task>>(), "task"_a)
-      .def("reset", &TaskEnv::reset, "seed"_a = nb::none(), "scene"_a = -1, "start_pose"_a = -1, "goal_cell"_a = -1)
+      .def("reset", &TaskEnv::reset, "seed"_a = nb::none(), "scene"_a = -1, "start_pose"_a = -1, "goal_cell"_a = -1,
+           "goals"_a = "train")
       .def("step", &TaskEnv::step, "action"_a)
       .def_prop_ro("position", [](const TaskEnv& e) { return xz(e.observation().position); })
       .def_prop_ro("previous_position", [](const TaskEnv& e) { return xz(e.previous_position()); })

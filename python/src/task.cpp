@@ -64,7 +64,10 @@ double Task::reward(const Eigen::Vector2d& from, const Eigen::Vector2d& to, cons
 
 TaskEnv::TaskEnv(std::shared_ptr<Task> task) : task_(std::move(task)), env_(task_->config().sim, task_->worlds()) {}
 
-void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose, int goal_cell) {
+void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose, int goal_cell,
+                    const std::string& goals) {
+  const auto goal_set = config::from_name<sim::GoalSet>(goals);
+  if (!goal_set) fail("reset: goals: expected train, validation or any, got '", goals, "'");
   if (seed) {
     rng_ = Rng(*seed);
   } else if (!started_) {
@@ -74,7 +77,7 @@ void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose
     if (start_pose < 0 || goal_cell < 0) fail("reset: give both start_pose and goal_cell, or neither");
     env_.reset_to(scene < 0 ? 0 : scene, start_pose, goal_cell);
   } else {
-    env_.reset(rng_);
+    env_.reset(rng_, *goal_set);
   }
   previous_action_ = static_cast<int>(rng_.below(static_cast<std::uint64_t>(env_.action_count())));
   const sim::Observation& o = env_.observation();

@@ -75,9 +75,10 @@ class TaskEnv {
   explicit TaskEnv(std::shared_ptr<Task> task);
 
   // A new episode: the stream reseeded when `seed` is given; at `start_pose` towards `goal_cell`
-  // of `scene` when those are given (>= 0), else drawn. The previous action is drawn at random,
-  // as in the thesis's algorithm 5.
-  void reset(std::optional<std::uint64_t> seed, int scene = -1, int start_pose = -1, int goal_cell = -1);
+  // of `scene` when those are given (>= 0), else drawn, the goal from `goals` (train, validation
+  // or any: sim.goal_split). The previous action is drawn at random, as in the thesis's algorithm 5.
+  void reset(std::optional<std::uint64_t> seed, int scene = -1, int start_pose = -1, int goal_cell = -1,
+             const std::string& goals = "train");
   // An Error for an action out of range, or a step after the episode ended.
   StepOutcome step(int action);
 

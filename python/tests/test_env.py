@@ -174,3 +174,21 @@ def test_pytorchs_compiler_loads_after_a_frame_was_rendered():
     code = "import hernav; e = hernav.Env('living_room'); e.reset(seed=1); import torch._dynamo; print('ok')"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr[-1000:]
+
+
+def test_held_out_goals_are_asked_for_by_name_and_never_drawn_for_training():
+    env = hernav.Env("living_room")
+    inner = env.unwrapped._env
+
+    def goal_cells(goals, n=600):
+        cells = set()
+        for seed in range(n):
+            env.reset(seed=seed, options={"goals": goals})
+            cells.add(inner.goal_cell)
+        return cells
+
+    train, validation, any_goal = goal_cells("train"), goal_cells("validation"), goal_cells("any")
+    assert train and validation and not train & validation
+    assert any_goal & train and any_goal & validation
+    with pytest.raises(hernav.HernavError, match="goals: expected train, validation or any"):
+        env.reset(seed=1, options={"goals": "test"})

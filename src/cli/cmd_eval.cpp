@@ -1,9 +1,12 @@
-// `hernav eval [config.yaml] [--checkpoint C] [--scene S] [--episodes N] [--json]`.
+// `hernav eval [config.yaml] [--checkpoint C] [--scene S] [--goals G ...] [--episodes N] [--json]`.
 #include <iostream>
+#include <optional>
 
 #include "hernav/cli/cli.hpp"
 #include "hernav/core/error.hpp"
+#include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/pipeline/run_dir.hpp"
 #include "hernav/pipeline/stages.hpp"
 
 namespace hernav::cli {
@@ -13,6 +16,7 @@ void add_eval_command(CLI::App& app) {
     ConfigOptions config;
     std::string checkpoint;
     std::vector<std::string> scenes;
+    std::vector<std::string> goals;
     int episodes = 0;
     bool json = false;
   };
@@ -23,28 +27,45 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command->add_option("--scene", options->scenes, "scene.yaml to evaluate on, e.g. one it was not trained on (repeatable)")
       ->check(CLI::ExistingFile);
+  command->add_option("--goals", options->goals,
+                      "goals to evaluate on: train, validation (held-out goal blocks, sim.goal_split) or any; "
+                      "repeatable, each into <run-dir>/eval-<goals> (default: rl.eval.goals, into <run-dir>/eval)")
+      ->check(CLI::IsMember({"train", "validation", "any"}));
   command->add_option("--episodes", options->episodes, "greedy episodes (default: rl.eval.episodes)")->check(CLI::Range(1, 10000000));
   command->add_flag("--json", options->json, "print the metrics as one JSON object");
   command->callback([options] {
     const Config config = options->config.load();
-    rl::EvalRequest request;
-    request.checkpoint = options->checkpoint;
-    for (const auto& s : options->scenes) request.scenes.emplace_back(s);
-    request.episodes = options->episodes;
-    const auto result = pipeline::eval(config, request);
-    const auto& m = result.metrics;
-    if (options->json) {
-      std::cout << rl::metrics_json(m) << "\n";
-    } else {
-      // Each rate with its 95 % Wilson interval.
-      const auto rate = [](double r, const Interval& ci) { return cat(r, " [", ci.low, ", ", ci.high, "]"); };
-      std::cout << "episodes " << m.episodes << ": success " << rate(m.success_rate, m.success_ci95) << ", collision "
-                << rate(m.collision_rate, m.collision_ci95) << ", time-out " << rate(m.timeout_rate, m.timeout_ci95)
-                << ", SPL " << m.spl << ", F1 " << m.f1 << ", mean steps of successes " << m.mean_steps_success << "\n";
+    std::vector<std::optional<sim::GoalSet>> sets;
+    for (const auto& g : options->goals) sets.push_back(config::from_name<sim::GoalSet>(g));  // checked by IsMember
+    if (sets.empty()) sets.emplace_back();  // rl.eval.goals
+    JsonObject all;
+    for (const auto& goals : sets) {
+      rl::EvalRequest request;
+      request.checkpoint = options->checkpoint;
+      for (const auto& s : options->scenes) request.scenes.emplace_back(s);
+      request.episodes = options->episodes;
+      request.goals = goals;
+      if (sets.size() > 1) request.output = pipeline::run_folder(config) / ("eval-" + std::string(config::name_of(*goals)));
+      const auto result = pipeline::eval(config, request);
+      const auto& m = result.metrics;
+      const std::string name(config::name_of(result.goals));
+      if (options->json) {
+        all.add_raw(name, rl::metrics_json(m));
+      } else {
+        // Each rate with its 95 % Wilson interval.
+        const auto rate = [](double r, const Interval& ci) { return cat(r, " [", ci.low, ", ", ci.high, "]"); };
+        std::cout << name << " goals, episodes " << m.episodes << ": success " << rate(m.success_rate, m.success_ci95)
+                  << ", collision " << rate(m.collision_rate, m.collision_ci95) << ", time-out "
+                  << rate(m.timeout_rate, m.timeout_ci95) << ", SPL " << m.spl << ", F1 " << m.f1
+                  << ", mean steps of successes " << m.mean_steps_success << "\n";
+      }
+      const auto run = [](const std::string& id) { return id.empty() ? std::string() : " (run " + id + ")"; };
+      log::info("eval: ", name, " goals: ", result.agent.string(), run(result.agent_run), " on the encoder ",
+                result.encoder.string(), run(result.encoder_run), "; figures and eval.json in ", result.output.string());
+      // One set prints its metrics object as before; several print one object keyed by set.
+      if (options->json && sets.size() == 1) std::cout << rl::metrics_json(m) << "\n";
     }
-    const auto run = [](const std::string& id) { return id.empty() ? std::string() : " (run " + id + ")"; };
-    log::info("eval: ", result.agent.string(), run(result.agent_run), " on the encoder ", result.encoder.string(),
-              run(result.encoder_run), "; figures and eval.json in ", result.output.string());
+    if (options->json && sets.size() > 1) std::cout << all.str() << "\n";
   });
 }
 

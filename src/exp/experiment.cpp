@@ -90,11 +90,13 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
   for (const auto& set : entry.evaluate) {
     rl::EvalRequest request;
     pipeline::Config eval_config = c;
-    if (set == "held-out") {
+    if (set == "test") {  // rooms never seen: every goal is new
       for (const auto& s : scenes.get("val")) request.scenes.emplace_back(s);
+      request.goals = sim::GoalSet::any;
       eval_config.sim.pose_cache = false;  // only the codes are kept; many scenes' frames would fill memory
     } else {
       for (const auto& s : c.sim.scenes) request.scenes.push_back(s.path());
+      request.goals = set == "validation" ? sim::GoalSet::validation : sim::GoalSet::train;
     }
     request.output = folder / ("eval-" + set);
     const auto evaluated = pipeline::eval(eval_config, request);

@@ -36,9 +36,12 @@ ExperimentConfig load_experiment(const std::filesystem::path& file, const std::v
     if (c.rules.empty()) fail(key, ".rules: run it under at least one of thesis, hernav");
     for (const auto& r : c.rules)
       if (r != "thesis" && r != "hernav") fail(key, ".rules: '", r, "' is not one of thesis, hernav");
-    if (c.evaluate.empty()) fail(key, ".evaluate: name at least one evaluation set (train, held-out)");
-    for (const auto& s : c.evaluate)
-      if (s != "train" && s != "held-out") fail(key, ".evaluate: '", s, "' is not one of train, held-out");
+    if (c.evaluate.empty()) fail(key, ".evaluate: name at least one evaluation set (validation, train, test)");
+    for (const auto& s : c.evaluate) {
+      if (s == "held-out") fail(key, ".evaluate: 'held-out' is now called 'test' (rooms never seen)");
+      if (s != "train" && s != "validation" && s != "test")
+        fail(key, ".evaluate: '", s, "' is not one of validation, train, test");
+    }
   }
   // Shards of one experiment must plan the same runs: the digest says whether two calls read the same.
   std::string text = read_file(file) + '\0' + read_file(e.base.path());

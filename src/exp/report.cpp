@@ -381,8 +381,10 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
 
   if (const auto table = section("table"); !table.empty()) {
     md << "## Table A.4: validation success\n\n"
-       << "Success over the greedy evaluation episodes: mean ± sample standard deviation over seeds, and in "
-          "parentheses the 95 % Wilson interval of the success rate pooled over the seeds' episodes.\n\n"
+       << "Success on each configuration's first evaluation set (validation: goals in the held-out blocks of "
+          "the rooms it trained on, sim.goal_split; train: its training goals; test: rooms never seen) over "
+          "the greedy evaluation episodes: mean ± sample standard deviation over seeds, and in parentheses the "
+          "95 % Wilson interval of the success rate pooled over the seeds' episodes.\n\n"
        << "| row | configuration | thesis | hernav, thesis rules | hernav, hernav rules | target (hernav rules) |\n"
        << "|---|---|---|---|---|---|\n";
     for (const auto* entry : table) {
@@ -432,23 +434,23 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     md << "\n";
   }
 
-  // Every configuration evaluated on held-out scenes, the generalisation entries first.
-  std::vector<const Cell*> held_out;
+  // Every configuration evaluated on the test rooms, the generalisation entries first.
+  std::vector<const Cell*> tested;
   for (const auto& c : cells)
     for (const auto& set : c.entry->evaluate)
-      if (set == "held-out") held_out.push_back(&c);
-  if (!held_out.empty()) {
+      if (set == "test") tested.push_back(&c);
+  if (!tested.empty()) {
     md << "## Generalisation to unseen scenes\n\n"
-       << "Greedy success on the dataset's held-out scenes (never seen by the agent or the autoencoder). "
-          "The thesis's single-scene agent reached 2 % (1 success in 50).\n\n"
-       << "| configuration | rules | training scenes | held-out success | held-out SPL | target |\n|---|---|---|---|---|---|\n";
-    for (const Cell* c : held_out) {
+       << "Greedy success on the test rooms: the dataset's validation split, never seen by the agent or the "
+          "autoencoder. The thesis's single-scene agent reached 2 % (1 success in 50).\n\n"
+       << "| configuration | rules | training scenes | test success | test SPL | target |\n|---|---|---|---|---|---|\n";
+    for (const Cell* c : tested) {
       int scenes = c->results.empty() ? 0 : c->results.front().train_scenes;
       char spl[32];
-      std::snprintf(spl, sizeof spl, "%.2f", mean(c->values("held-out", "spl")));
-      const bool headline = c->headline() == "held-out";
+      std::snprintf(spl, sizeof spl, "%.2f", mean(c->values("test", "spl")));
+      const bool headline = c->headline() == "test";
       md << "| " << c->entry->name << " | " << c->rules << " | " << scenes << " | "
-         << rate_cell(*c, "held-out", "success_rate") << " | " << spl << " | "
+         << rate_cell(*c, "test", "success_rate") << " | " << spl << " | "
          << (headline && c->entry->target >= 0 ? "≥ " + percent(c->entry->target) + " " + verdict(c) : "–") << " |\n";
     }
     md << "\n";

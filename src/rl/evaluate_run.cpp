@@ -33,8 +33,9 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const ae::ModelConfig&
   result.encoder_run = encoder.run_id();
   std::vector<double> shortest;
   const int episodes = request.episodes > 0 ? request.episodes : rl.eval.episodes;
+  result.goals = request.goals.value_or(rl.eval.goals);
   result.outcomes = evaluate_greedy(env, agent, episodes, static_cast<std::uint64_t>(rl.eval.seed),
-                                    rules_for(sim_config, rl), &shortest);
+                                    rules_for(sim_config, rl), result.goals, &shortest);
   result.metrics = summarize(result.outcomes, shortest, env.action_count());
   result.output = request.output.empty() ? run_dir / "eval" : request.output;
   make_directories(result.output);
@@ -43,7 +44,8 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const ae::ModelConfig&
                               .add("agent_run", result.agent_run)
                               .add("encoder", result.encoder.string())
                               .add("encoder_run", result.encoder_run);
-  write_file_atomic(result.output / "eval.json", metrics_object(result.metrics).add("used", used).str() + "\n");
+  write_file_atomic(result.output / "eval.json",
+                    metrics_object(result.metrics).add("goals", config::name_of(result.goals)).add("used", used).str() + "\n");
   plot_evaluation(result.outcomes, result.metrics, env.worlds(), config.agent_height, result.output);
   if (checkpoint.has("log.episode")) {
     TrainingLog log;

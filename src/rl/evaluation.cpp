@@ -75,15 +75,15 @@ EvalMetrics summarize(const std::vector<EpisodeOutcome>& outcomes, const std::ve
 }
 
 std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int episodes, std::uint64_t seed,
-                                            const TaskRules& rules, std::vector<double>* shortest_m, int part,
-                                            int parts) {
+                                            const TaskRules& rules, sim::GoalSet goals,
+                                            std::vector<double>* shortest_m, int part, int parts) {
   if (!env.config().collision_ends_episode) fail("evaluate: the env must end episodes at a collision (thesis protocol)");
   if (parts < 1 || part < 0 || part >= parts) fail("evaluate: part ", part, " of ", parts);
   std::vector<EpisodeOutcome> outcomes;
   for (int k = part; k < episodes; k += parts) {
     // Episode k's start, goal and random previous action come from its own stream.
     Rng rng(Rng::stream_seed(seed, static_cast<std::uint64_t>(k)));
-    const sim::Observation o = env.reset(rng);
+    const sim::Observation o = env.reset(rng, goals);
     if (shortest_m)
       shortest_m->push_back(shortest_path_m(*env.world(o.scene).grid, o.cell, o.goal, env.config().success_distance));
     outcomes.push_back(run_episode(env, agent, rng, rules, ActOptions{}));

@@ -5,7 +5,10 @@
 
 namespace hernav::rl {
 
-Eigen::Vector2f relabelled_goal(HerStrategy strategy, const Episode& episode, int start, Rng& rng) {
+namespace {
+
+// One draw of a strategy: the position reached by the chosen step's action, its achieved goal.
+Eigen::Vector2f draw_goal(HerStrategy strategy, const Episode& episode, int start, Rng& rng) {
   const int n = episode.length();
   int step = n - 1;
   switch (strategy) {
@@ -14,11 +17,24 @@ Eigen::Vector2f relabelled_goal(HerStrategy strategy, const Episode& episode, in
     case HerStrategy::episode: step = static_cast<int>(rng.below(static_cast<std::uint64_t>(n))); break;
     case HerStrategy::future: step = start + static_cast<int>(rng.below(static_cast<std::uint64_t>(n - start))); break;
   }
-  // The position reached by that step's action: the achieved goal of step `step`.
   return episode.steps[static_cast<std::size_t>(step)].next_position;
 }
 
-std::vector<Episode> thesis_copies(const Episode& episode, int k, double success_distance, Rng& rng) {
+}  // namespace
+
+std::optional<Eigen::Vector2f> relabelled_goal(HerStrategy strategy, const Episode& episode, int start, Rng& rng,
+                                               const GoalAllowed& allowed) {
+  // `final` has one candidate: more draws would give it again.
+  const int tries = !allowed ? 1 : strategy == HerStrategy::final ? 1 : kRelabelTries;
+  for (int t = 0; t < tries; ++t) {
+    const Eigen::Vector2f goal = draw_goal(strategy, episode, start, rng);
+    if (!allowed || allowed(episode.scene, goal)) return goal;
+  }
+  return std::nullopt;
+}
+
+std::vector<Episode> thesis_copies(const Episode& episode, int k, double success_distance, Rng& rng,
+                                   const GoalAllowed& allowed) {
   std::vector<Episode> copies;
   if (episode.length() == 0) return copies;
   for (int c = 0; c < k; ++c) {
@@ -26,7 +42,9 @@ std::vector<Episode> thesis_copies(const Episode& episode, int k, double success
     copy.scene = episode.scene;
     copy.first_previous_action = episode.first_previous_action;
     copy.relabelled = true;
-    copy.goal = relabelled_goal(HerStrategy::episode, episode, 0, rng);
+    const auto goal = relabelled_goal(HerStrategy::episode, episode, 0, rng, allowed);
+    if (!goal) continue;
+    copy.goal = *goal;
     const std::size_t hidden = episode.h.empty() ? 0 : episode.h.size() / episode.steps.size();
     for (const auto& step : episode.steps) {
       const std::size_t t = copy.steps.size();

@@ -32,10 +32,11 @@ std::vector<EpisodeOutcome> gather_episodes(const std::vector<EpisodeOutcome>& m
   return out;
 }
 
-EvalMetrics evaluate_split(sim::Env& env, Agent& actor, int episodes, std::uint64_t seed, const TaskRules& rules) {
+EvalMetrics evaluate_split(sim::Env& env, Agent& actor, int episodes, std::uint64_t seed, const TaskRules& rules,
+                           sim::GoalSet goals) {
   const int actions = env.action_count();
   std::vector<double> shortest;
-  const auto mine = evaluate_greedy(env, actor, episodes, seed, rules, &shortest, mpi::rank(), mpi::size());
+  const auto mine = evaluate_greedy(env, actor, episodes, seed, rules, goals, &shortest, mpi::rank(), mpi::size());
   if (!mpi::active()) return summarize(mine, shortest, actions);
   // Per episode: its index, success, collision, time-out, steps, metres, shortest metres and the
   // count of each action (the metrics count actions; their order is not needed).

@@ -14,7 +14,7 @@ void SequenceReplay::add(const Episode& episode, Rng& rng) {
   if (episode.length() == 0) return;
   std::vector<Episode> incoming{episode};
   if (her_.enabled && her_.strategy == HerStrategy::thesis) {
-    auto copies = thesis_copies(episode, her_.k, rules_.success_distance, rng);
+    auto copies = thesis_copies(episode, her_.k, rules_.success_distance, rng, allowed_);
     incoming.insert(incoming.end(), std::make_move_iterator(copies.begin()), std::make_move_iterator(copies.end()));
   }
   for (auto& e : incoming) {
@@ -39,10 +39,11 @@ std::vector<SequenceSample> SequenceReplay::sample(Rng& rng) const {
     s.start = static_cast<int>(rng.below(static_cast<std::uint64_t>(last_start + 1)));
     s.window_start = std::max(0, s.start - config_.burn_in);
     s.goal = e.goal;
-    if (relabel_now && rng.chance(relabel_probability)) {
-      s.goal = relabelled_goal(her_.strategy, e, s.start, rng);
-      s.relabelled = true;
-    }
+    if (relabel_now && rng.chance(relabel_probability))
+      if (const auto goal = relabelled_goal(her_.strategy, e, s.start, rng, allowed_)) {
+        s.goal = *goal;
+        s.relabelled = true;
+      }
   }
   return samples;
 }

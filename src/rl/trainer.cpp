@@ -131,6 +131,12 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const ae::ModelCo
       eval_latents_(network_.latent) {
   if (envs_ < 1) fail("rl.train.envs: expected at least 1, got ", envs_);
   learner_.set_precision(precision);
+  // Held-out goals stay held out from HER too: a relabelled goal must be a training goal.
+  if (sim_config.goal_split.validation > 0)
+    replay_.set_goal_filter([this](int scene, const Eigen::Vector2f& position) {
+      const int cell = env_.world(scene).grid->cell_near(position.cast<double>());
+      return cell >= 0 && !env_.goal_cells(scene).is_validation[static_cast<std::size_t>(cell)];
+    });
   env_rngs_.resize(static_cast<std::size_t>(envs_));
   if (mpi::active())
     learner_.set_gradient_hook([](std::span<float> grads) { mpi::allreduce_mean(grads.data(), grads.size()); });
@@ -255,7 +261,7 @@ void AgentTraining::record_round(int episode, const std::vector<EpisodeOutcome>&
 void AgentTraining::evaluate(int episode) {
   episode_threads_.use_next();
   last_eval_ = evaluate_split(*eval_env_, *eval_actor_, tc_.eval_episodes, static_cast<std::uint64_t>(rl_.eval.seed),
-                              rules_);
+                              rules_, rl_.eval.goals);
   history_.add_eval(episode, last_eval_);
   log::info("train: episode ", episode, ": greedy success ", last_eval_.success_rate, ", collisions ",
             last_eval_.collision_rate, ", SPL ", last_eval_.spl);

@@ -26,6 +26,7 @@ Env::Env(const SimConfig& config, std::vector<std::shared_ptr<const SceneWorld>>
       frame_sources_(worlds_.size()),
       action_count_(sim::action_count(config.actions)) {
   if (worlds_.empty()) fail("sim.scenes: no scene given");
+  for (const auto& world : worlds_) goal_cells_.push_back(split_goal_cells(*world->grid, config_.goal_split));
 }
 
 Env::~Env() {
@@ -45,19 +46,23 @@ Observation Env::observe(int pose) const {
   return o;
 }
 
-Observation Env::reset(Rng& rng) {
+Observation Env::reset(Rng& rng, GoalSet goals) {
   const int scene = static_cast<int>(rng.below(worlds_.size()));
   const NavGrid& grid = *worlds_[static_cast<std::size_t>(scene)]->grid;
+  const std::vector<int>& goal_cells = goal_cells_[static_cast<std::size_t>(scene)].of(goals);
+  const auto& file = worlds_[static_cast<std::size_t>(scene)]->scene.file;
+  if (goal_cells.empty())
+    fail(file.string(), ": no ", config::name_of(goals),
+         " goal cell (sim.goal_split.validation is 0, or the room is a single block)");
   // Rejection sampling; a scene where no two cells are far enough apart cannot make a task.
   for (int attempt = 0; attempt < 10000; ++attempt) {
     const int start = static_cast<int>(rng.below(static_cast<std::uint64_t>(grid.cell_count())));
-    const int goal = static_cast<int>(rng.below(static_cast<std::uint64_t>(grid.cell_count())));
+    const int goal = goal_cells[rng.below(goal_cells.size())];
     if (reached((grid.position(start) - grid.position(goal)).norm())) continue;
     const int heading = static_cast<int>(rng.below(kHeadings));
     return reset_to(scene, NavGrid::pose_index(start, heading), goal);
   }
-  fail(worlds_[static_cast<std::size_t>(scene)]->scene.file.string(),
-       ": no start and goal farther apart than sim.success_distance");
+  fail(file.string(), ": no start and goal farther apart than sim.success_distance");
 }
 
 Observation Env::reset_to(int scene, int pose, int goal_cell) {

@@ -1,6 +1,7 @@
 #include "hernav/sim/nav_grid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 
 #include "hernav/core/error.hpp"
@@ -87,6 +88,12 @@ Eigen::Vector2d NavGrid::position(int cell) const {
 int NavGrid::cell_at(int i, int j) const {
   const auto it = index_.find(key(i, j));
   return it == index_.end() ? -1 : it->second;
+}
+
+int NavGrid::cell_near(const Eigen::Vector2d& position) const {
+  const Eigen::Vector2d g = (position - origin_) / grid_size_;
+  if (!g.allFinite() || g.cwiseAbs().maxCoeff() > 1e9) return -1;
+  return cell_at(static_cast<int>(std::lround(g.x())), static_cast<int>(std::lround(g.y())));
 }
 
 NavGrid::Transition NavGrid::apply(int pose, Action action) const {

@@ -234,6 +234,16 @@ TEST_F(RunFolderTest, RunIdsTieEachFileToItsRunAndTrainRefusesAForeignEncoder) {
   EXPECT_EQ(used["agent_run"].as<std::string>(), agent.get_text("lineage.run"));
   EXPECT_EQ(used["encoder"].as<std::string>(), (run / "ae_best.ckpt").string());
   EXPECT_EQ(used["encoder_run"].as<std::string>(), ae_run);
+  EXPECT_EQ(YAML::LoadFile((run / "eval" / "eval.json").string())["goals"].as<std::string>(), "train");
+  // Several goal sets: each into its own folder, one JSON object keyed by set.
+  const CommandRun sets = hernav("eval " + args_ + " --episodes 3 --goals validation --goals train --json");
+  ASSERT_EQ(sets.exit_code, 0) << sets.out;
+  EXPECT_EQ(YAML::LoadFile((run / "eval-validation" / "eval.json").string())["goals"].as<std::string>(), "validation");
+  EXPECT_EQ(YAML::LoadFile((run / "eval-train" / "eval.json").string())["goals"].as<std::string>(), "train");
+  EXPECT_NE(sets.out.find("{\"validation\":"), std::string::npos) << sets.out;
+  const CommandRun unknown = hernav("eval " + args_ + " --goals held-out");
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.out.find("--goals"), std::string::npos) << unknown.out;
 
   // The agent, resumed on another run's encoder: refused, one line, with what to do.
   const CommandRun swapped = hernav("train " + args_ + " --set rl.train.episodes=24 --set rl.train.encoder=" +

@@ -136,7 +136,7 @@ class ExperimentTest : public ::testing::Test {
                                         "  hernav: [sim.collision_ends_episode=false, rl.her.strategy=future]\n"
                                         "configs:\n"
                                         "  - {name: shaped, row: '1', set: [rl.reward.kind=shaped], thesis_success: 0.72,\n"
-                                        "     target: 0.95, evaluate: [train, held-out]}\n"
+                                        "     target: 0.95, evaluate: [validation, train, test]}\n"
                                         "  - {name: sparse, row: '2', rules: [hernav], set: [rl.reward.kind=sparse, rl.inputs=images_only]}\n";
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -151,8 +151,9 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
     EXPECT_TRUE(fs::exists(root / run / "result.json")) << run;
     EXPECT_TRUE(fs::exists(root / run / "eval-train" / "eval.json")) << run;
   }
-  EXPECT_TRUE(fs::exists(root / "runs/shaped/hernav/seed-1/eval-held-out/eval.json"));
-  EXPECT_FALSE(fs::exists(root / "runs/sparse/hernav/seed-1/eval-held-out"));
+  EXPECT_TRUE(fs::exists(root / "runs/shaped/hernav/seed-1/eval-test/eval.json"));
+  EXPECT_TRUE(fs::exists(root / "runs/sparse/hernav/seed-1/eval-validation/eval.json")) << "the default sets";
+  EXPECT_FALSE(fs::exists(root / "runs/sparse/hernav/seed-1/eval-test"));
   // Each run followed its rules and configuration.
   const std::string resolved = slurp(root / "runs/shaped/thesis/seed-1/config.resolved.yaml");
   EXPECT_NE(resolved.find("collision_ends_episode: true"), std::string::npos);
@@ -177,9 +178,9 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
     // result.json passed it on; over one seed the mean is that seed's value and the spread 0.
     const fs::path run = root / "runs" / name / rules / "seed-1";
     const YAML::Node result = YAML::LoadFile((run / "result.json").string());
-    const std::vector<std::string> sets =
-        name == "shaped" ? std::vector<std::string>{"train", "held-out"} : std::vector<std::string>{"train"};
-    EXPECT_EQ(c["headline_set"].as<std::string>(), "train") << name;
+    const std::vector<std::string> sets = name == "shaped" ? std::vector<std::string>{"validation", "train", "test"}
+                                                           : std::vector<std::string>{"validation", "train"};
+    EXPECT_EQ(c["headline_set"].as<std::string>(), "validation") << name;
     EXPECT_EQ(c["mean"].size(), sets.size()) << name;
     EXPECT_EQ(result["evals"].size(), sets.size()) << name;
     for (const auto& set : sets) {
@@ -203,12 +204,17 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
           EXPECT_DOUBLE_EQ(c["pooled_ci95"][set][rate][k].as<double>(), ci[k].as<double>()) << where << ": " << rate;
       }
     }
-    const double success = YAML::LoadFile((run / "eval-train" / "eval.json").string())["success_rate"].as<double>();
-    EXPECT_DOUBLE_EQ(c["val_success_mean"].as<double>(), success) << name << "/" << rules;
+    const YAML::Node validation = YAML::LoadFile((run / "eval-validation" / "eval.json").string());
+    EXPECT_DOUBLE_EQ(c["val_success_mean"].as<double>(), validation["success_rate"].as<double>()) << name << "/" << rules;
     EXPECT_DOUBLE_EQ(c["val_success_std"].as<double>(), 0.0) << name << "/" << rules;
-    const YAML::Node train_eval = YAML::LoadFile((run / "eval-train" / "eval.json").string());
-    EXPECT_DOUBLE_EQ(c["val_success_ci95"][1].as<double>(), train_eval["success_rate_ci95"][1].as<double>());
-    cells[name + "/" + rules] = table_cell(train_eval);
+    EXPECT_DOUBLE_EQ(c["val_success_ci95"][1].as<double>(), validation["success_rate_ci95"][1].as<double>());
+    // Each set drew the goals it names.
+    EXPECT_EQ(validation["goals"].as<std::string>(), "validation");
+    EXPECT_EQ(YAML::LoadFile((run / "eval-train" / "eval.json").string())["goals"].as<std::string>(), "train");
+    if (name == "shaped") {
+      EXPECT_EQ(YAML::LoadFile((run / "eval-test" / "eval.json").string())["goals"].as<std::string>(), "any");
+    }
+    cells[name + "/" + rules] = table_cell(validation);
   }
   EXPECT_EQ(thesis, 1);
   EXPECT_EQ(ours, 2);
@@ -373,6 +379,10 @@ TEST_F(ExperimentTest, BadFilesGiveOneClearError) {
   run = hernav("experiment " + (dir_ / "rules.yaml").string());
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.out.find("'mine' is not one of thesis, hernav"), std::string::npos) << run.out;
+  std::ofstream(dir_ / "old.yaml") << "base: tiny.yaml\nconfigs:\n  - {name: a, evaluate: [held-out]}\n";
+  run = hernav("experiment " + (dir_ / "old.yaml").string());
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.out.find("'held-out' is now called 'test'"), std::string::npos) << run.out;
   std::ofstream(dir_ / "key.yaml") << "base: tiny.yaml\nconfigs:\n  - {name: a, set: [rl.no_such_key=1]}\n";
   run = hernav("experiment " + (dir_ / "key.yaml").string());
   EXPECT_EQ(run.exit_code, 1);

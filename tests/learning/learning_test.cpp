@@ -80,5 +80,26 @@ TEST(Learning, ImagesOnlyAgentFindsItsWay) {
   EXPECT_GE(success, 0.60);
 }
 
+// With held-out goals (the default sim.goal_split), the agent trains on the other blocks' goals
+// only, HER included, and must still reach the held-out ones: the small room's validation goals.
+TEST(Learning, HeldOutGoalsAreReachedToo) {
+  test::TinyAgentSetup s("heldout");
+  s.sim.goal_split = sim::GoalSplitConfig{};
+  s.rl.reward.kind = rl::RewardKind::shaped;
+  s.rl.her = {true, rl::HerStrategy::future, 4};
+  s.rl.train.episodes = 300;
+  test::train_agent(s, 5);
+  rl::EvalRequest request;
+  request.episodes = 500;
+  request.goals = sim::GoalSet::train;
+  const double train = test::evaluate(s, request).metrics.success_rate;
+  request.goals = sim::GoalSet::validation;
+  const double validation = test::evaluate(s, request).metrics.success_rate;
+  std::printf("held-out goals: greedy success %.2f on training goals, %.2f on validation goals\n", train, validation);
+  // 0.97 on both here (deterministic runs); 500 episodes at 0.9 give an interval of about ±3 points.
+  EXPECT_GE(train, 0.85);
+  EXPECT_GE(validation, 0.85);
+}
+
 }  // namespace
 }  // namespace hernav

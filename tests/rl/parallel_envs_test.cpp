@@ -228,9 +228,9 @@ TEST(ParallelEnvs, SplitEvaluationEqualsTheUnsplitOne) {
   rl::Agent agent(net, rl::layout_for(network), latents);
   const rl::TaskRules rules = rl::rules_for(config, s.rl);
   std::vector<double> shortest, shortest0, shortest1;
-  const auto whole = rl::evaluate_greedy(env, agent, 9, 77, rules, &shortest);
-  const auto part0 = rl::evaluate_greedy(env, agent, 9, 77, rules, &shortest0, 0, 2);
-  const auto part1 = rl::evaluate_greedy(env, agent, 9, 77, rules, &shortest1, 1, 2);
+  const auto whole = rl::evaluate_greedy(env, agent, 9, 77, rules, sim::GoalSet::train, &shortest);
+  const auto part0 = rl::evaluate_greedy(env, agent, 9, 77, rules, sim::GoalSet::train, &shortest0, 0, 2);
+  const auto part1 = rl::evaluate_greedy(env, agent, 9, 77, rules, sim::GoalSet::train, &shortest1, 1, 2);
   ASSERT_EQ(part0.size(), 5u);
   ASSERT_EQ(part1.size(), 4u);
   for (std::size_t k = 0; k < whole.size(); ++k) {

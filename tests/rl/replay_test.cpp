@@ -181,7 +181,7 @@ TEST(Her, EveryStrategyRelabelsWithReachedPositions) {
   for (const HerStrategy strategy : {HerStrategy::final, HerStrategy::episode, HerStrategy::future}) {
     for (int k = 0; k < 200; ++k) {
       const int start = int(rng.below(20));
-      const Eigen::Vector2f g = relabelled_goal(strategy, e, start, rng);
+      const Eigen::Vector2f g = relabelled_goal(strategy, e, start, rng).value();
       EXPECT_TRUE(reached.count(g.x())) << g.transpose();
       if (strategy == HerStrategy::final) {
         EXPECT_EQ(g.x(), e.steps.back().next_position.x());
@@ -206,6 +206,51 @@ TEST(Her, ThesisCopiesEndWhereTheyFirstReachTheirGoal) {
     for (std::size_t t = 0; t + 1 < c.steps.size(); ++t)
       EXPECT_GT(std::abs(c.steps[t].next_position.x() - c.goal.x()), 0.36f);
   }
+}
+
+// With held-out goals, no relabelled goal lies where the filter forbids (a validation block),
+// for the sample-time strategies and the thesis's stored copies alike, and the sequences whose
+// draws all fell there keep their own goal.
+TEST(Her, RelabelsOnlyWithAllowedGoals) {
+  const Episode e = walk(1, 20, 1.0f);  // reaches x = 1.18 .. 4.6
+  const GoalAllowed below_three = [](int, const Eigen::Vector2f& p) { return p.x() < 3.0f; };
+  Rng rng(11);
+  int kept = 0;
+  for (const HerStrategy strategy : {HerStrategy::episode, HerStrategy::future}) {
+    for (int k = 0; k < 300; ++k) {
+      const int start = int(rng.below(20));
+      const auto g = relabelled_goal(strategy, e, start, rng, below_three);
+      if (!g) {
+        ++kept;
+        continue;
+      }
+      EXPECT_LT(g->x(), 3.0f) << config::name_of(strategy);
+    }
+  }
+  EXPECT_GT(kept, 0) << "late future starts reach only forbidden positions";
+  EXPECT_FALSE(relabelled_goal(HerStrategy::final, e, 0, rng, below_three).has_value()) << "x = 4.6 is forbidden";
+  const auto copies = thesis_copies(e, 50, 0.36, rng, below_three);
+  EXPECT_GT(copies.size(), 30u);
+  for (const auto& c : copies) EXPECT_LT(c.goal.x(), 3.0f);
+
+  Fixture f;
+  f.her.enabled = true;
+  f.her.strategy = HerStrategy::future;
+  f.her.k = 4;
+  f.config.batch_size = 2000;
+  SequenceReplay replay(f.config, f.her, f.rules);
+  replay.set_goal_filter(below_three);
+  replay.add(e, rng);
+  int relabelled = 0;
+  for (const auto& s : replay.sample(rng)) {
+    if (s.relabelled) {
+      ++relabelled;
+      EXPECT_LT(s.goal.x(), 3.0f);
+    } else {
+      EXPECT_EQ(s.goal, e.goal);
+    }
+  }
+  EXPECT_GT(relabelled, 0);
 }
 
 TEST(Her, SampleTimeRelabellingFollowsTheRatio) {

@@ -37,6 +37,9 @@ struct TinyAgentSetup {
     // The hernav variant: a blocked move fails and costs -2 (the thesis's terminal -1 makes
     // crashing pay under the sparse reward; evaluation still fails an episode at a collision).
     sim.collision_ends_episode = false;
+    // Every goal may be trained on: held out, two of the small room's nine blocks would be a
+    // fifth of its floor. Learning.HeldOutGoalsAreReachedToo trains with the split.
+    sim.goal_split.validation = 0;
     ae_model.resolution = 32;
     ae_model.latent = 32;
     ae_model.bottleneck_channels = 4;

@@ -44,7 +44,9 @@ struct ExperimentEntry {
   int seeds = 0;                   // 0: the experiment's seeds
   std::vector<std::string> set;    // config keys of this configuration (--set syntax)
   TrainScenes train_scenes = TrainScenes::config;  // config: sim.scenes; dataset: the dataset's training split
-  std::vector<std::string> evaluate{"train"};    // train: the scenes it trained on; held-out: the dataset's validation split
+  // validation: held-out goals in the rooms it trained on (sim.goal_split); train: its training
+  // goals there; test: the dataset's validation rooms, never seen by the agent or the autoencoder.
+  std::vector<std::string> evaluate{"validation", "train"};
   double thesis_success = -1;      // the thesis's validation success, -1 when it has none
   double target = -1;              // hernav's target for the first evaluation, -1 when none
 
@@ -58,7 +60,7 @@ struct ExperimentEntry {
     v.field("seeds", seeds, "seeds (0: the experiment's seeds)", config::Range{0, 1000});
     v.field("set", set, "config keys of this configuration, as with --set");
     v.field("train_scenes", train_scenes, "config (sim.scenes) or dataset (the dataset's training scenes)");
-    v.field("evaluate", evaluate, "evaluation sets, the first is the headline: train, held-out");
+    v.field("evaluate", evaluate, "evaluation sets, the first is the headline: validation, train, test");
     v.field("thesis_success", thesis_success, "the thesis's validation success in [0, 1] (-1: none)",
             config::Range{-1.0, 1.0});
     v.field("target", target, "hernav's target for the first evaluation in [0, 1] (-1: none)", config::Range{-1.0, 1.0});

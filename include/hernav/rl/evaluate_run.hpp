@@ -2,6 +2,7 @@
 // on its own scenes or others it never saw, with metrics and figures written into the run folder.
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,12 +18,14 @@ struct EvalRequest {
   std::filesystem::path checkpoint;          // empty: <run_dir>/agent_latest.ckpt
   std::vector<std::filesystem::path> scenes;  // empty: rl.eval.scenes, else sim.scenes
   int episodes = 0;                           // 0: rl.eval.episodes
+  std::optional<sim::GoalSet> goals;          // none: rl.eval.goals
   std::filesystem::path output;               // figures and eval.json; empty: <run_dir>/eval
   nn::Precision precision = nn::Precision::fp32;  // the Q-network's products (resolved)
 };
 
 struct EvalResult {
   EvalMetrics metrics;
+  sim::GoalSet goals = sim::GoalSet::train;  // the goals its episodes drew
   std::vector<EpisodeOutcome> outcomes;
   std::filesystem::path output;
   // What was evaluated, as eval.json's "used" says: the agent and encoder checkpoints and the ids

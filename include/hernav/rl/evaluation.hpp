@@ -74,9 +74,10 @@ EvalMetrics summarize(const std::vector<EpisodeOutcome>& outcomes, const std::ve
 // Episode k draws its start, goal and random previous action from a stream of its own
 // (Rng::stream_seed(seed, k)). With parts > 1 only episodes k with k % parts == part are run:
 // the MPI ranks' shares, each episode the same as in an unsplit evaluation.
+// Goals come from `goals` (sim.goal_split): training, held-out validation or any goals.
 std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int episodes, std::uint64_t seed,
-                                            const TaskRules& rules, std::vector<double>* shortest_m = nullptr,
-                                            int part = 0, int parts = 1);
+                                            const TaskRules& rules, sim::GoalSet goals,
+                                            std::vector<double>* shortest_m = nullptr, int part = 0, int parts = 1);
 
 // The metrics as one JSON object (the keys `hernav eval --json` prints), and as a JsonObject
 // that more members may follow.

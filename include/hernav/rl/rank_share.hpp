@@ -17,6 +17,7 @@ std::vector<EpisodeOutcome> gather_episodes(const std::vector<EpisodeOutcome>& m
 
 // Greedy evaluation, its episodes split across the ranks and gathered back in their order, so
 // every rank gets the metrics one process would have computed.
-EvalMetrics evaluate_split(sim::Env& env, Agent& actor, int episodes, std::uint64_t seed, const TaskRules& rules);
+EvalMetrics evaluate_split(sim::Env& env, Agent& actor, int episodes, std::uint64_t seed, const TaskRules& rules,
+                           sim::GoalSet goals);
 
 }  // namespace hernav::rl

@@ -31,6 +31,8 @@ struct SequenceSample {
 class SequenceReplay {
  public:
   SequenceReplay(const ReplayConfig& config, const HerConfig& her, const TaskRules& rules);
+  // With held-out goals: HER relabels only with goals this allows (her.hpp).
+  void set_goal_filter(GoalAllowed allowed) { allowed_ = std::move(allowed); }
 
   // Stores an episode (and, for the thesis's HER, its k relabelled copies).
   void add(const Episode& episode, Rng& rng);
@@ -52,6 +54,7 @@ class SequenceReplay {
   ReplayConfig config_;
   HerConfig her_;
   TaskRules rules_;
+  GoalAllowed allowed_;
   std::deque<Episode> episodes_;
   std::size_t transitions_ = 0;
 };

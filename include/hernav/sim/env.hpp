@@ -9,6 +9,7 @@
 
 #include "hernav/core/rng.hpp"
 #include "hernav/sim/frame_source.hpp"
+#include "hernav/sim/goal_split.hpp"
 #include "hernav/sim/scene_world.hpp"
 #include "hernav/sim/sim_config.hpp"
 
@@ -45,9 +46,9 @@ class Env {
   Env(const SimConfig& config, std::vector<std::shared_ptr<const SceneWorld>> worlds);
   ~Env();
 
-  // Starts an episode in a randomly drawn scene: random start pose and goal cell, the goal
-  // farther than the success distance.
-  Observation reset(Rng& rng);
+  // Starts an episode in a randomly drawn scene: random start pose and a goal cell of `goals`
+  // (sim.goal_split), the goal farther than the success distance.
+  Observation reset(Rng& rng, GoalSet goals = GoalSet::train);
   // Starts an episode at a given pose with a given goal cell (evaluation, tests).
   Observation reset_to(int scene, int pose, int goal_cell);
   StepResult step(Action action);
@@ -61,6 +62,8 @@ class Env {
   const SceneWorld& world(int scene) const { return *worlds_[static_cast<std::size_t>(scene)]; }
   const std::vector<std::shared_ptr<const SceneWorld>>& worlds() const { return worlds_; }
   const Observation& observation() const { return observation_; }
+  // The scene's goal cells, split into training and validation goals.
+  const GoalCells& goal_cells(int scene) const { return goal_cells_[static_cast<std::size_t>(scene)]; }
   const SimConfig& config() const { return config_; }
   bool reached(double distance) const;
 
@@ -69,6 +72,7 @@ class Env {
 
   SimConfig config_;
   std::vector<std::shared_ptr<const SceneWorld>> worlds_;
+  std::vector<GoalCells> goal_cells_;  // per scene
   std::unique_ptr<GlContext> context_;  // made on the first frame request
   std::vector<std::unique_ptr<FrameSource>> frame_sources_;
   int action_count_;

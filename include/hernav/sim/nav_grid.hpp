@@ -37,6 +37,8 @@ class NavGrid {
   Eigen::Vector2i grid_coordinates(int cell) const { return cells_[static_cast<std::size_t>(cell)]; }
   // The reachable cell at grid coordinates (i, j), or -1.
   int cell_at(int i, int j) const;
+  // The reachable cell whose centre is nearest to a position (to half a cell), or -1.
+  int cell_near(const Eigen::Vector2d& position) const;
   // The cell one step in world direction `direction` (a heading), or -1 when the move collides.
   int neighbour(int cell, int direction) const { return neighbours_[static_cast<std::size_t>(cell)][static_cast<std::size_t>(direction)]; }
 

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "hernav/core/config_schema.hpp"
+#include "hernav/sim/goal_split.hpp"
 
 namespace hernav::sim {
 
@@ -50,6 +51,7 @@ struct SimConfig {
   bool pose_cache = true;                 // render each (cell, heading) once and reuse it
   EglPlatform renderer = EglPlatform::automatic;  // auto | device | surfaceless (EGL platform)
   CameraConfig camera;
+  GoalSplitConfig goal_split;             // held-out validation goals in every room
 
   template <class V>
   void visit(V& v) {
@@ -66,6 +68,7 @@ struct SimConfig {
     v.field("pose_cache", pose_cache, "render each (cell, heading) once and reuse the frame");
     v.field("renderer", renderer, "EGL platform: auto (GPU device, else Mesa surfaceless), device, surfaceless");
     v.section("camera", camera);
+    v.section("goal_split", goal_split);
   }
 };
 

@@ -1,0 +1,106 @@
+// Held-out goals (sim.goal_split): the split of a room's cells into training and validation
+// goals by blocks, and resets that draw only from the set they are asked for.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "hernav/core/error.hpp"
+#include "hernav/sim/env.hpp"
+#include "hernav/sim/goal_split.hpp"
+#include "sim_test_support.hpp"
+
+namespace hernav {
+namespace {
+
+using sim::GoalCells;
+using sim::GoalSet;
+using sim::GoalSplitConfig;
+
+sim::SimConfig living_room_config() {
+  sim::SimConfig config;
+  config.scenes = {config::Path{test::default_scene().string()}};
+  return config;
+}
+
+TEST(GoalSplit, HoldsOutWholeBlocksOfTheShareAskedFor) {
+  sim::Env env(living_room_config());
+  const auto& grid = *env.world(0).grid;
+  const GoalSplitConfig config;  // 20 % of 0.72 m blocks
+  const GoalCells cells = sim::split_goal_cells(grid, config);
+  ASSERT_EQ(int(cells.all.size()), grid.cell_count());
+  EXPECT_EQ(cells.train.size() + cells.validation.size(), cells.all.size());
+  std::set<int> train(cells.train.begin(), cells.train.end()), validation(cells.validation.begin(), cells.validation.end());
+  for (const int c : cells.validation) EXPECT_FALSE(train.count(c)) << c;
+  // Block by block (4 x 4 cells at 0.18 m): all of a block's cells on one side.
+  std::map<std::pair<int, int>, std::set<bool>> sides;
+  const auto block = [](int v) { return v >= 0 ? v / 4 : -((-v + 3) / 4); };
+  for (int c = 0; c < grid.cell_count(); ++c) {
+    const auto g = grid.grid_coordinates(c);
+    sides[{block(g.x()), block(g.y())}].insert(validation.count(c) > 0);
+    EXPECT_EQ(cells.is_validation[std::size_t(c)] != 0, validation.count(c) > 0);
+  }
+  int held = 0;
+  for (const auto& [key, side] : sides) {
+    EXPECT_EQ(side.size(), 1u) << "block " << key.first << "," << key.second << " is split";
+    held += side.count(true);
+  }
+  EXPECT_EQ(held, int(std::lround(0.2 * double(sides.size())))) << sides.size() << " blocks";
+  EXPECT_EQ(cells.blocks, int(sides.size()));
+  EXPECT_EQ(cells.held_out_blocks, held);
+  // The same split every time; another seed holds out other blocks; no share, no split.
+  EXPECT_EQ(sim::split_goal_cells(grid, config).validation, cells.validation);
+  GoalSplitConfig other = config;
+  other.seed = 2;
+  EXPECT_NE(sim::split_goal_cells(grid, other).validation, cells.validation);
+  GoalSplitConfig none = config;
+  none.validation = 0;
+  EXPECT_TRUE(sim::split_goal_cells(grid, none).validation.empty());
+  EXPECT_EQ(sim::split_goal_cells(grid, none).train.size(), cells.all.size());
+}
+
+TEST(GoalSplit, ResetsDrawGoalsOnlyFromTheirSet) {
+  sim::Env env(living_room_config());
+  const GoalCells& cells = env.goal_cells(0);
+  ASSERT_FALSE(cells.validation.empty());
+  Rng rng(4);
+  std::set<int> seen_validation, seen_any_validation;
+  for (int k = 0; k < 3000; ++k) {
+    EXPECT_FALSE(cells.is_validation[std::size_t(env.reset(rng).goal_cell)]) << "a training reset";
+    const int v = env.reset(rng, GoalSet::validation).goal_cell;
+    EXPECT_TRUE(cells.is_validation[std::size_t(v)]);
+    seen_validation.insert(v);
+    const int a = env.reset(rng, GoalSet::any).goal_cell;
+    if (cells.is_validation[std::size_t(a)]) seen_any_validation.insert(a);
+  }
+  EXPECT_GT(seen_validation.size(), cells.validation.size() / 2) << "validation goals spread over the held-out blocks";
+  EXPECT_FALSE(seen_any_validation.empty()) << "any: every goal, held-out ones included";
+}
+
+TEST(GoalSplit, AskingForValidationGoalsWithoutASplitIsAClearError) {
+  sim::SimConfig config = test::small_room_config();
+  config.goal_split.validation = 0;
+  sim::Env env(config);
+  Rng rng(5);
+  EXPECT_NO_THROW(env.reset(rng));
+  try {
+    env.reset(rng, GoalSet::validation);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no validation goal cell"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NavGrid, CellNearFindsTheCellOfAPosition) {
+  sim::Env env(test::small_room_config());
+  const auto& grid = *env.world(0).grid;
+  for (int c = 0; c < grid.cell_count(); ++c) {
+    EXPECT_EQ(grid.cell_near(grid.position(c)), c);
+    EXPECT_EQ(grid.cell_near(grid.position(c) + Eigen::Vector2d(0.08, -0.08)), c);
+  }
+  EXPECT_EQ(grid.cell_near(Eigen::Vector2d(100.0, 100.0)), -1);
+  EXPECT_EQ(grid.cell_near(Eigen::Vector2d(NAN, 0.0)), -1);
+}
+
+}  // namespace
+}  // namespace hernav
