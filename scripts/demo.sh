@@ -20,4 +20,4 @@ step eval;     "$hernav" eval     "$config" --run-dir "$run" | tee "$run/eval.tx
 echo
 echo "demo: done in $(( $(date +%s) - started )) s. The report is in $run/:"
 echo "  eval/eval.json, eval/learning_curves.png, eval/trajectories.png, eval/steps.png, eval/actions.png"
-echo "  ae_loss.png, recon_train.png, recon_val.png, train.csv, eval.csv, config.resolved.yaml"
+echo "  ae_loss.png, recon_train.png, recon_validation.png, recon_test.png, train.csv, eval.csv, config.resolved.yaml"

@@ -1,5 +1,7 @@
 #include "hernav/ae/ae_checkpoint.hpp"
 
+#include <cmath>
+
 #include "hernav/core/config_schema.hpp"
 #include "hernav/core/error.hpp"
 
@@ -42,7 +44,8 @@ void put_history(nn::Checkpoint& c, const LossHistory& h) {
   const auto n = static_cast<std::int64_t>(h.iteration.size());
   c.put_array<std::int64_t>("history.iteration", h.iteration, {n});
   c.put_array<double>("history.train", h.train, {n});
-  c.put_array<double>("history.val", h.val, {n});
+  c.put_array<double>("history.validation", h.validation, {n});
+  c.put_array<double>("history.test", h.test, {n});
 }
 
 LossHistory get_history(const nn::Checkpoint& c) {
@@ -50,10 +53,16 @@ LossHistory get_history(const nn::Checkpoint& c) {
   const auto n = static_cast<std::size_t>(c.get("history.iteration").shape.at(0));
   h.iteration.resize(n);
   h.train.resize(n);
-  h.val.resize(n);
+  h.validation.assign(n, NAN);
+  h.test.assign(n, NAN);
   c.read_array<std::int64_t>("history.iteration", h.iteration);
   c.read_array<double>("history.train", h.train);
-  c.read_array<double>("history.val", h.val);
+  if (c.has("history.validation")) {
+    c.read_array<double>("history.validation", h.validation);
+    c.read_array<double>("history.test", h.test);
+  } else {
+    c.read_array<double>("history.val", h.test);  // before held-out frames, "val" was the test rooms
+  }
   return h;
 }
 

@@ -1,8 +1,12 @@
 #include "hernav/ae/frame_dataset.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "hernav/core/error.hpp"
+#include "hernav/core/rng.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 
@@ -68,6 +72,19 @@ FrameDataset FrameDataset::load(const std::filesystem::path& file) {
   for (const auto s : d.scene)
     if (s < 0 || static_cast<std::size_t>(s) >= d.scenes.size()) fail(file.string(), ": a frame names scene ", s, " of ", d.scenes.size());
   return d;
+}
+
+FrameSplit split_frames(std::size_t frames, double validation_share) {
+  std::vector<std::size_t> order(frames);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  Rng rng(Rng::stream_seed(1, frames));
+  for (std::size_t i = frames; i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);  // Fisher-Yates
+  const auto held = static_cast<std::size_t>(std::lround(std::clamp(validation_share, 0.0, 1.0) * double(frames)));
+  std::vector<char> is_held(frames, 0);
+  for (std::size_t k = 0; k < held; ++k) is_held[order[k]] = 1;
+  FrameSplit split;
+  for (std::size_t i = 0; i < frames; ++i) (is_held[i] ? split.validation : split.train).push_back(i);
+  return split;
 }
 
 }  // namespace hernav::ae

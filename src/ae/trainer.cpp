@@ -39,6 +39,13 @@ std::vector<std::size_t> spread(std::size_t size, std::size_t count) {
   return out;
 }
 
+// Up to `count` of `indices`, spread evenly over them.
+std::vector<std::size_t> subset_of(const std::vector<std::size_t>& indices, std::size_t count) {
+  std::vector<std::size_t> out;
+  for (const auto k : spread(indices.size(), count)) out.push_back(indices[k]);
+  return out;
+}
+
 // The model on a fixed subset of a split, without augmentation: the mean loss, and the PSNR of
 // the reconstructions in dB, pixels back in [0, 1] (the reconstruction clipped there, as a
 // picture shows it; the squared error averaged over every pixel and channel: 10 log10(1 / MSE)).
@@ -75,8 +82,8 @@ SubsetScore evaluate(Autoencoder<float>& model, const Normalizer& normalizer, co
 
 // Inputs above, reconstructions below (thesis figures 4.5 and 4.6), scaled up to be seen.
 void save_reconstructions(Autoencoder<float>& model, const Normalizer& normalizer, const FrameDataset& d,
-                          const std::filesystem::path& png) {
-  const auto indices = spread(d.size(), kReconImages);
+                          const std::vector<std::size_t>& among, const std::filesystem::path& png) {
+  const auto indices = subset_of(among, kReconImages);
   nn::Tensor<float> x;
   const int r = model.config().resolution;
   normalizer.to_input(frames_at(d, indices), d.width, d.height, r, x);
@@ -97,17 +104,19 @@ void save_reconstructions(Autoencoder<float>& model, const Normalizer& normalize
 }
 
 void write_loss_files(const LossHistory& h, const std::filesystem::path& run_dir) {
-  std::string csv = "iteration,train_loss,val_loss\n";
+  std::string csv = "iteration,train_loss,validation_loss,test_loss\n";
   report::Series train{"training loss", {}, {}, report::palette(0)};
-  report::Series val{"validation loss", {}, {}, report::palette(1)};
+  report::Series validation{"validation loss (held-out frames of the training rooms)", {}, {}, report::palette(1)};
+  report::Series test{"test loss (rooms never trained on)", {}, {}, report::palette(2)};
+  const auto add = [&](report::Series& series, double value, std::int64_t iteration) {
+    if (!std::isfinite(value)) return std::string();
+    series.x.push_back(double(iteration));
+    series.y.push_back(value);
+    return cat(value);
+  };
   for (std::size_t i = 0; i < h.iteration.size(); ++i) {
-    csv += cat(h.iteration[i], ",", h.train[i], ",");
-    if (std::isfinite(h.val[i])) {
-      csv += cat(h.val[i]);
-      val.x.push_back(double(h.iteration[i]));
-      val.y.push_back(h.val[i]);
-    }
-    csv += "\n";
+    csv += cat(h.iteration[i], ",", h.train[i], ",", add(validation, h.validation[i], h.iteration[i]), ",",
+               add(test, h.test[i], h.iteration[i]), "\n");
     train.x.push_back(double(h.iteration[i]));
     train.y.push_back(h.train[i]);
   }
@@ -126,7 +135,7 @@ void write_loss_files(const LossHistory& h, const std::filesystem::path& run_dir
   plot.x_label = "iteration";
   plot.y_label = "loss";
   plot.log_y = true;
-  plot.series = {smooth, val};
+  plot.series = {smooth, validation, test};
   plot.save(run_dir / "ae_loss.png");
 }
 
@@ -146,19 +155,22 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   config.model.validate("ae.model");
   const TrainConfig& tc = config.train;
   const FrameDataset train = FrameDataset::load(split_file(dataset_dir, "train"));
-  const FrameDataset val = FrameDataset::load(split_file(dataset_dir, "val"));
-  if (train.width != val.width || train.height != val.height)
+  const FrameDataset test = FrameDataset::load(split_file(dataset_dir, "val"));  // the rooms never trained on
+  if (train.width != test.width || train.height != test.height)
     fail(dataset_dir.string(), ": train and val frames differ in size (", train.width, "x", train.height, " vs ",
-         val.width, "x", val.height, ")");
+         test.width, "x", test.height, ")");
+  const FrameSplit frames = split_frames(train.size(), tc.validation_frames);
+  if (frames.train.empty()) fail(dataset_dir.string(), ": no training frame left after ae.train.validation_frames");
 
   Autoencoder<float> model(config.model, seed);
   model.set_precision(precision);
   nn::Adam<float> adam(model.params().size(), {tc.learning_rate, 0.9, 0.999, 1e-8});
+  // The three means and deviations come from every training-room frame, held-out ones included.
   Normalizer normalizer = Normalizer::fit(train);
   Rng rng(seed ^ 0x5eedae);
   LossHistory history;
   std::int64_t start = 0;
-  double best_val = INFINITY;
+  double best = INFINITY;  // the lowest selection loss so far (validation frames; test rooms without them)
   TrainSummary summary;
   std::string run_id;  // this run's, kept across resumes
 
@@ -170,7 +182,8 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     start = c.get_int("iteration");
     rng.load_state(c.get_text("rng"));
     history = get_history(c);
-    c.read_array<double>("best_val", std::span<double>(&best_val, 1));
+    // A checkpoint from before held-out frames picked its best on the test rooms: pick again.
+    if (c.has("best_selection")) c.read_array<double>("best_selection", std::span<double>(&best, 1));
     if (c.has("lineage.run")) run_id = c.get_text("lineage.run");
     summary.resumed = true;
     log::info("train-ae: resuming from ", latest.string(), " at iteration ", start);
@@ -184,19 +197,26 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     nn::put_adam(c, "adam.", adam);
     c.put_int("iteration", iteration);
     c.put_text("rng", rng.save_state());
-    c.put_array<double>("best_val", std::span<const double>(&best_val, 1), {1});
+    c.put_array<double>("best_selection", std::span<const double>(&best, 1), {1});
     put_history(c, history);
     c.save(latest);
     write_loss_files(history, run_dir);
   };
 
-  const auto val_subset = spread(val.size(), static_cast<std::size_t>(tc.eval_frames));
+  const std::size_t eval_frames = static_cast<std::size_t>(tc.eval_frames);
+  const auto validation_subset = subset_of(frames.validation, eval_frames);
+  const auto test_subset = spread(test.size(), eval_frames);
+  const auto train_subset = subset_of(frames.train, eval_frames);
+  const bool held_out = !validation_subset.empty();
   nn::Tensor<float> x;
   std::vector<std::size_t> batch(static_cast<std::size_t>(tc.batch_size));
   Progress progress("train-ae", tc.iterations, start);
-  // The last validation loss measured (a resumed run's last iteration may have had none).
-  double last_val = NAN;
-  for (auto v = history.val.rbegin(); v != history.val.rend() && std::isnan(last_val); ++v) last_val = *v;
+  // The last losses measured (a resumed run's last iteration may have had none).
+  double last_validation = NAN, last_test = NAN;
+  for (std::size_t i = history.test.size(); i-- > 0 && std::isnan(last_test);) {
+    last_validation = history.validation[i];
+    last_test = history.test[i];
+  }
   // In fp32 no result depends on the thread count (nn/conv.cpp), so each step may follow the
   // machine's load. oneDNN's bf16 weight gradients do depend on it, and its primitives keep the
   // count they were made with (docs/nn.md), so bf16 stays on `threads`.
@@ -204,7 +224,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   for (std::int64_t it = start; it < tc.iterations; ++it) {
     double loss = 0;
     step_threads.run([&] {
-      for (auto& i : batch) i = rng.below(train.size());
+      for (auto& i : batch) i = frames.train[rng.below(frames.train.size())];
       normalizer.to_input(frames_at(train, batch), train.width, train.height, config.model.resolution, x);
       augment_batch(x, tc.augment, rng);
       adam.set_learning_rate(learning_rate_at(tc.lr_schedule, tc.learning_rate, it, tc.iterations));
@@ -212,11 +232,15 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
       return 1.0;
     });
     if (!std::isfinite(loss)) fail("train-ae: the loss became ", loss, " at iteration ", it + 1, " (try a smaller ae.train.learning_rate)");
-    double val_loss = NAN;
+    double validation_loss = NAN, test_loss = NAN;
     if ((it + 1) % tc.eval_every == 0 || it + 1 == tc.iterations) {
-      val_loss = last_val = evaluate(model, normalizer, val, val_subset, tc.eval_batch_size).loss;
-      if (val_loss < best_val) {
-        best_val = val_loss;
+      if (held_out) validation_loss = last_validation = evaluate(model, normalizer, train, validation_subset, tc.eval_batch_size).loss;
+      test_loss = last_test = evaluate(model, normalizer, test, test_subset, tc.eval_batch_size).loss;
+      // The best checkpoint is chosen on the training rooms' held-out frames, never on the test
+      // rooms, unless ae.train.validation_frames is 0 (the thesis's choice, which reports test rooms it chose on).
+      const double selection = held_out ? validation_loss : test_loss;
+      if (selection < best) {
+        best = selection;
         nn::Checkpoint c;
         c.put_text("lineage.run", run_id);
         put_model(c, model, normalizer);
@@ -226,10 +250,11 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     }
     history.iteration.push_back(it + 1);
     history.train.push_back(loss);
-    history.val.push_back(val_loss);
+    history.validation.push_back(validation_loss);
+    history.test.push_back(test_loss);
     const bool saved = (it + 1) % tc.checkpoint_every == 0 || it + 1 == tc.iterations;
     if (saved) save_latest(it + 1);
-    progress.update(it + 1, {{"loss", loss}, {"val", last_val}});
+    progress.update(it + 1, {{"loss", loss}, {held_out ? "val" : "test", held_out ? last_validation : last_test}});
     if (stop_requested() && it + 1 < tc.iterations) {
       if (!saved) save_latest(it + 1);
       progress.finish();
@@ -242,33 +267,48 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     log::info("train-ae: already trained for ", start, " iterations (", latest.string(), ")");
     write_loss_files(history, run_dir);
   }
-  // Training batches are augmented and the model changes while they are measured: compare the
-  // splits with the final model, on fixed subsets of the same size, the same way.
-  const SubsetScore final_train = evaluate(model, normalizer, train,
-                                           spread(train.size(), static_cast<std::size_t>(tc.eval_frames)), tc.eval_batch_size);
-  const SubsetScore final_val = evaluate(model, normalizer, val, val_subset, tc.eval_batch_size);
-  summary.final_train_eval_loss = final_train.loss;
-  summary.final_val_eval_loss = final_val.loss;
-  summary.train_psnr_db = final_train.psnr_db;
-  summary.val_psnr_db = final_val.psnr_db;
+  // ae_summary.json describes the checkpoint the agents use, ae_best.ckpt: measured on fixed
+  // subsets of each split, without augmentation (training batches are augmented, and the model
+  // changes while they are measured).
+  const nn::Checkpoint best_file = nn::Checkpoint::load(best_checkpoint(run_dir));
+  Autoencoder<float> chosen(config.model, seed);
+  chosen.set_precision(precision);
+  const Normalizer chosen_normalizer = get_model(best_file, best_checkpoint(run_dir).string(), chosen);
+  const SubsetScore on_train = evaluate(chosen, chosen_normalizer, train, train_subset, tc.eval_batch_size);
+  const SubsetScore on_validation = held_out ? evaluate(chosen, chosen_normalizer, train, validation_subset, tc.eval_batch_size)
+                                             : SubsetScore{NAN, NAN};
+  const SubsetScore on_test = evaluate(chosen, chosen_normalizer, test, test_subset, tc.eval_batch_size);
+  summary.best_iteration = best_file.get_int("iteration");
+  summary.train_loss = on_train.loss;
+  summary.validation_loss = on_validation.loss;
+  summary.test_loss = on_test.loss;
+  summary.train_psnr_db = on_train.psnr_db;
+  summary.validation_psnr_db = on_validation.psnr_db;
+  summary.test_psnr_db = on_test.psnr_db;
   const JsonObject ae_summary = JsonObject()
                                     .add("run_id", run_id)
-                                    .add("iteration", std::max<std::int64_t>(start, tc.iterations))
-                                    .add("train_loss", summary.final_train_eval_loss)
-                                    .add("val_loss", summary.final_val_eval_loss)
-                                    .add("val_over_train", summary.final_val_eval_loss / summary.final_train_eval_loss)
+                                    .add("checkpoint", "ae_best.ckpt")
+                                    .add("iteration", summary.best_iteration)
+                                    .add("iterations_trained", std::max<std::int64_t>(start, tc.iterations))
+                                    .add("selected_on", held_out ? "validation" : "test")
+                                    .add("validation_frames", frames.validation.size())
+                                    .add("train_loss", summary.train_loss)
+                                    .add("validation_loss", summary.validation_loss)
+                                    .add("test_loss", summary.test_loss)
+                                    .add("test_over_train", summary.test_loss / summary.train_loss)
                                     .add("train_psnr_db", summary.train_psnr_db)
-                                    .add("val_psnr_db", summary.val_psnr_db);
+                                    .add("validation_psnr_db", summary.validation_psnr_db)
+                                    .add("test_psnr_db", summary.test_psnr_db);
   write_file_atomic(run_dir / "ae_summary.json", ae_summary.str() + "\n");
-  save_reconstructions(model, normalizer, train, run_dir / "recon_train.png");
-  save_reconstructions(model, normalizer, val, run_dir / "recon_val.png");
+  save_reconstructions(chosen, chosen_normalizer, train, frames.train, run_dir / "recon_train.png");
+  if (held_out) save_reconstructions(chosen, chosen_normalizer, train, frames.validation, run_dir / "recon_validation.png");
+  save_reconstructions(chosen, chosen_normalizer, test, spread(test.size(), test.size()), run_dir / "recon_test.png");
 
   summary.iterations = tc.iterations;
   const std::size_t tail = std::min<std::size_t>(history.train.size(), static_cast<std::size_t>(tc.eval_every));
   summary.final_train_loss =
       tail ? std::accumulate(history.train.end() - static_cast<std::ptrdiff_t>(tail), history.train.end(), 0.0) / double(tail) : NAN;
-  summary.final_val_loss = last_val;
-  summary.best_val_loss = best_val;
+  summary.best_selection_loss = best;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   return summary;
 }

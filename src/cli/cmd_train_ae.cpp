@@ -21,9 +21,9 @@ void add_train_ae_command(CLI::App& app) {
     Config config = options->config.load();
     if (options->restart) config.ae.train.resume = false;
     const auto s = pipeline::train_ae(config);
-    log::info("train-ae: final model on fixed subsets: training loss ", s.final_train_eval_loss, ", validation loss ",
-              s.final_val_eval_loss, " (ratio ", s.final_val_eval_loss / s.final_train_eval_loss, "; best validation ",
-              s.best_val_loss, "), PSNR ", s.train_psnr_db, " / ", s.val_psnr_db, " dB, ", s.seconds,
+    log::info("train-ae: ae_best.ckpt (iteration ", s.best_iteration, ") on fixed subsets: loss ", s.train_loss,
+              " train, ", s.validation_loss, " validation (held-out frames), ", s.test_loss, " test (unseen rooms); PSNR ",
+              s.train_psnr_db, " / ", s.validation_psnr_db, " / ", s.test_psnr_db, " dB; ", s.seconds,
               " s; outputs in ", pipeline::run_folder(config).string());
   });
 }

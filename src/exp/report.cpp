@@ -469,7 +469,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   if (fs::exists(shared / "ae_loss.png")) {
     make_directories(report / "figures" / "autoencoder");
     md << "### Shared autoencoder\n\n";
-    for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png"})
+    for (const char* f : {"ae_loss.png", "recon_train.png", "recon_validation.png", "recon_test.png"})
       if (fs::exists(shared / f)) {
         copy_figure(shared / f, report / "figures" / "autoencoder" / f);
         md << "![" << f << "](figures/autoencoder/" << f << ") ";

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <string>
+#include <vector>
 
 #include "../ae/ae_test_support.hpp"
 #include "../support/test_precision.hpp"
@@ -25,24 +27,46 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   std::ifstream csv(s.dir / "ae_loss.csv");
   std::string header, row;
   std::getline(csv, header);
-  EXPECT_EQ(header, "iteration,train_loss,val_loss");
+  EXPECT_EQ(header, "iteration,train_loss,validation_loss,test_loss");
   double first_loss = 0;  // mean of the first 10 iterations
-  for (int k = 0; k < 10 && std::getline(csv, row); ++k) first_loss += std::stod(row.substr(row.find(',') + 1)) / 10;
+  double lowest_validation = INFINITY;
+  std::int64_t lowest_at = 0;
+  for (int k = 0; std::getline(csv, row); ++k) {
+    std::vector<std::string> cells;
+    for (std::size_t from = 0, to; from <= row.size(); from = to + 1) {
+      to = std::min(row.find(',', from), row.size());
+      cells.push_back(row.substr(from, to - from));
+    }
+    ASSERT_EQ(cells.size(), 4u) << row;
+    if (k < 10) first_loss += std::stod(cells[1]) / 10;
+    if (!cells[2].empty() && std::stod(cells[2]) < lowest_validation) {
+      lowest_validation = std::stod(cells[2]);
+      lowest_at = std::stoll(cells[0]);
+    }
+  }
   EXPECT_LE(full.final_train_loss, 0.5 * first_loss) << "first " << first_loss << ", last " << full.final_train_loss;
-  // The final model measured on a fixed training subset learned as much, and the summary says so.
-  EXPECT_LE(full.final_train_eval_loss, 0.5 * first_loss);
-  EXPECT_GT(full.final_val_eval_loss, 0.0);
-  for (const char* f : {"ae_loss.png", "recon_train.png", "recon_val.png", "ae_best.ckpt", "ae_latest.ckpt", "ae_summary.json"})
+  // ae_best.ckpt is the lowest loss on the held-out frames of the training rooms (not on the
+  // test rooms), and the summary describes that checkpoint: measured again, the same loss.
+  EXPECT_EQ(full.best_iteration, lowest_at);
+  EXPECT_EQ(nn::Checkpoint::load(ae::best_checkpoint(s.dir)).get_int("iteration"), lowest_at);
+  EXPECT_NEAR(full.validation_loss, lowest_validation, 1e-6 * lowest_validation);
+  EXPECT_LE(full.train_loss, 0.5 * first_loss);
+  EXPECT_GT(full.test_loss, 0.0);
+  for (const char* f : {"ae_loss.png", "recon_train.png", "recon_validation.png", "recon_test.png", "ae_best.ckpt",
+                        "ae_latest.ckpt", "ae_summary.json"})
     EXPECT_TRUE(std::filesystem::exists(s.dir / f)) << f;
   // PSNR in pixels of [0, 1]: a channel's standard deviation there is at most 0.5, so the pixel
   // error is at most a quarter of the normalised loss (clipping only lowers it), which bounds the
   // PSNR from below; one computed on 0-255 values or on the normalised ones would miss it.
-  EXPECT_GE(full.train_psnr_db, -10 * std::log10(0.25 * full.final_train_eval_loss));
-  EXPECT_GE(full.val_psnr_db, -10 * std::log10(0.25 * full.final_val_eval_loss));
+  EXPECT_GE(full.train_psnr_db, -10 * std::log10(0.25 * full.train_loss));
+  EXPECT_GE(full.validation_psnr_db, -10 * std::log10(0.25 * full.validation_loss));
+  EXPECT_GE(full.test_psnr_db, -10 * std::log10(0.25 * full.test_loss));
   std::ifstream summary_file(s.dir / "ae_summary.json");
   const std::string summary((std::istreambuf_iterator<char>(summary_file)), std::istreambuf_iterator<char>());
   EXPECT_NE(summary.find("\"train_psnr_db\": " + json_number(full.train_psnr_db)), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"val_psnr_db\": " + json_number(full.val_psnr_db)), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"test_psnr_db\": " + json_number(full.test_psnr_db)), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"selected_on\": \"validation\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"iteration\": " + std::to_string(lowest_at)), std::string::npos) << summary;
 
   // Interrupted at 100 (a checkpoint), resumed to 150: the same parameters as 150 straight, with
   // the augmentation's random draws continuing from the saved generator.

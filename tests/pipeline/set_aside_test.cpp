@@ -31,7 +31,7 @@ class SetAsideTest : public ::testing::Test {
     fs::create_directories(dir_ / "dataset");
     fs::create_directories(dir_ / "eval");
     for (const char* file : {"dataset/train.frames", "config.resolved.yaml", ".hernav.lock", "ae_latest.ckpt",
-                             "ae_best.ckpt", "ae_summary.json", "recon_val.png", "agent_latest.ckpt", "train.csv",
+                             "ae_best.ckpt", "ae_summary.json", "recon_test.png", "agent_latest.ckpt", "train.csv",
                              "eval/eval.json", "notes.txt"})
       std::ofstream(dir_ / file) << file;
   }
@@ -45,7 +45,7 @@ TEST_F(SetAsideTest, AutoencoderFromScratchMovesItsFilesAndTheAgentsKeepsDataset
   EXPECT_EQ(moved.parent_path(), dir_);
   EXPECT_TRUE(moved.filename().string().starts_with("previous-")) << moved;
   EXPECT_EQ(names_in(moved), (std::set<std::string>{"ae_latest.ckpt", "ae_best.ckpt", "ae_summary.json",
-                                                    "recon_val.png", "agent_latest.ckpt", "train.csv", "eval"}));
+                                                    "recon_test.png", "agent_latest.ckpt", "train.csv", "eval"}));
   EXPECT_EQ(names_in(dir_), (std::set<std::string>{"dataset", "config.resolved.yaml", ".hernav.lock", "notes.txt",
                                                    moved.filename().string()}));
   std::ifstream kept(moved / "ae_best.ckpt");
@@ -58,7 +58,7 @@ TEST_F(SetAsideTest, AgentFromScratchKeepsTheAutoencoder) {
   const fs::path moved = pipeline::set_aside_outputs(dir_, Stage::train);
   ASSERT_FALSE(moved.empty());
   EXPECT_EQ(names_in(moved), (std::set<std::string>{"agent_latest.ckpt", "train.csv", "eval"}));
-  for (const char* file : {"ae_latest.ckpt", "ae_best.ckpt", "ae_summary.json", "recon_val.png", "dataset"})
+  for (const char* file : {"ae_latest.ckpt", "ae_best.ckpt", "ae_summary.json", "recon_test.png", "dataset"})
     EXPECT_TRUE(fs::exists(dir_ / file)) << file;
   // A second fresh start finds nothing of its own to move, and leaves the first set-aside alone.
   EXPECT_TRUE(pipeline::set_aside_outputs(dir_, Stage::train).empty());

@@ -14,7 +14,8 @@ namespace hernav::ae {
 struct LossHistory {
   std::vector<std::int64_t> iteration;
   std::vector<double> train;
-  std::vector<double> val;  // NaN where not evaluated
+  std::vector<double> validation;  // held-out frames of the training rooms; NaN where not evaluated
+  std::vector<double> test;        // the test rooms (the dataset's val split); NaN where not evaluated
 };
 
 void put_model(nn::Checkpoint& c, const Autoencoder<float>& model, const Normalizer& normalizer);

@@ -34,4 +34,14 @@ struct FrameDataset {
 // The dataset folder's files.
 std::filesystem::path split_file(const std::filesystem::path& dataset_dir, const std::string& split);
 
+// The training rooms' frames (indices into the train split), split into those the autoencoder
+// trains on and round(share x frames) held out to choose its best checkpoint. The held-out ones
+// are drawn by a shuffle seeded by the frame count alone, so every run on a dataset holds out
+// the same frames; both lists ascend.
+struct FrameSplit {
+  std::vector<std::size_t> train;
+  std::vector<std::size_t> validation;
+};
+FrameSplit split_frames(std::size_t frames, double validation_share);
+
 }  // namespace hernav::ae

@@ -19,7 +19,8 @@ struct TrainConfig {
   int batch_size = 32;
   int eval_batch_size = 16;
   int eval_every = 500;
-  int eval_frames = 512;  // a fixed validation subset, so every evaluation measures the same thing
+  int eval_frames = 512;  // a fixed subset of each split, so every evaluation measures the same thing
+  double validation_frames = 0.1;  // share of the training rooms' frames held out to pick ae_best.ckpt
   int checkpoint_every = 500;
   double learning_rate = 1e-3;
   LrSchedule lr_schedule = LrSchedule::constant;
@@ -32,8 +33,12 @@ struct TrainConfig {
     v.field("iterations", iterations, "training iterations (thesis: 40000)", config::Range{1, 1e9});
     v.field("batch_size", batch_size, "frames per training batch (thesis: 32)", config::Range{1, 100000});
     v.field("eval_batch_size", eval_batch_size, "frames per evaluation batch (thesis: 16)", config::Range{1, 100000});
-    v.field("eval_every", eval_every, "evaluate on the validation split every N iterations", config::Range{1, 1e9});
-    v.field("eval_frames", eval_frames, "validation frames per evaluation (a fixed subset)", config::Range{1, 1e9});
+    v.field("eval_every", eval_every, "evaluate on the validation frames and test rooms every N iterations",
+            config::Range{1, 1e9});
+    v.field("eval_frames", eval_frames, "frames per split and evaluation (a fixed subset)", config::Range{1, 1e9});
+    v.field("validation_frames", validation_frames,
+            "share of the training rooms' frames held out from training; ae_best.ckpt is the lowest loss on them",
+            config::Range{0.0, 0.5});
     v.field("checkpoint_every", checkpoint_every, "write ae_latest.ckpt every N iterations", config::Range{1, 1e9});
     v.field("learning_rate", learning_rate, "Adam step size (thesis: 1e-3)", config::Range{0.0, 1.0});
     v.field("lr_schedule", lr_schedule,
