@@ -42,7 +42,8 @@ void add_render_command(CLI::App& app) {
       pose = sim::camera_pose({options->pose[0], options->pose[1]}, static_cast<int>(heading));
     }
     const sim::GlContext context(config.sim.renderer);
-    sim::Renderer renderer(context, scene, camera);
+    // The look training would see: sim.randomize previews a room's randomised look.
+    sim::Renderer renderer(context, scene, camera, sim::randomized_appearance(scene, camera, config.sim.randomize));
     const sim::Frame frame = renderer.render(pose);
     cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
     cv::Mat bgr;

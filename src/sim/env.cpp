@@ -103,7 +103,9 @@ FrameSource& Env::frames(int scene) {
   auto& source = frame_sources_[static_cast<std::size_t>(scene)];
   if (!source) {
     if (!context_) context_ = std::make_unique<GlContext>(config_.renderer);
-    source = std::make_unique<FrameSource>(*context_, worlds_[static_cast<std::size_t>(scene)], config_.camera,
+    const auto& world = worlds_[static_cast<std::size_t>(scene)];
+    source = std::make_unique<FrameSource>(*context_, world, config_.camera,
+                                           randomized_appearance(world->scene, config_.camera, config_.randomize),
                                            config_.pose_cache);
   }
   return *source;

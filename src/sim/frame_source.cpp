@@ -3,8 +3,11 @@
 namespace hernav::sim {
 
 FrameSource::FrameSource(const GlContext& context, std::shared_ptr<const SceneWorld> world,
-                         const CameraConfig& camera, bool cache)
-    : world_(std::move(world)), renderer_(context, world_->scene, camera), cache_(cache), depth_(camera.depth) {
+                         const CameraConfig& camera, const Appearance& appearance, bool cache)
+    : world_(std::move(world)),
+      renderer_(context, world_->scene, camera, appearance),
+      cache_(cache),
+      depth_(camera.depth) {
   const std::size_t pixels = static_cast<std::size_t>(renderer_.width()) * static_cast<std::size_t>(renderer_.height());
   live_.resize(pixels * 3);
   if (depth_) live_depth_.resize(pixels);

@@ -89,13 +89,20 @@ CameraPose camera_pose(const Eigen::Vector2d& position, int heading) {
 }
 
 Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraConfig& camera)
+    : Renderer(context, scene, camera, scene_appearance(scene, camera)) {}
+
+Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraConfig& camera, const Appearance& appearance)
     : gl_(std::make_unique<Gl>()),
       context_(context),
       width_(camera.width),
       height_(camera.height),
       want_depth_(camera.depth),
-      eye_height_(static_cast<float>(camera.height_m)),
+      eye_height_(appearance.camera_height_m),
+      pitch_rad_(appearance.camera_pitch_rad),
       fov_rad_(static_cast<float>(camera.fov_deg * kPi / 180.0)) {
+  if (appearance.material_colour.size() != scene.materials.size())
+    fail("renderer: the appearance has ", appearance.material_colour.size(), " material colours, the scene ",
+         scene.materials.size(), " materials");
   context_.make_current();
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -103,8 +110,8 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
     fail("sim.camera: ", width_, "x", height_, " is larger than this OpenGL's limit of ", max_size);
 
   Gl& g = *gl_;
-  g.light_direction = scene.light_direction;
-  g.ambient = scene.ambient;
+  g.light_direction = appearance.light_direction;
+  g.ambient = appearance.ambient;
   g.floor_height = scene.floor_height;
   g.cull = scene.cull_back_faces;
   g.rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
@@ -134,13 +141,13 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   for (const auto& part : scene.parts) {
     if (!part.render) continue;
     const Material& material = scene.materials[static_cast<std::size_t>(part.material)];
+    const Eigen::Vector3f& c = appearance.material_colour[static_cast<std::size_t>(part.material)];
     const std::size_t texture = material.texture >= 0 ? static_cast<std::size_t>(material.texture) : white;
     const auto base = static_cast<std::uint32_t>(vertices.size() / kFloats);
     for (std::size_t v = 0; v < part.positions.size(); ++v) {
       const auto& p = part.positions[v];
       const auto& n = part.normals[v];
       const Eigen::Vector2f uv = part.uvs.empty() ? Eigen::Vector2f::Zero() : part.uvs[v];
-      const Eigen::Vector3f& c = material.color;
       vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y(), c.x(), c.y(), c.z()});
     }
     for (const auto i : part.indices) indices_by_texture[texture].push_back(base + i);
@@ -223,9 +230,12 @@ void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
   // View: the camera looks along `forward`; right = forward x up in a right-handed world.
   const Eigen::Vector3f eye(static_cast<float>(pose.position.x()), g.floor_height + eye_height_,
                             static_cast<float>(pose.position.y()));
-  const Eigen::Vector3f forward(static_cast<float>(-std::sin(pose.yaw_rad)), 0.0f, static_cast<float>(std::cos(pose.yaw_rad)));
-  const Eigen::Vector3f up = Eigen::Vector3f::UnitY();
-  const Eigen::Vector3f right = forward.cross(up);
+  // Pitch tilts `forward` towards the world's up; `up` stays perpendicular to it.
+  const float level = std::cos(pitch_rad_);
+  const Eigen::Vector3f forward(static_cast<float>(-std::sin(pose.yaw_rad)) * level, std::sin(pitch_rad_),
+                                static_cast<float>(std::cos(pose.yaw_rad)) * level);
+  const Eigen::Vector3f right = forward.cross(Eigen::Vector3f::UnitY()).normalized();
+  const Eigen::Vector3f up = right.cross(forward);
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
   view.row(0) << right.transpose(), -right.dot(eye);
   view.row(1) << up.transpose(), -up.dot(eye);

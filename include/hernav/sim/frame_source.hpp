@@ -21,8 +21,9 @@ struct FrameView {
 
 class FrameSource {
  public:
+  // The room as `appearance` makes it look (sim.randomize; scene_appearance for its own look).
   FrameSource(const GlContext& context, std::shared_ptr<const SceneWorld> world, const CameraConfig& camera,
-              bool cache);
+              const Appearance& appearance, bool cache);
 
   // The frame at a pose; valid until the next call (live) or for the source's life (cached).
   FrameView frame(int pose);

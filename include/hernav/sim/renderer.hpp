@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "hernav/sim/appearance.hpp"
 #include "hernav/sim/gl_context.hpp"
 #include "hernav/sim/scene.hpp"
 #include "hernav/sim/sim_config.hpp"
@@ -35,8 +36,10 @@ struct Frame {
 
 class Renderer {
  public:
-  // Uploads the scene to the context's GPU (or llvmpipe); the context must stay alive.
+  // Uploads the scene to the context's GPU (or llvmpipe); the context must stay alive. The look
+  // is the scene file's, or `appearance` (sim.randomize).
   Renderer(const GlContext& context, const Scene& scene, const CameraConfig& camera);
+  Renderer(const GlContext& context, const Scene& scene, const CameraConfig& camera, const Appearance& appearance);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -56,6 +59,7 @@ class Renderer {
   int height_;
   bool want_depth_;
   float eye_height_;
+  float pitch_rad_;
   float fov_rad_;
 };
 

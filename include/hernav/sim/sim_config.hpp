@@ -27,6 +27,7 @@ struct CameraConfig {
   int height = 256;
   double fov_deg = 90.0;  // vertical field of view
   double height_m = 0.9;  // camera height above the floor
+  double pitch_deg = 0;   // positive looks up
   bool depth = false;     // also read back a depth image
 
   template <class V>
@@ -35,7 +36,30 @@ struct CameraConfig {
     v.field("height", height, "image height in pixels", config::Range{8, 4096});
     v.field("fov_deg", fov_deg, "vertical field of view in degrees", config::Range{10, 170});
     v.field("height_m", height_m, "camera height above the floor in metres", config::Range{0.05, 3.0});
+    v.field("pitch_deg", pitch_deg, "camera pitch in degrees (positive looks up)", config::Range{-60.0, 60.0});
     v.field("depth", depth, "also render a depth image");
+  }
+};
+
+// sim.randomize: how far each room's look may move from its scene file's; 0 leaves it as it is.
+struct RandomizeConfig {
+  double colour = 0;           // each material's colour times (1 + U(-colour, colour)) per channel (textures too)
+  double light_deg = 0;        // the light direction turned by up to this many degrees
+  double light_intensity = 0;  // every colour times U(1 - light_intensity, 1 + light_intensity)
+  double camera_height_m = 0;  // the camera height plus U(-camera_height_m, camera_height_m)
+  double camera_pitch_deg = 0; // the camera pitch plus U(-camera_pitch_deg, camera_pitch_deg)
+  int seed = 1;                // with the room's name, which look each room gets
+
+  bool any() const { return colour > 0 || light_deg > 0 || light_intensity > 0 || camera_height_m > 0 || camera_pitch_deg > 0; }
+
+  template <class V>
+  void visit(V& v) {
+    v.field("colour", colour, "per-room tint of every material: colour x (1 + U(-c, c)) per channel", config::Range{0.0, 1.0});
+    v.field("light_deg", light_deg, "per-room turn of the light direction, up to this many degrees", config::Range{0.0, 90.0});
+    v.field("light_intensity", light_intensity, "per-room light strength x U(1 - a, 1 + a)", config::Range{0.0, 0.9});
+    v.field("camera_height_m", camera_height_m, "per-room camera height jitter, +- metres", config::Range{0.0, 1.0});
+    v.field("camera_pitch_deg", camera_pitch_deg, "per-room camera pitch jitter, +- degrees", config::Range{0.0, 45.0});
+    v.field("seed", seed, "seed of the looks (with each room's name)", config::Range{0, 1000000000});
   }
 };
 
@@ -52,6 +76,7 @@ struct SimConfig {
   EglPlatform renderer = EglPlatform::automatic;  // auto | device | surfaceless (EGL platform)
   CameraConfig camera;
   GoalSplitConfig goal_split;             // held-out validation goals in every room
+  RandomizeConfig randomize;              // domain randomisation: a look of its own per room
 
   template <class V>
   void visit(V& v) {
@@ -69,6 +94,7 @@ struct SimConfig {
     v.field("renderer", renderer, "EGL platform: auto (GPU device, else Mesa surfaceless), device, surfaceless");
     v.section("camera", camera);
     v.section("goal_split", goal_split);
+    v.section("randomize", randomize);
   }
 };
 

@@ -1,0 +1,67 @@
+#include "hernav/sim/appearance.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hernav/core/files.hpp"
+#include "hernav/core/rng.hpp"
+
+namespace hernav::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double uniform(Rng& rng, double half_width) { return half_width * (2.0 * rng.uniform() - 1.0); }
+
+// One stream per option, so turning one option on does not change the draws of another.
+enum Stream : std::uint64_t { kColour, kLight, kIntensity, kHeight, kPitch };
+
+}  // namespace
+
+Appearance scene_appearance(const Scene& scene, const CameraConfig& camera) {
+  Appearance a;
+  a.light_direction = scene.light_direction;
+  a.ambient = scene.ambient;
+  for (const auto& m : scene.materials) a.material_colour.push_back(m.color);
+  a.camera_height_m = static_cast<float>(camera.height_m);
+  a.camera_pitch_rad = static_cast<float>(camera.pitch_deg * kPi / 180.0);
+  return a;
+}
+
+Appearance randomized_appearance(const Scene& scene, const CameraConfig& camera, const RandomizeConfig& r) {
+  Appearance a = scene_appearance(scene, camera);
+  if (!r.any()) return a;
+  const std::uint64_t room = Rng::stream_seed(static_cast<std::uint64_t>(r.seed), crc32_of(scene.name.data(), scene.name.size()));
+  const auto stream = [&](Stream s) { return Rng(Rng::stream_seed(room, s)); };
+  if (r.colour > 0) {
+    Rng rng = stream(kColour);
+    for (auto& c : a.material_colour)
+      for (int k = 0; k < 3; ++k) c[k] *= static_cast<float>(1.0 + uniform(rng, r.colour));
+  }
+  if (r.light_deg > 0) {
+    Rng rng = stream(kLight);
+    // A turn of up to light_deg about a random axis (uniform on the sphere).
+    const double z = uniform(rng, 1.0), phi = 2 * kPi * rng.uniform(), s = std::sqrt(std::max(0.0, 1 - z * z));
+    const Eigen::Vector3f axis(static_cast<float>(s * std::cos(phi)), static_cast<float>(s * std::sin(phi)), static_cast<float>(z));
+    const float angle = static_cast<float>(rng.uniform() * r.light_deg * kPi / 180.0);
+    a.light_direction = Eigen::AngleAxisf(angle, axis) * a.light_direction;
+  }
+  if (r.light_intensity > 0) {
+    Rng rng = stream(kIntensity);
+    const float gain = static_cast<float>(1.0 + uniform(rng, r.light_intensity));
+    for (auto& c : a.material_colour) c *= gain;
+  }
+  if (r.camera_height_m > 0) {
+    Rng rng = stream(kHeight);
+    a.camera_height_m = static_cast<float>(std::max(0.05, camera.height_m + uniform(rng, r.camera_height_m)));
+  }
+  if (r.camera_pitch_deg > 0) {
+    Rng rng = stream(kPitch);
+    a.camera_pitch_rad = static_cast<float>((camera.pitch_deg + uniform(rng, r.camera_pitch_deg)) * kPi / 180.0);
+  }
+  return a;
+}
+
+}  // namespace hernav::sim
