@@ -101,32 +101,36 @@ void expect_consistent_eval(const YAML::Node& eval, int episodes, int max_steps,
   EXPECT_LE(steps, long(episodes) * max_steps) << what;
 }
 
+// A tiny preset: the 2.4 m test room at 32x32, a small autoencoder, a few short episodes.
+void write_tiny_preset(const fs::path& file, int threads) {
+  std::ofstream(file) << "threads: " << threads << "\n"
+                                                   "sim:\n"
+                                                   "  scenes: [" << HERNAV_TEST_DATA << "/small_room/scene.yaml]\n"
+                                                   "  max_steps: 30\n"
+                                                   "  camera: {width: 32, height: 32}\n"
+                                                   "dataset:\n"
+                                                   "  frames_per_scene: 24\n"
+                                                   "  generated: {train_per_category: 0, val_per_category: 1, categories: [bathroom], seed: 3}\n"
+                                                   "ae:\n"
+                                                   "  model: {resolution: 32, latent: 16, bottleneck_channels: 4,\n"
+                                                   "          encoder_widths: [4, 8, 8, 8, 8, 8], encoder_strides: [2, 2, 2, 2, 1, 1],\n"
+                                                   "          decoder_widths: [8, 8, 8, 8, 4, 3], decoder_strides: [2, 2, 2, 2, 1, 1]}\n"
+                                                   "  train: {iterations: 20, eval_every: 10, checkpoint_every: 10, batch_size: 8, eval_batch_size: 8}\n"
+                                                   "rl:\n"
+                                                   "  network: {lstm_units: 16, fc_units: 16}\n"
+                                                   "  replay: {batch_size: 4}\n"
+                                                   "  train: {episodes: 12, updates_per_episode: 2, warmup_transitions: 20, eval_every: 6,\n"
+                                                   "          eval_episodes: 4, checkpoint_every: 6}\n"
+                                                   "  eval: {episodes: 5}\n";
+}
+
 class ExperimentTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("hernav_exp_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    // A tiny preset: the 2.4 m test room at 32x32, a small autoencoder, a few short episodes.
-    std::ofstream(dir_ / "tiny.yaml") << "threads: 2\n"
-                                         "sim:\n"
-                                         "  scenes: [" << HERNAV_TEST_DATA << "/small_room/scene.yaml]\n"
-                                         "  max_steps: 30\n"
-                                         "  camera: {width: 32, height: 32}\n"
-                                         "dataset:\n"
-                                         "  frames_per_scene: 24\n"
-                                         "  generated: {train_per_category: 0, val_per_category: 1, categories: [bathroom], seed: 3}\n"
-                                         "ae:\n"
-                                         "  model: {resolution: 32, latent: 16, bottleneck_channels: 4,\n"
-                                         "          encoder_widths: [4, 8, 8, 8, 8, 8], encoder_strides: [2, 2, 2, 2, 1, 1],\n"
-                                         "          decoder_widths: [8, 8, 8, 8, 4, 3], decoder_strides: [2, 2, 2, 2, 1, 1]}\n"
-                                         "  train: {iterations: 20, eval_every: 10, checkpoint_every: 10, batch_size: 8, eval_batch_size: 8}\n"
-                                         "rl:\n"
-                                         "  network: {lstm_units: 16, fc_units: 16}\n"
-                                         "  replay: {batch_size: 4}\n"
-                                         "  train: {episodes: 12, updates_per_episode: 2, warmup_transitions: 20, eval_every: 6,\n"
-                                         "          eval_episodes: 4, checkpoint_every: 6}\n"
-                                         "  eval: {episodes: 5}\n";
+    write_tiny_preset(dir_ / "tiny.yaml", 2);
     std::ofstream(dir_ / "two.yaml") << "base: tiny.yaml\n"
                                         "run_dir: " << (dir_ / "experiment").string() << "\n"
                                         "seeds: 1\n"
@@ -329,25 +333,7 @@ TEST(ExperimentMpi, EachRankRunsOneShard) {
   const fs::path dir = fs::temp_directory_path() / ("hernav_exp_mpi_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ofstream(dir / "tiny.yaml") << "threads: 1\n"
-                                      "sim:\n"
-                                      "  scenes: [" << HERNAV_TEST_DATA << "/small_room/scene.yaml]\n"
-                                      "  max_steps: 30\n"
-                                      "  camera: {width: 32, height: 32}\n"
-                                      "dataset:\n"
-                                      "  frames_per_scene: 24\n"
-                                      "  generated: {train_per_category: 0, val_per_category: 1, categories: [bathroom], seed: 3}\n"
-                                      "ae:\n"
-                                      "  model: {resolution: 32, latent: 16, bottleneck_channels: 4,\n"
-                                      "          encoder_widths: [4, 8, 8, 8, 8, 8], encoder_strides: [2, 2, 2, 2, 1, 1],\n"
-                                      "          decoder_widths: [8, 8, 8, 8, 4, 3], decoder_strides: [2, 2, 2, 2, 1, 1]}\n"
-                                      "  train: {iterations: 20, eval_every: 10, checkpoint_every: 10, batch_size: 8, eval_batch_size: 8}\n"
-                                      "rl:\n"
-                                      "  network: {lstm_units: 16, fc_units: 16}\n"
-                                      "  replay: {batch_size: 4}\n"
-                                      "  train: {episodes: 12, updates_per_episode: 2, warmup_transitions: 20, eval_every: 6,\n"
-                                      "          eval_episodes: 4, checkpoint_every: 6}\n"
-                                      "  eval: {episodes: 5}\n";
+  write_tiny_preset(dir / "tiny.yaml", 1);
   std::ofstream(dir / "pair.yaml") << "base: tiny.yaml\n"
                                       "run_dir: " << (dir / "experiment").string() << "\n"
                                       "seeds: 2\n"
