@@ -49,8 +49,10 @@ void add_eval_command(CLI::App& app) {
       const auto result = pipeline::eval(config, request);
       const auto& m = result.metrics;
       const std::string name(config::name_of(result.goals));
-      if (options->json) {
+      if (options->json && sets.size() > 1) {
         all.add_raw(name, rl::metrics_json(m));
+      } else if (options->json) {
+        std::cout << rl::metrics_json(m) << "\n";
       } else {
         // Each rate with its 95 % Wilson interval.
         const auto rate = [](double r, const Interval& ci) { return cat(r, " [", ci.low, ", ", ci.high, "]"); };
@@ -62,10 +64,8 @@ void add_eval_command(CLI::App& app) {
       const auto run = [](const std::string& id) { return id.empty() ? std::string() : " (run " + id + ")"; };
       log::info("eval: ", name, " goals: ", result.agent.string(), run(result.agent_run), " on the encoder ",
                 result.encoder.string(), run(result.encoder_run), "; figures and eval.json in ", result.output.string());
-      // One set prints its metrics object as before; several print one object keyed by set.
-      if (options->json && sets.size() == 1) std::cout << rl::metrics_json(m) << "\n";
     }
-    if (options->json && sets.size() > 1) std::cout << all.str() << "\n";
+    if (options->json && sets.size() > 1) std::cout << all.str() << "\n";  // one object keyed by set
   });
 }
 

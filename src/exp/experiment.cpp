@@ -134,42 +134,47 @@ void record_call(const std::filesystem::path& root, std::time_t started, double 
   write_file_atomic(file, text);
 }
 
-std::filesystem::path shard_plan_file(const std::filesystem::path& root) { return root / "shards.json"; }
-
 // A shard joins the folder's split (recorded in shards.json by the first shard): the same count,
 // experiment file and revision, or shards would overlap or mix two experiments.
 void join_shard_plan(const ExperimentConfig& e, const ExperimentOptions& options, const std::filesystem::path& root) {
   const auto lock = lock_experiment_files(root);
-  const auto file = shard_plan_file(root);
   const std::string me = cat("experiment: --shard ", options.shard.str(), ": ");
-  if (!std::filesystem::exists(file)) {
-    const JsonObject plan =
+  const auto plan = read_shard_plan(root);
+  if (!plan) {
+    const JsonObject json =
         JsonObject().add("count", options.shard.count).add("experiment_digest", e.digest).add("revision", options.revision);
-    write_file_atomic(file, plan.str() + "\n");
+    write_file_atomic(shard_plan_file(root), json.str() + "\n");
     return;
   }
-  YAML::Node plan;
-  try {
-    plan = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& error) {
-    fail(file.string(), ": cannot read the shard plan: ", error.what());
-  }
-  const int count = plan["count"].as<int>(0);
-  if (count != options.shard.count)
-    fail(me, root.string(), " is already split into ", count, " shards (", file.filename().string(),
-         "); shards of another count would overlap: use --shard I/", count, " or another --run-dir");
-  if (plan["experiment_digest"].as<std::string>("") != e.digest)
+  if (plan->count != options.shard.count)
+    fail(me, root.string(), " is already split into ", plan->count, " shards (", shard_plan_file(root).filename().string(),
+         "); shards of another count would overlap: use --shard I/", plan->count, " or another --run-dir");
+  if (plan->experiment_digest != e.digest)
     fail(me, "the shards in ", root.string(), " run another experiment file, base preset or --set keys (digest ",
-         plan["experiment_digest"].as<std::string>(""), ", this call ", e.digest,
-         "); give every shard the same ones, or use another --run-dir");
-  if (plan["revision"].as<std::string>("") != options.revision)
-    fail(me, "the shards in ", root.string(), " run hernav revision ", plan["revision"].as<std::string>(""),
-         ", this is ", options.revision, "; run every shard with one build, or use another --run-dir");
+         plan->experiment_digest, ", this call ", e.digest, "); give every shard the same ones, or use another --run-dir");
+  if (plan->revision != options.revision)
+    fail(me, "the shards in ", root.string(), " run hernav revision ", plan->revision, ", this is ", options.revision,
+         "; run every shard with one build, or use another --run-dir");
 }
 
 }  // namespace
 
 std::string Shard::str() const { return cat(index, "/", count); }
+
+std::filesystem::path shard_plan_file(const std::filesystem::path& root) { return root / "shards.json"; }
+
+std::optional<ShardPlan> read_shard_plan(const std::filesystem::path& root) {
+  const auto file = shard_plan_file(root);
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  YAML::Node plan;
+  try {
+    plan = YAML::LoadFile(file.string());  // JSON is YAML
+  } catch (const YAML::Exception& error) {
+    fail(file.string(), ": cannot read the shard plan: ", error.what());
+  }
+  return ShardPlan{plan["count"].as<int>(0), plan["experiment_digest"].as<std::string>(""),
+                   plan["revision"].as<std::string>("")};
+}
 
 Shard parse_shard(const std::string& spec) {
   const auto slash = spec.find('/');

@@ -153,15 +153,10 @@ std::vector<Cell> gather(const ExperimentConfig& e, const std::vector<PlannedRun
 // A report over shards merges runs of one experiment file and one revision (shards.json, written
 // by the first shard), or it would put two experiments into one table.
 void check_shards_match(const std::vector<Cell>& cells, const fs::path& root) {
-  const fs::path file = root / "shards.json";
-  if (!fs::exists(file)) return;
-  YAML::Node plan;
-  try {
-    plan = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    fail(file.string(), ": cannot read the shard plan: ", e.what());
-  }
-  const std::string digest = plan["experiment_digest"].as<std::string>(""), revision = plan["revision"].as<std::string>("");
+  const auto plan = read_shard_plan(root);
+  if (!plan) return;
+  const std::string& digest = plan->experiment_digest;
+  const std::string& revision = plan->revision;
   for (const auto& c : cells)
     for (const auto& r : c.results) {
       const std::string run = fs::relative(r.file.parent_path(), root).string();

@@ -13,8 +13,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double uniform(Rng& rng, double half_width) { return half_width * (2.0 * rng.uniform() - 1.0); }
-
 // One stream per option, so turning one option on does not change the draws of another.
 enum Stream : std::uint64_t { kColour, kLight, kIntensity, kHeight, kPitch };
 
@@ -38,28 +36,30 @@ Appearance randomized_appearance(const Scene& scene, const CameraConfig& camera,
   if (r.colour > 0) {
     Rng rng = stream(kColour);
     for (auto& c : a.material_colour)
-      for (int k = 0; k < 3; ++k) c[k] *= static_cast<float>(1.0 + uniform(rng, r.colour));
+      for (int k = 0; k < 3; ++k) c[k] *= static_cast<float>(1.0 + rng.uniform(-r.colour, r.colour));
   }
   if (r.light_deg > 0) {
     Rng rng = stream(kLight);
     // A turn of up to light_deg about a random axis (uniform on the sphere).
-    const double z = uniform(rng, 1.0), phi = 2 * kPi * rng.uniform(), s = std::sqrt(std::max(0.0, 1 - z * z));
+    const double z = rng.uniform(-1.0, 1.0), phi = 2 * kPi * rng.uniform(), s = std::sqrt(std::max(0.0, 1 - z * z));
     const Eigen::Vector3f axis(static_cast<float>(s * std::cos(phi)), static_cast<float>(s * std::sin(phi)), static_cast<float>(z));
     const float angle = static_cast<float>(rng.uniform() * r.light_deg * kPi / 180.0);
     a.light_direction = Eigen::AngleAxisf(angle, axis) * a.light_direction;
   }
   if (r.light_intensity > 0) {
     Rng rng = stream(kIntensity);
-    const float gain = static_cast<float>(1.0 + uniform(rng, r.light_intensity));
+    const float gain = static_cast<float>(1.0 + rng.uniform(-r.light_intensity, r.light_intensity));
     for (auto& c : a.material_colour) c *= gain;
   }
   if (r.camera_height_m > 0) {
     Rng rng = stream(kHeight);
-    a.camera_height_m = static_cast<float>(std::max(0.05, camera.height_m + uniform(rng, r.camera_height_m)));
+    const double height = camera.height_m + rng.uniform(-r.camera_height_m, r.camera_height_m);
+    a.camera_height_m = static_cast<float>(std::max(0.05, height));
   }
   if (r.camera_pitch_deg > 0) {
     Rng rng = stream(kPitch);
-    a.camera_pitch_rad = static_cast<float>((camera.pitch_deg + uniform(rng, r.camera_pitch_deg)) * kPi / 180.0);
+    const double pitch_deg = camera.pitch_deg + rng.uniform(-r.camera_pitch_deg, r.camera_pitch_deg);
+    a.camera_pitch_rad = static_cast<float>(pitch_deg * kPi / 180.0);
   }
   return a;
 }

@@ -13,6 +13,7 @@
 // merged report (docs/experiments.md).
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,17 @@ struct Shard {
 
 // "I/N" as given to --shard; an Error for anything else.
 Shard parse_shard(const std::string& spec);
+
+// <run_dir>/shards.json, written by an experiment's first shard: what every shard and every run
+// merged into its report must share.
+struct ShardPlan {
+  int count = 0;
+  std::string experiment_digest;
+  std::string revision;
+};
+std::filesystem::path shard_plan_file(const std::filesystem::path& root);
+// The folder's plan, or none when it was never sharded; an Error naming the file when damaged.
+std::optional<ShardPlan> read_shard_plan(const std::filesystem::path& root);
 
 struct ExperimentOptions {
   std::vector<std::string> only;  // run just these configurations (empty: all)
