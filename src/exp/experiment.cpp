@@ -4,6 +4,7 @@
 #include <chrono>
 #include <ctime>
 #include <optional>
+#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
@@ -16,6 +17,7 @@
 #include "hernav/core/progress.hpp"
 #include "hernav/core/stop_request.hpp"
 #include "hernav/exp/report.hpp"
+#include "hernav/exp/training_rooms.hpp"
 #include "hernav/pipeline/run_dir.hpp"
 #include "hernav/pipeline/stages.hpp"
 
@@ -59,6 +61,46 @@ void prepare_shared(const ExperimentConfig& e, const std::filesystem::path& root
   }
   log::info("experiment: shared autoencoder in ", run.string());
   pipeline::train_ae(c);
+  int rooms = 0;
+  for (const auto& entry : e.configs) rooms = std::max(rooms, entry.train_rooms);
+  prepare_training_rooms(e.generated_rooms, root, rooms);
+}
+
+// The agents' generated rooms must be neither the autoencoder's nor the test rooms, which the
+// dataset's generator seed makes.
+void check_room_seeds(const ExperimentConfig& e, const pipeline::Config& shared) {
+  const auto& dataset = shared.dataset.generated;
+  const bool generates = std::any_of(e.configs.begin(), e.configs.end(),
+                                     [](const ExperimentEntry& c) { return c.train_scenes == TrainScenes::generated; });
+  if (generates && dataset.train_per_category + dataset.val_per_category > 0 && e.generated_rooms.seed == dataset.seed)
+    fail("experiment: generated_rooms.seed is ", e.generated_rooms.seed,
+         ", the dataset's generator seed too: the agents would train on the test rooms; choose another seed");
+}
+
+// The four hand-made rooms of scenes/, one per category: the generator never made them.
+std::vector<std::filesystem::path> bundled_scenes() {
+  std::vector<std::filesystem::path> scenes;
+  for (const char* room : {"kitchen", "living_room", "bedroom", "bathroom"})
+    scenes.push_back(pipeline::data_dir() / "scenes" / room / "scene.yaml");
+  return scenes;
+}
+
+// Environment steps of the run's training episodes (train.csv's steps column): the frames its
+// agent trained on.
+std::int64_t training_steps(const std::filesystem::path& folder) {
+  const auto file = folder / "train.csv";
+  if (!is_file(file)) return 0;
+  std::istringstream in(read_file(file));
+  std::string line;
+  std::getline(in, line);  // episode,return,steps,...
+  std::int64_t steps = 0;
+  while (std::getline(in, line)) {
+    const auto a = line.find(','), b = a == std::string::npos ? a : line.find(',', a + 1);
+    if (b == std::string::npos) continue;
+    const auto c = line.find(',', b + 1);
+    steps += std::atoll(line.substr(b + 1, c - b - 1).c_str());
+  }
+  return steps;
 }
 
 // The dataset's split scenes, read once per call and only when a configuration needs them.
@@ -83,6 +125,11 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
   const ExperimentEntry& entry = e.configs[run.entry];
   const auto began = clock::now();
   if (entry.train_scenes == TrainScenes::dataset) c.sim.scenes = as_paths(scenes.get("train"));
+  if (entry.train_scenes == TrainScenes::generated) {
+    c.sim.scenes.clear();
+    for (const auto& room : training_rooms(experiment_root(e), entry.train_rooms))
+      c.sim.scenes.push_back(config::Path{room.string()});
+  }
   const auto folder = pipeline::run_folder(c);
   const auto trained = pipeline::train(c);
 
@@ -90,10 +137,14 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
   for (const auto& set : entry.evaluate) {
     rl::EvalRequest request;
     pipeline::Config eval_config = c;
-    if (set == "test") {  // rooms never seen: every goal is new
-      for (const auto& s : scenes.get("val")) request.scenes.emplace_back(s);
+    if (set == "test" || set == "bundled") {  // rooms never seen: every goal is new
+      if (set == "test")
+        for (const auto& s : scenes.get("val")) request.scenes.emplace_back(s);
+      else
+        request.scenes = bundled_scenes();
       request.goals = sim::GoalSet::any;
       eval_config.sim.pose_cache = false;  // only the codes are kept; many scenes' frames would fill memory
+      eval_config.sim.randomize = sim::RandomizeConfig{};  // the rooms as they are: randomisation is for training
     } else {
       for (const auto& s : c.sim.scenes) request.scenes.push_back(s.path());
       request.goals = set == "validation" ? sim::GoalSet::validation : sim::GoalSet::train;
@@ -110,6 +161,7 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
                                 .add("rules", run.rules)
                                 .add("seed", run.seed)
                                 .add("episodes", trained.episodes)
+                                .add("train_steps", training_steps(folder))
                                 .add("train_scenes", c.sim.scenes.size())
                                 .add("seconds", seconds)
                                 .add("revision", options.revision)
@@ -248,6 +300,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
   // kept: editing the preset while the experiment runs does not change this call's runs.
   std::vector<pipeline::Config> configs;
   for (const auto& run : runs) configs.push_back(run_config(e, run, root));
+  check_room_seeds(e, shared_config(e, root));
 
   ExperimentSummary summary;
   summary.runs = static_cast<int>(runs.size());

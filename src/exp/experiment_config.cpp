@@ -1,10 +1,12 @@
 #include "hernav/exp/experiment_config.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/scenegen/scene_generator.hpp"
 
 namespace hernav::exp {
 namespace {
@@ -36,13 +38,27 @@ ExperimentConfig load_experiment(const std::filesystem::path& file, const std::v
     if (c.rules.empty()) fail(key, ".rules: run it under at least one of thesis, hernav");
     for (const auto& r : c.rules)
       if (r != "thesis" && r != "hernav") fail(key, ".rules: '", r, "' is not one of thesis, hernav");
-    if (c.evaluate.empty()) fail(key, ".evaluate: name at least one evaluation set (validation, train, test)");
+    if (c.evaluate.empty()) fail(key, ".evaluate: name at least one evaluation set (validation, train, test, bundled)");
     for (const auto& s : c.evaluate) {
       if (s == "held-out") fail(key, ".evaluate: 'held-out' is now called 'test' (rooms never seen)");
-      if (s != "train" && s != "validation" && s != "test")
-        fail(key, ".evaluate: '", s, "' is not one of validation, train, test");
+      if (s != "train" && s != "validation" && s != "test" && s != "bundled")
+        fail(key, ".evaluate: '", s, "' is not one of validation, train, test, bundled");
     }
+    const bool generated = c.train_scenes == TrainScenes::generated;
+    if (generated && c.train_rooms < 1)
+      fail(key, ".train_rooms: train_scenes: generated needs the number of rooms (train_rooms: 100)");
+    if (!generated && c.train_rooms != 0)
+      fail(key, ".train_rooms: only with train_scenes: generated (this entry trains on ", config::name_of(c.train_scenes),
+           " scenes)");
+    if (!c.curve.empty() && !generated) fail(key, ".curve: a scaling curve's points need train_scenes: generated");
   }
+  const auto& categories = e.generated_rooms.categories;
+  if (categories.empty()) fail(where, ": generated_rooms.categories: name at least one room category");
+  for (const auto& category : categories)
+    if (std::find(scenegen::generator_categories().begin(), scenegen::generator_categories().end(), category) ==
+        scenegen::generator_categories().end())
+      fail(where, ": generated_rooms.categories: unknown category '", category,
+           "' (expected kitchen, living_room, bedroom or bathroom)");
   // Shards of one experiment must plan the same runs: the digest says whether two calls read the same.
   std::string text = read_file(file) + '\0' + read_file(e.base.path());
   for (const auto& o : overrides) text += '\0' + o;

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <map>
@@ -30,6 +31,7 @@ struct RunResult {
   int seed = 0;
   double seconds = 0;
   int episodes = 0;
+  std::int64_t train_steps = 0;  // environment steps of its training episodes (0 in older results)
   int train_scenes = 0;
   std::map<std::string, std::map<std::string, double>> evals;  // set -> metric -> value (NaN: null)
 };
@@ -128,6 +130,7 @@ RunResult read_result(const fs::path& file) {
   r.seed = root["seed"].as<int>(0);
   r.seconds = root["seconds"].as<double>(0);
   r.episodes = root["episodes"].as<int>(0);
+  r.train_steps = root["train_steps"].as<std::int64_t>(0);
   r.train_scenes = root["train_scenes"].as<int>(0);
   for (const auto& set : root["evals"]) {
     auto& metrics = r.evals[set.first.as<std::string>()];
@@ -254,6 +257,7 @@ JsonObject cell_json(const Cell& c) {
     runs.add(JsonObject()
                  .add("seed", r.seed)
                  .add("episodes", r.episodes)
+                 .add("train_steps", r.train_steps)
                  .add("train_scenes", r.train_scenes)
                  .add("seconds", r.seconds)
                  .add("evals", evals));
@@ -265,11 +269,14 @@ JsonObject cell_json(const Cell& c) {
       .add("group", config::name_of(e.group))
       .add("row", e.row)
       .add("description", e.description)
+      .add("train_scenes", config::name_of(e.train_scenes))
+      .add("train_rooms", e.train_rooms)
+      .add("curve", e.curve)
       .break_line("     ")
       .add("headline_set", c.headline())
-      .add("val_success_mean", mean(headline))
-      .add("val_success_std", spread(headline))
-      .add("val_success_ci95", std::vector<double>{headline_ci.low, headline_ci.high})
+      .add("headline_success_mean", mean(headline))
+      .add("headline_success_std", spread(headline))
+      .add("headline_success_ci95", std::vector<double>{headline_ci.low, headline_ci.high})
       .add("seeds_planned", c.runs.size())
       .add("seeds_finished", c.results.size());
   if (e.thesis_success >= 0) cell.add("thesis_success", e.thesis_success);
@@ -341,6 +348,43 @@ void plot_ablation(const std::vector<Cell>& cells, const fs::path& png) {
     s.color = report::palette(static_cast<int>(plot.series.size()));
     for (const auto& [episode, values] : by_episode) s.x.push_back(episode), s.y.push_back(mean(values));
     if (!s.x.empty()) plot.series.push_back(std::move(s));
+  }
+  if (!plot.series.empty()) plot.save(png);
+}
+
+// Success on unseen rooms against the number of training rooms: one line per curve, rules and
+// evaluation set, the pooled 95 % Wilson interval as whiskers.
+void plot_generalisation(const std::vector<Cell>& cells, const fs::path& png) {
+  report::LinePlot plot;
+  plot.title = "Greedy success on unseen rooms against training rooms";
+  plot.x_label = "generated training rooms (log scale)";
+  plot.y_label = "greedy success (95 % interval)";
+  plot.log_x = true;
+  plot.y_min = 0;
+  plot.y_max = 1;
+  std::map<std::string, report::Series> lines;  // "curve (rules) on set" -> its points, by train_rooms
+  std::vector<std::string> order;
+  for (const auto& c : cells) {
+    if (c.entry->curve.empty() || c.results.empty()) continue;
+    for (const auto& set : c.entry->evaluate) {
+      if (set != "test" && set != "bundled") continue;
+      const auto v = c.values(set, "success_rate");
+      if (v.empty()) continue;
+      const std::string name = c.entry->curve + " (" + c.rules + ") on " + set;
+      if (!lines.count(name)) order.push_back(name);
+      report::Series& line = lines[name];
+      const Interval ci = c.pooled(set, "success_rate");
+      line.x.push_back(c.entry->train_rooms);
+      line.y.push_back(mean(v));
+      line.low.push_back(ci.low);
+      line.high.push_back(ci.high);
+    }
+  }
+  for (const auto& name : order) {
+    report::Series line = lines[name];
+    line.name = name;
+    line.color = report::palette(static_cast<int>(plot.series.size()));
+    plot.series.push_back(std::move(line));
   }
   if (!plot.series.empty()) plot.save(png);
 }
@@ -429,23 +473,45 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     md << "\n";
   }
 
-  // Every configuration evaluated on the test rooms, the generalisation entries first.
+  // Every configuration evaluated on unseen rooms (test, bundled).
   std::vector<const Cell*> tested;
-  for (const auto& c : cells)
-    for (const auto& set : c.entry->evaluate)
-      if (set == "test") tested.push_back(&c);
+  bool any_bundled = false;
+  for (const auto& c : cells) {
+    const auto& sets = c.entry->evaluate;
+    const bool test = std::find(sets.begin(), sets.end(), "test") != sets.end();
+    const bool bundled = std::find(sets.begin(), sets.end(), "bundled") != sets.end();
+    if (test || bundled) tested.push_back(&c);
+    any_bundled = any_bundled || bundled;
+  }
   if (!tested.empty()) {
     md << "## Generalisation to unseen scenes\n\n"
-       << "Greedy success on the test rooms: the dataset's validation split, never seen by the agent or the "
-          "autoencoder. The thesis's single-scene agent reached 2 % (1 success in 50).\n\n"
-       << "| configuration | rules | training scenes | test success | test SPL | target |\n|---|---|---|---|---|---|\n";
+       << "Greedy success on rooms the agent never trained in. test: the dataset's validation rooms, never seen "
+          "by the agent or the autoencoder; bundled: the four hand-made rooms of scenes/, which the room "
+          "generator never made. Both are evaluated as they are (no sim.randomize). The thesis's single-scene "
+          "agent reached 2 % (1 success in 50). Training cost: the rooms, the environment steps (frames) of the "
+          "training episodes and the minutes per run here, evaluation included.\n\n";
+    if (fs::exists(report / "generalisation.png")) md << "![Success against training rooms](generalisation.png)\n\n";
+    md << "| configuration | rules | training rooms | test success | test SPL | test collisions |"
+       << (any_bundled ? " bundled success | bundled collisions |" : "") << " steps per run | minutes per run | target |\n"
+       << "|---|---|---|---|---|---|" << (any_bundled ? "---|---|" : "") << "---|---|---|\n";
     for (const Cell* c : tested) {
-      int scenes = c->results.empty() ? 0 : c->results.front().train_scenes;
-      char spl[32];
+      const int scenes = c->results.empty() ? 0 : c->results.front().train_scenes;
+      char spl[32], steps[32] = "–", minutes[32] = "–";
       std::snprintf(spl, sizeof spl, "%.2f", mean(c->values("test", "spl")));
-      const bool headline = c->headline() == "test";
+      if (!c->results.empty()) {
+        double total_steps = 0, total_s = 0;
+        for (const auto& r : c->results) total_steps += double(r.train_steps), total_s += r.seconds;
+        if (total_steps > 0) std::snprintf(steps, sizeof steps, "%.0f", total_steps / double(c->results.size()));
+        std::snprintf(minutes, sizeof minutes, "%.1f", total_s / 60.0 / double(c->results.size()));
+      }
+      const bool headline = c->headline() == "test" || c->headline() == "bundled";
       md << "| " << c->entry->name << " | " << c->rules << " | " << scenes << " | "
          << rate_cell(*c, "test", "success_rate") << " | " << spl << " | "
+         << percent(mean(c->values("test", "collision_rate"))) << " | ";
+      if (any_bundled)
+        md << rate_cell(*c, "bundled", "success_rate") << " | " << percent(mean(c->values("bundled", "collision_rate")))
+           << " | ";
+      md << steps << " | " << minutes << " | "
          << (headline && c->entry->target >= 0 ? "≥ " + percent(c->entry->target) + " " + verdict(c) : "–") << " |\n";
     }
     md << "\n";
@@ -487,6 +553,7 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
   for (const auto& c : cells) finished += static_cast<int>(c.results.size());
 
   plot_ablation(cells, report / "her_ablation.png");
+  plot_generalisation(cells, report / "generalisation.png");
   JsonArray configs({.open = "\n    ", .separator = ",\n    ", .close = "\n  "});
   for (const auto& c : cells) configs.add(cell_json(c));
   char when[32];

@@ -19,11 +19,13 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 // The plotting area inside the margins, and the mapping of data into it.
 struct Frame {
   cv::Rect area;
-  double x0, x1, y0, y1;
+  double x0, x1, y0, y1;  // log10 of the data on a log axis
   bool log_y;
+  bool log_x = false;
   double ty(double y) const { return log_y ? std::log10(std::max(y, 1e-300)) : y; }
+  double tx(double x) const { return log_x ? std::log10(std::max(x, 1e-300)) : x; }
   cv::Point2d to_pixel(double x, double y) const {
-    const double fx = x1 > x0 ? (x - x0) / (x1 - x0) : 0.5;
+    const double fx = x1 > x0 ? (tx(x) - x0) / (x1 - x0) : 0.5;
     const double fy = y1 > y0 ? (ty(y) - y0) / (y1 - y0) : 0.5;
     return {area.x + fx * area.width, area.y + area.height - fy * area.height};
   }
@@ -69,7 +71,7 @@ void draw_axes(cv::Mat& image, const Frame& f, const std::string& title, const s
                const std::string& y_label, bool x_ticks) {
   put_text(image, title, {image.cols / 2, 28}, 0.6, true);
   if (x_ticks)
-    for (const double x : nice_ticks(f.x0, f.x1)) {
+    for (const double x : f.log_x ? log_ticks(f.x0, f.x1) : nice_ticks(f.x0, f.x1)) {
       const cv::Point2d p = f.to_pixel(x, f.log_y ? std::pow(10.0, f.y0) : f.y0);
       cv::line(image, {int(p.x), f.area.y}, {int(p.x), f.area.y + f.area.height}, kGrid, 1);
       put_text(image, format_tick(x), {int(p.x), f.area.y + f.area.height + 18}, 0.4, true);
@@ -97,14 +99,19 @@ void draw_axes(cv::Mat& image, const Frame& f, const std::string& title, const s
 }
 
 void draw_legend(cv::Mat& image, const Frame& f, const std::vector<std::pair<std::string, cv::Scalar>>& entries) {
-  // A white box, so the legend stays readable over the curves.
-  const int box_x = f.area.x + f.area.width - 176;
-  cv::rectangle(image, cv::Rect(box_x, f.area.y + 4, 172, 18 * static_cast<int>(entries.size()) + 6),
-                cv::Scalar(255, 255, 255), cv::FILLED);
-  cv::rectangle(image, cv::Rect(box_x, f.area.y + 4, 172, 18 * static_cast<int>(entries.size()) + 6), kGrid, 1);
+  // As wide as the longest name, in a white box, so the legend stays readable over the curves.
+  int text = 0;
+  for (const auto& entry : entries) {
+    int baseline = 0;
+    text = std::max(text, cv::getTextSize(entry.first, kFont, 0.42, 1, &baseline).width);
+  }
+  const int width = std::min(f.area.width - 8, std::max(172, text + 40));
+  const cv::Rect box(f.area.x + f.area.width - width - 4, f.area.y + 4, width, 18 * static_cast<int>(entries.size()) + 6);
+  cv::rectangle(image, box, cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::rectangle(image, box, kGrid, 1);
   int y = f.area.y + 16;
   for (const auto& [name, color] : entries) {
-    const int x = f.area.x + f.area.width - 170;
+    const int x = box.x + 6;
     cv::line(image, {x, y - 4}, {x + 22, y - 4}, color, 2, cv::LINE_AA);
     put_text(image, name, {x + 28, y}, 0.42);
     y += 18;
@@ -145,12 +152,12 @@ void write_png(const std::filesystem::path& png, const cv::Mat& image) {
 
 cv::Mat LinePlot::draw() const {
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  Frame f{cv::Rect(78, 44, width - 104, height - 100), 0, 1, 0, 1, log_y};
+  Frame f{cv::Rect(78, 44, width - 104, height - 100), 0, 1, 0, 1, log_y, log_x};
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.y[i]) || (log_y && s.y[i] <= 0)) continue;
-      x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
+      if (!std::isfinite(s.y[i]) || (log_y && s.y[i] <= 0) || (log_x && s.x[i] <= 0)) continue;
+      x0 = std::min(x0, f.tx(s.x[i])), x1 = std::max(x1, f.tx(s.x[i]));
       y0 = std::min(y0, f.ty(s.y[i])), y1 = std::max(y1, f.ty(s.y[i]));
     }
   if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
@@ -158,11 +165,15 @@ cv::Mat LinePlot::draw() const {
   if (std::isfinite(y_max)) y1 = f.ty(y_max);
   if (y1 <= y0) y1 = y0 + 1;
   if (x1 <= x0) x1 = x0 + 1;
+  if (log_x) x0 -= 0.05 * (x1 - x0), x1 += 0.05 * (x1 - x0);  // whiskers at the ends stay inside
   const double pad = 0.04 * (y1 - y0);
   f.x0 = x0, f.x1 = x1, f.y0 = y0 - (std::isfinite(y_min) ? 0 : pad), f.y1 = y1 + (std::isfinite(y_max) ? 0 : pad);
   draw_axes(image, f, title, x_label, y_label, true);
   std::vector<std::pair<std::string, cv::Scalar>> legend;
-  for (const auto& s : series) {
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Series& s = series[k];
+    // Whiskers of series at the same x side by side, 5 px apart, centred on the point.
+    const int shift = int(5 * (double(k) - double(series.size() - 1) / 2));
     std::vector<cv::Point> run;
     const auto flush = [&] {
       if (run.size() == 1) cv::circle(image, run[0], 2, s.color, cv::FILLED, cv::LINE_AA);
@@ -170,12 +181,20 @@ cv::Mat LinePlot::draw() const {
       run.clear();
     };
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.y[i]) || (log_y && s.y[i] <= 0)) {
+      if (!std::isfinite(s.y[i]) || (log_y && s.y[i] <= 0) || (log_x && s.x[i] <= 0)) {
         flush();
         continue;
       }
       const cv::Point2d p = f.to_pixel(s.x[i], s.y[i]);
       run.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
+      if (i < s.low.size() && i < s.high.size() && std::isfinite(s.low[i]) && std::isfinite(s.high[i])) {
+        const cv::Point2d lo = f.to_pixel(s.x[i], s.low[i]), hi = f.to_pixel(s.x[i], s.high[i]);
+        const int x = int(std::lround(p.x));
+        // Axis-parallel: crisp without anti-aliasing.
+        cv::line(image, {x, int(lo.y)}, {x, int(hi.y)}, s.color, 1, cv::LINE_8);
+        for (const auto& end : {lo, hi}) cv::line(image, {x - 4, int(end.y)}, {x + 4, int(end.y)}, s.color, 1, cv::LINE_8);
+        cv::circle(image, run.back(), 3, s.color, cv::FILLED, cv::LINE_AA);
+      }
     }
     flush();
     legend.emplace_back(s.name, s.color);

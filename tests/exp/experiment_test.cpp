@@ -209,9 +209,9 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
       }
     }
     const YAML::Node validation = YAML::LoadFile((run / "eval-validation" / "eval.json").string());
-    EXPECT_DOUBLE_EQ(c["val_success_mean"].as<double>(), validation["success_rate"].as<double>()) << name << "/" << rules;
-    EXPECT_DOUBLE_EQ(c["val_success_std"].as<double>(), 0.0) << name << "/" << rules;
-    EXPECT_DOUBLE_EQ(c["val_success_ci95"][1].as<double>(), validation["success_rate_ci95"][1].as<double>());
+    EXPECT_DOUBLE_EQ(c["headline_success_mean"].as<double>(), validation["success_rate"].as<double>()) << name << "/" << rules;
+    EXPECT_DOUBLE_EQ(c["headline_success_std"].as<double>(), 0.0) << name << "/" << rules;
+    EXPECT_DOUBLE_EQ(c["headline_success_ci95"][1].as<double>(), validation["success_rate_ci95"][1].as<double>());
     // Each set drew the goals it names.
     EXPECT_EQ(validation["goals"].as<std::string>(), "validation");
     EXPECT_EQ(YAML::LoadFile((run / "eval-train" / "eval.json").string())["goals"].as<std::string>(), "train");
@@ -354,6 +354,107 @@ TEST(ExperimentMpi, EachRankRunsOneShard) {
   EXPECT_EQ(shards, (std::set<std::string>{"1/2", "2/2"}));
   EXPECT_EQ(YAML::LoadFile((dir / "experiment" / "report" / "results.json").string())["runs_finished"].as<int>(), 2);
   fs::remove_all(dir);
+}
+
+// The scaling curve's machinery: agents on the first 1 and 3 generated rooms (made once, nested,
+// categories in turn), each evaluated on the test rooms and the four bundled rooms; the report's
+// generalisation table and plot over them.
+TEST_F(ExperimentTest, GeneratedTrainingRoomsAreNestedAndReported) {
+  std::ofstream(dir_ / "rooms.yaml") << "base: tiny.yaml\n"
+                                        "run_dir: " << (dir_ / "scaling").string() << "\n"
+                                        "seeds: 1\n"
+                                        "generated_rooms: {seed: 7, categories: [bathroom, bedroom]}\n"
+                                        "configs:\n"
+                                        "  - {name: rooms-1, group: generalisation, rules: [hernav], train_scenes: generated,\n"
+                                        "     train_rooms: 1, curve: rooms, evaluate: [test, bundled], set: [sim.pose_cache=false]}\n"
+                                        "  - {name: rooms-3, group: generalisation, rules: [hernav], train_scenes: generated,\n"
+                                        "     train_rooms: 3, curve: rooms, evaluate: [test, bundled], set: [sim.pose_cache=false]}\n";
+  const CommandRun run = hernav("experiment " + (dir_ / "rooms.yaml").string());
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const fs::path root = dir_ / "scaling";
+  // Two per category for the largest count, listed category by category in turn.
+  std::istringstream list(slurp(root / "shared" / "rooms" / "rooms.txt"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(list, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u) << slurp(root / "shared" / "rooms" / "rooms.txt");
+  EXPECT_EQ(lines[0], "seed=7 categories=bathroom,bedroom");
+  EXPECT_EQ(lines[1].rfind("bathroom_", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("bedroom_", 0), 0u) << lines[2];
+  EXPECT_EQ(lines[3].rfind("bathroom_", 0), 0u) << lines[3];
+  EXPECT_NE(lines[1], lines[3]);
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_TRUE(fs::exists(root / "shared" / "rooms" / lines[i])) << lines[i];
+
+  const YAML::Node results = YAML::LoadFile((root / "report" / "results.json").string());
+  for (const auto& [name, rooms] : {std::pair{"rooms-1", 1}, std::pair{"rooms-3", 3}}) {
+    const fs::path folder = root / "runs" / name / "hernav" / "seed-1";
+    const YAML::Node result = YAML::LoadFile((folder / "result.json").string());
+    EXPECT_EQ(result["train_scenes"].as<int>(), rooms) << name;
+    // It trained on the first `rooms` of the list, and on nothing else.
+    const YAML::Node resolved = YAML::LoadFile((folder / "config.resolved.yaml").string());
+    ASSERT_EQ(resolved["sim"]["scenes"].size(), std::size_t(rooms)) << name;
+    for (int i = 0; i < rooms; ++i)
+      EXPECT_EQ(fs::path(resolved["sim"]["scenes"][i].as<std::string>()), root / "shared" / "rooms" / lines[i + 1]) << name;
+    // Its training cost: the steps of train.csv's episodes.
+    std::istringstream log(slurp(folder / "train.csv"));
+    std::string line;
+    std::getline(log, line);
+    long steps = 0;
+    while (std::getline(log, line)) {
+      std::istringstream fields(line);
+      std::string episode, ret, n;
+      std::getline(fields, episode, ',');
+      std::getline(fields, ret, ',');
+      std::getline(fields, n, ',');
+      steps += std::stol(n);
+    }
+    EXPECT_GT(steps, 0);
+    EXPECT_EQ(result["train_steps"].as<long>(), steps) << name;
+    for (const char* set : {"test", "bundled"}) {
+      const YAML::Node eval = YAML::LoadFile((folder / (std::string("eval-") + set) / "eval.json").string());
+      expect_consistent_eval(eval, 5, 30, std::string(name) + " on " + set);
+      EXPECT_EQ(eval["goals"].as<std::string>(), "any") << name << " on " << set;
+    }
+    bool listed = false;
+    for (const auto& c : results["configs"])
+      if (c["name"].as<std::string>() == name) {
+        listed = true;
+        EXPECT_EQ(c["train_rooms"].as<int>(), rooms);
+        EXPECT_EQ(c["curve"].as<std::string>(), "rooms");
+        EXPECT_EQ(c["headline_set"].as<std::string>(), "test");
+      }
+    EXPECT_TRUE(listed) << name;
+  }
+  const std::string report = slurp(root / "report" / "report.md");
+  EXPECT_NE(report.find("bundled success"), std::string::npos) << report;
+  EXPECT_NE(report.find("![Success against training rooms](generalisation.png)"), std::string::npos) << report;
+  EXPECT_TRUE(fs::exists(root / "report" / "generalisation.png"));
+}
+
+TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {
+  const auto refused = [&](const std::string& body, const std::string& says, const std::string& args = " --list") {
+    std::ofstream(dir_ / "bad.yaml") << "base: tiny.yaml\nrun_dir: " << (dir_ / "bad").string() << "\n" << body;
+    const CommandRun run = hernav("experiment " + (dir_ / "bad.yaml").string() + args);
+    EXPECT_EQ(run.exit_code, 1) << body << run.out;
+    EXPECT_NE(run.out.find(says), std::string::npos) << body << run.out;
+  };
+  refused("configs:\n  - {name: a, train_scenes: generated}\n", "train_scenes: generated needs the number of rooms");
+  refused("configs:\n  - {name: a, train_rooms: 10}\n", "only with train_scenes: generated");
+  refused("configs:\n  - {name: a, curve: rooms}\n", "need train_scenes: generated");
+  refused("configs:\n  - {name: a, evaluate: [unseen]}\n", "is not one of validation, train, test, bundled");
+  refused("generated_rooms: {categories: [garage]}\nconfigs:\n  - {name: a}\n", "unknown category 'garage'");
+  // The tiny preset's dataset generates its test room with seed 3; refused before any work.
+  refused("generated_rooms: {seed: 3}\nconfigs:\n  - {name: a, train_scenes: generated, train_rooms: 2}\n",
+          "the agents would train on the test rooms", "");
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "shared"));
+}
+
+// The experiment files shipped in configs/ stay readable and plan the runs their docs describe.
+TEST(BundledExperiments, LoadAndPlan) {
+  for (const auto& [file, runs] : {std::pair{"table-a4.yaml", 44}, std::pair{"generalisation.yaml", 27}}) {
+    const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/configs/" + file + " --list");
+    ASSERT_EQ(run.exit_code, 0) << file << ": " << run.out;
+    EXPECT_EQ(listed_folders(run.out).size(), std::size_t(runs)) << file;
+  }
 }
 
 TEST_F(ExperimentTest, BadFilesGiveOneClearError) {

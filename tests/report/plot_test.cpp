@@ -42,6 +42,31 @@ TEST(LinePlot, DrawsEverySeriesAndSkipsGaps) {
   EXPECT_GT(count_colour(plot.draw(), palette(0)), 200);
 }
 
+// Pixels of colour `c` in a small box around (x, y).
+int count_near(const cv::Mat& image, int x, int y, const cv::Scalar& c) {
+  return count_colour(image(cv::Rect(x - 3, y - 12, 7, 25)), c);
+}
+
+// 10, 100, 1000 on a log x axis: 100 sits mid-plot, and its interval's whisker is drawn there, below
+// the line; on a linear axis nothing is drawn mid-plot below the line.
+TEST(LinePlot, LogXAndIntervalWhiskers) {
+  LinePlot plot;
+  plot.y_min = 0;
+  plot.y_max = 1;
+  Series s{"", {10, 100, 1000}, {0.5, 0.5, 0.5}, palette(0), {0.2, 0.2, 0.2}, {0.8, 0.8, 0.8}};
+  plot.series = {s};
+  // The plotting area is 78 .. width - 26 across, 44 .. height - 56 down; y = 0.35 in it:
+  const int mid_x = 78 + (plot.width - 104) / 2, y_035 = 44 + int(0.65 * (plot.height - 100));
+  plot.log_x = true;
+  EXPECT_GT(count_near(plot.draw(), mid_x, y_035, palette(0)), 5) << "the whisker at x = 100";
+  plot.series[0].low.clear();
+  plot.series[0].high.clear();
+  EXPECT_EQ(count_near(plot.draw(), mid_x, y_035, palette(0)), 0) << "no interval, no whisker";
+  plot.series = {s};
+  plot.log_x = false;
+  EXPECT_EQ(count_near(plot.draw(), mid_x, y_035, palette(0)), 0) << "on a linear axis 100 is near the left edge";
+}
+
 TEST(BarPlot, BarHeightsFollowValues) {
   BarPlot plot;
   plot.bars = {{"a", 1.0, palette(2)}, {"b", 3.0, palette(3)}};

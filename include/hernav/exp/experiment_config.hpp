@@ -29,11 +29,29 @@ constexpr auto enum_names(ReportGroup) {
                                      {ReportGroup::generalisation, "generalisation"}});
 }
 
-// configs[].train_scenes: config: sim.scenes; dataset: the dataset's training split.
-enum class TrainScenes { config, dataset };
+// configs[].train_scenes: config: sim.scenes; dataset: the dataset's training split; generated:
+// the first train_rooms of the experiment's generated training rooms (generated_rooms).
+enum class TrainScenes { config, dataset, generated };
 constexpr auto enum_names(TrainScenes) {
-  return config::names<TrainScenes>({{TrainScenes::config, "config"}, {TrainScenes::dataset, "dataset"}});
+  return config::names<TrainScenes>(
+      {{TrainScenes::config, "config"}, {TrainScenes::dataset, "dataset"}, {TrainScenes::generated, "generated"}});
 }
+
+// generated_rooms: the rooms agents with `train_scenes: generated` train on, made by the room
+// generator under <run_dir>/shared/rooms/ once, for the largest train_rooms asked for. Room i
+// (0-based) is of category i mod 4, so the first N rooms of any count are the same rooms and
+// each category has a quarter of them.
+struct GeneratedRoomsConfig {
+  int seed = 2;  // not the dataset's generator seed: these rooms are neither the autoencoder's nor the test rooms
+  std::vector<std::string> categories{"kitchen", "living_room", "bedroom", "bathroom"};
+
+  template <class V>
+  void visit(V& v) {
+    v.field("seed", seed, "generator seed of the agents' training rooms (must differ from dataset.generated.seed)",
+            config::Range{0, 2147483647});
+    v.field("categories", categories, "room categories, taken in turn");
+  }
+};
 
 struct ExperimentEntry {
   std::string name;
@@ -43,9 +61,12 @@ struct ExperimentEntry {
   std::vector<std::string> rules{"thesis", "hernav"};
   int seeds = 0;                   // 0: the experiment's seeds
   std::vector<std::string> set;    // config keys of this configuration (--set syntax)
-  TrainScenes train_scenes = TrainScenes::config;  // config: sim.scenes; dataset: the dataset's training split
+  TrainScenes train_scenes = TrainScenes::config;  // config | dataset | generated (see TrainScenes)
+  int train_rooms = 0;             // rooms of generated_rooms (train_scenes: generated)
+  std::string curve;               // entries with the same curve form one line of the scaling plot
   // validation: held-out goals in the rooms it trained on (sim.goal_split); train: its training
-  // goals there; test: the dataset's validation rooms, never seen by the agent or the autoencoder.
+  // goals there; test: the dataset's validation rooms, never seen by the agent or the autoencoder;
+  // bundled: the four hand-made rooms of scenes/, which the generator never made.
   std::vector<std::string> evaluate{"validation", "train"};
   double thesis_success = -1;      // the thesis's validation success, -1 when it has none
   double target = -1;              // hernav's target for the first evaluation, -1 when none
@@ -59,8 +80,11 @@ struct ExperimentEntry {
     v.field("rules", rules, "rules to run it under: thesis, hernav or both");
     v.field("seeds", seeds, "seeds (0: the experiment's seeds)", config::Range{0, 1000});
     v.field("set", set, "config keys of this configuration, as with --set");
-    v.field("train_scenes", train_scenes, "config (sim.scenes) or dataset (the dataset's training scenes)");
-    v.field("evaluate", evaluate, "evaluation sets, the first is the headline: validation, train, test");
+    v.field("train_scenes", train_scenes,
+            "config (sim.scenes), dataset (the dataset's training scenes) or generated (train_rooms of generated_rooms)");
+    v.field("train_rooms", train_rooms, "generated training rooms (train_scenes: generated)", config::Range{0, 40000});
+    v.field("curve", curve, "name of the scaling plot's line this entry is a point of (x: train_rooms)");
+    v.field("evaluate", evaluate, "evaluation sets, the first is the headline: validation, train, test, bundled");
     v.field("thesis_success", thesis_success, "the thesis's validation success in [0, 1] (-1: none)",
             config::Range{-1.0, 1.0});
     v.field("target", target, "hernav's target for the first evaluation in [0, 1] (-1: none)", config::Range{-1.0, 1.0});
@@ -73,6 +97,7 @@ struct ExperimentConfig {
   int seeds = 3;                   // seeds 1 .. seeds
   std::vector<std::string> shared; // keys for every run and for the shared dataset and autoencoder
   RulesConfig rules;
+  GeneratedRoomsConfig generated_rooms;
   std::vector<ExperimentEntry> configs;
   std::string notes;               // a paragraph for the top of the report (the budget, the preset)
   std::string digest;              // CRC-32 of the file, its base preset and the overrides (not a key)
@@ -85,6 +110,7 @@ struct ExperimentConfig {
     v.field("seeds", seeds, "seeds per configuration (1 .. seeds)", config::Range{1, 1000});
     v.field("shared", shared, "config keys for every run, the dataset and the autoencoder (--set syntax)");
     v.section("rules", rules);
+    v.section("generated_rooms", generated_rooms);
     v.list("configs", configs, "the configurations to run");
   }
 };

@@ -14,6 +14,7 @@ struct Series {
   std::vector<double> x;
   std::vector<double> y;  // NaN entries are gaps
   cv::Scalar color;       // BGR
+  std::vector<double> low, high;  // optional: an interval per point, drawn as a whisker
 };
 
 struct LinePlot {
@@ -21,6 +22,7 @@ struct LinePlot {
   std::string x_label;
   std::string y_label;
   std::vector<Series> series;
+  bool log_x = false;
   bool log_y = false;
   double y_min = NAN;  // NaN: from the data
   double y_max = NAN;
