@@ -44,6 +44,17 @@ target_compile_definitions(hernav_core PUBLIC
   EIGEN_NO_DEBUG
   EIGEN_DONT_PARALLELIZE)  # our OpenMP splits the work; see include/hernav/nn/gemm.hpp
 target_link_libraries(hernav_core PUBLIC hernav::deps)
+# The revision the binary is built from, refreshed at every build (cmake/HernavRevision.cmake).
+set(HERNAV_REVISION_FILE "${CMAKE_BINARY_DIR}/generated/source_revision.inc")
+add_custom_target(hernav_revision
+  COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" -DOUT="${HERNAV_REVISION_FILE}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/HernavRevision.cmake"
+  BYPRODUCTS "${HERNAV_REVISION_FILE}"
+  COMMENT "source revision")
+add_dependencies(hernav_core hernav_revision)
+set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/src/core/source_revision.cpp" PROPERTIES
+  OBJECT_DEPENDS "${HERNAV_REVISION_FILE}")
+target_include_directories(hernav_core PRIVATE "${CMAKE_BINARY_DIR}/generated")
 hernav_module(sim      DEPS core)
 hernav_module(scenegen DEPS core sim)
 hernav_module(nn       DEPS core)

@@ -14,7 +14,7 @@ notes: >-
   four hand-made rooms of scenes/, which the generator never made. The randomised agents train on
   100 rooms with one sim.randomize option each; every evaluation shows the rooms as they are.
 run_dir: runs/generalisation
-seeds: 3
+seeds: 2
 shared:
   # The autoencoder's rooms and the test rooms, both from the dataset's generator (seed 1).
   - dataset.generated.train_per_category=20
@@ -27,6 +27,9 @@ shared:
   # Training rooms are encoded pose by pose (every reachable pose, once); their frames are not kept.
   - sim.pose_cache=false
   - threads=1
+  # The periodic evaluation (eval.csv, on the training rooms) only every 1,000 episodes: the
+  # numbers that count are the final ones on unseen rooms.
+  - rl.train.eval_every=1000
   - rl.eval.episodes=500
 rules:
   thesis: [sim.collision_ends_episode=true, rl.her.strategy=thesis]

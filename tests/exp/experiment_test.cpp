@@ -450,7 +450,7 @@ TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {
 
 // The experiment files shipped in configs/ stay readable and plan the runs their docs describe.
 TEST(BundledExperiments, LoadAndPlan) {
-  for (const auto& [file, runs] : {std::pair{"table-a4.yaml", 44}, std::pair{"generalisation.yaml", 27}}) {
+  for (const auto& [file, runs] : {std::pair{"table-a4.yaml", 44}, std::pair{"generalisation.yaml", 18}}) {
     const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/configs/" + file + " --list");
     ASSERT_EQ(run.exit_code, 0) << file << ": " << run.out;
     EXPECT_EQ(listed_folders(run.out).size(), std::size_t(runs)) << file;
