@@ -20,7 +20,7 @@ sim:
 dataset:
   frames_per_scene: 160
   include_sim_scenes: true
-  generated: {train_per_category: 20, val_per_category: 2, seed: 7}
+  generated: {train_per_category: 20, test_per_category: 2, seed: 7}
 ae:
   model:
     resolution: 64

@@ -18,7 +18,7 @@ seeds: 2
 shared:
   # The autoencoder's rooms and the test rooms, both from the dataset's generator (seed 1).
   - dataset.generated.train_per_category=20
-  - dataset.generated.val_per_category=25
+  - dataset.generated.test_per_category=25
   # The bundled living room is an evaluation room here, so the autoencoder does not see it.
   - dataset.include_sim_scenes=false
   - ae.train.augment.flip=false

@@ -19,7 +19,7 @@ seeds: 3
 # With 81 training rooms the autoencoder needs no augmentation (the default preset's 21 do).
 shared:
   - dataset.generated.train_per_category=20
-  - dataset.generated.val_per_category=10
+  - dataset.generated.test_per_category=10
   - ae.train.augment.flip=false
   - ae.train.augment.brightness=0
   - ae.train.augment.contrast=0

@@ -16,10 +16,10 @@
 namespace hernav::ae {
 namespace {
 
-// Generated rooms: the first train_per_category of each category train, the next val ones validate.
+// Generated rooms: the first train_per_category of each category train, the next test ones test.
 void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& folder, std::vector<std::string>& train,
-                   std::vector<std::string>& val) {
-  const int per_category = g.train_per_category + g.val_per_category;
+                   std::vector<std::string>& test) {
+  const int per_category = g.train_per_category + g.test_per_category;
   if (per_category == 0) return;
   Progress progress("generate rooms", std::int64_t(g.categories.size()) * per_category);
   std::int64_t done = 0;
@@ -38,7 +38,7 @@ void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& 
     options.room_written = [&] { progress.update(++done); };
     const auto paths = scenegen::generate_scenes(options);
     for (int i = 0; i < per_category; ++i)
-      (i < g.train_per_category ? train : val).push_back(paths[static_cast<std::size_t>(i)].string());
+      (i < g.train_per_category ? train : test).push_back(paths[static_cast<std::size_t>(i)].string());
   }
   progress.finish();
 }
@@ -60,7 +60,7 @@ void roll_out(const std::string& scene_path, int scene_index, int frames, const 
   }
 }
 
-void write_manifest(const std::filesystem::path& file, const FrameDataset& train, const FrameDataset& val) {
+void write_manifest(const std::filesystem::path& file, const FrameDataset& train, const FrameDataset& test) {
   std::string text = "index,split,scene,x,z,heading\n";
   const auto rows = [&](const FrameDataset& d, const char* split) {
     for (std::size_t i = 0; i < d.size(); ++i)
@@ -68,7 +68,7 @@ void write_manifest(const std::filesystem::path& file, const FrameDataset& train
                   d.position[i].y(), ",", d.heading[i], "\n");
   };
   rows(train, "train");
-  rows(val, "val");
+  rows(test, "test");
   write_file_atomic(file, text);
 }
 
@@ -87,26 +87,26 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
   std::filesystem::remove_all(staging);
   make_directories(staging);
 
-  std::vector<std::string> train, val;
+  std::vector<std::string> train, test;
   if (dataset.include_sim_scenes)
     for (const auto& s : sim.scenes) train.push_back(s.value);
   for (const auto& s : dataset.train_scenes) train.push_back(s.value);
-  for (const auto& s : dataset.val_scenes) val.push_back(s.value);
+  for (const auto& s : dataset.test_scenes) test.push_back(s.value);
   // Generated rooms live in the dataset folder, so the dataset says what it was made from.
-  add_generated(dataset.generated, staging / "scenes", train, val);
+  add_generated(dataset.generated, staging / "scenes", train, test);
   if (train.empty()) fail("dataset: no training scenes (dataset.train_scenes, sim.scenes or dataset.generated)");
-  if (val.empty()) fail("dataset: no validation scenes (dataset.val_scenes or dataset.generated.val_per_category)");
-  for (const auto& v : val)
+  if (test.empty()) fail("dataset: no test scenes (dataset.test_scenes or dataset.generated.test_per_category)");
+  for (const auto& v : test)
     for (const auto& t : train)
-      if (v == t) fail("dataset: ", v, " is in both the training and the validation split");
+      if (v == t) fail("dataset: ", v, " is in both the training and the test split");
 
-  FrameDataset train_set, val_set;
-  for (FrameDataset* d : {&train_set, &val_set}) d->width = sim.camera.width, d->height = sim.camera.height;
-  const auto total = static_cast<std::int64_t>((train.size() + val.size()) * static_cast<std::size_t>(dataset.frames_per_scene));
+  FrameDataset train_set, test_set;
+  for (FrameDataset* d : {&train_set, &test_set}) d->width = sim.camera.width, d->height = sim.camera.height;
+  const auto total = static_cast<std::int64_t>((train.size() + test.size()) * static_cast<std::size_t>(dataset.frames_per_scene));
   Progress progress("collect", total);
   std::int64_t done = 0;
   Rng rng(seed);
-  for (const auto& [names, set] : {std::pair{&train, &train_set}, std::pair{&val, &val_set}}) {
+  for (const auto& [names, set] : {std::pair{&train, &train_set}, std::pair{&test, &test_set}}) {
     for (std::size_t i = 0; i < names->size(); ++i) {
       if (stop_requested()) {
         std::filesystem::remove_all(staging);
@@ -123,14 +123,14 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
   }
   progress.finish();
   train_set.save(split_file(staging, "train"));
-  val_set.save(split_file(staging, "val"));
-  write_manifest(staging / "manifest.csv", train_set, val_set);
+  test_set.save(split_file(staging, "test"));
+  write_manifest(staging / "manifest.csv", train_set, test_set);
 
   std::filesystem::remove_all(dir);
   std::error_code ec;
   std::filesystem::rename(staging, dir, ec);
   if (ec) fail(dir.string(), ": cannot move the collected dataset into place: ", ec.message());
-  return {dir, train_set.size(), val_set.size(), train.size(), val.size()};
+  return {dir, train_set.size(), test_set.size(), train.size(), test.size()};
 }
 
 }  // namespace hernav::ae

@@ -22,7 +22,10 @@ void FrameDataset::add(int scene_index, int pose_index, int heading_index, const
 }
 
 std::filesystem::path split_file(const std::filesystem::path& dataset_dir, const std::string& split) {
-  return dataset_dir / (split + ".frames");
+  const auto file = dataset_dir / (split + ".frames");
+  // Datasets collected before the test rooms were called so keep them in val.frames.
+  if (split == "test" && !is_file(file) && is_file(dataset_dir / "val.frames")) return dataset_dir / "val.frames";
+  return file;
 }
 
 void FrameDataset::save(const std::filesystem::path& file) const {

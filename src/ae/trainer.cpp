@@ -155,9 +155,9 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   config.model.validate("ae.model");
   const TrainConfig& tc = config.train;
   const FrameDataset train = FrameDataset::load(split_file(dataset_dir, "train"));
-  const FrameDataset test = FrameDataset::load(split_file(dataset_dir, "val"));  // the rooms never trained on
+  const FrameDataset test = FrameDataset::load(split_file(dataset_dir, "test"));  // the rooms never trained on
   if (train.width != test.width || train.height != test.height)
-    fail(dataset_dir.string(), ": train and val frames differ in size (", train.width, "x", train.height, " vs ",
+    fail(dataset_dir.string(), ": train and test frames differ in size (", train.width, "x", train.height, " vs ",
          test.width, "x", test.height, ")");
   const FrameSplit frames = split_frames(train.size(), tc.validation_frames);
   if (frames.train.empty()) fail(dataset_dir.string(), ": no training frame left after ae.train.validation_frames");

@@ -12,7 +12,7 @@ void add_collect_command(CLI::App& app) {
     bool force = false;
   };
   auto options = std::make_shared<Options>();
-  auto* command = app.add_subcommand("collect", "collect camera frames for the autoencoder (train/val split by scene)");
+  auto* command = app.add_subcommand("collect", "collect camera frames for the autoencoder (train/test split by scene)");
   add_config_options(*command, options->config, /*with_run_dir=*/true);
   command->add_flag("--force", options->force, "replace an existing dataset (same as --set dataset.overwrite=true)");
   command->callback([options] {
@@ -21,7 +21,7 @@ void add_collect_command(CLI::App& app) {
     if (options->force) config.dataset.overwrite = true;
     const auto summary = pipeline::collect(config);
     log::info("collect: ", summary.train_frames, " training frames from ", summary.train_scenes, " scenes, ",
-              summary.val_frames, " validation frames from ", summary.val_scenes, " scenes in ", summary.dir.string());
+              summary.test_frames, " test frames from ", summary.test_scenes, " scenes in ", summary.dir.string());
   });
 }
 

@@ -72,7 +72,7 @@ void check_room_seeds(const ExperimentConfig& e, const pipeline::Config& shared)
   const auto& dataset = shared.dataset.generated;
   const bool generates = std::any_of(e.configs.begin(), e.configs.end(),
                                      [](const ExperimentEntry& c) { return c.train_scenes == TrainScenes::generated; });
-  if (generates && dataset.train_per_category + dataset.val_per_category > 0 && e.generated_rooms.seed == dataset.seed)
+  if (generates && dataset.train_per_category + dataset.test_per_category > 0 && e.generated_rooms.seed == dataset.seed)
     fail("experiment: generated_rooms.seed is ", e.generated_rooms.seed,
          ", the dataset's generator seed too: the agents would train on the test rooms; choose another seed");
 }
@@ -95,10 +95,10 @@ std::int64_t training_steps(const std::filesystem::path& folder) {
   std::getline(in, line);  // episode,return,steps,...
   std::int64_t steps = 0;
   while (std::getline(in, line)) {
-    const auto a = line.find(','), b = a == std::string::npos ? a : line.find(',', a + 1);
-    if (b == std::string::npos) continue;
-    const auto c = line.find(',', b + 1);
-    steps += std::atoll(line.substr(b + 1, c - b - 1).c_str());
+    std::istringstream fields(line);
+    std::string episode, ret, count;
+    if (std::getline(fields, episode, ',') && std::getline(fields, ret, ',') && std::getline(fields, count, ','))
+      steps += std::atoll(count.c_str());
   }
   return steps;
 }
@@ -108,14 +108,14 @@ class SharedScenes {
  public:
   explicit SharedScenes(std::filesystem::path dataset) : dataset_(std::move(dataset)) {}
   const std::vector<std::string>& get(const std::string& split) {
-    auto& cached = split == "train" ? train_ : val_;
+    auto& cached = split == "train" ? train_ : test_;
     if (!cached) cached = split_scenes(dataset_, split);
     return *cached;
   }
 
  private:
   std::filesystem::path dataset_;
-  std::optional<std::vector<std::string>> train_, val_;
+  std::optional<std::vector<std::string>> train_, test_;
 };
 
 // Trains one run (resuming it when it was interrupted), evaluates it on each of its sets and
@@ -139,7 +139,7 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
     pipeline::Config eval_config = c;
     if (set == "test" || set == "bundled") {  // rooms never seen: every goal is new
       if (set == "test")
-        for (const auto& s : scenes.get("val")) request.scenes.emplace_back(s);
+        for (const auto& s : scenes.get("test")) request.scenes.emplace_back(s);
       else
         request.scenes = bundled_scenes();
       request.goals = sim::GoalSet::any;

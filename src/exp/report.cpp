@@ -485,7 +485,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   }
   if (!tested.empty()) {
     md << "## Generalisation to unseen scenes\n\n"
-       << "Greedy success on rooms the agent never trained in. test: the dataset's validation rooms, never seen "
+       << "Greedy success on rooms the agent never trained in. test: the dataset's test rooms, never seen "
           "by the agent or the autoencoder; bundled: the four hand-made rooms of scenes/, which the room "
           "generator never made. Both are evaluated as they are (no sim.randomize). The thesis's single-scene "
           "agent reached 2 % (1 success in 50). Training cost: the rooms, the environment steps (frames) of the "

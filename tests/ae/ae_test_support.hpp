@@ -22,7 +22,7 @@ struct AeRun {
     sim.scenes = {config::Path{(data / "small_room" / "scene.yaml").string()}};
     sim.camera.width = sim.camera.height = 32;
     dataset.frames_per_scene = 48;
-    dataset.val_scenes = {config::Path{(std::filesystem::path(HERNAV_SOURCE_DIR) / "scenes/bathroom/scene.yaml").string()}};
+    dataset.test_scenes = {config::Path{(std::filesystem::path(HERNAV_SOURCE_DIR) / "scenes/bathroom/scene.yaml").string()}};
     ae.model.resolution = 32;
     ae.model.latent = 16;
     ae.model.bottleneck_channels = 4;

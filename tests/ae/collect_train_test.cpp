@@ -33,17 +33,22 @@ TEST(Collect, IsDeterministicAndSplitsByScene) {
   const auto sa = ae::collect(a.dataset, a.sim, a.dir, 7);
   ae::collect(b.dataset, b.sim, b.dir, 7);
   EXPECT_EQ(sa.train_frames, 48u);
-  EXPECT_EQ(sa.val_frames, 48u);
+  EXPECT_EQ(sa.test_frames, 48u);
   EXPECT_EQ(read_file(ae::split_file(a.data_dir(), "train")), read_file(ae::split_file(b.data_dir(), "train")));
   const auto train = ae::FrameDataset::load(ae::split_file(a.data_dir(), "train"));
-  const auto val = ae::FrameDataset::load(ae::split_file(a.data_dir(), "val"));
+  const auto test = ae::FrameDataset::load(ae::split_file(a.data_dir(), "test"));
   ASSERT_EQ(train.scenes.size(), 1u);
-  ASSERT_EQ(val.scenes.size(), 1u);
-  EXPECT_NE(train.scenes[0], val.scenes[0]);
+  ASSERT_EQ(test.scenes.size(), 1u);
+  EXPECT_NE(train.scenes[0], test.scenes[0]);
   EXPECT_NE(train.scenes[0].find("small_room"), std::string::npos);
-  EXPECT_NE(val.scenes[0].find("bathroom"), std::string::npos);
+  EXPECT_NE(test.scenes[0].find("bathroom"), std::string::npos);
   EXPECT_EQ(train.width, 32);
   EXPECT_TRUE(std::filesystem::exists(a.data_dir() / "manifest.csv"));
+  EXPECT_NE(read_file(a.data_dir() / "manifest.csv").find(",test,"), std::string::npos);
+  // A dataset collected before the test rooms were named so has val.frames: still its test split.
+  std::filesystem::rename(ae::split_file(a.data_dir(), "test"), a.data_dir() / "val.frames");
+  EXPECT_EQ(ae::split_file(a.data_dir(), "test"), a.data_dir() / "val.frames");
+  EXPECT_EQ(ae::FrameDataset::load(ae::split_file(a.data_dir(), "test")).size(), test.size());
 }
 
 TEST(Collect, RefusesToReplaceADatasetSilently) {
@@ -55,13 +60,13 @@ TEST(Collect, RefusesToReplaceADatasetSilently) {
   EXPECT_NO_THROW(ae::collect(s.dataset, s.sim, s.dir, 2));
 }
 
-TEST(Collect, NeedsValidationScenesThatDifferFromTraining) {
+TEST(Collect, NeedsTestScenesThatDifferFromTraining) {
   AeRun s("collect_split");
-  s.dataset.val_scenes = s.sim.scenes;
-  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.dir, 1); }).find("in both the training and the validation split"),
+  s.dataset.test_scenes = s.sim.scenes;
+  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.dir, 1); }).find("in both the training and the test split"),
             std::string::npos);
-  s.dataset.val_scenes.clear();
-  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.dir, 1); }).find("no validation scenes"), std::string::npos);
+  s.dataset.test_scenes.clear();
+  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.dir, 1); }).find("no test scenes"), std::string::npos);
 }
 
 TEST(TrainAe, BadInputsGiveClearErrors) {

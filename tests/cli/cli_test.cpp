@@ -50,6 +50,14 @@ TEST(Cli, UnknownKeyIsOneLineWithFileLineKeyAndSuggestion) {
       << run.out;
 }
 
+// The dataset's held-out rooms were `val_*` before they were named the test rooms.
+TEST(Cli, TheOldNameOfTheTestRoomsPointsToTheNewOne) {
+  const CommandRun run = hernav("config show --set dataset.generated.val_per_category=3");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(count_lines(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find("unknown key (did you mean 'test_per_category'?)"), std::string::npos) << run.out;
+}
+
 TEST(Cli, WrongTypeIsOneLineSayingWhatWasExpected) {
   const std::string file = write_config("type.yaml", "sim:\n  camera:\n    width: wide\n");
   const CommandRun run = hernav("config show " + file);

@@ -110,7 +110,7 @@ void write_tiny_preset(const fs::path& file, int threads) {
                                                    "  camera: {width: 32, height: 32}\n"
                                                    "dataset:\n"
                                                    "  frames_per_scene: 24\n"
-                                                   "  generated: {train_per_category: 0, val_per_category: 1, categories: [bathroom], seed: 3}\n"
+                                                   "  generated: {train_per_category: 0, test_per_category: 1, categories: [bathroom], seed: 3}\n"
                                                    "ae:\n"
                                                    "  model: {resolution: 32, latent: 16, bottleneck_channels: 4,\n"
                                                    "          encoder_widths: [4, 8, 8, 8, 8, 8], encoder_strides: [2, 2, 2, 2, 1, 1],\n"

@@ -1,4 +1,4 @@
-// The frame-dataset reader (train.frames / val.frames): an input is the file's bytes.
+// The frame-dataset reader (train.frames / test.frames): an input is the file's bytes.
 #include "fuzz_support.hpp"
 #include "hernav/ae/frame_dataset.hpp"
 

@@ -11,9 +11,9 @@ namespace hernav::ae {
 struct CollectSummary {
   std::filesystem::path dir;
   std::size_t train_frames = 0;
-  std::size_t val_frames = 0;
+  std::size_t test_frames = 0;
   std::size_t train_scenes = 0;
-  std::size_t val_scenes = 0;
+  std::size_t test_scenes = 0;
 };
 
 // The dataset folder a config names (dataset.path, else <run_dir>/dataset).

@@ -1,4 +1,4 @@
-// Camera frames for the autoencoder, one file per split (`train.frames`, `val.frames`): the
+// Camera frames for the autoencoder, one file per split (`train.frames`, `test.frames`): the
 // checkpoint container (magic, version, CRC-32) holding the RGB8 frames and, per frame, the scene,
 // pose, position and heading it was taken at. `manifest.csv` beside them lists the same for people.
 #pragma once
@@ -31,7 +31,8 @@ struct FrameDataset {
   static FrameDataset load(const std::filesystem::path& file);
 };
 
-// The dataset folder's files.
+// The dataset folder's files: <split>.frames, split train or test (a dataset collected before the
+// test rooms were named so has val.frames, read as test).
 std::filesystem::path split_file(const std::filesystem::path& dataset_dir, const std::string& split);
 
 // The training rooms' frames (indices into the train split), split into those the autoencoder

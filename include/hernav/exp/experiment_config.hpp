@@ -65,7 +65,7 @@ struct ExperimentEntry {
   int train_rooms = 0;             // rooms of generated_rooms (train_scenes: generated)
   std::string curve;               // entries with the same curve form one line of the scaling plot
   // validation: held-out goals in the rooms it trained on (sim.goal_split); train: its training
-  // goals there; test: the dataset's validation rooms, never seen by the agent or the autoencoder;
+  // goals there; test: the dataset's test rooms, never seen by the agent or the autoencoder;
   // bundled: the four hand-made rooms of scenes/, which the generator never made.
   std::vector<std::string> evaluate{"validation", "train"};
   double thesis_success = -1;      // the thesis's validation success, -1 when it has none

@@ -18,7 +18,7 @@ sim:
 dataset:
   frames_per_scene: 160
   include_sim_scenes: true
-  generated: {train_per_category: 20, val_per_category: 10, seed: 1}
+  generated: {train_per_category: 20, test_per_category: 10, seed: 1}
 ae:
   model:
     resolution: 256

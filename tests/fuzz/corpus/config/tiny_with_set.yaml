@@ -7,7 +7,7 @@ sim:
   camera: {width: 32, height: 32}
 dataset:
   frames_per_scene: 24
-  generated: {train_per_category: 0, val_per_category: 1, categories: [bathroom], seed: 3}
+  generated: {train_per_category: 0, test_per_category: 1, categories: [bathroom], seed: 3}
 ae:
   model: {resolution: 32, latent: 16, bottleneck_channels: 4,
           encoder_widths: [4, 8, 8, 8, 8, 8], encoder_strides: [2, 2, 2, 2, 1, 1],
