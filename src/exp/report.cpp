@@ -362,7 +362,10 @@ void plot_generalisation(const std::vector<Cell>& cells, const fs::path& png) {
   plot.log_x = true;
   plot.y_min = 0;
   plot.y_max = 1;
-  std::map<std::string, report::Series> lines;  // "curve (rules) on set" -> its points, by train_rooms
+  struct Point {
+    double rooms, success, low, high;
+  };
+  std::map<std::string, std::vector<Point>> lines;  // "curve (rules) on set" -> its points
   std::vector<std::string> order;
   for (const auto& c : cells) {
     if (c.entry->curve.empty() || c.results.empty()) continue;
@@ -372,16 +375,16 @@ void plot_generalisation(const std::vector<Cell>& cells, const fs::path& png) {
       if (v.empty()) continue;
       const std::string name = c.entry->curve + " (" + c.rules + ") on " + set;
       if (!lines.count(name)) order.push_back(name);
-      report::Series& line = lines[name];
       const Interval ci = c.pooled(set, "success_rate");
-      line.x.push_back(c.entry->train_rooms);
-      line.y.push_back(mean(v));
-      line.low.push_back(ci.low);
-      line.high.push_back(ci.high);
+      lines[name].push_back({double(c.entry->train_rooms), mean(v), ci.low, ci.high});
     }
   }
   for (const auto& name : order) {
-    report::Series line = lines[name];
+    auto& points = lines[name];
+    std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.rooms < b.rooms; });
+    report::Series line;
+    for (const auto& p : points)
+      line.x.push_back(p.rooms), line.y.push_back(p.success), line.low.push_back(p.low), line.high.push_back(p.high);
     line.name = name;
     line.color = report::palette(static_cast<int>(plot.series.size()));
     plot.series.push_back(std::move(line));
