@@ -92,7 +92,7 @@ void Reader::finish() const {
     // A key that is a list or a section (`[1, 2]: 3`, or a stray comma in a flow map) is no name.
     if (!item.first.IsScalar()) error(item.first, "", "expected a key name, got ", describe(item.first), " as a key");
     const std::string key = item.first.Scalar();
-    if (seen_.count(key)) continue;
+    if (seen_.count(key) || renamed_.count(key)) continue;
     std::string best;
     std::size_t best_distance = std::numeric_limits<std::size_t>::max();
     for (const auto& known : seen_) {

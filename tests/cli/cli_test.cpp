@@ -50,12 +50,21 @@ TEST(Cli, UnknownKeyIsOneLineWithFileLineKeyAndSuggestion) {
       << run.out;
 }
 
-// The dataset's held-out rooms were `val_*` before they were named the test rooms.
-TEST(Cli, TheOldNameOfTheTestRoomsPointsToTheNewOne) {
-  const CommandRun run = hernav("config show --set dataset.generated.val_per_category=3");
-  EXPECT_EQ(run.exit_code, 1);
-  EXPECT_EQ(count_lines(run.out), 1) << run.out;
-  EXPECT_NE(run.out.find("unknown key (did you mean 'test_per_category'?)"), std::string::npos) << run.out;
+// The dataset's held-out rooms were `val_*` before they were named the test rooms: run folders of
+// that time (their config.resolved.yaml) still load, and giving both names is one clear error.
+TEST(Cli, TheOldNameOfTheTestRoomsReadsAsTheNewOne) {
+  const std::string old_file = write_config("old_names.yaml", "dataset:\n  val_scenes: []\n  generated:\n    val_per_category: 3\n");
+  const CommandRun old_run = hernav("config show " + old_file);
+  EXPECT_EQ(old_run.exit_code, 0) << old_run.out;
+  EXPECT_NE(old_run.out.find("test_per_category: 3"), std::string::npos) << old_run.out;
+  EXPECT_EQ(old_run.out.find("val_per_category"), std::string::npos) << old_run.out;
+
+  const std::string both = write_config("both_names.yaml", "dataset:\n  generated:\n    val_per_category: 3\n    test_per_category: 2\n");
+  const CommandRun both_run = hernav("config show " + both);
+  EXPECT_EQ(both_run.exit_code, 1);
+  EXPECT_EQ(count_lines(both_run.out), 1) << both_run.out;
+  EXPECT_NE(both_run.out.find("val_per_category: is the earlier name of 'test_per_category'"), std::string::npos)
+      << both_run.out;
 }
 
 TEST(Cli, WrongTypeIsOneLineSayingWhatWasExpected) {

@@ -104,8 +104,7 @@ sim::MeshPart quad(float x0, float x1, int material, bool floor = false) {
   return p;
 }
 
-// Textures of different sizes go to different array textures and those of the same size to
-// layers of one: every part must still show its own texture. Screen left is world +x.
+// Every part must show its own texture, whatever the sizes of the textures. Screen left is world +x.
 TEST(Renderer, EachPartShowsItsOwnTextureWhateverTheTextureSizes) {
   sim::Scene scene;
   scene.textures = {cv::Mat(4, 4, CV_8UC3, cv::Scalar(220, 20, 20)),    // red, 4x4

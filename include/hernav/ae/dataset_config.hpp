@@ -18,6 +18,7 @@ struct GeneratedScenesConfig {
   template <class V>
   void visit(V& v) {
     v.field("train_per_category", train_per_category, "generated training rooms per category", config::Range{0, 10000});
+    v.renamed("val_per_category", "test_per_category");  // before the test rooms were named so
     v.field("test_per_category", test_per_category, "generated test rooms per category (never trained on)",
             config::Range{0, 10000});
     v.field("seed", seed, "generator seed (the test rooms are the rooms after the training ones)",
@@ -41,6 +42,7 @@ struct DatasetConfig {
     v.field("frames_per_scene", frames_per_scene, "frames from random-policy rollouts per scene (thesis: 160)",
             config::Range{1, 10000000});
     v.field("train_scenes", train_scenes, "scene.yaml files of the training split");
+    v.renamed("val_scenes", "test_scenes");
     v.field("test_scenes", test_scenes, "scene.yaml files of the test split (rooms never trained on)");
     v.field("include_sim_scenes", include_sim_scenes, "add sim.scenes to the training split");
     v.field("overwrite", overwrite, "replace an existing dataset (otherwise collect refuses)");

@@ -162,6 +162,16 @@ class Reader {
     }
   }
 
+  // A key's earlier name: a file that still uses it (an older run's config.resolved.yaml) reads as
+  // if it gave the new one. Call it before the field() of the new name.
+  void renamed(const char* old_key, const char* key) {
+    renamed_.insert(old_key);
+    YAML::Node old_node = node_[old_key];
+    if (!old_node.IsDefined()) return;
+    if (node_[key].IsDefined()) error(old_node, old_key, "is the earlier name of '", key, "': give one of them");
+    node_[key] = old_node;
+  }
+
   // Reports the first key in this map that no field() or section() asked for.
   void finish() const;
 
@@ -210,6 +220,7 @@ class Reader {
   const Origin& origin_;
   std::string prefix_;
   std::set<std::string> seen_;
+  std::set<std::string> renamed_;  // earlier names, accepted but never suggested
 };
 
 // Writes the struct as commented YAML (the `config show` output and config.resolved.yaml).
@@ -241,6 +252,7 @@ class Writer {
     }
     out_ << YAML::EndSeq;
   }
+  void renamed(const char*, const char*) {}  // only the current name is written
 
  private:
   template <class T>
