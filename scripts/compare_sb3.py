@@ -6,6 +6,7 @@ the same two cores, one run at a time.
 
     scripts/compare_sb3.py --encoder-run runs/compare/encoder --out runs/compare \
         [--seeds 1 2 3] [--peer-minutes 10] [--only hernav|dqn_her|recurrent_ppo]
+        [--peer-set dqn_her.learning_rate=3e-4 ...]   (a tuning run: one peer setting changed)
 
 - hernav: `hernav train` (DRQN + HER, the default preset; evaluated every 50 episodes instead of
   250), timed from the lines it prints at each evaluation, its clock running on through them.
@@ -183,6 +184,24 @@ def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every):
     return curve
 
 
+def apply_peer_set(items, error):
+    """--peer-set PEER.KEY=VALUE: change one of PEERS' settings (the value read as a Python literal)."""
+    import ast
+
+    for item in items or []:
+        m = re.fullmatch(r"(\w+)\.(\w+)=(.+)", item)
+        if not m or m.group(1) not in PEERS:
+            error(f"--peer-set {item}: expected PEER.KEY=VALUE with PEER one of {', '.join(PEERS)}")
+        peer, key, text = m.groups()
+        if key not in PEERS[peer]:
+            error(f"--peer-set {item}: {peer} has no setting '{key}' (it has {', '.join(PEERS[peer])})")
+        try:
+            value = ast.literal_eval(text)
+        except (ValueError, SyntaxError):
+            error(f"--peer-set {item}: '{text}' is not a number, list or quoted string")
+        PEERS[peer][key] = value
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--encoder-run", required=True, help="run folder with the frozen encoder (hernav train-ae)")
@@ -194,7 +213,10 @@ def main():
                         help="hernav episodes between evaluations (its clock runs on through them)")
     parser.add_argument("--only", choices=["hernav", "dqn_her", "recurrent_ppo"], action="append")
     parser.add_argument("--threads", type=int, default=2, help="PyTorch threads (hernav uses the config's, 2)")
+    parser.add_argument("--peer-set", action="append", metavar="PEER.KEY=VALUE",
+                        help="change one peer setting for this call (repeatable; recorded in results.json)")
     args = parser.parse_args()
+    apply_peer_set(args.peer_set, parser.error)
     if not os.path.isfile(os.path.join(args.encoder_run, "ae_best.ckpt")):
         parser.error(f"--encoder-run {args.encoder_run}: no ae_best.ckpt (run hernav collect and train-ae there)")
     import torch
