@@ -74,12 +74,17 @@ def evaluate(act, make_env, start_episode):
     return successes / EVAL_EPISODES
 
 
+HERNAV_SET = []  # --hernav-set: extra `hernav train --set` keys
+
+
 def run_hernav(seed, encoder_run, out, minutes, eval_every):
     run = os.path.join(out, f"hernav-s{seed}")
     binary = os.environ.get("HERNAV_BINARY", "build/bin/hernav")
     cmd = [binary, "train", "--run-dir", run, "--restart", "--set", f"seed={seed}",
            "--set", f"rl.train.eval_every={eval_every}",
            "--set", f"rl.train.encoder={os.path.abspath(os.path.join(encoder_run, 'ae_best.ckpt'))}"]
+    for item in HERNAV_SET:
+        cmd += ["--set", item]
     began = time.perf_counter()
     marks = []
     with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as p:
@@ -215,8 +220,11 @@ def main():
     parser.add_argument("--threads", type=int, default=2, help="PyTorch threads (hernav uses the config's, 2)")
     parser.add_argument("--peer-set", action="append", metavar="PEER.KEY=VALUE",
                         help="change one peer setting for this call (repeatable; recorded in results.json)")
+    parser.add_argument("--hernav-set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a `hernav train --set` key for hernav's runs (repeatable; recorded in results.json)")
     args = parser.parse_args()
     apply_peer_set(args.peer_set, parser.error)
+    HERNAV_SET.extend(args.hernav_set)
     if not os.path.isfile(os.path.join(args.encoder_run, "ae_best.ckpt")):
         parser.error(f"--encoder-run {args.encoder_run}: no ae_best.ckpt (run hernav collect and train-ae there)")
     import torch
@@ -226,6 +234,7 @@ def main():
     results_file = os.path.join(args.out, "results.json")
     results = json.load(open(results_file)) if os.path.isfile(results_file) else {"peers": PEERS, "runs": {}}
     results["peers"] = PEERS
+    results["hernav_set"] = HERNAV_SET
     for seed in args.seeds:
         for name in args.only or ["hernav", "dqn_her", "recurrent_ppo"]:
             runner = {"hernav": run_hernav, "dqn_her": run_dqn_her, "recurrent_ppo": run_recurrent_ppo}[name]
