@@ -5,12 +5,15 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/stop_request.hpp"
 
 namespace hernav {
 
@@ -50,7 +53,15 @@ FolderLock::FolderLock(const std::filesystem::path& folder, std::string_view com
     const std::string holder = holder_of(fd_);
     if (error == EWOULDBLOCK && mode == LockMode::wait) {
       log::info(folder.string(), ": waiting for ", describe(holder), " to finish there");
-      while ((error = ::flock(fd_, LOCK_EX) == 0 ? 0 : errno) == EINTR) {
+      // Polled, not a blocking flock: that one restarts after the stop handler (SA_RESTART), so a
+      // Ctrl-C would only be seen once the holder finished.
+      while ((error = ::flock(fd_, LOCK_EX | LOCK_NB) == 0 ? 0 : errno) == EWOULDBLOCK || error == EINTR) {
+        if (stop_requested()) {
+          ::close(fd_);
+          fd_ = -1;
+          throw_stopped(folder.string() + ": stopped while waiting for " + describe(holder) + " to finish there");
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
       }
     }
     if (error != 0) {

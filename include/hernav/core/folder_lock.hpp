@@ -10,7 +10,8 @@ namespace hernav {
 
 // exclusive: the only holder, or an Error at once. shared: one of several holders that exclude an
 // exclusive one (the shards of an experiment against a whole call), or an Error at once. wait:
-// exclusive, waiting (and saying so) while another process holds it.
+// exclusive, waiting (and saying so) while another process holds it; a stop request (Ctrl-C under
+// a StopOnSignal) ends the wait with Stopped.
 enum class LockMode { exclusive, shared, wait };
 
 class FolderLock {
