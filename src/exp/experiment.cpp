@@ -17,6 +17,7 @@
 #include "hernav/core/progress.hpp"
 #include "hernav/core/stop_request.hpp"
 #include "hernav/exp/report.hpp"
+#include "hernav/exp/run_clock.hpp"
 #include "hernav/exp/training_rooms.hpp"
 #include "hernav/pipeline/run_dir.hpp"
 #include "hernav/pipeline/stages.hpp"
@@ -25,6 +26,8 @@ namespace hernav::exp {
 namespace {
 
 using clock = std::chrono::steady_clock;
+
+double unix_now() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 std::filesystem::path experiment_root(const ExperimentConfig& e) {
   return std::filesystem::absolute(e.run_dir).lexically_normal();
@@ -123,7 +126,6 @@ class SharedScenes {
 void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Config c, SharedScenes& scenes,
                  const ExperimentOptions& options) {
   const ExperimentEntry& entry = e.configs[run.entry];
-  const auto began = clock::now();
   if (entry.train_scenes == TrainScenes::dataset) c.sim.scenes = as_paths(scenes.get("train"));
   if (entry.train_scenes == TrainScenes::generated) {
     c.sim.scenes.clear();
@@ -131,6 +133,7 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
       c.sim.scenes.push_back(config::Path{room.string()});
   }
   const auto folder = pipeline::run_folder(c);
+  begin_run_call(folder, unix_now());
   const auto trained = pipeline::train(c);
 
   JsonObject evals;
@@ -155,7 +158,7 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
     log::info("experiment: ", entry.name, " (", run.rules, ", seed ", run.seed, ") on ", set, ": success ",
               evaluated.metrics.success_rate, ", SPL ", evaluated.metrics.spl);
   }
-  const double seconds = std::chrono::duration<double>(clock::now() - began).count();
+  const double seconds = end_run_call(folder, unix_now());  // every call's work on this run
   const JsonObject result = JsonObject()
                                 .add("name", entry.name)
                                 .add("rules", run.rules)

@@ -408,6 +408,11 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   md << "\n- Seeds per configuration: " << e.seeds << "; runs finished: " << finished << " of " << planned << "\n";
   md << "- Run time: " << duration(time.summed_s) << " summed over " << time.calls << " call(s) of the command; "
      << duration(time.elapsed_s) << " from the first call's start to the last one's end\n";
+  double run_s = 0;
+  for (const auto& c : cells)
+    for (const auto& r : c.results) run_s += r.seconds;
+  md << "- The finished runs' own time: " << duration(run_s)
+     << " summed (each run's every call, evaluation included; a killed call up to the last file it wrote)\n";
   md << "- Rules: **thesis** =";
   for (const auto& k : e.rules.thesis) md << " `" << k << "`";
   md << "; **hernav** =";
