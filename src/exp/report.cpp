@@ -8,6 +8,7 @@
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "hernav/core/error.hpp"
@@ -208,6 +209,24 @@ RunTime run_time(const fs::path& root) {
   return t;
 }
 
+// The finished runs' own seconds, summed (each run's every call: run_clock.hpp).
+double runs_seconds(const std::vector<Cell>& cells) {
+  double seconds = 0;
+  for (const auto& c : cells)
+    for (const auto& r : c.results) seconds += r.seconds;
+  return seconds;
+}
+
+// The revisions that ran the finished runs, sorted; a report written later by another binary
+// names them beside its own.
+std::vector<std::string> run_revisions(const std::vector<Cell>& cells) {
+  std::set<std::string> revisions;
+  for (const auto& c : cells)
+    for (const auto& r : c.results)
+      if (!r.revision.empty()) revisions.insert(r.revision);
+  return {revisions.begin(), revisions.end()};
+}
+
 // (episode, greedy success) of a run's eval.csv.
 std::vector<std::pair<double, double>> eval_curve(const fs::path& folder) {
   std::vector<std::pair<double, double>> curve;
@@ -399,7 +418,13 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   md << "# hernav experiment report\n\n";
   if (!e.notes.empty()) md << e.notes << "\n\n";
   md << "- Command: `" << options.command_line << "`\n";
-  md << "- Source revision: `" << options.revision << "`\n";
+  md << "- Source revision: `" << options.revision << "`";
+  if (const auto revisions = run_revisions(cells);
+      !revisions.empty() && !(revisions.size() == 1 && revisions[0] == options.revision)) {
+    md << " (this report); the runs':";
+    for (const auto& r : revisions) md << " `" << r << "`";
+  }
+  md << "\n";
   md << "- Base preset: `" << fs::path(e.base.value).filename().string() << "`";
   if (!e.shared.empty()) {
     md << ", with";
@@ -408,10 +433,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   md << "\n- Seeds per configuration: " << e.seeds << "; runs finished: " << finished << " of " << planned << "\n";
   md << "- Run time: " << duration(time.summed_s) << " summed over " << time.calls << " call(s) of the command; "
      << duration(time.elapsed_s) << " from the first call's start to the last one's end\n";
-  double run_s = 0;
-  for (const auto& c : cells)
-    for (const auto& r : c.results) run_s += r.seconds;
-  md << "- The finished runs' own time: " << duration(run_s)
+  md << "- The finished runs' own time: " << duration(runs_seconds(cells))
      << " summed (each run's every call, evaluation included; a killed call up to the last file it wrote)\n";
   md << "- Rules: **thesis** =";
   for (const auto& k : e.rules.thesis) md << " `" << k << "`";
@@ -579,6 +601,8 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
       .add("run_time_s", time.summed_s)
       .add("elapsed_s", time.elapsed_s)
       .add("calls", time.calls)
+      .add("runs_time_s", runs_seconds(cells))
+      .add("run_revisions", run_revisions(cells))
       .add("configs", configs);
   write_file_atomic(report / "results.json", results.str() + "\n");
   write_file_atomic(report / "report.md",

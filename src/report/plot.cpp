@@ -31,24 +31,6 @@ struct Frame {
   }
 };
 
-// Ticks of a log axis spanning 10^lo .. 10^hi: round values (0.2, 0.3, ...) within a decade or
-// so, 1-2-5 steps per decade beyond, so the labels read like the data rather than 10^(k/5).
-std::vector<double> log_ticks(double lo, double hi) {
-  const double a = std::pow(10.0, lo), b = std::pow(10.0, hi);
-  std::vector<double> ticks;
-  if (hi - lo <= 1.2) {
-    for (const double t : nice_ticks(a, b))
-      if (t > 0) ticks.push_back(t);
-    if (ticks.size() >= 2) return ticks;
-    ticks.clear();
-  }
-  for (int k = static_cast<int>(std::floor(lo)); k <= static_cast<int>(std::ceil(hi)); ++k)
-    for (const double m : {1.0, 2.0, 5.0}) {
-      const double t = m * std::pow(10.0, k);
-      if (t >= a && t <= b) ticks.push_back(t);
-    }
-  return ticks;
-}
 
 std::string format_tick(double v) {
   char buffer[32];
@@ -135,6 +117,22 @@ std::vector<double> nice_ticks(double lo, double hi, int target_count) {
   return ticks;
 }
 
+std::vector<double> log_ticks(double lo, double hi) {
+  const double a = std::pow(10.0, lo), b = std::pow(10.0, hi);
+  std::vector<double> ticks;
+  for (int k = static_cast<int>(std::floor(lo)); k <= static_cast<int>(std::ceil(hi)); ++k)
+    for (const double m : {1.0, 2.0, 5.0}) {
+      const double t = m * std::pow(10.0, k);
+      if (t >= a * (1 - 1e-9) && t <= b * (1 + 1e-9)) ticks.push_back(t);
+    }
+  if (ticks.size() >= 3) return ticks;
+  // Less than a decade: round linear steps (0.2, 0.3, ...) read better than two labels.
+  std::vector<double> linear;
+  for (const double t : nice_ticks(a, b))
+    if (t > 0) linear.push_back(t);
+  return linear.size() >= 2 ? linear : ticks;
+}
+
 cv::Scalar palette(int i) {
   static const cv::Scalar colors[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},
                                       {189, 103, 148}, {75, 86, 140}, {194, 119, 227}, {127, 127, 127}};
@@ -189,7 +187,7 @@ cv::Mat LinePlot::draw() const {
       run.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
       if (i < s.low.size() && i < s.high.size() && std::isfinite(s.low[i]) && std::isfinite(s.high[i])) {
         const cv::Point2d lo = f.to_pixel(s.x[i], s.low[i]), hi = f.to_pixel(s.x[i], s.high[i]);
-        const int x = int(std::lround(p.x));
+        const int x = int(std::lround(p.x)) + shift;
         // Axis-parallel: crisp without anti-aliasing.
         cv::line(image, {x, int(lo.y)}, {x, int(hi.y)}, s.color, 1, cv::LINE_8);
         for (const auto& end : {lo, hi}) cv::line(image, {x - 4, int(end.y)}, {x + 4, int(end.y)}, s.color, 1, cv::LINE_8);

@@ -241,6 +241,29 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
   const CommandRun list = hernav("experiment " + (dir_ / "two.yaml").string() + " --list");
   EXPECT_EQ(list.exit_code, 0);
   EXPECT_EQ(list.out.find("to run"), std::string::npos) << list.out;
+
+  // Each run's seconds are its run_calls.csv lines (one call, closed); the report sums them.
+  double seconds = 0;
+  for (const char* run : {"runs/shaped/thesis/seed-1", "runs/shaped/hernav/seed-1", "runs/sparse/hernav/seed-1"}) {
+    std::istringstream calls(slurp(root / run / "run_calls.csv"));
+    std::string header, line, extra;
+    std::getline(calls, header);
+    ASSERT_TRUE(std::getline(calls, line)) << run;
+    EXPECT_FALSE(std::getline(calls, extra)) << run << ": one call worked on it";
+    const double started = std::stod(line.substr(0, line.find(','))), ended = std::stod(line.substr(line.find(',') + 1));
+    const double run_s = YAML::LoadFile((root / run / "result.json").string())["seconds"].as<double>();
+    EXPECT_NEAR(run_s, ended - started, 1e-3) << run;
+    seconds += run_s;
+  }
+  EXPECT_NEAR(YAML::LoadFile((root / "report" / "results.json").string())["runs_time_s"].as<double>(), seconds, 1e-2);
+  // A report written by another build names the runs' revision beside its own.
+  for (const char* run : {"runs/shaped/thesis/seed-1", "runs/shaped/hernav/seed-1", "runs/sparse/hernav/seed-1"})
+    edit(root / run / "result.json", results["revision"].as<std::string>(), "2222222");
+  ASSERT_EQ(hernav("experiment " + (dir_ / "two.yaml").string() + " --report-only").exit_code, 0);
+  EXPECT_NE(slurp(root / "report" / "report.md").find("(this report); the runs': `2222222`"), std::string::npos);
+  const YAML::Node rewritten = YAML::LoadFile((root / "report" / "results.json").string());
+  ASSERT_EQ(rewritten["run_revisions"].size(), 1u);
+  EXPECT_EQ(rewritten["run_revisions"][0].as<std::string>(), "2222222");
 }
 
 // Two shards started together on one folder: each runs exactly the runs `--list --shard` gives it,

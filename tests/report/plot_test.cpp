@@ -17,6 +17,18 @@ TEST(NiceTicks, CoverTheRangeWithRoundSteps) {
   EXPECT_NEAR(big[1] - big[0], 5000, 1e-9);
 }
 
+// A scaling curve from 10 to 100 rooms labels both ends, not 20, 40, ... 100.
+TEST(LogTicks, DecadesGetOneTwoFiveAndShortSpansRoundSteps) {
+  const auto rooms = log_ticks(std::log10(9.0), std::log10(110.0));
+  EXPECT_EQ(rooms, (std::vector<double>{10, 20, 50, 100}));
+  const auto wide = log_ticks(std::log10(8.0), std::log10(1200.0));
+  EXPECT_EQ(wide.front(), 10);
+  EXPECT_EQ(wide.back(), 1000);
+  const auto short_span = log_ticks(std::log10(0.25), std::log10(0.85));
+  ASSERT_GE(short_span.size(), 3u);
+  EXPECT_NEAR(short_span[1] - short_span[0], 0.1, 1e-12);
+}
+
 // Counts pixels of one colour: a series must leave its colour on the canvas.
 int count_colour(const cv::Mat& image, const cv::Scalar& c) {
   int n = 0;

@@ -61,4 +61,8 @@ void write_png(const std::filesystem::path& png, const cv::Mat& image);
 // "Nice" tick positions covering [lo, hi] (1, 2, 5 x 10^k steps).
 std::vector<double> nice_ticks(double lo, double hi, int target_count = 6);
 
+// Tick positions of a log axis spanning 10^lo .. 10^hi: 1, 2, 5 x 10^k where that gives three or
+// more, round linear steps (0.2, 0.3, ...) on a shorter span, so labels read like the data.
+std::vector<double> log_ticks(double lo, double hi);
+
 }  // namespace hernav::report
