@@ -16,23 +16,11 @@ void put_model(nn::Checkpoint& c, const Autoencoder<float>& model, const Normali
 
 Normalizer get_model(const nn::Checkpoint& c, const std::string& file, Autoencoder<float>& model) {
   if (!c.has("ae.architecture")) fail(file, ": not an autoencoder checkpoint");
-  const std::string stored = c.get_text("ae.architecture");
-  const std::string wanted = config::to_yaml(model.config());
-  if (stored != wanted) {
-    // Name the first key that differs: the usual cause is a changed ae.model in the config.
-    std::string a = stored, b = wanted, differs;
-    for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
-      const auto ea = a.find('\n', i), eb = b.find('\n', j);
-      const std::string la = a.substr(i, ea - i), lb = b.substr(j, eb - j);
-      if (la != lb) {
-        differs = "checkpoint has '" + la.substr(0, la.find('#')) + "', config has '" + lb.substr(0, lb.find('#')) + "'";
-        break;
-      }
-      if (ea == std::string::npos || eb == std::string::npos) break;
-      i = ea + 1, j = eb + 1;
-    }
-    fail(file, ": made for a different autoencoder architecture (", differs, ")");
-  }
+  // By value, not by text: a checkpoint written before the config writer changed its number format
+  // is the same architecture.
+  const std::string differs = config::first_difference(c.get_text("ae.architecture"), config::to_yaml(model.config()));
+  if (!differs.empty())
+    fail(file, ": made for a different autoencoder architecture (", differs, "; the checkpoint's value first)");
   nn::get_params(c, "ae.", model.params());
   std::array<float, 3> mean{}, stddev{};
   c.read_array<float>("ae.norm.mean", mean);

@@ -179,7 +179,13 @@ void Writer::write_value(const std::vector<Path>& value) {
 
 void Writer::write_value(const std::vector<double>& value) {
   out_ << YAML::Flow << YAML::BeginSeq;
-  for (const double x : value) write_value(x);
+  for (const double x : value) {
+    // Whole numbers as such: these lists are mostly widths and strides ([8, 16, 32], not 8.0).
+    if (std::abs(x) < 1e15 && x == std::trunc(x))
+      out_ << static_cast<long long>(x);
+    else
+      write_value(x);
+  }
   out_ << YAML::EndSeq;
 }
 
@@ -244,6 +250,44 @@ void Document::apply_override(const std::string& assignment) {
   }
   current[parts.back()] = value;
   origin_.set_paths.insert(path);
+}
+
+namespace {
+
+std::string scalar_text(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : n.IsNull() ? "null" : "(a block)"; }
+
+std::string difference(const YAML::Node& a, const YAML::Node& b, const std::string& key) {
+  const auto differ = [&] { return key + ": " + scalar_text(a) + ", " + scalar_text(b); };
+  if (a.Type() != b.Type()) return differ();
+  if (a.IsScalar()) {
+    if (a.Scalar() == b.Scalar()) return "";
+    double x = 0, y = 0;
+    const bool numbers = YAML::convert<double>::decode(a, x) && YAML::convert<double>::decode(b, y);
+    return numbers && x == y ? "" : differ();
+  }
+  if (a.IsSequence()) {
+    if (a.size() != b.size()) return key + ": " + std::to_string(a.size()) + " items, " + std::to_string(b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (auto d = difference(a[i], b[i], key + "[" + std::to_string(i) + "]"); !d.empty()) return d;
+    return "";
+  }
+  if (a.IsMap()) {
+    const std::string prefix = key.empty() ? "" : key + ".";
+    for (const auto& kv : a) {
+      const std::string name = kv.first.as<std::string>();
+      if (!b[name]) return prefix + name + ": only in the first";
+      if (auto d = difference(kv.second, b[name], prefix + name); !d.empty()) return d;
+    }
+    for (const auto& kv : b)
+      if (!a[kv.first.as<std::string>()]) return prefix + kv.first.as<std::string>() + ": only in the second";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string first_difference(const std::string& a, const std::string& b) {
+  return difference(YAML::Load(a), YAML::Load(b), "");
 }
 
 }  // namespace hernav::config

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <functional>
 #include <fstream>
+#include <regex>
+#include <string>
 
 #include "hernav/ae/ae_checkpoint.hpp"
 #include "hernav/ae/collect.hpp"
@@ -93,7 +95,16 @@ TEST(TrainAe, BadInputsGiveClearErrors) {
   ae::Autoencoder<float> model(changed, 1);
   const std::string e = error_of([&] { ae::get_model(c, "old.ckpt", model); });
   EXPECT_NE(e.find("old.ckpt: made for a different autoencoder architecture"), std::string::npos) << e;
-  EXPECT_NE(e.find("latent"), std::string::npos) << e;
+  EXPECT_NE(e.find("latent: 16, 24"), std::string::npos) << e;
+  // A checkpoint whose architecture text an older writer made ("[4.0, 8.0, ...]") still loads.
+  nn::Checkpoint older;
+  ae::put_model(older, other_model, ae::Normalizer());
+  const std::string text = older.get_text("ae.architecture");
+  const std::string rewritten = std::regex_replace(text, std::regex("([0-9])([,\\]])"), "$1.0$2");
+  ASSERT_NE(rewritten, text) << text;
+  older.put_text("ae.architecture", rewritten);
+  ae::Autoencoder<float> same(s.ae.model, 1);
+  EXPECT_NO_THROW(ae::get_model(older, "older.ckpt", same)) << rewritten;
 }
 
 }  // namespace

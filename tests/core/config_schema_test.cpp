@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "hernav/core/config_schema.hpp"
 
@@ -148,6 +149,35 @@ TEST_F(ConfigSchema, WrittenYamlReadsBackToTheSameValues) {
   EXPECT_TRUE(back.flag);
   EXPECT_EQ(back.inner.size, o.inner.size);
   EXPECT_EQ(back.inner.mode, Mode::slow);
+}
+
+// Lists of whole numbers (layer widths) are written as integers and still read back exactly.
+struct Widths {
+  std::vector<double> widths{8, 16, 0.25};
+  template <class V>
+  void visit(V& v) {
+    v.field("widths", widths, "filters", config::Range{0, 4096});
+  }
+};
+
+TEST_F(ConfigSchema, WholeNumbersInListsAreWrittenAsIntegers) {
+  const Widths w;
+  const std::string yaml = config::to_yaml(w);
+  EXPECT_NE(yaml.find("widths: [8, 16, 0.25]"), std::string::npos) << yaml;
+  Widths back;
+  back.widths.clear();
+  config::Document::load(write(yaml), {}).read_into(back);
+  EXPECT_EQ(back.widths, w.widths);
+}
+
+// A config text written by an older Writer ("8.0") matches the same values; a real change is
+// named by its key, with both values.
+TEST(FirstDifference, ComparesNumbersByValueAndNamesTheKey) {
+  EXPECT_EQ(config::first_difference("a: [8.0, 16.0]\nb: {c: 1.0, d: x}\n", "a: [8, 16]\nb: {c: 1, d: x}\n"), "");
+  EXPECT_EQ(config::first_difference("a: [8, 16]\n", "a: [8, 32]\n"), "a[1]: 16, 32");
+  EXPECT_EQ(config::first_difference("b: {c: 1, d: x}\n", "b: {c: 1, d: y}\n"), "b.d: x, y");
+  EXPECT_EQ(config::first_difference("a: [8, 16]\n", "a: [8]\n"), "a: 2 items, 1");
+  EXPECT_EQ(config::first_difference("a: 1\n", "a: 1\nz: 2\n"), "z: only in the second");
 }
 
 TEST_F(ConfigSchema, NamedOptionReadsEachWordToItsValue) {

@@ -290,6 +290,11 @@ class Document {
   Origin origin_;
 };
 
+// Where two YAML texts (to_yaml's) first differ, as "key.sub: a, b" with both values; empty when
+// they agree. Numbers are compared by value, so "8" and "8.0" agree: a text written by an older
+// Writer still matches the same config.
+std::string first_difference(const std::string& a, const std::string& b);
+
 template <class S>
 std::string to_yaml(const S& config) {
   YAML::Emitter out;
