@@ -475,14 +475,14 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     double minutes = 0;
     for (const auto& r : c.results) minutes += r.seconds / 60.0;
     if (!c.results.empty()) minutes /= double(c.results.size());
-    char m[32];
-    std::snprintf(m, sizeof m, "%.1f", minutes);
+    char m[32] = "–";
+    if (!c.results.empty()) std::snprintf(m, sizeof m, "%.1f", minutes);
     const double steps_mean = mean(c.values(c.headline(), "mean_steps_success"));
     char steps[32] = "–";
     if (std::isfinite(steps_mean)) std::snprintf(steps, sizeof steps, "%.1f", steps_mean);
-    char spl[32], f1[32];
-    std::snprintf(spl, sizeof spl, "%.2f", mean(c.values(c.headline(), "spl")));
-    std::snprintf(f1, sizeof f1, "%.2f", mean(c.values(c.headline(), "f1")));
+    char spl[32] = "–", f1[32] = "–";
+    if (const double v = mean(c.values(c.headline(), "spl")); std::isfinite(v)) std::snprintf(spl, sizeof spl, "%.2f", v);
+    if (const double v = mean(c.values(c.headline(), "f1")); std::isfinite(v)) std::snprintf(f1, sizeof f1, "%.2f", v);
     md << "| " << c.entry->name << " | " << c.rules << " | " << c.headline() << " | " << c.results.size() << "/"
        << c.runs.size() << " | " << percent(mean(c.values(c.headline(), "success_rate"))) << " | "
        << percent(mean(c.values(c.headline(), "collision_rate"))) << " | "
@@ -525,9 +525,10 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
        << (any_bundled ? " bundled success | bundled collisions |" : "") << " steps per run | minutes per run | target |\n"
        << "|---|---|---|---|---|---|" << (any_bundled ? "---|---|" : "") << "---|---|---|\n";
     for (const Cell* c : tested) {
-      const int scenes = c->results.empty() ? 0 : c->results.front().train_scenes;
-      char spl[32], steps[32] = "–", minutes[32] = "–";
-      std::snprintf(spl, sizeof spl, "%.2f", mean(c->values("test", "spl")));
+      // A run not made yet shows its planned rooms and dashes, not 0 and nan.
+      const int scenes = c->results.empty() ? c->entry->train_rooms : c->results.front().train_scenes;
+      char spl[32] = "–", steps[32] = "–", minutes[32] = "–";
+      if (const double v = mean(c->values("test", "spl")); std::isfinite(v)) std::snprintf(spl, sizeof spl, "%.2f", v);
       if (!c->results.empty()) {
         double total_steps = 0, total_s = 0;
         for (const auto& r : c->results) total_steps += double(r.train_steps), total_s += r.seconds;
@@ -535,7 +536,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
         std::snprintf(minutes, sizeof minutes, "%.1f", total_s / 60.0 / double(c->results.size()));
       }
       const bool headline = c->headline() == "test" || c->headline() == "bundled";
-      md << "| " << c->entry->name << " | " << c->rules << " | " << scenes << " | "
+      md << "| " << c->entry->name << " | " << c->rules << " | " << (scenes > 0 ? std::to_string(scenes) : "–") << " | "
          << rate_cell(*c, "test", "success_rate") << " | " << spl << " | "
          << percent(mean(c->values("test", "collision_rate"))) << " | ";
       if (any_bundled)
