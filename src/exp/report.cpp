@@ -45,6 +45,17 @@ struct Cell {
   std::vector<RunResult> results;  // the finished runs
 
   const std::string& headline() const { return entry->evaluate.front(); }
+  // Means over the finished runs; NaN when none finished (or, for steps, none recorded them).
+  double minutes_per_run() const {
+    double s = 0;
+    for (const auto& r : results) s += r.seconds;
+    return results.empty() ? NAN : s / 60.0 / double(results.size());
+  }
+  double steps_per_run() const {
+    double steps = 0;
+    for (const auto& r : results) steps += double(r.train_steps);
+    return steps > 0 ? steps / double(results.size()) : NAN;
+  }
   std::vector<double> values(const std::string& set, const std::string& metric) const {
     std::vector<double> v;
     for (const auto& r : results)
@@ -86,6 +97,14 @@ std::string percent(double v) {
   if (!std::isfinite(v)) return "–";
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.0f %%", 100 * v);
+  return buffer;
+}
+
+// `v` with `decimals` places, or "–" where there is no number (a configuration not run yet).
+std::string fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "–";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
   return buffer;
 }
 
@@ -472,22 +491,13 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
      << "| configuration | rules | set | seeds | success | collisions | time-outs | SPL | F1 | steps of successes | "
         "minutes per run |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cells) {
-    double minutes = 0;
-    for (const auto& r : c.results) minutes += r.seconds / 60.0;
-    if (!c.results.empty()) minutes /= double(c.results.size());
-    char m[32] = "–";
-    if (!c.results.empty()) std::snprintf(m, sizeof m, "%.1f", minutes);
-    const double steps_mean = mean(c.values(c.headline(), "mean_steps_success"));
-    char steps[32] = "–";
-    if (std::isfinite(steps_mean)) std::snprintf(steps, sizeof steps, "%.1f", steps_mean);
-    char spl[32] = "–", f1[32] = "–";
-    if (const double v = mean(c.values(c.headline(), "spl")); std::isfinite(v)) std::snprintf(spl, sizeof spl, "%.2f", v);
-    if (const double v = mean(c.values(c.headline(), "f1")); std::isfinite(v)) std::snprintf(f1, sizeof f1, "%.2f", v);
     md << "| " << c.entry->name << " | " << c.rules << " | " << c.headline() << " | " << c.results.size() << "/"
        << c.runs.size() << " | " << percent(mean(c.values(c.headline(), "success_rate"))) << " | "
        << percent(mean(c.values(c.headline(), "collision_rate"))) << " | "
-       << percent(mean(c.values(c.headline(), "timeout_rate"))) << " | " << spl << " | " << f1 << " | " << steps
-       << " | " << m << " |\n";
+       << percent(mean(c.values(c.headline(), "timeout_rate"))) << " | "
+       << fixed(mean(c.values(c.headline(), "spl")), 2) << " | " << fixed(mean(c.values(c.headline(), "f1")), 2)
+       << " | " << fixed(mean(c.values(c.headline(), "mean_steps_success")), 1) << " | "
+       << fixed(c.minutes_per_run(), 1) << " |\n";
   }
   md << "\n";
 
@@ -527,22 +537,14 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     for (const Cell* c : tested) {
       // A run not made yet shows its planned rooms and dashes, not 0 and nan.
       const int scenes = c->results.empty() ? c->entry->train_rooms : c->results.front().train_scenes;
-      char spl[32] = "–", steps[32] = "–", minutes[32] = "–";
-      if (const double v = mean(c->values("test", "spl")); std::isfinite(v)) std::snprintf(spl, sizeof spl, "%.2f", v);
-      if (!c->results.empty()) {
-        double total_steps = 0, total_s = 0;
-        for (const auto& r : c->results) total_steps += double(r.train_steps), total_s += r.seconds;
-        if (total_steps > 0) std::snprintf(steps, sizeof steps, "%.0f", total_steps / double(c->results.size()));
-        std::snprintf(minutes, sizeof minutes, "%.1f", total_s / 60.0 / double(c->results.size()));
-      }
       const bool headline = c->headline() == "test" || c->headline() == "bundled";
       md << "| " << c->entry->name << " | " << c->rules << " | " << (scenes > 0 ? std::to_string(scenes) : "–") << " | "
-         << rate_cell(*c, "test", "success_rate") << " | " << spl << " | "
+         << rate_cell(*c, "test", "success_rate") << " | " << fixed(mean(c->values("test", "spl")), 2) << " | "
          << percent(mean(c->values("test", "collision_rate"))) << " | ";
       if (any_bundled)
         md << rate_cell(*c, "bundled", "success_rate") << " | " << percent(mean(c->values("bundled", "collision_rate")))
            << " | ";
-      md << steps << " | " << minutes << " | "
+      md << fixed(c->steps_per_run(), 0) << " | " << fixed(c->minutes_per_run(), 1) << " | "
          << (headline && c->entry->target >= 0 ? "≥ " + percent(c->entry->target) + " " + verdict(c) : "–") << " |\n";
     }
     md << "\n";
