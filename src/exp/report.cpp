@@ -450,8 +450,14 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     for (const auto& k : e.shared) md << " `" << k << "`";
   }
   md << "\n- Seeds per configuration: " << e.seeds << "; runs finished: " << finished << " of " << planned << "\n";
-  md << "- Run time: " << duration(time.summed_s) << " summed over " << time.calls << " call(s) of the command; "
-     << duration(time.elapsed_s) << " from the first call's start to the last one's end\n";
+  // calls.csv gets a call's line when the call ends, so calls that were killed have none.
+  if (time.calls == 0)
+    md << "- Run time of the command: no call has ended yet (calls.csv holds a call once it ends, so killed calls are "
+          "not in it)\n";
+  else
+    md << "- Run time: " << duration(time.summed_s) << " summed over " << time.calls
+       << " call(s) of the command that ended (killed calls are not counted); " << duration(time.elapsed_s)
+       << " from the first call's start to the last one's end\n";
   md << "- The finished runs' own time: " << duration(runs_seconds(cells))
      << " summed (each run's every call, evaluation included; a killed call up to the last file it wrote)\n";
   md << "- Rules: **thesis** =";

@@ -346,6 +346,12 @@ TEST_F(ExperimentTest, SharedOnlyPreparesTheAutoencoderAndRunsNothing) {
   EXPECT_TRUE(fs::exists(root / "shared" / "dataset"));
   EXPECT_FALSE(fs::exists(root / "runs"));
   EXPECT_FALSE(fs::exists(root / "report"));
+  // No call has run a run (as after shards that were all killed): the report says so, not "0 s".
+  const CommandRun report = hernav("experiment " + (dir_ / "two.yaml").string() + " --report-only");
+  ASSERT_EQ(report.exit_code, 0) << report.out;
+  const std::string md = slurp(root / "report" / "report.md");
+  EXPECT_NE(md.find("no call has ended yet"), std::string::npos) << md;
+  EXPECT_EQ(md.find("summed over 0 call"), std::string::npos) << md;
 }
 
 // `mpirun -np 2 hernav experiment FILE`: each rank runs one shard on its own (not data-parallel
