@@ -602,7 +602,7 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
   results.add("command", options.command_line)
       .add("revision", options.revision)
       .add("written", when)
-      .add("base", e.base.value)
+      .add("base", fs::path(e.base.value).filename().string())  // as report.md: no machine's folders
       .add("shared", e.shared)
       .add("seeds", e.seeds)
       .add("runs_planned", runs.size())

@@ -168,6 +168,7 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
   ASSERT_TRUE(results["configs"].IsSequence());
   ASSERT_EQ(results["configs"].size(), 3u);  // shaped x {thesis, hernav}, sparse x hernav
   EXPECT_EQ(results["runs_finished"].as<int>(), 3);
+  EXPECT_EQ(results["base"].as<std::string>(), "tiny.yaml") << "the preset's name, not this machine's folder";
   EXPECT_FALSE(results["revision"].as<std::string>().empty());
   EXPECT_NE(results["command"].as<std::string>().find("experiment"), std::string::npos);
   int thesis = 0, ours = 0;
