@@ -1,6 +1,7 @@
 #include "hernav/sim/appearance.hpp"
 
 #include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,28 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // One stream per option, so turning one option on does not change the draws of another.
-enum Stream : std::uint64_t { kColour, kLight, kIntensity, kHeight, kPitch };
+enum Stream : std::uint64_t { kColour, kLight, kIntensity, kHeight, kPitch, kTexture };
+
+// A texture's new look: mirrored (left-right, up-down, both or neither), its hue turned and its
+// saturation scaled in OpenCV's full-range HSV (hue 0-255 for the whole circle).
+cv::Mat changed_texture(const cv::Mat& rgb, double amount, Rng& rng) {
+  cv::Mat out;
+  const int mirror = std::min(3, static_cast<int>(rng.uniform() * 4));  // 0 none, 1 left-right, 2 up-down, 3 both
+  if (mirror == 0)
+    out = rgb.clone();
+  else
+    cv::flip(rgb, out, mirror == 1 ? 1 : mirror == 2 ? 0 : -1);
+  const int hue_turn = static_cast<int>(std::lround(rng.uniform(-amount, amount) * 128));
+  const double saturation = 1.0 + rng.uniform(-amount, amount);
+  cv::Mat hsv;
+  cv::cvtColor(out, hsv, cv::COLOR_RGB2HSV_FULL);
+  hsv.forEach<cv::Vec3b>([&](cv::Vec3b& p, const int*) {
+    p[0] = static_cast<std::uint8_t>((p[0] + hue_turn + 256) % 256);
+    p[1] = cv::saturate_cast<std::uint8_t>(p[1] * saturation);
+  });
+  cv::cvtColor(hsv, out, cv::COLOR_HSV2RGB_FULL);
+  return out;
+}
 
 }  // namespace
 
@@ -60,6 +82,10 @@ Appearance randomized_appearance(const Scene& scene, const CameraConfig& camera,
     Rng rng = stream(kPitch);
     const double pitch_deg = camera.pitch_deg + rng.uniform(-r.camera_pitch_deg, r.camera_pitch_deg);
     a.camera_pitch_rad = static_cast<float>(pitch_deg * kPi / 180.0);
+  }
+  if (r.texture > 0) {
+    Rng rng = stream(kTexture);
+    for (const auto& t : scene.textures) a.textures.push_back(changed_texture(t, r.texture, rng));
   }
   return a;
 }

@@ -175,7 +175,9 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   for (GLuint a = 0; a < 4; ++a) glEnableVertexAttribArray(a);
 
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  std::vector<cv::Mat> images = scene.textures;
+  if (!appearance.textures.empty() && appearance.textures.size() != scene.textures.size())
+    fail("renderer: the appearance has ", appearance.textures.size(), " textures, the scene ", scene.textures.size());
+  std::vector<cv::Mat> images = appearance.textures.empty() ? scene.textures : appearance.textures;
   images.push_back(cv::Mat(1, 1, CV_8UC3, cv::Scalar(255, 255, 255)));
   for (const auto& image : images) {
     // assimp gives texture coordinates with v = 0 at the image's bottom (OpenGL's convention),

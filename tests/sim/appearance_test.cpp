@@ -3,7 +3,10 @@
 // colour and light change the pixels but not the geometry, camera height and pitch change both.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include <opencv2/core.hpp>
 
 #include "hernav/sim/appearance.hpp"
 #include "hernav/sim/env.hpp"
@@ -73,6 +76,60 @@ TEST(Appearance, EachOptionMovesOnlyWhatItNamesWithinItsBound) {
   EXPECT_EQ(sim::randomized_appearance(scene, camera, view).camera_height_m, moved.camera_height_m);
 }
 
+// The hue (0-360 degrees) and saturation (0-1) of one RGB8 pixel.
+std::pair<double, double> hue_and_saturation(const cv::Vec3b& rgb) {
+  const double r = rgb[0] / 255.0, g = rgb[1] / 255.0, b = rgb[2] / 255.0;
+  const double hi = std::max({r, g, b}), lo = std::min({r, g, b}), range = hi - lo;
+  double hue = 0;
+  if (range > 0) hue = hi == r ? 60 * std::fmod((g - b) / range + 6, 6.0) : hi == g ? 60 * ((b - r) / range + 2) : 60 * ((r - g) / range + 4);
+  return {hue, hi > 0 ? range / hi : 0};
+}
+
+// sim.randomize.texture: a grey pattern is only mirrored (grey has no hue), a plain colour only
+// recoloured, each within its bound; nothing else of the look moves.
+TEST(Appearance, TheTextureOptionMirrorsAndRecoloursEachTextureWithinItsBound) {
+  sim::Scene scene = small_room_scene();
+  cv::Mat grey(6, 8, CV_8UC3);
+  for (int y = 0; y < grey.rows; ++y)
+    for (int x = 0; x < grey.cols; ++x) grey.at<cv::Vec3b>(y, x) = cv::Vec3b::all(static_cast<std::uint8_t>(10 * x + 90 * y / 5));
+  const cv::Mat red(4, 4, CV_8UC3, cv::Scalar(200, 80, 60));
+  scene.textures = {grey, red};
+  const sim::CameraConfig camera;
+  const Appearance base = sim::scene_appearance(scene, camera);
+  EXPECT_TRUE(base.textures.empty()) << "the scene's own textures";
+
+  RandomizeConfig r;
+  r.texture = 0.25;
+  const auto [h0, s0] = hue_and_saturation(red.at<cv::Vec3b>(0, 0));
+  bool recoloured = false;
+  for (int seed = 1; seed <= 8; ++seed) {
+    r.seed = seed;
+    const Appearance a = sim::randomized_appearance(scene, camera, r);
+    EXPECT_EQ(a.material_colour, base.material_colour);
+    EXPECT_EQ(a.light_direction, base.light_direction);
+    EXPECT_EQ(a.camera_height_m, base.camera_height_m);
+    ASSERT_EQ(a.textures.size(), 2u);
+    ASSERT_EQ(a.textures[0].size(), grey.size());
+    bool is_a_mirror = false;
+    for (const int code : {2, 1, 0, -1}) {  // 2: not mirrored
+      cv::Mat m;
+      if (code == 2)
+        m = grey;
+      else
+        cv::flip(grey, m, code);
+      is_a_mirror |= cv::norm(m, a.textures[0], cv::NORM_INF) == 0;
+    }
+    EXPECT_TRUE(is_a_mirror) << "seed " << seed << ": a grey pattern is only mirrored";
+    const auto [h, sat] = hue_and_saturation(a.textures[1].at<cv::Vec3b>(0, 0));
+    const double turn = std::abs(std::remainder(h - h0, 360.0));
+    EXPECT_LE(turn, 0.25 * 180 + 3) << "seed " << seed;  // + OpenCV's 8-bit hue steps
+    EXPECT_GE(sat, s0 * 0.75 - 0.02) << "seed " << seed;
+    EXPECT_LE(sat, std::min(1.0, s0 * 1.25) + 0.02) << "seed " << seed;
+    recoloured |= turn > 3;
+  }
+  EXPECT_TRUE(recoloured) << "some of 8 looks turn the colour";
+}
+
 TEST(Appearance, EachRoomKeepsItsOwnLookAndAnotherRoomOrSeedGetsAnother) {
   sim::Scene scene = small_room_scene();
   const sim::CameraConfig camera;
@@ -112,6 +169,11 @@ TEST(Appearance, TheEnvRendersEachRoomsLook) {
   const auto [rgb_look, depth_look] = frame_at(look);
   EXPECT_NE(rgb_look, rgb);
   EXPECT_EQ(depth_look, depth);
+  RandomizeConfig texture;
+  texture.texture = 0.5;
+  const auto [rgb_texture, depth_texture] = frame_at(texture);
+  EXPECT_NE(rgb_texture, rgb) << "the room's checker texture, changed";
+  EXPECT_EQ(depth_texture, depth);
   RandomizeConfig view;
   view.camera_height_m = 0.3;
   view.camera_pitch_deg = 15;

@@ -48,9 +48,13 @@ struct RandomizeConfig {
   double light_intensity = 0;  // every colour times U(1 - light_intensity, 1 + light_intensity)
   double camera_height_m = 0;  // the camera height plus U(-camera_height_m, camera_height_m)
   double camera_pitch_deg = 0; // the camera pitch plus U(-camera_pitch_deg, camera_pitch_deg)
+  double texture = 0;          // each texture mirrored at random, its hue turned by U(-t, t) x 180 degrees
+                               // and its saturation times (1 + U(-t, t))
   int seed = 1;                // with the room's name, which look each room gets
 
-  bool any() const { return colour > 0 || light_deg > 0 || light_intensity > 0 || camera_height_m > 0 || camera_pitch_deg > 0; }
+  bool any() const {
+    return colour > 0 || light_deg > 0 || light_intensity > 0 || camera_height_m > 0 || camera_pitch_deg > 0 || texture > 0;
+  }
 
   template <class V>
   void visit(V& v) {
@@ -59,6 +63,9 @@ struct RandomizeConfig {
     v.field("light_intensity", light_intensity, "per-room light strength x U(1 - a, 1 + a)", config::Range{0.0, 0.9});
     v.field("camera_height_m", camera_height_m, "per-room camera height jitter, +- metres", config::Range{0.0, 1.0});
     v.field("camera_pitch_deg", camera_pitch_deg, "per-room camera pitch jitter, +- degrees", config::Range{0.0, 45.0});
+    v.field("texture", texture,
+            "per-room change of every texture: mirrored at random, hue turned by up to t x 180 degrees, saturation x (1 +- t)",
+            config::Range{0.0, 1.0});
     v.field("seed", seed, "seed of the looks (with each room's name)", config::Range{0, 1000000000});
   }
 };
