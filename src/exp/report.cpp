@@ -460,10 +460,18 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
        << " from the first call's start to the last one's end\n";
   md << "- The finished runs' own time: " << duration(runs_seconds(cells))
      << " summed (each run's every call, evaluation included; a killed call up to the last file it wrote)\n";
-  md << "- Rules: **thesis** =";
-  for (const auto& k : e.rules.thesis) md << " `" << k << "`";
-  md << "; **hernav** =";
-  for (const auto& k : e.rules.hernav) md << " `" << k << "`";
+  // The rule sets the configurations run under, each with its keys.
+  md << "- Rules:";
+  const char* separator = " ";
+  for (const auto& [name, keys] : {std::pair{"thesis", &e.rules.thesis}, std::pair{"hernav", &e.rules.hernav}}) {
+    if (std::none_of(e.configs.begin(), e.configs.end(), [&](const ExperimentEntry& c) {
+          return std::find(c.rules.begin(), c.rules.end(), name) != c.rules.end();
+        }))
+      continue;
+    md << separator << "**" << name << "** =";
+    for (const auto& k : *keys) md << " `" << k << "`";
+    separator = "; ";
+  }
   md << ". Evaluation always follows the thesis's protocol: greedy episodes, a collision fails the episode.\n\n";
 
   const auto section = [&](const std::string& group) {

@@ -226,6 +226,9 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
 
   const std::string report = slurp(root / "report" / "report.md");
   EXPECT_NE(report.find("A tiny run of the test suite."), std::string::npos) << report;
+  EXPECT_NE(report.find("- Rules: **thesis** = `sim.collision_ends_episode=true` `rl.her.strategy=thesis`; **hernav** = "),
+            std::string::npos)
+      << report;
   // Table A.4's row shows the runs' own successes, under thesis rules and under hernav rules.
   EXPECT_NE(report.find("| 1 | shaped | 72 % | " + cells["shaped/thesis"] + " | " + cells["shaped/hernav"] + " | "),
             std::string::npos)
@@ -456,6 +459,8 @@ TEST_F(ExperimentTest, GeneratedTrainingRoomsAreNestedAndReported) {
   }
   const std::string report = slurp(root / "report" / "report.md");
   EXPECT_NE(report.find("bundled success"), std::string::npos) << report;
+  EXPECT_EQ(report.find("**thesis**"), std::string::npos) << "no configuration runs under the thesis's rules";
+  EXPECT_NE(report.find("- Rules: **hernav** ="), std::string::npos) << report;
   EXPECT_NE(report.find("![Success against training rooms](generalisation.png)"), std::string::npos) << report;
   EXPECT_TRUE(fs::exists(root / "report" / "generalisation.png"));
 }

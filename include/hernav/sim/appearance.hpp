@@ -1,7 +1,7 @@
 // How a room looks to the camera: its light, its materials' colours and textures and the camera's
-// height and pitch. Domain randomisation (sim.randomize) draws each room a look of its own, seeded by the
-// room's name, so the same room always looks the same (the pose cache and the latent table hold)
-// while an agent trained over many rooms meets many looks.
+// height and pitch. Domain randomisation (sim.randomize) draws each room a look of its own, seeded
+// by the room's name, so the same room always looks the same (the pose cache and the latent table
+// hold) while an agent trained over many rooms meets many looks.
 #pragma once
 #include <Eigen/Core>
 
