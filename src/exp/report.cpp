@@ -464,10 +464,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   md << "- Rules:";
   const char* separator = " ";
   for (const auto& [name, keys] : {std::pair{"thesis", &e.rules.thesis}, std::pair{"hernav", &e.rules.hernav}}) {
-    if (std::none_of(e.configs.begin(), e.configs.end(), [&](const ExperimentEntry& c) {
-          return std::find(c.rules.begin(), c.rules.end(), name) != c.rules.end();
-        }))
-      continue;
+    if (std::none_of(cells.begin(), cells.end(), [&](const Cell& c) { return c.rules == name; })) continue;
     md << separator << "**" << name << "** =";
     for (const auto& k : *keys) md << " `" << k << "`";
     separator = "; ";

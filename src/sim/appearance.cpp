@@ -20,16 +20,16 @@ enum Stream : std::uint64_t { kColour, kLight, kIntensity, kHeight, kPitch, kTex
 // A texture's new look: mirrored (left-right, up-down, both or neither), its hue turned and its
 // saturation scaled in OpenCV's full-range HSV (hue 0-255 for the whole circle).
 cv::Mat changed_texture(const cv::Mat& rgb, double amount, Rng& rng) {
-  cv::Mat out;
   const int mirror = std::min(3, static_cast<int>(rng.uniform() * 4));  // 0 none, 1 left-right, 2 up-down, 3 both
+  cv::Mat mirrored;  // its own buffer when flipped; the scene's image, only read, when not
   if (mirror == 0)
-    out = rgb.clone();
+    mirrored = rgb;
   else
-    cv::flip(rgb, out, mirror == 1 ? 1 : mirror == 2 ? 0 : -1);
+    cv::flip(rgb, mirrored, mirror == 1 ? 1 : mirror == 2 ? 0 : -1);
   const int hue_turn = static_cast<int>(std::lround(rng.uniform(-amount, amount) * 128));
   const double saturation = 1.0 + rng.uniform(-amount, amount);
-  cv::Mat hsv;
-  cv::cvtColor(out, hsv, cv::COLOR_RGB2HSV_FULL);
+  cv::Mat hsv, out;
+  cv::cvtColor(mirrored, hsv, cv::COLOR_RGB2HSV_FULL);
   hsv.forEach<cv::Vec3b>([&](cv::Vec3b& p, const int*) {
     p[0] = static_cast<std::uint8_t>((p[0] + hue_turn + 256) % 256);
     p[1] = cv::saturate_cast<std::uint8_t>(p[1] * saturation);
