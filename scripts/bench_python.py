@@ -87,6 +87,7 @@ def main():
         ("hernav.Env, live", "env:256:live:1"),
         ("hernav.Env, pose cache", "env:64:cache:1"),
         ("hernav.Env, pose cache", "env:256:cache:1"),
+        ("hernav.VectorEnv(16), live", "vector:64:live:16"),
         ("hernav.VectorEnv(16), live", "vector:256:live:16"),
         ("hernav.VectorEnv(16), pose cache", "vector:256:cache:16"),
     ]

@@ -26,6 +26,38 @@ def final(curve, last=3):
     return sum(tail) / len(tail) if tail else float("nan")
 
 
+def wilson(successes, n, z=1.96):
+    """The 95 % Wilson score interval of a success rate."""
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * (p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5
+    return centre - half, centre + half
+
+
+def final_table(by_method, best_peer):
+    """Each method's final policies on --final-episodes episodes per seed, pooled over its seeds."""
+    pooled = {}
+    for m, rs in by_method.items():
+        finals = [r["final"] for r in rs if r.get("final")]
+        if finals:
+            pooled[m] = (sum(f["successes"] for f in finals), sum(f["episodes"] for f in finals), len(finals))
+    if not pooled:
+        return
+    print("\n| method | seeds | final policy's greedy success, pooled (95 % Wilson) | per seed |")
+    print("|---|---|---|---|")
+    for m, (k, n, seeds) in pooled.items():
+        low, high = wilson(k, n)
+        per_seed = ", ".join(f"{r['final']['successes'] / r['final']['episodes']:.3f}"
+                             for r in sorted(by_method[m], key=lambda r: r["seed"]) if r.get("final"))
+        print(f"| {LABELS.get(m, m)} | {seeds} | {k / n:.3f} ({low:.3f}–{high:.3f}) of {n:,} episodes | {per_seed} |")
+    if "hernav" in pooled and best_peer in pooled:
+        (k1, n1, _), (k2, n2, _) = pooled["hernav"], pooled[best_peer]
+        p = (k1 + k2) / (n1 + n2)
+        z = (k1 / n1 - k2 / n2) / (p * (1 - p) * (1 / n1 + 1 / n2)) ** 0.5 if 0 < p < 1 else float("nan")
+        print(f"\nhernav minus {LABELS[best_peer]}: {100 * (k1 / n1 - k2 / n2):+.1f} points, z = {z:.1f} "
+              "(two-proportion test, pooled)")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("results")
@@ -59,6 +91,7 @@ def main():
                 peer = f"{p[0][0]:,.0f} s / {p[0][1]:,} steps" if p[0] else "not reached"
                 ratio = f", {p[0][0] / h[0][0]:.1f}x sooner, {p[0][1] / h[0][1]:.1f}x fewer steps" if p[0] else ""
                 print(f"- seed {seed}: hernav {h[0][0]:,.0f} s / {h[0][1]:,} steps; {LABELS[best_peer]} {peer}{ratio}")
+    final_table(by_method, best_peer)
     if args.figure:
         import matplotlib
 

@@ -9,14 +9,16 @@ the same two cores, one run at a time.
         [--peer-set dqn_her.learning_rate=3e-4 ...]   (a tuning run: one peer setting changed)
 
 - hernav: `hernav train` (DRQN + HER, the default preset; evaluated every 50 episodes instead of
-  250), timed from the lines it prints at each evaluation, its clock running on through them.
+  250), timed by the training seconds it prints at each evaluation (its episode loop, evaluations
+  left out, as the peers' clocks leave theirs out); the seconds since launch are kept beside.
 - dqn_her: SB3 DQN with HerReplayBuffer (future, k = 4) on hernav.GoalEnv: the code as
   "observation", position as "achieved_goal", goal as "desired_goal".
 - recurrent_ppo: sb3-contrib RecurrentPPO (LSTM policy) on hernav.Env: code, position, goal,
   previous action, in 8 envs.
 
 Peers are evaluated every --eval-every environment steps; their clock stops while they are
-evaluated. Their settings are PEERS below. Results: <out>/results.json; the figure and table:
+evaluated. With --final-episodes N every run's final policy is evaluated once more on N episodes
+(the same draws, extended), for a final success with a narrow interval. Their settings are PEERS below. Results: <out>/results.json; the figure and table:
 scripts/compare_report.py. Needs python/requirements-compare.txt.
 """
 import argparse
@@ -55,13 +57,14 @@ def env_kwargs(encoder_run, evaluation=False):
     return kwargs
 
 
-def evaluate(act, make_env, start_episode):
-    """Greedy success over hernav eval's episodes: act(obs, first_step) -> action."""
+def evaluate(act, make_env, start_episode, episodes=EVAL_EPISODES, count=False):
+    """Greedy success over hernav eval's episodes: act(obs, first_step) -> action. The rate, or with
+    count the number of successes."""
     import hernav
 
     env = make_env()
     successes = 0
-    for k in range(EVAL_EPISODES):
+    for k in range(episodes):
         obs, _ = env.reset(seed=hernav._hernav.stream_seed(EVAL_SEED, k))
         start_episode()
         first = True
@@ -71,27 +74,25 @@ def evaluate(act, make_env, start_episode):
             if terminated or truncated:
                 successes += bool(info["success"])
                 break
-    return successes / EVAL_EPISODES
+    return successes if count else successes / episodes
 
 
 HERNAV_SET = []  # --hernav-set: extra `hernav train --set` keys
 
 
-def run_hernav(seed, encoder_run, out, minutes, eval_every):
+def run_hernav(seed, encoder_run, out, minutes, eval_every, final_episodes):
     run = os.path.join(out, f"hernav-s{seed}")
     binary = os.environ.get("HERNAV_BINARY", "build/bin/hernav")
+    sets = [f"rl.train.encoder={os.path.abspath(os.path.join(encoder_run, 'ae_best.ckpt'))}"] + HERNAV_SET
     cmd = [binary, "train", "--run-dir", run, "--restart", "--set", f"seed={seed}",
-           "--set", f"rl.train.eval_every={eval_every}",
-           "--set", f"rl.train.encoder={os.path.abspath(os.path.join(encoder_run, 'ae_best.ckpt'))}"]
-    for item in HERNAV_SET:
-        cmd += ["--set", item]
+           "--set", f"rl.train.eval_every={eval_every}"] + sum((["--set", item] for item in sets), [])
     began = time.perf_counter()
     marks = []
     with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as p:
         for line in p.stdout:
-            m = re.search(r"train: episode (\d+): greedy success ([0-9.e-]+)", line)
+            m = re.search(r"train: episode (\d+): greedy success ([0-9.e-]+).*after ([0-9.e+]+) s of training", line)
             if m:
-                marks.append((time.perf_counter() - began, int(m.group(1)), float(m.group(2))))
+                marks.append((float(m.group(3)), time.perf_counter() - began, int(m.group(1)), float(m.group(2))))
                 print(f"hernav s{seed}: {marks[-1][0]:7.1f} s  episode {m.group(1)}  success {m.group(2)}",
                       file=sys.stderr)
     if p.returncode != 0:
@@ -101,7 +102,15 @@ def run_hernav(seed, encoder_run, out, minutes, eval_every):
         for row in csv.DictReader(f):
             total += int(row["steps"])
             steps[int(row["episode"])] = total
-    return [{"wall_s": w, "env_steps": steps[e], "success": s} for w, e, s in marks]
+    curve = [{"wall_s": w, "wall_s_since_launch": l, "env_steps": steps[e], "success": s} for w, l, e, s in marks]
+    final = None
+    if final_episodes:
+        out_json = subprocess.run([binary, "-q", "eval", "--run-dir", run, "--episodes", str(final_episodes), "--json"]
+                                  + sum((["--set", item] for item in sets), []),
+                                  capture_output=True, text=True, check=True).stdout
+        rate = json.loads(out_json.strip().splitlines()[-1])["success_rate"]
+        final = {"episodes": final_episodes, "successes": round(rate * final_episodes)}
+    return curve, final
 
 
 class _Clock:
@@ -135,7 +144,7 @@ def _callback(evaluate_now, every, budget_s, curve, clock, name):
     return EvalAndStop()
 
 
-def run_dqn_her(seed, encoder_run, out, minutes, eval_every):
+def run_dqn_her(seed, encoder_run, out, minutes, eval_every, final_episodes):
     import hernav
     from stable_baselines3 import DQN, HerReplayBuffer
 
@@ -148,16 +157,20 @@ def run_dqn_her(seed, encoder_run, out, minutes, eval_every):
                 policy_kwargs=dict(net_arch=p.pop("net_arch")), **p)
     curve, clock = [], _Clock()
 
-    def evaluate_now(m):
+    def evaluate_now(m, episodes=EVAL_EPISODES, count=False):
         return evaluate(lambda obs, first: int(m.predict(obs, deterministic=True)[0]),
-                        lambda: hernav.GoalEnv(**env_kwargs(encoder_run, evaluation=True)), lambda: None)
+                        lambda: hernav.GoalEnv(**env_kwargs(encoder_run, evaluation=True)), lambda: None,
+                        episodes, count)
 
     model.learn(total_timesteps=planned, callback=_callback(evaluate_now, eval_every, 60 * minutes, curve, clock,
                                                             f"dqn_her s{seed}"))
-    return curve
+    final = None
+    if final_episodes:
+        final = {"episodes": final_episodes, "successes": evaluate_now(model, final_episodes, count=True)}
+    return curve, final
 
 
-def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every):
+def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every, final_episodes):
     import hernav
     from sb3_contrib import RecurrentPPO
     from stable_baselines3.common.vec_env import DummyVecEnv
@@ -171,7 +184,7 @@ def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every):
                          **p)
     curve, clock = [], _Clock()
 
-    def evaluate_now(m):
+    def evaluate_now(m, episodes=EVAL_EPISODES, count=False):
         state = {"lstm": None}
 
         def start():
@@ -182,11 +195,14 @@ def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every):
                                               deterministic=True)
             return int(action)
 
-        return evaluate(act, lambda: hernav.Env(**env_kwargs(encoder_run, evaluation=True)), start)
+        return evaluate(act, lambda: hernav.Env(**env_kwargs(encoder_run, evaluation=True)), start, episodes, count)
 
     model.learn(total_timesteps=10**9, callback=_callback(evaluate_now, eval_every, 60 * minutes, curve, clock,
                                                           f"recurrent_ppo s{seed}"))
-    return curve
+    final = None
+    if final_episodes:
+        final = {"episodes": final_episodes, "successes": evaluate_now(model, final_episodes, count=True)}
+    return curve, final
 
 
 def apply_peer_set(items, error):
@@ -215,7 +231,9 @@ def main():
     parser.add_argument("--peer-minutes", type=float, default=10.0, help="training wall time of each peer run")
     parser.add_argument("--eval-every", type=int, default=10_000, help="peer environment steps between evaluations")
     parser.add_argument("--hernav-eval-every", type=int, default=50,
-                        help="hernav episodes between evaluations (its clock runs on through them)")
+                        help="hernav episodes between evaluations (its clock stops for them, as the peers')")
+    parser.add_argument("--final-episodes", type=int, default=0,
+                        help="evaluate each run's final policy once more on this many episodes (0: not)")
     parser.add_argument("--only", choices=["hernav", "dqn_her", "recurrent_ppo"], action="append")
     parser.add_argument("--threads", type=int, default=2, help="PyTorch threads (hernav uses the config's, 2)")
     parser.add_argument("--peer-set", action="append", metavar="PEER.KEY=VALUE",
@@ -239,8 +257,8 @@ def main():
         for name in args.only or ["hernav", "dqn_her", "recurrent_ppo"]:
             runner = {"hernav": run_hernav, "dqn_her": run_dqn_her, "recurrent_ppo": run_recurrent_ppo}[name]
             extra = (args.hernav_eval_every if name == "hernav" else args.eval_every,)
-            curve = runner(seed, args.encoder_run, args.out, args.peer_minutes, *extra)
-            results["runs"][f"{name}/{seed}"] = {"name": name, "seed": seed, "curve": curve,
+            curve, final = runner(seed, args.encoder_run, args.out, args.peer_minutes, *extra, args.final_episodes)
+            results["runs"][f"{name}/{seed}"] = {"name": name, "seed": seed, "curve": curve, "final": final,
                                                  "peer_minutes": args.peer_minutes, "threads": args.threads}
             with open(results_file, "w") as f:  # after every run: a long comparison can be stopped
                 json.dump(results, f, indent=1)

@@ -22,6 +22,7 @@ void BatchEnv::reset(std::optional<std::uint64_t> seed, const BatchOutput& out) 
     if (out.collision) out.collision[i] = false;
     if (out.reset) out.reset[i] = true;
   }
+  write_frames(out);
 }
 
 void BatchEnv::step(const std::int64_t* actions, const BatchOutput& out) {
@@ -47,18 +48,13 @@ void BatchEnv::step(const std::int64_t* actions, const BatchOutput& out) {
     if (out.collision) out.collision[i] = r.collided;
     if (out.reset) out.reset[i] = restart;
   }
+  write_frames(out);
 }
 
 void BatchEnv::write_observation(int i, const BatchOutput& out) {
   TaskEnv& e = env(i);
   const sim::Observation& o = e.observation();
   const auto row = static_cast<std::size_t>(i);
-  if (out.rgb || out.depth) {
-    const sim::FrameView f = e.frame();
-    const std::size_t pixels = static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
-    if (out.rgb) std::copy_n(f.rgb, pixels * 3, out.rgb + row * pixels * 3);
-    if (out.depth) std::copy_n(f.depth, pixels, out.depth + row * pixels);
-  }
   if (out.latent) {
     const auto dim = static_cast<std::size_t>(task_->latent_size());
     std::copy_n(e.latent(), dim, out.latent + row * dim);
@@ -68,6 +64,31 @@ void BatchEnv::write_observation(int i, const BatchOutput& out) {
   if (out.previous_action) out.previous_action[i] = e.previous_action();
   if (out.distance) out.distance[i] = o.distance;
   if (out.shortest_path_m) out.shortest_path_m[i] = e.shortest_path_m();
+}
+
+void BatchEnv::write_frames(const BatchOutput& out) {
+  if (!out.rgb && !out.depth) return;
+  // Per scene, every env's frame asked for at once: live, they are all drawn before any is
+  // read, so rendering overlaps instead of each frame waiting for its own read.
+  sim::Env& frames = task_->frames();
+  for (int scene = 0; scene < static_cast<int>(task_->worlds().size()); ++scene) {
+    std::vector<int> rows, poses;
+    for (int i = 0; i < count(); ++i) {
+      const sim::Observation& o = env(i).observation();
+      if (o.scene != scene) continue;
+      rows.push_back(i);
+      poses.push_back(o.pose);
+    }
+    if (rows.empty()) continue;
+    const std::vector<sim::FrameView> views = frames.frames(scene).frames(poses);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const sim::FrameView& f = views[k];
+      const auto row = static_cast<std::size_t>(rows[k]);
+      const std::size_t pixels = static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
+      if (out.rgb) std::copy_n(f.rgb, pixels * 3, out.rgb + row * pixels * 3);
+      if (out.depth) std::copy_n(f.depth, pixels, out.depth + row * pixels);
+    }
+  }
 }
 
 }  // namespace hernav::python

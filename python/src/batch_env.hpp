@@ -42,7 +42,8 @@ class BatchEnv {
   TaskEnv& env(int i) { return *envs_[static_cast<std::size_t>(i)]; }
 
  private:
-  void write_observation(int i, const BatchOutput& out);
+  void write_observation(int i, const BatchOutput& out);  // all but the frames
+  void write_frames(const BatchOutput& out);
   std::shared_ptr<Task> task_;
   std::vector<std::unique_ptr<TaskEnv>> envs_;
 };

@@ -51,12 +51,26 @@ void roll_out(const std::string& scene_path, int scene_index, int frames, const 
   config.pose_cache = false;  // each frame is used once
   sim::Env env(config);
   env.reset(rng);
-  for (int k = 0; k < frames; ++k) {
-    const auto& o = env.observation();
-    out.add(scene_index, o.pose, o.heading, o.position.cast<float>(), env.frame().rgb);
-    const auto result = env.step(static_cast<sim::Action>(rng.below(static_cast<std::uint64_t>(env.action_count()))));
-    if (result.over()) env.reset(rng);
-    progress.update(++done);
+  // The walk first, then its frames drawn together (FrameSource::frames), a chunk at a time: the
+  // actions never depend on the pixels.
+  constexpr int kChunk = 256;
+  std::vector<sim::Observation> walk;
+  std::vector<int> poses;
+  for (int begin = 0; begin < frames; begin += kChunk) {
+    walk.clear();
+    poses.clear();
+    for (int k = begin; k < std::min(frames, begin + kChunk); ++k) {
+      walk.push_back(env.observation());
+      poses.push_back(env.observation().pose);
+      const auto result = env.step(static_cast<sim::Action>(rng.below(static_cast<std::uint64_t>(env.action_count()))));
+      if (result.over()) env.reset(rng);
+    }
+    const std::vector<sim::FrameView> views = env.frames(0).frames(poses);
+    for (std::size_t k = 0; k < walk.size(); ++k) {
+      const auto& o = walk[k];
+      out.add(scene_index, o.pose, o.heading, o.position.cast<float>(), views[k].rgb);
+      progress.update(++done);
+    }
   }
 }
 

@@ -27,6 +27,8 @@ void add_bench_sim(CLI::App& bench) {
       std::cout << pipeline::to_json(r).str() << "\n";
     } else {
       std::cout << "live rendering: " << static_cast<long>(r.live_steps_per_s) << " steps/s\n"
+                << "live frames:    " << static_cast<long>(r.live_frames_per_s) << " /s one at a time, "
+                << static_cast<long>(r.live_frames_in_flight_per_s) << " /s with " << r.kInFlight << " in flight\n"
                 << "pose cache:     " << static_cast<long>(r.cached_steps_per_s) << " steps/s (filled " << r.poses
                 << " poses in " << r.cache_fill_s << " s)\n";
     }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
@@ -33,6 +34,25 @@ double steps_per_second(sim::Env& env, Rng& rng, double seconds, std::uint64_t& 
   return static_cast<double>(steps) / elapsed;
 }
 
+// Live frames of random poses, `batch` asked for at a time (FrameSource::frames); frames per second.
+double frames_per_second(sim::FrameSource& frames, int poses, int batch, Rng& rng, double seconds,
+                         std::uint64_t& checksum) {
+  using clock = std::chrono::steady_clock;
+  std::int64_t count = 0;
+  const auto began = clock::now();
+  double elapsed = 0;
+  std::vector<int> asked(static_cast<std::size_t>(batch));
+  while (elapsed < seconds) {
+    for (int k = 0; k < 64; k += batch) {
+      for (int& pose : asked) pose = static_cast<int>(rng.below(static_cast<std::uint64_t>(poses)));
+      for (const sim::FrameView& frame : frames.frames(asked)) checksum += frame.rgb[frame.bytes() / 2];
+      count += batch;
+    }
+    elapsed = std::chrono::duration<double>(clock::now() - began).count();
+  }
+  return static_cast<double>(count) / elapsed;
+}
+
 }  // namespace
 
 SimBenchResult bench_sim(Config config, const SimBenchOptions& options) {
@@ -57,6 +77,9 @@ SimBenchResult bench_sim(Config config, const SimBenchOptions& options) {
   live_config.pose_cache = false;
   sim::Env live(live_config, {world});
   r.live_steps_per_s = steps_per_second(live, rng, options.seconds, checksum);
+  r.live_frames_per_s = frames_per_second(live.frames(0), r.poses, 1, rng, options.seconds, checksum);
+  r.live_frames_in_flight_per_s =
+      frames_per_second(live.frames(0), r.poses, SimBenchResult::kInFlight, rng, options.seconds, checksum);
 
   sim::SimConfig cached_config = config.sim;
   cached_config.pose_cache = true;
@@ -73,6 +96,9 @@ JsonObject to_json(const SimBenchResult& r) {
   JsonObject json;
   json.add("live_steps_per_s", r.live_steps_per_s)
       .add("cached_steps_per_s", r.cached_steps_per_s)
+      .add("live_frames_per_s", r.live_frames_per_s)
+      .add("live_frames_in_flight_per_s", r.live_frames_in_flight_per_s)
+      .add("frames_in_flight", SimBenchResult::kInFlight)
       .add("cache_fill_s", r.cache_fill_s)
       .add("width", r.width)
       .add("height", r.height)

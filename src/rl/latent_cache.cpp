@@ -44,17 +44,15 @@ void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, LatentTable& ta
     const int poses = env.world(s).grid->pose_count();
     const int index = table.add_scene(poses);
     sim::FrameSource& frames = env.frames(s);
-    std::vector<std::vector<std::uint8_t>> batch_frames;
+    std::vector<int> asked;
     std::vector<const std::uint8_t*> batch;
     for (int begin = 0; begin < poses; begin += kBatch) {
       const int end = std::min(poses, begin + kBatch);
-      batch_frames.clear();
+      asked.clear();
       batch.clear();
-      for (int p = begin; p < end; ++p) {
-        const sim::FrameView f = frames.frame(p);  // live frames are overwritten: keep a copy
-        batch_frames.emplace_back(f.rgb, f.rgb + f.bytes());
-      }
-      for (const auto& f : batch_frames) batch.push_back(f.data());
+      for (int p = begin; p < end; ++p) asked.push_back(p);
+      // Drawn together (FrameSource::frames); the views stay valid until the next call.
+      for (const sim::FrameView& f : frames.frames(asked)) batch.push_back(f.rgb);
       encoder.encode(batch, frames.width(), frames.height(), table.code(index, begin));
       done += end - begin;
       progress.update(done);

@@ -106,6 +106,10 @@ class AgentTraining {
   std::string run_id_;  // this agent run's (core/run_id.hpp), kept across resumes
   std::deque<int> recent_;  // successes of the last 100 episodes
   EvalMetrics last_eval_;
+  // Seconds spent in the episode loop less its evaluations, for the evaluation log line (the
+  // learning time a comparison with other trainers counts; docs/python.md).
+  clock::time_point loop_began_;
+  double eval_s_ = 0;
   // The thread count changes no result (docs/nn.md), so each phase may follow the machine's load.
   ThreadTuner episode_threads_ = phase_tuner(), update_threads_ = phase_tuner();
 };
@@ -259,12 +263,16 @@ void AgentTraining::record_round(int episode, const std::vector<EpisodeOutcome>&
 }
 
 void AgentTraining::evaluate(int episode) {
+  const auto began = clock::now();
+  const double learning_s = std::chrono::duration<double>(began - loop_began_).count() - eval_s_;
   episode_threads_.use_next();
   last_eval_ = evaluate_split(*eval_env_, *eval_actor_, tc_.eval_episodes, static_cast<std::uint64_t>(rl_.eval.seed),
                               rules_, rl_.eval.goals);
   history_.add_eval(episode, last_eval_);
   log::info("train: episode ", episode, ": greedy success ", last_eval_.success_rate, ", collisions ",
-            last_eval_.collision_rate, ", SPL ", last_eval_.spl);
+            last_eval_.collision_rate, ", SPL ", last_eval_.spl, ", after ", std::round(learning_s * 10) / 10,
+            " s of training (evaluations left out)");
+  eval_s_ += std::chrono::duration<double>(clock::now() - began).count();
 }
 
 void AgentTraining::save(int episode) {
@@ -287,6 +295,7 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
   summary.start_episode = start_episode_;
   mpi::barrier();  // the ranks' loops are timed from the same moment
   const auto loop_began = clock::now();
+  loop_began_ = loop_began;
   int episode = start_episode_;
   while (episode < end_episode) {
     const int round = std::min(envs_ * ranks_, end_episode - episode);

@@ -1,6 +1,9 @@
 #include "hernav/sim/frame_source.hpp"
 
 namespace hernav::sim {
+namespace {
+constexpr std::size_t kInFlight = 16;
+}  // namespace
 
 FrameSource::FrameSource(const GlContext& context, std::shared_ptr<const SceneWorld> world,
                          const CameraConfig& camera, const Appearance& appearance, bool cache)
@@ -8,38 +11,75 @@ FrameSource::FrameSource(const GlContext& context, std::shared_ptr<const SceneWo
       renderer_(context, world_->scene, camera, appearance),
       cache_(cache),
       depth_(camera.depth) {
-  const std::size_t pixels = static_cast<std::size_t>(renderer_.width()) * static_cast<std::size_t>(renderer_.height());
-  live_.resize(pixels * 3);
-  if (depth_) live_depth_.resize(pixels);
   if (cache_) frames_.resize(static_cast<std::size_t>(world_->grid->pose_count()));
   if (cache_ && depth_) depths_.resize(frames_.size());
 }
 
-FrameView FrameSource::frame(int pose) {
+CameraPose FrameSource::camera(int pose) const {
   const auto& grid = *world_->grid;
-  const CameraPose camera = camera_pose(grid.position(NavGrid::pose_cell(pose)), NavGrid::pose_heading(pose));
+  return camera_pose(grid.position(NavGrid::pose_cell(pose)), NavGrid::pose_heading(pose));
+}
+
+FrameView FrameSource::cached(int pose) const {
+  const auto p = static_cast<std::size_t>(pose);
+  return {frames_[p].data(), depth_ ? depths_[p].data() : nullptr, renderer_.width(), renderer_.height()};
+}
+
+FrameView FrameSource::frame(int pose) {
+  if (cache_ && !frames_[static_cast<std::size_t>(pose)].empty()) return cached(pose);  // no allocation
+  return frames({pose})[0];
+}
+
+std::vector<FrameView> FrameSource::frames(const std::vector<int>& poses) {
+  const std::size_t pixels = static_cast<std::size_t>(renderer_.width()) * static_cast<std::size_t>(renderer_.height());
+  std::vector<std::uint8_t*> rgb(poses.size(), nullptr);  // where each pose drawn now is read to
+  std::vector<float*> depth(poses.size(), nullptr);
   if (!cache_) {
-    renderer_.render(camera, live_.data(), depth_ ? live_depth_.data() : nullptr);
-    return {live_.data(), depth_ ? live_depth_.data() : nullptr, renderer_.width(), renderer_.height()};
+    if (live_.size() < poses.size() * pixels * 3) live_.resize(poses.size() * pixels * 3);
+    if (depth_ && live_depth_.size() < poses.size() * pixels) live_depth_.resize(poses.size() * pixels);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      rgb[i] = live_.data() + i * pixels * 3;
+      if (depth_) depth[i] = live_depth_.data() + i * pixels;
+    }
+  } else {
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      auto& stored = frames_[static_cast<std::size_t>(poses[i])];
+      if (!stored.empty()) continue;  // cached before, or earlier in this batch
+      stored.resize(pixels * 3);
+      rgb[i] = stored.data();
+      if (depth_) {
+        auto& stored_depth = depths_[static_cast<std::size_t>(poses[i])];
+        stored_depth.resize(pixels);
+        depth[i] = stored_depth.data();
+      }
+      ++cached_;
+    }
   }
-  auto& stored = frames_[static_cast<std::size_t>(pose)];
-  float* depth = nullptr;
-  if (depth_) {
-    auto& stored_depth = depths_[static_cast<std::size_t>(pose)];
-    if (stored.empty()) stored_depth.resize(live_depth_.size());
-    depth = stored_depth.data();
+  // At most kInFlight framebuffers (0.5 MB each at 256²): more gain nothing on two cores.
+  std::vector<std::size_t> drawn;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (rgb[i]) {
+      renderer_.draw(camera(poses[i]), static_cast<int>(drawn.size()));
+      drawn.push_back(i);
+    }
+    if (!drawn.empty() && (drawn.size() == kInFlight || i + 1 == poses.size())) {
+      for (std::size_t slot = 0; slot < drawn.size(); ++slot)
+        renderer_.read(static_cast<int>(slot), rgb[drawn[slot]], depth[drawn[slot]]);
+      drawn.clear();
+    }
   }
-  if (stored.empty()) {
-    stored.resize(live_.size());
-    renderer_.render(camera, stored.data(), depth);
-    ++cached_;
+  std::vector<FrameView> views(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    views[i] = cache_ ? cached(poses[i]) : FrameView{rgb[i], depth[i], renderer_.width(), renderer_.height()};
   }
-  return {stored.data(), depth, renderer_.width(), renderer_.height()};
+  return views;
 }
 
 void FrameSource::fill_cache() {
   if (!cache_) return;
-  for (int pose = 0; pose < world_->grid->pose_count(); ++pose) frame(pose);
+  std::vector<int> poses(static_cast<std::size_t>(world_->grid->pose_count()));
+  for (std::size_t pose = 0; pose < poses.size(); ++pose) poses[pose] = static_cast<int>(pose);
+  frames(poses);
 }
 
 }  // namespace hernav::sim

@@ -6,6 +6,8 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <cmath>
 #include <string>
 
@@ -72,8 +74,14 @@ struct DrawRange {
 }  // namespace
 
 
+// One off-screen framebuffer: colour and depth renderbuffers of the camera's size.
+struct RenderTarget {
+  GLuint fbo = 0, color_rb = 0, depth_rb = 0;
+};
+
 struct Renderer::Gl {
-  GLuint program = 0, vao = 0, vbo = 0, ibo = 0, fbo = 0, color_rb = 0, depth_rb = 0;
+  GLuint program = 0, vao = 0, vbo = 0, ibo = 0;
+  std::vector<RenderTarget> targets;  // by slot; slot 0 made with the renderer, the others on first use
   GLint u_view_projection = -1, u_light = -1, u_ambient = -1, u_map = -1;
   std::vector<GLuint> textures;
   std::vector<DrawRange> draws;
@@ -197,18 +205,7 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
     g.textures.push_back(texture);
   }
 
-  glGenFramebuffers(1, &g.fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
-  glGenRenderbuffers(1, &g.color_rb);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.color_rb);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.color_rb);
-  glGenRenderbuffers(1, &g.depth_rb);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.depth_rb);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_, height_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth_rb);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    fail("OpenGL cannot make a ", width_, "x", height_, " framebuffer");
+  target(0);
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     fail("OpenGL error ", error, " while uploading the scene ", scene.file.string());
 }
@@ -216,9 +213,11 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
 Renderer::~Renderer() {
   context_.make_current();
   Gl& g = *gl_;
-  glDeleteFramebuffers(1, &g.fbo);
-  glDeleteRenderbuffers(1, &g.color_rb);
-  glDeleteRenderbuffers(1, &g.depth_rb);
+  for (const RenderTarget& t : g.targets) {
+    glDeleteFramebuffers(1, &t.fbo);
+    glDeleteRenderbuffers(1, &t.color_rb);
+    glDeleteRenderbuffers(1, &t.depth_rb);
+  }
   if (!g.textures.empty()) glDeleteTextures(static_cast<GLsizei>(g.textures.size()), g.textures.data());
   glDeleteBuffers(1, &g.vbo);
   glDeleteBuffers(1, &g.ibo);
@@ -226,9 +225,37 @@ Renderer::~Renderer() {
   glDeleteProgram(g.program);
 }
 
+unsigned Renderer::target(int slot) {
+  Gl& g = *gl_;
+  if (slot < 0) fail("renderer: slot ", slot, " is negative");
+  while (static_cast<int>(g.targets.size()) <= slot) {
+    RenderTarget t;
+    glGenFramebuffers(1, &t.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    glGenRenderbuffers(1, &t.color_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.color_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color_rb);
+    glGenRenderbuffers(1, &t.depth_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.depth_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_, height_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth_rb);
+    g.targets.push_back(t);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      fail("OpenGL cannot make a ", width_, "x", height_, " framebuffer");
+  }
+  return g.targets[static_cast<std::size_t>(slot)].fbo;
+}
+
 void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
+  draw(pose, 0);
+  read(0, rgb, depth);
+}
+
+void Renderer::draw(const CameraPose& pose, int slot) {
   Gl& g = *gl_;
   context_.make_current();
+  const unsigned fbo = target(slot);
   // View: the camera looks along `forward`; right = forward x up in a right-handed world.
   const Eigen::Vector3f eye(static_cast<float>(pose.position.x()), g.floor_height + eye_height_,
                             static_cast<float>(pose.position.y()));
@@ -252,7 +279,7 @@ void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
   projection(3, 2) = -1;
   const Eigen::Matrix4f view_projection = projection * view;
 
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glViewport(0, 0, width_, height_);
   glEnable(GL_DEPTH_TEST);
   if (g.cull) {
@@ -276,16 +303,20 @@ void Renderer::render(const CameraPose& pose, std::uint8_t* rgb, float* depth) {
     glBindTexture(GL_TEXTURE_2D, g.textures[draw.texture]);
     glDrawElements(GL_TRIANGLES, draw.count, GL_UNSIGNED_INT, reinterpret_cast<void*>(draw.offset));
   }
+}
+
+void Renderer::read(int slot, std::uint8_t* rgb, float* depth) {
+  Gl& g = *gl_;
+  context_.make_current();
+  if (slot < 0 || slot >= static_cast<int>(g.targets.size())) fail("renderer: slot ", slot, " was never drawn");
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.targets[static_cast<std::size_t>(slot)].fbo);
   // RGBA is the framebuffer's own layout, so the read is a plain copy; dropping alpha here is
   // cheaper than the driver's RGB conversion.
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
-  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    rgb[3 * i] = g.rgba[4 * i];
-    rgb[3 * i + 1] = g.rgba[4 * i + 1];
-    rgb[3 * i + 2] = g.rgba[4 * i + 2];
-  }
+  // OpenCV's conversion is vectorised; the byte-by-byte loop it replaces took ~5 % of a 256² frame.
+  cv::cvtColor(cv::Mat(height_, width_, CV_8UC4, g.rgba.data()), cv::Mat(height_, width_, CV_8UC3, rgb),
+               cv::COLOR_RGBA2RGB);
   if (depth) {
     glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
     // Window depth in [0, 1] back to metres along the view axis.

@@ -87,6 +87,34 @@ TEST(Renderer, PoseCacheKeepsDepthBesideColour) {
   }
 }
 
+// Poses asked for together are all drawn before any is read, each into its own framebuffer (more
+// poses than framebuffers, a pose twice): every frame must be the one the pose gives alone.
+TEST(Renderer, FramesDrawnTogetherEqualFramesDrawnOneByOne) {
+  for (const bool cache : {false, true}) {
+    auto config = test::small_room_config();
+    config.pose_cache = cache;
+    config.camera.depth = true;
+    auto alone_config = config;
+    alone_config.pose_cache = false;
+    sim::Env together(config), alone(alone_config);
+    std::vector<int> poses;
+    for (int k = 0; k < 40; ++k) poses.push_back((k * 37) % together.world(0).grid->pose_count());
+    poses.push_back(poses[3]);
+    const std::vector<sim::FrameView> views = together.frames(0).frames(poses);
+    ASSERT_EQ(views.size(), poses.size());
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      const sim::FrameView one = alone.frames(0).frame(poses[k]);
+      ASSERT_EQ(views[k].bytes(), one.bytes());
+      EXPECT_EQ(std::memcmp(views[k].rgb, one.rgb, one.bytes()), 0) << "pose " << poses[k] << (cache ? " cached" : "");
+      EXPECT_EQ(std::memcmp(views[k].depth, one.depth, sizeof(float) * one.width * one.height), 0) << poses[k];
+    }
+    if (cache) {
+      EXPECT_EQ(together.frames(0).cached_poses(), poses.size() - 1);  // the repeated pose once
+      EXPECT_EQ(views.back().rgb, views[3].rgb);
+    }
+  }
+}
+
 // A vertical quad facing the camera (which looks along +z) at z = 1, from x0 to x1, y 0..2, or
 // the floor from z 0 to 1 when `floor`.
 sim::MeshPart quad(float x0, float x1, int material, bool floor = false) {

@@ -23,12 +23,18 @@ struct SimBenchResult {
   int poses = 0;  // the pose cache's frames: cells x headings
   double live_steps_per_s = 0;
   double cached_steps_per_s = 0;
+  // Live frames of random poses without the env's steps: one at a time, and kInFlight drawn
+  // before any is read (FrameSource::frames, as hernav.VectorEnv asks for them).
+  static constexpr int kInFlight = 16;
+  double live_frames_per_s = 0;
+  double live_frames_in_flight_per_s = 0;
   double cache_fill_s = 0;  // rendering every pose into the cache
 };
 
 SimBenchResult bench_sim(Config config, const SimBenchOptions& options);
 
-// {"live_steps_per_s": ..., "cached_steps_per_s": ..., "cache_fill_s": ..., "width": ..., "height": ...,
+// {"live_steps_per_s": ..., "cached_steps_per_s": ..., "live_frames_per_s": ...,
+//  "live_frames_in_flight_per_s": ..., "frames_in_flight": ..., "cache_fill_s": ..., "width": ..., "height": ...,
 //  "triangles": ..., "reachable_cells": ..., "scene": ...}
 JsonObject to_json(const SimBenchResult& result);
 

@@ -27,6 +27,10 @@ class FrameSource {
 
   // The frame at a pose; valid until the next call (live) or for the source's life (cached).
   FrameView frame(int pose);
+  // The frames of several poses, all drawn before any is read back (Renderer::draw), so llvmpipe
+  // rasterises one while the next is drawn; the same pixels as frame() pose by pose. The views
+  // are valid until the next call (live) or for the source's life (cached).
+  std::vector<FrameView> frames(const std::vector<int>& poses);
   // Renders every pose not yet cached (no-op without the cache).
   void fill_cache();
   std::size_t cached_poses() const { return cached_; }
@@ -38,7 +42,9 @@ class FrameSource {
   Renderer renderer_;
   bool cache_;
   bool depth_;
-  std::vector<std::uint8_t> live_;
+  CameraPose camera(int pose) const;
+  FrameView cached(int pose) const;  // the stored frame (with the cache, once rendered)
+  std::vector<std::uint8_t> live_;  // without the cache: one frame per pose last asked for
   std::vector<float> live_depth_;
   std::vector<std::vector<std::uint8_t>> frames_;  // per pose; empty until first rendered
   std::vector<std::vector<float>> depths_;         // per pose, with camera.depth

@@ -51,8 +51,16 @@ class Renderer {
   void render(const CameraPose& pose, std::uint8_t* rgb, float* depth = nullptr);
   Frame render(const CameraPose& pose);
 
+  // The same in two halves, for drawing several frames before reading any: llvmpipe rasterises
+  // one framebuffer on its threads while this thread draws the next, instead of each frame
+  // waiting for its read. Each slot is a framebuffer of its own at the same size, so a pose
+  // gives the same pixels in every slot. render() uses slot 0.
+  void draw(const CameraPose& pose, int slot);
+  void read(int slot, std::uint8_t* rgb, float* depth = nullptr);
+
  private:
   struct Gl;
+  unsigned target(int slot);  // the slot's framebuffer, made on first use
   std::unique_ptr<Gl> gl_;
   const GlContext& context_;
   int width_;
