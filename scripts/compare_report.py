@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The figure and table of scripts/compare_sb3.py's results: greedy success against training
 wall time and against environment steps, per method (median over seeds, each seed faint), and
-for each method its final success and when it first reached the best peer's final success.
+for each method its final success and when it first reached the best peer's final success; with
+compare_sb3.py --final-episodes, the final policies' success pooled over seeds, with its interval
+and a two-proportion test of hernav against the best peer.
 
     scripts/compare_report.py runs/compare/results.json --figure docs/figures/python/compare.png
 """

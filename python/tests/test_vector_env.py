@@ -42,6 +42,11 @@ def test_vector_env_matches_single_envs_with_autoreset():
     assert vec.single_observation_space.contains({k: v[0] for k, v in vec.reset(seed=1)[0].items()})
 
 
+def test_vector_env_live_frames_match_single_envs():
+    # Without the pose cache the vector env draws all its envs' frames before reading any back.
+    lockstep(5, 40, seed=12, sim__pose_cache=False)
+
+
 def test_vector_env_with_latents_matches_single_envs(tiny_run):
     run, _ = tiny_run
     lockstep(3, 40, seed=12, latents_from=run, standardize_latents=True)

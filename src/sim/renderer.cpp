@@ -314,7 +314,7 @@ void Renderer::read(int slot, std::uint8_t* rgb, float* depth) {
   // cheaper than the driver's RGB conversion.
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
-  // OpenCV's conversion is vectorised; the byte-by-byte loop it replaces took ~5 % of a 256² frame.
+  // OpenCV's conversion is vectorised (a byte-by-byte loop cost ~5 % of a 256² frame).
   cv::cvtColor(cv::Mat(height_, width_, CV_8UC4, g.rgba.data()), cv::Mat(height_, width_, CV_8UC3, rgb),
                cv::COLOR_RGBA2RGB);
   if (depth) {

@@ -1,5 +1,6 @@
 // Rendering: real pictures (not flat), bit-identical for the same pose, different across
-// poses, and the pose cache handing back the same pixels as live rendering.
+// poses, and the pose cache and frames drawn together handing back the same pixels as live
+// rendering one frame at a time.
 #include <gtest/gtest.h>
 
 #include <cstring>
