@@ -270,7 +270,7 @@ void AgentTraining::evaluate(int episode) {
                               rules_, rl_.eval.goals);
   history_.add_eval(episode, last_eval_);
   log::info("train: episode ", episode, ": greedy success ", last_eval_.success_rate, ", collisions ",
-            last_eval_.collision_rate, ", SPL ", last_eval_.spl, ", after ", std::round(learning_s * 10) / 10,
+            last_eval_.collision_rate, ", SPL ", last_eval_.spl, ", after ", learning_s,
             " s of training (evaluations left out)");
   eval_s_ += std::chrono::duration<double>(clock::now() - began).count();
 }

@@ -225,6 +225,14 @@ TEST_F(RunFolderTest, RunIdsTieEachFileToItsRunAndTrainRefusesAForeignEncoder) {
 
   const CommandRun train = hernav("train " + args_);
   ASSERT_EQ(train.exit_code, 0) << train.out;
+  // The evaluation line gives the training seconds, evaluations left out (scripts/compare_sb3.py
+  // times hernav by them).
+  std::smatch seconds;
+  ASSERT_TRUE(std::regex_search(
+      train.out, seconds,
+      std::regex(R"(train: episode \d+: greedy success [0-9.]+, .*, after ([0-9.e+-]+) s of training \(evaluations left out\))")))
+      << train.out;
+  EXPECT_GT(std::stod(seconds[1].str()), 0.0);
   const nn::Checkpoint agent = nn::Checkpoint::load(run / "agent_latest.ckpt");
   EXPECT_EQ(agent.get_text("lineage.encoder_run"), ae_run);
   const CommandRun eval = hernav("eval " + args_ + " --episodes 3");
