@@ -49,7 +49,8 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   // test rooms), and the summary describes that checkpoint: measured again, the same loss.
   EXPECT_EQ(full.best_iteration, lowest_at);
   EXPECT_EQ(nn::Checkpoint::load(ae::best_checkpoint(s.dir)).get_int("iteration"), lowest_at);
-  EXPECT_NEAR(full.validation_loss, lowest_validation, 1e-6 * lowest_validation);
+  // ae_loss.csv keeps 6 significant digits: half a unit in the sixth is up to 5e-6 relative.
+  EXPECT_NEAR(full.validation_loss, lowest_validation, 5e-6 * lowest_validation);
   EXPECT_LE(full.train_loss, 0.5 * first_loss);
   EXPECT_GT(full.test_loss, 0.0);
   for (const char* f : {"ae_loss.png", "recon_train.png", "recon_validation.png", "recon_test.png", "ae_best.ckpt",
