@@ -18,8 +18,9 @@ the same two cores, one run at a time.
 
 Peers are evaluated every --eval-every environment steps; their clock stops while they are
 evaluated. With --final-episodes N every run's final policy is evaluated once more on N episodes
-(the same draws, extended), for a final success with a narrow interval. Their settings are PEERS below. Results: <out>/results.json; the figure and table:
-scripts/compare_report.py. Needs python/requirements-compare.txt.
+(the same draws, extended), for a final success with a narrow interval. Their settings are PEERS
+below. Results: <out>/results.json; the figure and table: scripts/compare_report.py. Needs
+python/requirements-compare.txt.
 """
 import argparse
 import csv

@@ -38,12 +38,13 @@ class FrameSource {
   int height() const { return renderer_.height(); }
 
  private:
+  CameraPose camera(int pose) const;
+  FrameView cached(int pose) const;  // the stored frame (with the cache, once rendered)
+
   std::shared_ptr<const SceneWorld> world_;
   Renderer renderer_;
   bool cache_;
   bool depth_;
-  CameraPose camera(int pose) const;
-  FrameView cached(int pose) const;  // the stored frame (with the cache, once rendered)
   std::vector<std::uint8_t> live_;  // without the cache: one frame per pose last asked for
   std::vector<float> live_depth_;
   std::vector<std::vector<std::uint8_t>> frames_;  // per pose; empty until first rendered
