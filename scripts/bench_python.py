@@ -89,6 +89,7 @@ def main():
         ("hernav.Env, pose cache", "env:256:cache:1"),
         ("hernav.VectorEnv(16), live", "vector:64:live:16"),
         ("hernav.VectorEnv(16), live", "vector:256:live:16"),
+        ("hernav.VectorEnv(64), live", "vector:256:live:64"),
         ("hernav.VectorEnv(16), pose cache", "vector:256:cache:16"),
     ]
     if args.run_dir:
