@@ -58,9 +58,8 @@ def env_kwargs(encoder_run, evaluation=False):
     return kwargs
 
 
-def evaluate(act, make_env, start_episode, episodes=EVAL_EPISODES, count=False):
-    """Greedy success over hernav eval's episodes: act(obs, first_step) -> action. The rate, or with
-    count the number of successes."""
+def evaluate(act, make_env, start_episode, episodes=EVAL_EPISODES):
+    """Greedy successes over the first `episodes` of hernav eval's episodes: act(obs, first_step) -> action."""
     import hernav
 
     env = make_env()
@@ -75,7 +74,12 @@ def evaluate(act, make_env, start_episode, episodes=EVAL_EPISODES, count=False):
             if terminated or truncated:
                 successes += bool(info["success"])
                 break
-    return successes if count else successes / episodes
+    return successes
+
+
+def final_evaluation(evaluate_now, model, episodes):
+    """--final-episodes: the final policy's successes over that many episodes (None for 0)."""
+    return {"episodes": episodes, "successes": evaluate_now(model, episodes)} if episodes else None
 
 
 HERNAV_SET = []  # --hernav-set: extra `hernav train --set` keys
@@ -136,7 +140,7 @@ def _callback(evaluate_now, every, budget_s, curve, clock, name):
             if self.num_timesteps >= self.next:
                 self.next += every
                 stopped = time.perf_counter()
-                success = evaluate_now(self.model)
+                success = evaluate_now(self.model) / EVAL_EPISODES
                 clock.paused += time.perf_counter() - stopped
                 curve.append({"wall_s": clock.now(), "env_steps": int(self.num_timesteps), "success": success})
                 print(f"{name}: {clock.now():7.1f} s  {self.num_timesteps} steps  success {success:.2f}", file=sys.stderr)
@@ -158,17 +162,13 @@ def run_dqn_her(seed, encoder_run, out, minutes, eval_every, final_episodes):
                 policy_kwargs=dict(net_arch=p.pop("net_arch")), **p)
     curve, clock = [], _Clock()
 
-    def evaluate_now(m, episodes=EVAL_EPISODES, count=False):
+    def evaluate_now(m, episodes=EVAL_EPISODES):
         return evaluate(lambda obs, first: int(m.predict(obs, deterministic=True)[0]),
-                        lambda: hernav.GoalEnv(**env_kwargs(encoder_run, evaluation=True)), lambda: None,
-                        episodes, count)
+                        lambda: hernav.GoalEnv(**env_kwargs(encoder_run, evaluation=True)), lambda: None, episodes)
 
     model.learn(total_timesteps=planned, callback=_callback(evaluate_now, eval_every, 60 * minutes, curve, clock,
                                                             f"dqn_her s{seed}"))
-    final = None
-    if final_episodes:
-        final = {"episodes": final_episodes, "successes": evaluate_now(model, final_episodes, count=True)}
-    return curve, final
+    return curve, final_evaluation(evaluate_now, model, final_episodes)
 
 
 def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every, final_episodes):
@@ -185,7 +185,7 @@ def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every, final_episode
                          **p)
     curve, clock = [], _Clock()
 
-    def evaluate_now(m, episodes=EVAL_EPISODES, count=False):
+    def evaluate_now(m, episodes=EVAL_EPISODES):
         state = {"lstm": None}
 
         def start():
@@ -196,14 +196,11 @@ def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every, final_episode
                                               deterministic=True)
             return int(action)
 
-        return evaluate(act, lambda: hernav.Env(**env_kwargs(encoder_run, evaluation=True)), start, episodes, count)
+        return evaluate(act, lambda: hernav.Env(**env_kwargs(encoder_run, evaluation=True)), start, episodes)
 
     model.learn(total_timesteps=10**9, callback=_callback(evaluate_now, eval_every, 60 * minutes, curve, clock,
                                                           f"recurrent_ppo s{seed}"))
-    final = None
-    if final_episodes:
-        final = {"episodes": final_episodes, "successes": evaluate_now(model, final_episodes, count=True)}
-    return curve, final
+    return curve, final_evaluation(evaluate_now, model, final_episodes)
 
 
 def apply_peer_set(items, error):

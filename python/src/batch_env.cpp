@@ -1,6 +1,7 @@
 #include "batch_env.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 #include "hernav/core/error.hpp"
 
@@ -68,26 +69,28 @@ void BatchEnv::write_observation(int i, const BatchOutput& out) {
 
 void BatchEnv::write_frames(const BatchOutput& out) {
   if (!out.rgb && !out.depth) return;
-  // Per scene, every env's frame asked for at once: live, they are all drawn before any is
-  // read, so rendering overlaps instead of each frame waiting for its own read.
-  sim::Env& frames = task_->frames();
-  for (int scene = 0; scene < static_cast<int>(task_->worlds().size()); ++scene) {
-    std::vector<int> rows, poses;
-    for (int i = 0; i < count(); ++i) {
-      const sim::Observation& o = env(i).observation();
-      if (o.scene != scene) continue;
-      rows.push_back(i);
-      poses.push_back(o.pose);
-    }
-    if (rows.empty()) continue;
-    const std::vector<sim::FrameView> views = frames.frames(scene).frames(poses);
-    for (std::size_t k = 0; k < rows.size(); ++k) {
+  // Every env's frame asked for at once, per scene: live, they are all drawn before any is read,
+  // so rendering overlaps instead of each frame waiting for its own read.
+  std::vector<int> rows(static_cast<std::size_t>(count()));
+  std::iota(rows.begin(), rows.end(), 0);
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](int a, int b) { return env(a).observation().scene < env(b).observation().scene; });
+  std::vector<int> poses;
+  for (std::size_t first = 0; first < rows.size();) {
+    const int scene = env(rows[first]).observation().scene;
+    std::size_t last = first;
+    poses.clear();
+    for (; last < rows.size() && env(rows[last]).observation().scene == scene; ++last)
+      poses.push_back(env(rows[last]).observation().pose);
+    const std::vector<sim::FrameView> views = task_->frames().frames(scene).frames(poses);
+    for (std::size_t k = 0; k < views.size(); ++k) {
       const sim::FrameView& f = views[k];
-      const auto row = static_cast<std::size_t>(rows[k]);
+      const auto row = static_cast<std::size_t>(rows[first + k]);
       const std::size_t pixels = static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
       if (out.rgb) std::copy_n(f.rgb, pixels * 3, out.rgb + row * pixels * 3);
       if (out.depth) std::copy_n(f.depth, pixels, out.depth + row * pixels);
     }
+    first = last;
   }
 }
 

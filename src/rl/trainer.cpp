@@ -106,8 +106,8 @@ class AgentTraining {
   std::string run_id_;  // this agent run's (core/run_id.hpp), kept across resumes
   std::deque<int> recent_;  // successes of the last 100 episodes
   EvalMetrics last_eval_;
-  // Seconds spent in the episode loop less its evaluations, for the evaluation log line (the
-  // learning time a comparison with other trainers counts; docs/python.md).
+  // When the episode loop began, and the seconds its evaluations took: the evaluation log line
+  // gives the training time without them (what a comparison with other trainers counts).
   clock::time_point loop_began_;
   double eval_s_ = 0;
   // The thread count changes no result (docs/nn.md), so each phase may follow the machine's load.
@@ -294,8 +294,7 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
   AgentTrainSummary summary;
   summary.start_episode = start_episode_;
   mpi::barrier();  // the ranks' loops are timed from the same moment
-  const auto loop_began = clock::now();
-  loop_began_ = loop_began;
+  loop_began_ = clock::now();
   int episode = start_episode_;
   while (episode < end_episode) {
     const int round = std::min(envs_ * ranks_, end_episode - episode);
@@ -333,7 +332,7 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
   }
   progress.finish();
   mpi::barrier();  // episodes/s over all ranks: the loop ends when the slowest rank's does
-  const double loop_s = std::chrono::duration<double>(clock::now() - loop_began).count();
+  const double loop_s = std::chrono::duration<double>(clock::now() - loop_began_).count();
   summary.episodes = end_episode;
   summary.updates = updates_;
   summary.sequences = sequences_;
