@@ -43,6 +43,9 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view bytes
 }
 
 std::string read_file(const std::filesystem::path& path) {
+  // A folder opens as a stream of 0 bytes on Linux; say what it is instead of "truncated".
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path.string(), ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path.string(), ": cannot open: ", std::strerror(errno));
   std::ostringstream buffer;

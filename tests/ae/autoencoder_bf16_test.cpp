@@ -14,8 +14,9 @@
 namespace hernav::ae {
 namespace {
 
-ModelConfig small_model() {
+ModelConfig small_model(bool linear_path) {
   ModelConfig c;
+  c.linear_path = linear_path;
   c.resolution = 32;
   c.latent = 16;
   c.bottleneck_channels = 4;
@@ -29,8 +30,13 @@ struct Step {
   double loss = 0;
 };
 
-Step one_step(nn::Precision precision, const nn::Tensor<float>& x) {
-  Autoencoder<float> net(small_model(), 5);
+Step one_step(nn::Precision precision, const nn::Tensor<float>& x, bool linear_path = false) {
+  Autoencoder<float> net(small_model(linear_path), 5);
+  // The linear path starts at zero; give it weights, so that its forward products count too.
+  Rng rng(6);
+  for (const auto& t : net.params().tensors())
+    if (t.name.starts_with("linear."))
+      for (std::size_t i = 0; i < t.size; ++i) net.params().values()[t.offset + i] = static_cast<float>(0.01 * rng.normal());
   net.set_precision(precision);
   nn::Adam<float> adam(net.params().size(), {1e-3, 0.9, 0.999, 1e-8});
   Step s;
@@ -41,12 +47,15 @@ Step one_step(nn::Precision precision, const nn::Tensor<float>& x) {
   return s;
 }
 
-TEST(AutoencoderBf16, TrainStepFollowsFp32) {
+class TrainStep : public ::testing::TestWithParam<bool> {};
+
+TEST_P(TrainStep, FollowsFp32) {
   if (!nn::cpu_has_bf16()) GTEST_SKIP() << "this CPU (" << nn::cpu_isa() << ") has no bf16 instructions";
   nn::Tensor<float> x({8, 3, 32, 32});
   Rng rng(3);
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.normal());
-  const Step fp32 = one_step(nn::Precision::fp32, x), bf16 = one_step(nn::Precision::bf16, x);
+  const bool linear = GetParam();
+  const Step fp32 = one_step(nn::Precision::fp32, x, linear), bf16 = one_step(nn::Precision::bf16, x, linear);
 
   double worst = 0, largest = 0;
   for (std::size_t i = 0; i < fp32.reconstruction.size(); ++i) {
@@ -66,6 +75,9 @@ TEST(AutoencoderBf16, TrainStepFollowsFp32) {
   EXPECT_GT(dot / std::sqrt(a2 * b2), 0.98);
   EXPECT_NEAR(std::sqrt(b2), std::sqrt(a2), 0.05 * std::sqrt(a2));  // 3.6 % measured
 }
+
+INSTANTIATE_TEST_SUITE_P(AutoencoderBf16, TrainStep, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "LinearPath" : "TableA3"; });
 
 TEST(AutoencoderBf16, SameBitsEveryRun) {
   if (!nn::cpu_has_bf16()) GTEST_SKIP() << "this CPU (" << nn::cpu_isa() << ") has no bf16 instructions";

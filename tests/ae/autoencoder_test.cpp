@@ -56,9 +56,12 @@ TEST(Autoencoder, LearnsToReconstructAFixedBatch) {
 // The convolutions' weight gradients, the loss and Adam are summed and cut the same way on any
 // thread count (nn/conv.cpp, loss.cpp, optim.cpp): train-ae gives the same bits on one thread or
 // two. The 64-pixel default model, large enough for every threaded path.
-TEST(Autoencoder, TrainStepsGiveTheSameBitsOnOneThreadOrTwo) {
+class ThreadCount : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ThreadCount, TrainStepsGiveTheSameBitsOnOneThreadOrTwo) {
   ModelConfig c;
   c.resolution = 64;
+  c.linear_path = GetParam();
   nn::Tensor<float> x({6, 3, 64, 64});
   Rng rng(7);
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = static_cast<float>(rng.uniform());
@@ -75,6 +78,25 @@ TEST(Autoencoder, TrainStepsGiveTheSameBitsOnOneThreadOrTwo) {
   EXPECT_EQ(losses[0], losses[1]);
   ASSERT_EQ(params[0].size(), params[1].size());
   EXPECT_TRUE(params[0] == params[1]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Autoencoder, ThreadCount, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "LinearPath" : "TableA3"; });
+
+// The linear path is a dense layer each way, registered after table A.3's tensors: that part keeps
+// the layout that checkpoints without the path hold.
+TEST(Autoencoder, LinearPathAddsADenseLayerEachWay) {
+  ModelConfig c = small();
+  const std::size_t without = Autoencoder<float>(c).params().size();
+  c.linear_path = true;
+  Autoencoder<float> net(c, 2);
+  const std::size_t pixels = 3 * 32 * 32;
+  EXPECT_EQ(net.params().size(), without + 2 * pixels * 16 + 16 + pixels);
+  // The layout of the table A.3 part is unchanged: its tensors come first, in the same order.
+  const auto& tensors = net.params().tensors();
+  EXPECT_EQ(tensors[tensors.size() - 4].name, "linear.in.weight");
+  EXPECT_EQ(tensors.back().name, "linear.out.bias");
+  EXPECT_EQ(tensors[tensors.size() - 4].offset, without);
 }
 
 TEST(ModelConfig, RejectsInconsistentSizes) {

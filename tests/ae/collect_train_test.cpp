@@ -105,6 +105,16 @@ TEST(TrainAe, BadInputsGiveClearErrors) {
   older.put_text("ae.architecture", rewritten);
   ae::Autoencoder<float> same(s.ae.model, 1);
   EXPECT_NO_THROW(ae::get_model(older, "older.ckpt", same)) << rewritten;
+  // One written before `linear_path` existed is a model without it, and only that.
+  const std::string before_key = std::regex_replace(text, std::regex("linear_path: false[^\\n]*\\n"), "");
+  ASSERT_NE(before_key, text) << text;
+  older.put_text("ae.architecture", before_key);
+  EXPECT_NO_THROW(ae::get_model(older, "older.ckpt", same)) << before_key;
+  ae::ModelConfig linear = s.ae.model;
+  linear.linear_path = true;
+  ae::Autoencoder<float> with_path(linear, 1);
+  EXPECT_NE(error_of([&] { ae::get_model(older, "older.ckpt", with_path); }).find("linear_path: false, true"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -27,6 +27,18 @@ TEST(Files, WriteIntoMissingFolderIsAnError) {
   EXPECT_THROW(read_file("/nonexistent-folder/x.bin"), Error);
 }
 
+TEST(Files, ReadingAFolderSaysItIsAFolder) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hernav_files_dir_" + std::to_string(::getpid()));
+  make_directories(dir);
+  try {
+    read_file(dir);
+    ADD_FAILURE() << "read_file accepted a folder";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, not a file"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Files, Crc32MatchesKnownValue) {
   // The standard check value of CRC-32 over "123456789".
   EXPECT_EQ(crc32_of("123456789", 9), 0xCBF43926u);

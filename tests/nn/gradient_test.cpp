@@ -171,10 +171,11 @@ std::function<Probe()> lstm_case(int steps, int backprop_steps) {
   };
 }
 
-std::function<Probe()> autoencoder_case() {
-  return [] {
+std::function<Probe()> autoencoder_case(bool linear_path = false) {
+  return [linear_path] {
     Probe p;
     ae::ModelConfig config;
+    config.linear_path = linear_path;
     config.resolution = 32;
     config.latent = 8;
     config.bottleneck_channels = 4;
@@ -313,7 +314,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"lstm_bptt_4_of_6", lstm_case(6, 4)},
         Case{"mse_loss_masked", loss_case(LossKind::mse)},
         Case{"huber_loss_masked", loss_case(LossKind::huber)},
-        Case{"autoencoder_32px", autoencoder_case(), 0, 8}),
+        Case{"autoencoder_32px", autoencoder_case(), 0, 8},
+        Case{"autoencoder_32px_linear_path", autoencoder_case(true), 0, 8}),
     [](const ::testing::TestParamInfo<Case>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace

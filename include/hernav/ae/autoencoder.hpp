@@ -2,6 +2,8 @@
 //   encoder: residual blocks (Conv2d) -> flatten -> dense to the latent code z
 //   decoder: LeakyReLU(z) -> dense -> LeakyReLU -> reshape (bottleneck, side, side)
 //            -> residual blocks (ConvTranspose2d); no activation on the output
+// With `linear_path`, two dense layers run beside them: z += dense(pixels), and the
+// reconstruction += dense(z), a linear autoencoder inside the convolutional one.
 // Sizes come from ModelConfig. One flat parameter buffer; T = float to train, double to check.
 #pragma once
 #include <cstdint>
@@ -34,7 +36,7 @@ class Autoencoder {
   // x: (N, channels, resolution, resolution). Returns the reconstruction (same shape); latent()
   // then holds z, (N, latent). Keeps pointers into x: keep it alive until backward.
   nn::Tensor<T>& forward(const nn::Tensor<T>& x);
-  const nn::Tensor<T>& latent() const { return fc1_.forward_output(); }
+  const nn::Tensor<T>& latent() const { return z_; }
   // Back-propagates dL/dreconstruction (and, optionally, dL/dz of a loss on the code), adding to
   // the parameter gradients.
   void backward(const nn::Tensor<T>& d_reconstruction, const nn::Tensor<T>* d_latent = nullptr);
@@ -60,6 +62,7 @@ class Autoencoder {
   nn::Params<T> params_;
   std::vector<std::unique_ptr<nn::EncoderBlock<T>>> encoder_;
   nn::Dense<T> fc1_, fc2_;
+  std::unique_ptr<nn::Dense<T>> pixels_to_code_, code_to_pixels_;  // the linear path, when configured
   nn::Reshape<T> unflatten_;
   std::vector<std::unique_ptr<nn::DecoderBlock<T>>> decoder_;
   nn::LeakyRelu<T> act_;
@@ -74,8 +77,9 @@ class Autoencoder {
   const nn::Tensor<T>& run_blocks_backward(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& dy);
   Bf16Ends encoder_io_, decoder_io_;
   nn::GradientBuffers gradients_;
-  nn::Tensor<T> z_act_, loss_grad_;
+  nn::Tensor<T> z_, z_act_, reconstruction_, loss_grad_, d_pixels_, input_grad_sum_;
   const nn::Tensor<T>* input_grad_ = nullptr;
+  bool need_input_grad_ = false;
   nn::Precision precision_ = nn::Precision::fp32;
 };
 
