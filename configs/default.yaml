@@ -1,7 +1,7 @@
 # hernav's default preset: small and fast, for a laptop's CPU. The whole pipeline
 # (collect -> train-ae -> train -> eval) takes about 6 minutes on 2 cores with AMX, where
 # `precision: auto` runs the networks in bf16; elsewhere auto means fp32 and the autoencoder's
-# 6,000 iterations take about 4x as long (docs/nn.md).
+# steps take about 3x as long (docs/nn.md).
 # Paths are relative to this file; run_dir is relative to the folder you run hernav from.
 # `hernav config show` lists every key with its default and meaning.
 run_dir: runs/default
@@ -24,14 +24,17 @@ dataset:
 ae:
   model:
     resolution: 64
-    latent: 128
+    # 512 numbers and a linear autoencoder beside the convolutions: 26-27 dB PSNR instead of about
+    # 22 (table A.3's convolutions alone code these frames worse than PCA; docs/autoencoder.md).
+    latent: 512
+    linear_path: true
     bottleneck_channels: 16
     encoder_widths: [8, 16, 32, 64, 64, 64]
     encoder_strides: [2, 2, 2, 2, 1, 1]
     decoder_widths: [64, 64, 32, 16, 8, 3]
     decoder_strides: [2, 2, 2, 2, 1, 1]
   train:
-    iterations: 6000
+    iterations: 3000
     lr_schedule: cosine
     eval_every: 500
     checkpoint_every: 500

@@ -12,6 +12,10 @@ notes: >-
 run_dir: runs/generalisation-texture
 seeds: 2
 shared:
+  # The autoencoder of the default preset when these results were made (before ae.model.linear_path).
+  - ae.model.latent=128
+  - ae.model.linear_path=false
+  - ae.train.iterations=6000
   # The same shared stage as configs/generalisation.yaml, so the same autoencoder, bit for bit.
   - dataset.generated.train_per_category=20
   - dataset.generated.test_per_category=25

@@ -16,6 +16,10 @@ notes: >-
 run_dir: runs/generalisation
 seeds: 2
 shared:
+  # The autoencoder of the default preset when these results were made (before ae.model.linear_path).
+  - ae.model.latent=128
+  - ae.model.linear_path=false
+  - ae.train.iterations=6000
   # The autoencoder's rooms and the test rooms, both from the dataset's generator (seed 1).
   - dataset.generated.train_per_category=20
   - dataset.generated.test_per_category=25

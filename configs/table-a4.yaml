@@ -18,6 +18,10 @@ seeds: 3
 # per category (thesis §4.1), plus the default living room the table's agents train in.
 # With 81 training rooms the autoencoder needs no augmentation (the default preset's 21 do).
 shared:
+  # The autoencoder of the default preset when these results were made (before ae.model.linear_path).
+  - ae.model.latent=128
+  - ae.model.linear_path=false
+  - ae.train.iterations=6000
   - dataset.generated.train_per_category=20
   - dataset.generated.test_per_category=10
   - ae.train.augment.flip=false

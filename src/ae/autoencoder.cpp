@@ -26,26 +26,24 @@ Autoencoder<T>::Autoencoder(const ModelConfig& config, std::uint64_t seed)
     decoder_.push_back(std::make_unique<nn::DecoderBlock<T>>(params_, cat("dec.", i), channels, dw[i], ds[i]));
     channels = dw[i];
   }
-  const int pixels = config.channels * config.resolution * config.resolution;
-  if (config.linear_path) {
-    // Registered last, so a model without them keeps the layout of one made before they existed.
-    pixels_to_code_ = std::make_unique<nn::Dense<T>>(params_, "linear.in", pixels, config.latent);
-    code_to_pixels_ = std::make_unique<nn::Dense<T>>(params_, "linear.out", config.latent, pixels);
-  }
+  // Registered last, so a model without it keeps the layout of one made before it existed.
+  if (config.linear_path)
+    linear_ = std::make_unique<nn::TiedLinear<T>>(
+        params_, "linear", config.channels * config.resolution * config.resolution, config.latent);
   set_need_input_grad(false);
   Rng rng(seed);
   for (auto& b : encoder_) b->init(rng);
   fc1_.init(rng);
   fc2_.init(rng);
   for (auto& b : decoder_) b->init(rng);
-  // The linear path starts at zero (Params' tensors are made zero), so training starts from table
-  // A.3's model; the code the convolutions give is what first moves it.
+  // The linear path starts at zero, so training starts from table A.3's model (a random one
+  // swamped the reconstruction: docs/autoencoder.md).
 }
 
 template <class T>
 void Autoencoder<T>::set_need_input_grad(bool need) {
   encoder_.front()->set_need_input_grad(need);
-  if (pixels_to_code_) pixels_to_code_->need_input_grad = need;
+  if (linear_) linear_->need_input_grad = need;
   need_input_grad_ = need;
 }
 
@@ -54,7 +52,7 @@ void Autoencoder<T>::set_precision(nn::Precision precision) {
   nn::checked_bf16<T>("autoencoder", precision);
   fc1_.set_precision(precision);
   fc2_.set_precision(precision);
-  if (pixels_to_code_) pixels_to_code_->set_precision(precision), code_to_pixels_->set_precision(precision);
+  if (linear_) linear_->set_precision(precision);
   precision_ = precision;
 }
 
@@ -103,7 +101,7 @@ nn::Tensor<T>& Autoencoder<T>::encode(const nn::Tensor<T>& x) {
   const nn::Tensor<T>& conv = fc1_.forward(run_blocks(encoder_, encoder_io_, x));
   z_.resize(conv.shape());
   std::copy_n(conv.data(), conv.size(), z_.data());
-  if (pixels_to_code_) z_.array() += pixels_to_code_->forward(x).array();
+  if (linear_) z_.array() += linear_->encode(x).array();
   return z_;
 }
 
@@ -118,7 +116,7 @@ nn::Tensor<T>& Autoencoder<T>::forward(const nn::Tensor<T>& x) {
   const nn::Tensor<T>& conv = run_blocks(decoder_, decoder_io_, unflatten_.forward(d));
   reconstruction_.resize(conv.shape());
   std::copy_n(conv.data(), conv.size(), reconstruction_.data());
-  if (code_to_pixels_) reconstruction_.array() += code_to_pixels_->forward(z).array();
+  if (linear_) reconstruction_.array() += linear_->decode(z).array();
   return reconstruction_;
 }
 
@@ -128,20 +126,15 @@ void Autoencoder<T>::backward(const nn::Tensor<T>& d_reconstruction, const nn::T
   act_.backward(fc2_.forward_output(), d_fc2);
   nn::Tensor<T>& d_z = fc2_.backward(d_fc2);
   act_.backward(z_act_, d_z);
-  if (code_to_pixels_) {
-    // The dense layer's gradient in its own (N, pixels) shape.
-    d_pixels_.resize(code_to_pixels_->forward_output().shape());
-    std::copy_n(d_reconstruction.data(), d_pixels_.size(), d_pixels_.data());
-    d_z.array() += code_to_pixels_->backward(d_pixels_).array();
-  }
+  if (linear_) d_z.array() += linear_->code_gradient(d_reconstruction).array();
   if (d_latent) {
     if (d_latent->shape() != d_z.shape())
       fail("autoencoder: latent gradient ", d_latent->shape().str(), " != latent ", d_z.shape().str());
     d_z.array() += d_latent->array();
   }
   input_grad_ = &run_blocks_backward(encoder_, encoder_io_, fc1_.backward(d_z));
-  if (pixels_to_code_) {
-    const nn::Tensor<T>& linear = pixels_to_code_->backward(d_z);
+  if (linear_) {
+    const nn::Tensor<T>& linear = linear_->backward(d_z);
     if (need_input_grad_) {
       input_grad_sum_.resize(input_grad_->shape());
       input_grad_sum_.array() = input_grad_->array() + linear.array();
@@ -170,9 +163,7 @@ double Autoencoder<T>::forward_flops(int batch) const {
     s = b->output_shape(s);
   }
   flops += fc1_.forward_flops(static_cast<std::size_t>(batch)) + fc2_.forward_flops(static_cast<std::size_t>(batch));
-  if (pixels_to_code_)
-    flops += pixels_to_code_->forward_flops(static_cast<std::size_t>(batch)) +
-             code_to_pixels_->forward_flops(static_cast<std::size_t>(batch));
+  if (linear_) flops += linear_->forward_flops(static_cast<std::size_t>(batch));
   s = {batch, config_.bottleneck_channels, config_.side(), config_.side()};
   for (const auto& b : decoder_) {
     flops += b->forward_flops(s);

@@ -47,7 +47,12 @@ void Adam<T>::step(std::span<T> params, std::span<const T> grads) {
 
 template <class T>
 void clip_by_value(std::span<T> grads, T limit) {
-  for (T& g : grads) g = std::clamp(g, -limit, limit);
+  // Memory-bound: on two threads for large models (the autoencoder's linear path is 6 M values).
+  const long n = static_cast<long>(grads.size());
+  constexpr long kChunk = 1 << 15;
+#pragma omp parallel for schedule(static) if (n > 1 << 20)
+  for (long lo = 0; lo < n; lo += kChunk)
+    for (long i = lo; i < std::min(n, lo + kChunk); ++i) grads[i] = std::clamp(grads[i], -limit, limit);
 }
 
 template <class T>

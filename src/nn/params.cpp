@@ -18,7 +18,11 @@ ParamView Params<T>::add(const std::string& name, const Shape& shape) {
 
 template <class T>
 void Params<T>::zero_grad() {
-  std::fill(grads_.begin(), grads_.end(), T(0));
+  // Memory-bound: on two threads for large models, as Adam's pass.
+  const long n = static_cast<long>(grads_.size());
+  constexpr long kChunk = 1 << 15;
+#pragma omp parallel for schedule(static) if (n > 1 << 20)
+  for (long lo = 0; lo < n; lo += kChunk) std::fill(grads_.begin() + lo, grads_.begin() + std::min(n, lo + kChunk), T(0));
 }
 
 template <class T>

@@ -83,20 +83,19 @@ TEST_P(ThreadCount, TrainStepsGiveTheSameBitsOnOneThreadOrTwo) {
 INSTANTIATE_TEST_SUITE_P(Autoencoder, ThreadCount, ::testing::Values(false, true),
                          [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "LinearPath" : "TableA3"; });
 
-// The linear path is a dense layer each way, registered after table A.3's tensors: that part keeps
-// the layout that checkpoints without the path hold.
-TEST(Autoencoder, LinearPathAddsADenseLayerEachWay) {
+// The linear path is one weight used both ways plus two biases, registered after table A.3's
+// tensors: that part keeps the layout that checkpoints without the path hold.
+TEST(Autoencoder, LinearPathAddsOneTiedWeight) {
   ModelConfig c = small();
   const std::size_t without = Autoencoder<float>(c).params().size();
   c.linear_path = true;
   Autoencoder<float> net(c, 2);
   const std::size_t pixels = 3 * 32 * 32;
-  EXPECT_EQ(net.params().size(), without + 2 * pixels * 16 + 16 + pixels);
-  // The layout of the table A.3 part is unchanged: its tensors come first, in the same order.
+  EXPECT_EQ(net.params().size(), without + pixels * 16 + 16 + pixels);
   const auto& tensors = net.params().tensors();
-  EXPECT_EQ(tensors[tensors.size() - 4].name, "linear.in.weight");
-  EXPECT_EQ(tensors.back().name, "linear.out.bias");
-  EXPECT_EQ(tensors[tensors.size() - 4].offset, without);
+  EXPECT_EQ(tensors[tensors.size() - 3].name, "linear.weight");
+  EXPECT_EQ(tensors[tensors.size() - 3].offset, without);
+  EXPECT_EQ(tensors.back().name, "linear.input_bias");
 }
 
 TEST(ModelConfig, RejectsInconsistentSizes) {

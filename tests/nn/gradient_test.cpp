@@ -12,6 +12,7 @@
 #include "hernav/nn/activation.hpp"
 #include "hernav/nn/conv.hpp"
 #include "hernav/nn/dense.hpp"
+#include "hernav/nn/tied_linear.hpp"
 #include "hernav/nn/loss.hpp"
 #include "hernav/nn/lstm.hpp"
 #include "hernav/nn/reshape.hpp"
@@ -289,6 +290,23 @@ Probe dense_probe(Shape input) {
   return p;
 }
 
+// The linear autoencoder as the autoencoder runs it: reconstruction = W^T (W x + b) + b', with the
+// code's gradient from the decode passed back into the encode.
+Probe tied_linear_probe() {
+  Probe p;
+  Rng rng(12);
+  auto layer = std::make_shared<TiedLinear<D>>(*p.params, "tied", 7, 3);
+  layer->need_input_grad = true;
+  p.keep = layer;
+  randomise_params(*p.params, rng);
+  add_input(p, "x", random_tensor({4, 7}, rng));
+  p.forward = [in = p.inputs, layer]() -> const Tensor<D>& { return layer->decode(layer->encode((*in)[0])); };
+  p.backward = [layer](const Tensor<D>& dy) {
+    return std::vector<const Tensor<D>*>{&layer->backward(layer->code_gradient(dy))};
+  };
+  return p;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Layers, GradientCheck,
     ::testing::Values(
@@ -304,6 +322,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"conv_transpose2d_stride2_tiled", layer_case<ConvTranspose2d>({2, 2, 17, 16}, 2, 3, 2), 7000},
         Case{"dense", [] { return dense_probe({3, 7}); }},
         Case{"dense_sequence", [] { return dense_probe({2, 3, 7}); }},
+        Case{"tied_linear", tied_linear_probe},
         Case{"leaky_relu", activation_case<LeakyRelu<D>>()},
         Case{"relu", activation_case<Relu<D>>()},
         Case{"reshape", [] { return single_input<Reshape<D>>({2, 12}, Shape{3, 2, 2}); }},

@@ -2,8 +2,8 @@
 //   encoder: residual blocks (Conv2d) -> flatten -> dense to the latent code z
 //   decoder: LeakyReLU(z) -> dense -> LeakyReLU -> reshape (bottleneck, side, side)
 //            -> residual blocks (ConvTranspose2d); no activation on the output
-// With `linear_path`, two dense layers run beside them: z += dense(pixels), and the
-// reconstruction += dense(z), a linear autoencoder inside the convolutional one.
+// With `linear_path`, a linear autoencoder with tied weights runs beside them (nn/tied_linear.hpp):
+// z += W pixels + b, and the reconstruction += W^T z + b'.
 // Sizes come from ModelConfig. One flat parameter buffer; T = float to train, double to check.
 #pragma once
 #include <cstdint>
@@ -18,6 +18,7 @@
 #include "hernav/nn/precision.hpp"
 #include "hernav/nn/reshape.hpp"
 #include "hernav/nn/residual_block.hpp"
+#include "hernav/nn/tied_linear.hpp"
 
 namespace hernav::ae {
 
@@ -62,7 +63,7 @@ class Autoencoder {
   nn::Params<T> params_;
   std::vector<std::unique_ptr<nn::EncoderBlock<T>>> encoder_;
   nn::Dense<T> fc1_, fc2_;
-  std::unique_ptr<nn::Dense<T>> pixels_to_code_, code_to_pixels_;  // the linear path, when configured
+  std::unique_ptr<nn::TiedLinear<T>> linear_;  // the linear path, when configured
   nn::Reshape<T> unflatten_;
   std::vector<std::unique_ptr<nn::DecoderBlock<T>>> decoder_;
   nn::LeakyRelu<T> act_;
@@ -77,7 +78,7 @@ class Autoencoder {
   const nn::Tensor<T>& run_blocks_backward(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& dy);
   Bf16Ends encoder_io_, decoder_io_;
   nn::GradientBuffers gradients_;
-  nn::Tensor<T> z_, z_act_, reconstruction_, loss_grad_, d_pixels_, input_grad_sum_;
+  nn::Tensor<T> z_, z_act_, reconstruction_, loss_grad_, input_grad_sum_;
   const nn::Tensor<T>* input_grad_ = nullptr;
   bool need_input_grad_ = false;
   nn::Precision precision_ = nn::Precision::fp32;

@@ -15,7 +15,7 @@ struct ModelConfig {
   std::vector<double> encoder_strides{2, 2, 2, 2, 2, 1};
   std::vector<double> decoder_widths{256, 128, 64, 32, 16, 3};
   std::vector<double> decoder_strides{2, 2, 2, 2, 2, 1};
-  bool linear_path = false;  // a dense pixels -> code and code -> pixels path beside the convolutions
+  bool linear_path = false;  // a linear autoencoder (tied weights) beside the convolutions
 
   template <class V>
   void visit(V& v) {
@@ -30,9 +30,9 @@ struct ModelConfig {
             config::Range{1, 4096});
     v.field("decoder_strides", decoder_strides, "upsampling (1 or 2) of each decoder block", config::Range{1, 2});
     v.field("linear_path", linear_path,
-            "add a dense layer from the pixels to the code and one from the code to the pixels beside the "
-            "convolutions (not in table A.3): the model then holds the best linear code, PCA's, as a special case "
-            "(docs/autoencoder.md)");
+            "add a linear autoencoder beside the convolutions (not in table A.3): code += W pixels, "
+            "reconstruction += W^T code, one weight both ways as PCA's; the model then holds PCA's code as a special "
+            "case (docs/autoencoder.md)");
   }
 
   // Checks the keys that depend on each other; an Error naming `where` (the config) otherwise.
