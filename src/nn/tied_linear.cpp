@@ -1,9 +1,3 @@
-// GCC 12 reports a false "maybe uninitialized" inside Eigen's AVX-512 GEMM packing (_mm256_undefined_pd);
-// the pragma must precede the Eigen headers.
-#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-
 #include "hernav/nn/tied_linear.hpp"
 
 #include <algorithm>
@@ -15,8 +9,11 @@
 namespace hernav::nn {
 namespace {
 
+// The biases as vectors (the products go through nn::gemm, not Eigen's own).
 template <class T>
-using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+using Bias = Eigen::Map<Eigen::Matrix<T, Eigen::Dynamic, 1>>;
+template <class T>
+using ConstBias = Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>>;
 
 long rows_of(const Shape& s, int features, const char* what) {
   const std::size_t size = s.rank() ? s.size() : 0;
@@ -54,7 +51,7 @@ Tensor<T>& TiedLinear<T>::encode(const Tensor<T>& x) {
   }
   if (!forward_bf16_)
     gemm<T>(false, false, out_, n, in_, T(1), params_.value(weight_), out_, x.data(), in_, T(0), code_.data(), out_);
-  code_.matrix(out_, n).colwise() += Eigen::Map<const Vec<T>>(params_.value(code_bias_), out_);
+  code_.matrix(out_, n).colwise() += ConstBias<T>(params_.value(code_bias_), out_);
   return code_;
 }
 
@@ -72,7 +69,7 @@ Tensor<T>& TiedLinear<T>::decode(const Tensor<T>& z) {
   if (!forward_bf16_)
     gemm<T>(true, false, in_, n, out_, T(1), params_.value(weight_), out_, z.data(), out_, T(0),
             reconstruction_.data(), in_);
-  reconstruction_.matrix(in_, n).colwise() += Eigen::Map<const Vec<T>>(params_.value(input_bias_), in_);
+  reconstruction_.matrix(in_, n).colwise() += ConstBias<T>(params_.value(input_bias_), in_);
   return reconstruction_;
 }
 
@@ -100,8 +97,8 @@ Tensor<T>& TiedLinear<T>::backward(const Tensor<T>& dz) {
   const Tensor<T>& x = *x_;
   const Tensor<T>& z = *z_;
   const Tensor<T>& dy = *d_reconstruction_;
-  Eigen::Map<Vec<T>>(params_.grad(code_bias_), out_) += dz.matrix(out_, n).rowwise().sum();
-  Eigen::Map<Vec<T>>(params_.grad(input_bias_), in_) += dy.matrix(in_, n).rowwise().sum();
+  Bias<T>(params_.grad(code_bias_), out_) += dz.matrix(out_, n).rowwise().sum();
+  Bias<T>(params_.grad(input_bias_), in_) += dy.matrix(in_, n).rowwise().sum();
   const std::size_t code_size = static_cast<std::size_t>(n) * out_, input_size = static_cast<std::size_t>(n) * in_;
   if constexpr (std::is_same_v<T, float>) {
     if (forward_bf16_) {
