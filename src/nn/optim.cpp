@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "hernav/core/error.hpp"
+#include "hernav/nn/chunks.hpp"
 
 namespace hernav::nn {
 
@@ -30,29 +31,21 @@ void Adam<T>::step(std::span<T> params, std::span<const T> grads) {
   const long n = static_cast<long>(m_.size());
   using A = Eigen::Array<T, Eigen::Dynamic, 1>;
   // Eigen's array expressions vectorise the sqrt and division (a plain loop needs -fno-math-errno).
-  // Fixed chunks (a multiple of 16 floats): each element takes the same vector or scalar path
-  // whatever the thread count.
-  constexpr long kChunk = 1 << 15;
-  const long chunks = (n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static) if (n > 1 << 16)
-  for (long c = 0; c < chunks; ++c) {
-    const long lo = c * kChunk, len = std::min(n, lo + kChunk) - lo;
+  for_each_chunk(n, 1 << 16, [&](long lo, long len) {
     Eigen::Map<A> p(params.data() + lo, len), m(m_.data() + lo, len), v(v_.data() + lo, len);
     const Eigen::Map<const A> g(grads.data() + lo, len);
     m = b1 * m + (T(1) - b1) * g;
     v = b2 * v + (T(1) - b2) * g.square();
     p -= step * m / (v.sqrt() * inv_c2 + eps);
-  }
+  });
 }
 
 template <class T>
 void clip_by_value(std::span<T> grads, T limit) {
   // Memory-bound: on two threads for large models (the autoencoder's linear path is 6 M values).
-  const long n = static_cast<long>(grads.size());
-  constexpr long kChunk = 1 << 15;
-#pragma omp parallel for schedule(static) if (n > 1 << 20)
-  for (long lo = 0; lo < n; lo += kChunk)
-    for (long i = lo; i < std::min(n, lo + kChunk); ++i) grads[i] = std::clamp(grads[i], -limit, limit);
+  for_each_chunk(static_cast<long>(grads.size()), 1 << 20, [&](long lo, long len) {
+    for (T& g : grads.subspan(static_cast<std::size_t>(lo), static_cast<std::size_t>(len))) g = std::clamp(g, -limit, limit);
+  });
 }
 
 template <class T>

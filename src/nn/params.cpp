@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hernav/nn/chunks.hpp"
+
 namespace hernav::nn {
 
 template <class T>
@@ -19,10 +21,8 @@ ParamView Params<T>::add(const std::string& name, const Shape& shape) {
 template <class T>
 void Params<T>::zero_grad() {
   // Memory-bound: on two threads for large models, as Adam's pass.
-  const long n = static_cast<long>(grads_.size());
-  constexpr long kChunk = 1 << 15;
-#pragma omp parallel for schedule(static) if (n > 1 << 20)
-  for (long lo = 0; lo < n; lo += kChunk) std::fill(grads_.begin() + lo, grads_.begin() + std::min(n, lo + kChunk), T(0));
+  for_each_chunk(static_cast<long>(grads_.size()), 1 << 20,
+                 [&](long lo, long len) { std::fill_n(grads_.begin() + lo, len, T(0)); });
 }
 
 template <class T>
