@@ -85,33 +85,11 @@ def final_evaluation(evaluate_now, model, episodes):
 HERNAV_SET = []  # --hernav-set: extra `hernav train --set` keys
 
 
-def encoder_model_sets(encoder_run):
-    """`--set ae.model.K=V` for every key of the encoder run's ae.model (its config.resolved.yaml), so
-    that hernav train builds the encoder's architecture whatever the preset's is now."""
-    sets, top, middle = [], None, None
-    with open(os.path.join(encoder_run, "config.resolved.yaml")) as f:
-        for line in f:
-            text = line.split("#")[0].rstrip()
-            if not text.strip():
-                continue
-            indent = len(text) - len(text.lstrip())
-            key, _, value = text.strip().partition(":")
-            if indent == 0:
-                top = key
-            elif indent == 2:
-                middle = key
-            elif indent == 4 and (top, middle) == ("ae", "model"):
-                sets.append(f"ae.model.{key}={value.strip()}")
-    if not any(item.startswith("ae.model.linear_path=") for item in sets):
-        sets.append("ae.model.linear_path=false")  # a run made before the key existed
-    return sets
-
-
 def run_hernav(seed, encoder_run, out, minutes, eval_every, final_episodes):
     run = os.path.join(out, f"hernav-s{seed}")
     binary = os.environ.get("HERNAV_BINARY", "build/bin/hernav")
-    sets = ([f"rl.train.encoder={os.path.abspath(os.path.join(encoder_run, 'ae_best.ckpt'))}"]
-            + encoder_model_sets(encoder_run) + HERNAV_SET)
+    # hernav train builds the encoder with the architecture its checkpoint holds, whatever the preset's is.
+    sets = [f"rl.train.encoder={os.path.abspath(os.path.join(encoder_run, 'ae_best.ckpt'))}"] + HERNAV_SET
     cmd = [binary, "train", "--run-dir", run, "--restart", "--set", f"seed={seed}",
            "--set", f"rl.train.eval_every={eval_every}"] + sum((["--set", item] for item in sets), [])
     began = time.perf_counter()

@@ -15,7 +15,7 @@ namespace hernav::python {
 Encoder::Encoder(const std::filesystem::path& run_dir) : Encoder(run_config(run_dir), run_dir) {}
 
 Encoder::Encoder(const pipeline::Config& config, const std::filesystem::path& run_dir)
-    : encoder_(std::make_unique<ae::FrozenEncoder>(run_encoder(config, run_dir), config.ae.model)) {}
+    : encoder_(std::make_unique<ae::FrozenEncoder>(run_encoder(config, run_dir))) {}
 
 void Encoder::encode(const std::uint8_t* frames, int count, int width, int height, float* out) {
   const std::size_t bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
@@ -35,7 +35,7 @@ Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_
                const std::filesystem::path& checkpoint)
     : encoder_(config, run_dir) {
   const rl::NetworkConfig network =
-      rl::network_for(config.rl, config.ae.model, sim::action_count(config.sim.actions));
+      rl::network_for(config.rl, encoder_.latent_size(), sim::action_count(config.sim.actions));
   const std::filesystem::path file = checkpoint.empty() ? rl::agent_checkpoint(run_dir) : checkpoint;
   if (!is_file(file)) fail(file.string(), ": agent checkpoint not found (run `hernav train` first)");
   network_ = std::make_unique<rl::DrqnNetwork>(network, 1);

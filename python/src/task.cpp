@@ -37,7 +37,7 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
     }
   if (latents_from.empty()) return;
   const pipeline::Config run = run_config(latents_from);
-  ae::FrozenEncoder encoder(run_encoder(run, latents_from), run.ae.model);
+  ae::FrozenEncoder encoder(run_encoder(run, latents_from));
   latents_ = std::make_unique<rl::LatentTable>(encoder.latent_size());
   rl::encode_all_poses(*frames_, encoder, *latents_);
   if (standardize) rl::LatentScaler::fit(*latents_, latents_->scenes()).apply(*latents_);

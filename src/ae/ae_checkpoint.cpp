@@ -2,23 +2,10 @@
 
 #include <cmath>
 
-#include <yaml-cpp/yaml.h>
-
 #include "hernav/core/config_schema.hpp"
 #include "hernav/core/error.hpp"
 
 namespace hernav::ae {
-
-namespace {
-
-// A checkpoint written before `linear_path` existed holds the model without it.
-std::string with_defaults_of_later_keys(const std::string& architecture) {
-  YAML::Node node = YAML::Load(architecture);
-  if (!node["linear_path"]) node["linear_path"] = false;
-  return YAML::Dump(node);
-}
-
-}  // namespace
 
 void put_model(nn::Checkpoint& c, const Autoencoder<float>& model, const Normalizer& normalizer) {
   c.put_text("ae.architecture", config::to_yaml(model.config()));
@@ -27,12 +14,14 @@ void put_model(nn::Checkpoint& c, const Autoencoder<float>& model, const Normali
   c.put_array<float>("ae.norm.std", normalizer.stddev(), {3});
 }
 
-Normalizer get_model(const nn::Checkpoint& c, const std::string& file, Autoencoder<float>& model) {
+ModelConfig get_architecture(const nn::Checkpoint& c, const std::string& file) {
   if (!c.has("ae.architecture")) fail(file, ": not an autoencoder checkpoint");
-  // By value, not by text: a checkpoint written before the config writer changed its number format
-  // is the same architecture.
+  return config::from_yaml<ModelConfig>(c.get_text("ae.architecture"), file + ": ae.architecture");
+}
+
+Normalizer get_model(const nn::Checkpoint& c, const std::string& file, Autoencoder<float>& model) {
   const std::string differs =
-      config::first_difference(with_defaults_of_later_keys(c.get_text("ae.architecture")), config::to_yaml(model.config()));
+      config::first_difference(config::to_yaml(get_architecture(c, file)), config::to_yaml(model.config()));
   if (!differs.empty())
     fail(file, ": made for a different autoencoder architecture (", differs, "; the checkpoint's value first)");
   nn::get_params(c, "ae.", model.params());

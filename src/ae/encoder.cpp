@@ -7,11 +7,11 @@
 
 namespace hernav::ae {
 
-FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint, const ModelConfig& model)
-    : model_(std::make_unique<Autoencoder<float>>(model)), file_(checkpoint) {
+FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint) : file_(checkpoint) {
   if (!std::filesystem::exists(checkpoint))
     fail(checkpoint.string(), ": autoencoder checkpoint not found (run `hernav train-ae` first)");
   const nn::Checkpoint c = nn::Checkpoint::load(checkpoint);
+  model_ = std::make_unique<Autoencoder<float>>(get_architecture(c, checkpoint.string()));
   normalizer_ = get_model(c, checkpoint.string(), *model_);
   if (c.has("lineage.run")) run_id_ = c.get_text("lineage.run");
 }

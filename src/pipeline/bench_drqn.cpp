@@ -53,7 +53,7 @@ rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs, rl
   rl.train.resume = false;
   rl::AgentTrainSummary loop;
   try {
-    loop = rl::train_agent(config.sim, config.ae.model, rl, run, static_cast<std::uint64_t>(config.seed), 0,
+    loop = rl::train_agent(config.sim, rl, run, static_cast<std::uint64_t>(config.seed), 0,
                            nn::resolve_precision(config.precision));
   } catch (...) {
     std::filesystem::remove_all(run);
@@ -83,7 +83,7 @@ DrqnBenchResult bench_drqn(const Config& config, const DrqnBenchOptions& options
   r.updates_per_s = loop.updates_per_s;
   r.episodes_per_s = loop.episodes_per_s;
   r.sequences_per_s = sequences_per_s(loop, r.ranks);
-  const auto network = rl::network_for(config.rl, config.ae.model, sim::action_count(config.sim.actions));
+  const auto network = rl::network_for(config.rl, config.ae.model.latent, sim::action_count(config.sim.actions));
   const int batch = config.rl.replay.batch_size * config.rl.train.batches_per_update();
   r.bare_updates_per_s = 1.0 / bare_update_seconds(network, config.rl, batch, 50);
   return r;

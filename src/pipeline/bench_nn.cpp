@@ -50,7 +50,7 @@ NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options) {
   r.precision = nn::resolve_precision(options.precision.value_or(config.precision));
   ae::ModelConfig model = options.config_networks ? config.ae.model : ae::ModelConfig{};
   const rl::NetworkConfig network = options.config_networks
-                                        ? rl::network_for(config.rl, config.ae.model, sim::action_count(config.sim.actions))
+                                        ? rl::network_for(config.rl, config.ae.model.latent, sim::action_count(config.sim.actions))
                                         : rl::NetworkConfig{};
   std::vector<int> resolutions = options.resolutions;
   if (resolutions.empty())

@@ -33,14 +33,14 @@ rl::AgentTrainSummary train(Config config, int stop_after) {
   settle_run_folder(run.dir, Stage::train, config.rl.train.resume, rl::agent_checkpoint(run.dir));
   log::info("train: ", config.rl.train.episodes, " episodes, ", threads, " threads, ", config::name_of(precision),
             " (", nn::cpu_isa(), ")");
-  return rl::train_agent(config.sim, config.ae.model, config.rl, run.dir, static_cast<std::uint64_t>(config.seed),
+  return rl::train_agent(config.sim, config.rl, run.dir, static_cast<std::uint64_t>(config.seed),
                          stop_after, precision);
 }
 
 rl::EvalResult eval(const Config& config, rl::EvalRequest request) {
   set_thread_count(config.threads, config.adapt_threads);
   request.precision = nn::resolve_precision(config.precision);
-  return rl::evaluate_run(config.sim, config.ae.model, config.rl, std::filesystem::absolute(config.run_dir), request);
+  return rl::evaluate_run(config.sim, config.rl, std::filesystem::absolute(config.run_dir), request);
 }
 
 }  // namespace hernav::pipeline

@@ -2,9 +2,9 @@
 
 namespace hernav::rl {
 
-NetworkConfig network_for(const RlConfig& rl, const ae::ModelConfig& ae_model, int actions) {
+NetworkConfig network_for(const RlConfig& rl, int latent, int actions) {
   NetworkConfig n = rl.network;
-  n.latent = ae_model.latent;
+  n.latent = latent;
   n.position = rl.positions() ? 2 : 0;
   n.goal = 2;
   n.actions = actions;

@@ -10,11 +10,12 @@
 
 namespace hernav::rl {
 
-EvalResult evaluate_run(const sim::SimConfig& sim_config, const ae::ModelConfig& ae_model, const RlConfig& rl,
+EvalResult evaluate_run(const sim::SimConfig& sim_config, const RlConfig& rl,
                         const std::filesystem::path& run_dir, const EvalRequest& request) {
   const sim::SimConfig config = evaluation_config(sim_config, rl, request.scenes);
   sim::Env env(config);
-  const NetworkConfig network = network_for(rl, ae_model, env.action_count());
+  ae::FrozenEncoder encoder(encoder_checkpoint(rl, run_dir));
+  const NetworkConfig network = network_for(rl, encoder.latent_size(), env.action_count());
   DrqnNetwork online(network, 1);
   LatentScaler scaler;
   const std::filesystem::path file = request.checkpoint.empty() ? agent_checkpoint(run_dir) : request.checkpoint;
@@ -23,7 +24,6 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const ae::ModelConfig&
   load_agent_network(checkpoint, file.string(), online, scaler);
   online.set_precision(request.precision);
 
-  ae::FrozenEncoder encoder(encoder_checkpoint(rl, run_dir), ae_model);
   const LatentTable latents = encode_scenes(env, encoder, network.latent, scaler);
   Agent agent(online, layout_for(network), latents);
   EvalResult result;

@@ -51,8 +51,7 @@ void check_encoder_lineage(const RlConfig& rl, const std::filesystem::path& run_
 // the ranks' gradients averaged. With one env and one rank a round is one episode and its updates.
 class AgentTraining {
  public:
-  AgentTraining(const sim::SimConfig& sim_config, const ae::ModelConfig& ae_model, const RlConfig& rl,
-                const std::filesystem::path& run_dir, std::uint64_t seed,
+  AgentTraining(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir, std::uint64_t seed,
                 nn::Precision precision);
 
   AgentTrainSummary run(int stop_after);
@@ -74,6 +73,7 @@ class AgentTraining {
   // stays put during a round and decays after it by every rank's steps.
   bool decay_inside_;
   sim::Env env_;
+  ae::FrozenEncoder encoder_;  // first: its code's size sizes the network
   NetworkConfig network_;
   ObservationLayout layout_;
   TaskRules rules_;
@@ -85,7 +85,6 @@ class AgentTraining {
   Rng rng_;
   TrainingLog history_;
   int start_episode_ = 0;
-  ae::FrozenEncoder encoder_;
   LatentTable latents_;  // every pose's code from the frozen encoder, standardised by scaler_
   LatentScaler scaler_;
   // Rank 0 keeps the run's checkpoint; every other rank one of its own, for its replay and RNG.
@@ -114,26 +113,26 @@ class AgentTraining {
   ThreadTuner episode_threads_ = phase_tuner(), update_threads_ = phase_tuner();
 };
 
-AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const ae::ModelConfig& ae_model, const RlConfig& rl,
-                             const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision)
+AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision)
     : rl_(rl),
       tc_(rl.train),
       run_dir_(run_dir),
       envs_(rl.train.envs),
       decay_inside_(rl.train.envs == 1 && mpi::size() == 1),
       env_(sim_config),
-      network_(network_for(rl, ae_model, env_.action_count())),
+      encoder_(encoder_checkpoint(rl, run_dir)),
+      network_(network_for(rl, encoder_.latent_size(), env_.action_count())),
       layout_(layout_for(network_)),
       rules_(rules_for(sim_config, rl)),
       learner_(network_, rl.update, seed),
       replay_(rl.replay, rl.her, rules_),
       epsilon_(rl.epsilon),
       rng_(episode_stream_seed(seed, mpi::rank())),
-      encoder_(encoder_checkpoint(rl, run_dir), ae_model),
       latents_(encode_scenes(env_, encoder_, network_.latent)),
       checkpoint_file_(agent_rank_checkpoint(run_dir, mpi::rank())),
       eval_latents_(network_.latent) {
   if (envs_ < 1) fail("rl.train.envs: expected at least 1, got ", envs_);
+  log::info("train: the encoder ", encoder_.file().string(), " codes each frame in ", encoder_.latent_size(), " numbers");
   learner_.set_precision(precision);
   // Held-out goals stay held out from HER too: a relabelled goal must be a training goal.
   if (sim_config.goal_split.validation > 0)
@@ -344,11 +343,11 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
 
 }  // namespace
 
-AgentTrainSummary train_agent(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,
+AgentTrainSummary train_agent(const sim::SimConfig& sim, const RlConfig& rl,
                               const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after,
                               nn::Precision precision) {
   const auto began = clock::now();
-  AgentTraining training(sim, ae_model, rl, run_dir, seed, precision);
+  AgentTraining training(sim, rl, run_dir, seed, precision);
   AgentTrainSummary summary = training.run(stop_after);
   summary.seconds = std::chrono::duration<double>(clock::now() - began).count();
   return summary;

@@ -31,7 +31,7 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   test::train_agent(s, seed);
 
   sim::Env env(s.sim);
-  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model, env.action_count());
+  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, env.action_count());
   const rl::ObservationLayout layout = rl::layout_for(network);
   const rl::TaskRules rules = rl::rules_for(s.sim, s.rl);
   rl::DoubleQLearner learner(network, s.rl.update, seed);
@@ -39,7 +39,7 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   rl::SequenceReplay replay(s.rl.replay, s.rl.her, rules);
   rl::EpsilonSchedule epsilon(s.rl.epsilon);
   Rng rng(rl::episode_stream_seed(seed, 0));
-  ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt", s.ae_model);
+  ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt");
   rl::LatentTable latents(network.latent);
   rl::encode_all_poses(env, encoder, latents);
   rl::LatentScaler::fit(latents, latents.scenes()).apply(latents);
@@ -220,9 +220,9 @@ TEST(ParallelEnvs, SplitEvaluationEqualsTheUnsplitOne) {
   sim::SimConfig config = s.sim;
   config.collision_ends_episode = true;
   sim::Env env(config);
-  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model, env.action_count());
+  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, env.action_count());
   rl::DrqnNetwork net(network, 6);
-  ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt", s.ae_model);
+  ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt");
   rl::LatentTable latents(network.latent);
   rl::encode_all_poses(env, encoder, latents);
   rl::Agent agent(net, rl::layout_for(network), latents);

@@ -68,11 +68,11 @@ struct TinyAgentSetup {
 
 // Training and evaluation of a set-up, in its precision.
 inline rl::AgentTrainSummary train_agent(const TinyAgentSetup& s, std::uint64_t seed, int stop_after = 0) {
-  return rl::train_agent(s.sim, s.ae_model, s.rl, s.run_dir, seed, stop_after, s.precision);
+  return rl::train_agent(s.sim, s.rl, s.run_dir, seed, stop_after, s.precision);
 }
 inline rl::EvalResult evaluate(const TinyAgentSetup& s, rl::EvalRequest request) {
   request.precision = s.precision;
-  return rl::evaluate_run(s.sim, s.ae_model, s.rl, s.run_dir, request);
+  return rl::evaluate_run(s.sim, s.rl, s.run_dir, request);
 }
 
 // Expects `a` and `b` to hold the same entries (no name in one only) with the same bytes (two

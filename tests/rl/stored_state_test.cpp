@@ -30,12 +30,12 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
 
   const nn::Checkpoint checkpoint = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
   sim::Env env(s.sim);
-  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model, env.action_count());
+  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, env.action_count());
   rl::DrqnNetwork online(network, 1);
   rl::LatentScaler scaler;
   rl::load_agent_network(checkpoint, "agent checkpoint", online, scaler);
   online.set_precision(s.precision);
-  ae::FrozenEncoder encoder(rl::encoder_checkpoint(s.rl, s.run_dir), s.ae_model);
+  ae::FrozenEncoder encoder(rl::encoder_checkpoint(s.rl, s.run_dir));
   const rl::LatentTable latents = rl::encode_scenes(env, encoder, network.latent, scaler);
   const rl::ObservationLayout layout = rl::layout_for(network);
   rl::SequenceReplay replay(s.rl.replay, s.rl.her, rl::rules_for(s.sim, s.rl));

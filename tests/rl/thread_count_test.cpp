@@ -26,7 +26,7 @@ void expect_same_bits_on_one_thread_or_two(nn::Precision precision, const std::s
     s->rl.train.warmup_transitions = 50;
     s->rl.train.updates_per_episode = 4;
     const test::ScopedThreads scoped(threads, s == &adapted);
-    rl::train_agent(s->sim, s->ae_model, s->rl, s->run_dir, 5, 0, precision);
+    rl::train_agent(s->sim, s->rl, s->run_dir, 5, 0, precision);
   }
   const auto a = nn::Checkpoint::load(rl::agent_checkpoint(one.run_dir));
   ASSERT_GT(a.get_int("learner.updates"), 0);

@@ -19,6 +19,9 @@ struct LossHistory {
 };
 
 void put_model(nn::Checkpoint& c, const Autoencoder<float>& model, const Normalizer& normalizer);
+// The architecture the checkpoint's model has. Keys added since it was written take their
+// defaults: a checkpoint from before `linear_path` holds a model without the linear path.
+ModelConfig get_architecture(const nn::Checkpoint& c, const std::string& file);
 // Loads parameters and normaliser; an Error naming the file when the checkpoint was made for a
 // different architecture than `model`'s config.
 Normalizer get_model(const nn::Checkpoint& c, const std::string& file, Autoencoder<float>& model);

@@ -12,8 +12,9 @@ namespace hernav::ae {
 
 class FrozenEncoder {
  public:
-  // Loads `checkpoint`, which must match `model` (the config's ae.model).
-  FrozenEncoder(const std::filesystem::path& checkpoint, const ModelConfig& model);
+  // Loads `checkpoint` with the architecture it was made for (whatever a config's ae.model says:
+  // that is what train-ae trains).
+  explicit FrozenEncoder(const std::filesystem::path& checkpoint);
 
   int latent_size() const { return model_->config().latent; }
   // The autoencoder run that wrote the checkpoint (ae/trainer.hpp's run_id_of); may be empty.

@@ -295,6 +295,26 @@ class Document {
 // Writer still matches the same config.
 std::string first_difference(const std::string& a, const std::string& b);
 
+// Reads a text written by to_yaml (as a checkpoint keeps its architecture) into a config struct,
+// checked as a config file would be. Keys the text lacks keep their defaults, so a text written
+// before a key existed reads as that key's default. `source` names the text in errors.
+template <class S>
+S from_yaml(const std::string& text, const std::string& source) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    fail(source, ": not valid YAML: ", e.what());
+  }
+  if (!node.IsMap()) fail(source, ": expected a map of config keys");
+  const Origin origin{source, {}, std::filesystem::current_path()};
+  S config;
+  Reader reader(node, origin, "");
+  config.visit(reader);
+  reader.finish();
+  return config;
+}
+
 template <class S>
 std::string to_yaml(const S& config) {
   YAML::Emitter out;

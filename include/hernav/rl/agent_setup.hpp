@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "hernav/ae/encoder.hpp"
-#include "hernav/ae/model_config.hpp"
 #include "hernav/rl/latent_cache.hpp"
 #include "hernav/rl/observation.hpp"
 #include "hernav/rl/replay.hpp"
@@ -16,9 +15,9 @@
 
 namespace hernav::rl {
 
-// The network sizes the config implies: the code from ae.model.latent, the position when
-// rl.inputs says so, the goal, and one-hot actions of the action set.
-NetworkConfig network_for(const RlConfig& rl, const ae::ModelConfig& ae_model, int actions);
+// The network sizes the config implies: the encoder's code of `latent` numbers, the position
+// when rl.inputs says so, the goal, and one-hot actions of the action set.
+NetworkConfig network_for(const RlConfig& rl, int latent, int actions);
 ObservationLayout layout_for(const NetworkConfig& network);
 TaskRules rules_for(const sim::SimConfig& sim, const RlConfig& rl);
 

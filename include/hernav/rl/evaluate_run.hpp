@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "hernav/ae/model_config.hpp"
 #include "hernav/nn/precision.hpp"
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/rl_config.hpp"
@@ -34,7 +33,7 @@ struct EvalResult {
   std::string agent_run, encoder_run;
 };
 
-EvalResult evaluate_run(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,
+EvalResult evaluate_run(const sim::SimConfig& sim, const RlConfig& rl,
                         const std::filesystem::path& run_dir, const EvalRequest& request);
 
 }  // namespace hernav::rl

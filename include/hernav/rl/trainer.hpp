@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "hernav/ae/model_config.hpp"
 #include "hernav/nn/precision.hpp"
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/rl_config.hpp"
@@ -28,8 +27,9 @@ struct AgentTrainSummary {
 };
 
 // Stops after `stop_after` episodes of this call when > 0 (benchmarks, tests of resuming). The
-// Q-networks' products run in `precision` (nn/precision.hpp; resolved).
-AgentTrainSummary train_agent(const sim::SimConfig& sim, const ae::ModelConfig& ae_model, const RlConfig& rl,
+// Q-networks' products run in `precision` (nn/precision.hpp; resolved). The encoder is
+// rl.train.encoder (else the run folder's), with the architecture its checkpoint holds.
+AgentTrainSummary train_agent(const sim::SimConfig& sim, const RlConfig& rl,
                               const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after = 0,
                               nn::Precision precision = nn::Precision::fp32);
 
