@@ -10,8 +10,8 @@
 
 namespace hernav::rl {
 
-EvalResult evaluate_run(const sim::SimConfig& sim_config, const RlConfig& rl,
-                        const std::filesystem::path& run_dir, const EvalRequest& request) {
+EvalResult evaluate_run(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir,
+                        const EvalRequest& request) {
   const sim::SimConfig config = evaluation_config(sim_config, rl, request.scenes);
   sim::Env env(config);
   ae::FrozenEncoder encoder(encoder_checkpoint(rl, run_dir));

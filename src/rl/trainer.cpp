@@ -51,8 +51,8 @@ void check_encoder_lineage(const RlConfig& rl, const std::filesystem::path& run_
 // the ranks' gradients averaged. With one env and one rank a round is one episode and its updates.
 class AgentTraining {
  public:
-  AgentTraining(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir, std::uint64_t seed,
-                nn::Precision precision);
+  AgentTraining(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir,
+                std::uint64_t seed, nn::Precision precision);
 
   AgentTrainSummary run(int stop_after);
 
@@ -113,7 +113,8 @@ class AgentTraining {
   ThreadTuner episode_threads_ = phase_tuner(), update_threads_ = phase_tuner();
 };
 
-AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision)
+AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir,
+                             std::uint64_t seed, nn::Precision precision)
     : rl_(rl),
       tc_(rl.train),
       run_dir_(run_dir),
