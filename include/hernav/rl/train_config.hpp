@@ -48,7 +48,8 @@ struct TrainLoopConfig {
     v.field("eval_every", eval_every, "greedy evaluation every N episodes (thesis: 4000)", config::Range{1, 1e9});
     v.field("eval_episodes", eval_episodes, "episodes per evaluation (thesis: 100)", config::Range{1, 1e7});
     v.field("checkpoint_every", checkpoint_every, "episodes between checkpoints", config::Range{1, 1e9});
-    v.field("encoder", encoder, "autoencoder checkpoint (empty: <run_dir>/ae_best.ckpt); its own architecture, whatever ae.model says");
+    v.field("encoder", encoder,
+            "autoencoder checkpoint (empty: <run_dir>/ae_best.ckpt); its own architecture, whatever ae.model says");
     v.field("normalize_latents", normalize_latents, "standardise latent codes per dimension (over training poses)");
     v.field("resume", resume, "continue from <run_dir>/agent_latest.ckpt when there is one");
   }
