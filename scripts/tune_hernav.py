@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""hernav's tuning round for the learning comparison (docs/python.md): `hernav train` on a frozen
+encoder, one variant of `--set` keys at a time, each run stopped at its first evaluation at or
+above --target. The time is the training seconds the trainer prints (evaluations left out), as in
+scripts/compare_sb3.py. Variants and seeds are interleaved (seed by seed, every variant), so a
+slow minute of a shared machine hits them all.
+
+    scripts/tune_hernav.py --encoder-run runs/preset-s1 --out runs/tune \
+        --variant base= --variant lr5e-4=rl.update.learning_rate=5e-4 [--seeds 1 2 3] [--json out.json]
+
+A variant is NAME=KEY=VALUE[,KEY=VALUE...] (NAME= for no change); --common keys go to every run.
+"""
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+MARK = re.compile(r"train: episode (\d+): greedy success ([0-9.e-]+).*after ([0-9.e+-]+) s of training")
+
+
+def parse_variant(text):
+    name, _, sets = text.partition("=")
+    if not name:
+        sys.exit(f"tune_hernav: --variant {text!r} has no name (NAME=KEY=VALUE,...)")
+    return name, [s for s in sets.split(",") if s]
+
+
+def run(binary, run_dir, seed, sets, target, eval_every, max_episodes):
+    """The run's evaluations up to the first at or above target: [(episode, success, training s)]."""
+    cmd = [binary, "train", "--run-dir", run_dir, "--restart", "--set", f"seed={seed}",
+           "--set", f"rl.train.eval_every={eval_every}", "--set", f"rl.train.episodes={max_episodes}"]
+    cmd += sum((["--set", s] for s in sets), [])
+    curve, last_line = [], ""
+    with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as p:
+        for line in p.stdout:
+            last_line = line.strip() or last_line
+            m = MARK.search(line)
+            if not m:
+                continue
+            curve.append({"episode": int(m.group(1)), "success": float(m.group(2)), "wall_s": float(m.group(3))})
+            if curve[-1]["success"] >= target:
+                p.terminate()
+                break
+        p.wait()
+    if not curve:
+        sys.exit(f"tune_hernav: {' '.join(cmd)} printed no evaluation (exit {p.returncode}): {last_line}")
+    return curve
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--encoder-run", required=True, help="run folder with the frozen encoder (ae_best.ckpt)")
+    parser.add_argument("--out", required=True, help="folder for the runs")
+    parser.add_argument("--variant", action="append", required=True, help="NAME=KEY=VALUE,... (repeatable)")
+    parser.add_argument("--common", action="append", default=[], help="a --set key for every run (repeatable)")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
+    parser.add_argument("--target", type=float, default=0.97, help="stop at the first evaluation at or above this")
+    parser.add_argument("--eval-every", type=int, default=50, help="episodes between evaluations")
+    parser.add_argument("--max-episodes", type=int, default=3000, help="a run that never reaches the target stops here")
+    parser.add_argument("--json", help="write the results here")
+    args = parser.parse_args()
+    binary = os.environ.get("HERNAV_BINARY", "build/bin/hernav")
+    encoder = os.path.abspath(os.path.join(args.encoder_run, "ae_best.ckpt"))
+    if not os.path.exists(encoder):
+        sys.exit(f"tune_hernav: {encoder} does not exist (hernav train-ae first)")
+    variants = dict(parse_variant(v) for v in args.variant)
+    common = [f"rl.train.encoder={encoder}"] + args.common
+    results = {name: {"set": sets, "runs": []} for name, sets in variants.items()}
+    for seed in args.seeds:
+        for name, sets in variants.items():
+            began = time.perf_counter()
+            curve = run(binary, os.path.join(args.out, f"{name}-s{seed}"), seed, common + sets, args.target,
+                        args.eval_every, args.max_episodes)
+            reached = curve[-1]["success"] >= args.target
+            results[name]["runs"].append({"seed": seed, "curve": curve,
+                                          "time_to_target_s": curve[-1]["wall_s"] if reached else None})
+            print(f"seed {seed}  {name:16s} {'reached' if reached else 'missed '} {args.target} at episode "
+                  f"{curve[-1]['episode']:5d} after {curve[-1]['wall_s']:6.1f} s of training "
+                  f"({time.perf_counter() - began:.0f} s with evaluations)", file=sys.stderr)
+    print(f"{'variant':16s} median s to {args.target}  (per seed)")
+    for name, r in results.items():
+        times = [x["time_to_target_s"] for x in r["runs"]]
+        known = [t for t in times if t is not None]
+        median = f"{statistics.median(known):6.1f}" if len(known) == len(times) else "  miss"
+        print(f"{name:16s} {median}  ({' / '.join('miss' if t is None else f'{t:.0f}' for t in times)})")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"target": args.target, "eval_every": args.eval_every, "common": common,
+                       "seeds": args.seeds, "variants": results}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
