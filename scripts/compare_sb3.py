@@ -17,7 +17,9 @@ the same two cores, one run at a time.
   previous action, in 8 envs.
 
 Peers are evaluated every --eval-every environment steps; their clock stops while they are
-evaluated. With --final-episodes N every run's final policy is evaluated once more on N episodes
+evaluated. The default, 1,000 steps, is about as often in training seconds as hernav's every 50
+episodes: the time to a level is that of the first 100-episode evaluation at or above it, and a
+run evaluated more often gets more such draws, so it crosses sooner on noise alone. With --final-episodes N every run's final policy is evaluated once more on N episodes
 (the same draws, extended), for a final success with a narrow interval. Their settings are PEERS
 below. Results: <out>/results.json; the figure and table: scripts/compare_report.py. Needs
 python/requirements-compare.txt.
@@ -228,7 +230,9 @@ def main():
     parser.add_argument("--out", required=True, help="folder for the hernav runs and results.json")
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
     parser.add_argument("--peer-minutes", type=float, default=10.0, help="training wall time of each peer run")
-    parser.add_argument("--eval-every", type=int, default=10_000, help="peer environment steps between evaluations")
+    parser.add_argument("--eval-every", type=int, default=1_000,
+                        help="peer environment steps between evaluations (1,000: about as often in training "
+                             "seconds as hernav's 50 episodes)")
     parser.add_argument("--hernav-eval-every", type=int, default=50,
                         help="hernav episodes between evaluations (its clock stops for them, as the peers')")
     parser.add_argument("--final-episodes", type=int, default=0,
