@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The figure and table of scripts/compare_sb3.py's results: greedy success against training
 wall time and against environment steps, per method (median over seeds, each seed faint), and
-for each method its final success and when it first reached the best peer's final success; with
+for each method its final success and when it first reached the best peer's final success; per
+seed, how much sooner hernav got there (by one evaluation, and by the mean of three in a row); with
 compare_sb3.py --final-episodes, the final policies' success pooled over seeds, with its interval
 and a two-proportion test of hernav against the best peer.
 
@@ -14,11 +15,13 @@ import statistics
 LABELS = {"hernav": "hernav train (DRQN + HER)", "dqn_her": "SB3 DQN + HER", "recurrent_ppo": "sb3-contrib RecurrentPPO"}
 
 
-def first_time(curve, level):
-    """(wall_s, env_steps) of the first evaluation at or above `level`, or None."""
-    for point in curve:
-        if point["success"] >= level - 1e-9:
-            return point["wall_s"], point["env_steps"]
+def first_time(curve, level, window=1):
+    """(wall_s, env_steps) of the first evaluation at which the mean of the last `window`
+    evaluations is at or above `level`, or None. With window 1 a run read more often gets more
+    noisy draws at the level; a window of 3 asks for it to hold (docs/python.md)."""
+    for i in range(window - 1, len(curve)):
+        if sum(p["success"] for p in curve[i - window + 1:i + 1]) / window >= level - 1e-9:
+            return curve[i]["wall_s"], curve[i]["env_steps"]
     return None
 
 
@@ -85,14 +88,16 @@ def main():
     if best_peer and "hernav" in by_method:
         # Per seed: how much sooner hernav got to the best peer's final success than that peer did.
         level = finals[best_peer]
-        print(f"\nper seed, time to {level:.2f} greedy success (the best peer's final):")
-        for seed in sorted({r["seed"] for r in runs}):
-            h = [first_time(r["curve"], level) for r in by_method["hernav"] if r["seed"] == seed]
-            p = [first_time(r["curve"], level) for r in by_method[best_peer] if r["seed"] == seed]
-            if h and p and h[0]:
-                peer = f"{p[0][0]:,.0f} s / {p[0][1]:,} steps" if p[0] else "not reached"
-                ratio = f", {p[0][0] / h[0][0]:.1f}x sooner, {p[0][1] / h[0][1]:.1f}x fewer steps" if p[0] else ""
-                print(f"- seed {seed}: hernav {h[0][0]:,.0f} s / {h[0][1]:,} steps; {LABELS[best_peer]} {peer}{ratio}")
+        for window in (1, 3):
+            held = "" if window == 1 else f", the mean of {window} evaluations in a row"
+            print(f"\nper seed, time to {level:.2f} greedy success (the best peer's final{held}):")
+            for seed in sorted({r["seed"] for r in runs}):
+                h = [first_time(r["curve"], level, window) for r in by_method["hernav"] if r["seed"] == seed]
+                p = [first_time(r["curve"], level, window) for r in by_method[best_peer] if r["seed"] == seed]
+                if h and p and h[0]:
+                    peer = f"{p[0][0]:,.0f} s / {p[0][1]:,} steps" if p[0] else "not reached"
+                    ratio = f", {p[0][0] / h[0][0]:.1f}x sooner, {p[0][1] / h[0][1]:.1f}x fewer steps" if p[0] else ""
+                    print(f"- seed {seed}: hernav {h[0][0]:,.0f} s / {h[0][1]:,} steps; {LABELS[best_peer]} {peer}{ratio}")
     final_table(by_method, best_peer)
     if args.figure:
         import matplotlib
