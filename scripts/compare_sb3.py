@@ -60,11 +60,12 @@ def env_kwargs(encoder_run, evaluation=False):
     return kwargs
 
 
-def evaluate(act, make_env, start_episode, episodes=EVAL_EPISODES):
-    """Greedy successes over the first `episodes` of hernav eval's episodes: act(obs, first_step) -> action."""
+def evaluate(act, env, start_episode, episodes=EVAL_EPISODES):
+    """Greedy successes over the first `episodes` of hernav eval's episodes: act(obs, first_step) -> action.
+    Every episode is reset with its own seed, so one env serves all of a run's evaluations (a new
+    one would encode every pose again)."""
     import hernav
 
-    env = make_env()
     successes = 0
     for k in range(episodes):
         obs, _ = env.reset(seed=hernav._hernav.stream_seed(EVAL_SEED, k))
@@ -164,10 +165,11 @@ def run_dqn_her(seed, encoder_run, out, minutes, eval_every, final_episodes):
                                           copy_info_dict=True),
                 policy_kwargs=dict(net_arch=p.pop("net_arch")), **p)
     curve, clock = [], _Clock()
+    eval_env = hernav.GoalEnv(**env_kwargs(encoder_run, evaluation=True))
 
     def evaluate_now(m, episodes=EVAL_EPISODES):
-        return evaluate(lambda obs, first: int(m.predict(obs, deterministic=True)[0]),
-                        lambda: hernav.GoalEnv(**env_kwargs(encoder_run, evaluation=True)), lambda: None, episodes)
+        return evaluate(lambda obs, first: int(m.predict(obs, deterministic=True)[0]), eval_env, lambda: None,
+                        episodes)
 
     model.learn(total_timesteps=planned, callback=_callback(evaluate_now, eval_every, 60 * minutes, curve, clock,
                                                             f"dqn_her s{seed}"))
@@ -187,6 +189,7 @@ def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every, final_episode
                          policy_kwargs=dict(lstm_hidden_size=p.pop("lstm_hidden_size"), net_arch=p.pop("net_arch")),
                          **p)
     curve, clock = [], _Clock()
+    eval_env = hernav.Env(**env_kwargs(encoder_run, evaluation=True))
 
     def evaluate_now(m, episodes=EVAL_EPISODES):
         state = {"lstm": None}
@@ -199,7 +202,7 @@ def run_recurrent_ppo(seed, encoder_run, out, minutes, eval_every, final_episode
                                               deterministic=True)
             return int(action)
 
-        return evaluate(act, lambda: hernav.Env(**env_kwargs(encoder_run, evaluation=True)), start, episodes)
+        return evaluate(act, eval_env, start, episodes)
 
     model.learn(total_timesteps=10**9, callback=_callback(evaluate_now, eval_every, 60 * minutes, curve, clock,
                                                           f"recurrent_ppo s{seed}"))
