@@ -19,8 +19,9 @@ the same two cores, one run at a time.
 Peers are evaluated every --eval-every environment steps; their clock stops while they are
 evaluated. The default, 1,000 steps, is about as often in training seconds as hernav's every 50
 episodes: the time to a level is that of the first 100-episode evaluation at or above it, and a
-run evaluated more often gets more such draws, so it crosses sooner on noise alone. With --final-episodes N every run's final policy is evaluated once more on N episodes
-(the same draws, extended), for a final success with a narrow interval. Their settings are PEERS
+run evaluated more often gets more such draws, so it crosses sooner on noise alone. With
+--final-episodes N every run's final policy is evaluated once more on N episodes (the same
+draws, extended), for a final success with a narrow interval. Their settings are PEERS
 below. Results: <out>/results.json; the figure and table: scripts/compare_report.py. Needs
 python/requirements-compare.txt.
 """
