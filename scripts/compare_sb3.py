@@ -36,6 +36,8 @@ import time
 
 import numpy as np
 
+from tune_hernav import EVALUATION_LINE
+
 EVAL_SEED = 12345  # rl.eval.seed of the default config
 EVAL_EPISODES = 100
 
@@ -100,7 +102,7 @@ def run_hernav(seed, encoder_run, out, minutes, eval_every, final_episodes):
     marks = []
     with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as p:
         for line in p.stdout:
-            m = re.search(r"train: episode (\d+): greedy success ([0-9.e-]+).*after ([0-9.e+-]+) s of training", line)
+            m = EVALUATION_LINE.search(line)
             if m:
                 marks.append((float(m.group(3)), time.perf_counter() - began, int(m.group(1)), float(m.group(2))))
                 print(f"hernav s{seed}: {marks[-1][0]:7.1f} s  episode {m.group(1)}  success {m.group(2)}",

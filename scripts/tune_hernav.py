@@ -20,7 +20,9 @@ import subprocess
 import sys
 import time
 
-MARK = re.compile(r"train: episode (\d+): greedy success ([0-9.e-]+).*after ([0-9.e+-]+) s of training")
+# The trainer's evaluation line (episode, success, training seconds); compare_sb3.py reads it too,
+# and tests/cli/run_folder_test.cpp checks that train prints it.
+EVALUATION_LINE = re.compile(r"train: episode (\d+): greedy success ([0-9.e-]+).*after ([0-9.e+-]+) s of training")
 
 
 def parse_variant(text):
@@ -40,7 +42,7 @@ def run(binary, run_dir, seed, sets, target, hold, eval_every, max_episodes):
     with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as p:
         for line in p.stdout:
             last_line = line.strip() or last_line
-            m = MARK.search(line)
+            m = EVALUATION_LINE.search(line)
             if not m:
                 continue
             curve.append({"episode": int(m.group(1)), "success": float(m.group(2)), "wall_s": float(m.group(3))})
