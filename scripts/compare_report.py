@@ -7,10 +7,13 @@ compare_sb3.py --final-episodes, the final policies' success pooled over seeds, 
 and a two-proportion test of hernav against the best peer.
 
     scripts/compare_report.py runs/compare/results.json --figure docs/figures/python/compare.png
+
+Several results files (runs of other seeds with the same settings) are read as one.
 """
 import argparse
 import json
 import statistics
+import sys
 
 LABELS = {"hernav": "hernav train (DRQN + HER)", "dqn_her": "SB3 DQN + HER", "recurrent_ppo": "sb3-contrib RecurrentPPO"}
 
@@ -63,12 +66,31 @@ def final_table(by_method, best_peer):
               "(two-proportion test, pooled)")
 
 
+def read_runs(paths):
+    """The runs of every results file, one list; a method and seed in two files is an error, not a
+    silent double count."""
+    runs, seen = [], {}
+    for path in paths:
+        try:
+            with open(path) as f:
+                file_runs = json.load(f)["runs"].values()
+        except (OSError, ValueError, KeyError) as e:
+            sys.exit(f"compare_report: {path}: not a compare_sb3.py results file ({e})")
+        for run in file_runs:
+            key = (run["name"], run["seed"])
+            if key in seen:
+                sys.exit(f"compare_report: {run['name']} seed {run['seed']} is in both {seen[key]} and {path}")
+            seen[key] = path
+            runs.append(run)
+    return runs
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("results")
+    parser.add_argument("results", nargs="+", help="compare_sb3.py's results.json; several are pooled")
     parser.add_argument("--figure")
     args = parser.parse_args()
-    runs = json.load(open(args.results))["runs"].values()
+    runs = read_runs(args.results)
     by_method = {}
     for run in runs:
         by_method.setdefault(run["name"], []).append(run)
