@@ -112,7 +112,8 @@ def main():
         level = finals[best_peer]
         for window in (1, 3):
             held = "" if window == 1 else f", the mean of {window} evaluations in a row"
-            print(f"\nper seed, time to {level:.2f} greedy success (the best peer's final{held}):")
+            print(f"\nper seed, time to {level:.3f} greedy success (the best peer's final{held}):")
+            ratios = []
             for seed in sorted({r["seed"] for r in runs}):
                 h = [first_time(r["curve"], level, window) for r in by_method["hernav"] if r["seed"] == seed]
                 p = [first_time(r["curve"], level, window) for r in by_method[best_peer] if r["seed"] == seed]
@@ -120,6 +121,10 @@ def main():
                     peer = f"{p[0][0]:,.0f} s / {p[0][1]:,} steps" if p[0] else "not reached"
                     ratio = f", {p[0][0] / h[0][0]:.1f}x sooner, {p[0][1] / h[0][1]:.1f}x fewer steps" if p[0] else ""
                     print(f"- seed {seed}: hernav {h[0][0]:,.0f} s / {h[0][1]:,} steps; {LABELS[best_peer]} {peer}{ratio}")
+                    if p[0]:
+                        ratios.append(p[0][0] / h[0][0])
+            if ratios:
+                print(f"- median over {len(ratios)} seed{'s' if len(ratios) > 1 else ''}: {statistics.median(ratios):.1f}x sooner")
     final_table(by_method, best_peer)
     if args.figure:
         import matplotlib
