@@ -118,11 +118,12 @@ def main():
                 h = [first_time(r["curve"], level, window) for r in by_method["hernav"] if r["seed"] == seed]
                 p = [first_time(r["curve"], level, window) for r in by_method[best_peer] if r["seed"] == seed]
                 if h and p and h[0]:
-                    peer = f"{p[0][0]:,.0f} s / {p[0][1]:,} steps" if p[0] else "not reached"
-                    ratio = f", {p[0][0] / h[0][0]:.1f}x sooner, {p[0][1] / h[0][1]:.1f}x fewer steps" if p[0] else ""
-                    print(f"- seed {seed}: hernav {h[0][0]:,.0f} s / {h[0][1]:,} steps; {LABELS[best_peer]} {peer}{ratio}")
+                    peer, ratio = "not reached", ""
                     if p[0]:
                         ratios.append(p[0][0] / h[0][0])
+                        peer = f"{p[0][0]:,.0f} s / {p[0][1]:,} steps"
+                        ratio = f", {ratios[-1]:.1f}x sooner, {p[0][1] / h[0][1]:.1f}x fewer steps"
+                    print(f"- seed {seed}: hernav {h[0][0]:,.0f} s / {h[0][1]:,} steps; {LABELS[best_peer]} {peer}{ratio}")
             if ratios:
                 print(f"- median over {len(ratios)} seed{'s' if len(ratios) > 1 else ''}: {statistics.median(ratios):.1f}x sooner")
     final_table(by_method, best_peer)
