@@ -75,16 +75,42 @@ SequenceBatch random_sequence_batch(const NetworkConfig& network, int tau, int b
 }
 
 void q_targets(std::span<const float> q_online_next, std::span<const float> q_target_next, int actions,
-               std::span<const float> rewards, std::span<const float> dones, double gamma, TargetRule rule,
-               std::span<float> out) {
+               std::span<const float> rewards, std::span<const float> dones, std::span<const float> mask,
+               int columns, double gamma, TargetRule rule, int n_step, std::span<float> out) {
   const std::size_t n = rewards.size(), a = static_cast<std::size_t>(actions);
-  if (q_online_next.size() != n * a || q_target_next.size() != n * a || dones.size() != n || out.size() != n)
-    fail("q_targets: Q rows, rewards, dones and output differ in size");
+  if (q_online_next.size() != n * a || q_target_next.size() != n * a || dones.size() != n || mask.size() != n ||
+      out.size() != n)
+    fail("q_targets: Q rows, rewards, dones, mask and output differ in size");
+  if (columns < 1 || n % static_cast<std::size_t>(columns) != 0 || n_step < 1)
+    fail("q_targets: ", n, " entries do not make whole steps of ", columns, " columns, or n_step ", n_step, " < 1");
+  // The one-step target of every i first: the n-step sum below reuses them from the back.
   for (std::size_t i = 0; i < n; ++i) {
     const float* chooser = (rule == TargetRule::double_q ? q_online_next : q_target_next).data() + i * a;
     const std::size_t best = static_cast<std::size_t>(std::max_element(chooser, chooser + a) - chooser);
     const double bootstrap = q_target_next[i * a + best];
     out[i] = static_cast<float>(rewards[i] + gamma * (1.0 - dones[i]) * bootstrap);
+  }
+  if (n_step == 1) return;
+  const std::size_t cols = static_cast<std::size_t>(columns), steps = n / cols;
+  std::vector<double> y(steps);
+  for (std::size_t b = 0; b < cols; ++b) {
+    for (std::size_t t = 0; t < steps; ++t) {
+      // Sum forward from t; the last step summed contributes its own one-step target.
+      double sum = 0, discount = 1;
+      for (std::size_t j = t;; ++j) {
+        const std::size_t i = j * cols + b;
+        const bool last = j + 1 == steps || j + 1 - t == static_cast<std::size_t>(n_step) || dones[i] > 0 ||
+                          mask[i + cols] == 0;
+        if (last) {
+          sum += discount * out[i];
+          break;
+        }
+        sum += discount * rewards[i];
+        discount *= gamma;
+      }
+      y[t] = sum;
+    }
+    for (std::size_t t = 0; t < steps; ++t) out[t * cols + b] = static_cast<float>(y[t]);
   }
 }
 
@@ -122,7 +148,7 @@ UpdateStats DoubleQLearner::update(const SequenceBatch& batch) {
   const std::size_t next = static_cast<std::size_t>(b) * na;  // offset of step 1
   y_.resize(n), taken_.resize(n), grad_.resize(n);
   q_targets(std::span<const float>(q.data() + next, n * na), std::span<const float>(qt.data() + next, n * na), na,
-            batch.rewards, batch.dones, config_.gamma, config_.target, y_);
+            batch.rewards, batch.dones, batch.mask, b, config_.gamma, config_.target, config_.n_step, y_);
   double q_sum = 0, mask_sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const int a = batch.actions[i];

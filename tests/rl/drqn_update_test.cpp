@@ -12,14 +12,41 @@ namespace {
 //        both:       y = -1 (no bootstrap through a true terminal)
 TEST(QTargets, DoubleQAndTargetMaxOnAHandMadeBatch) {
   const std::vector<float> online{1, 5, 2, 0, -1, 7}, target{9, 3, 4, 2, 8, -6};
-  const std::vector<float> rewards{1, -1}, dones{0, 1};
+  const std::vector<float> rewards{1, -1}, dones{0, 1}, mask{1, 1};
   std::vector<float> y(2);
-  q_targets(online, target, 3, rewards, dones, 0.5, TargetRule::double_q, y);
+  q_targets(online, target, 3, rewards, dones, mask, 2, 0.5, TargetRule::double_q, 1, y);
   EXPECT_FLOAT_EQ(y[0], 2.5f);
   EXPECT_FLOAT_EQ(y[1], -1.0f);
-  q_targets(online, target, 3, rewards, dones, 0.5, TargetRule::target_max, y);
+  q_targets(online, target, 3, rewards, dones, mask, 2, 0.5, TargetRule::target_max, 1, y);
   EXPECT_FLOAT_EQ(y[0], 5.5f);
   EXPECT_FLOAT_EQ(y[1], -1.0f);
+}
+
+// n-step targets on two hand-made sequences of four steps (time-major, two columns), gamma 0.5,
+// one action so the bootstrap is the target's Q at o_{t+1}, written B_t.
+//   column 0: r = 1, 2, 3, 4; B = 10, 20, 30, 40; no ends.
+//     n = 2: y_0 = 1 + 0.5 * 2 + 0.25 * 20 = 7, y_1 = 2 + 1.5 + 7.5 = 11, y_2 = 3 + 2 + 10 = 15,
+//            y_3 = 4 + 0.5 * 40 = 24 (the sequence's last step: one step only).
+//   column 1: r = 1, 1, 1, 0; B = 8, 8, 8, 8; step 1 is a true end (done), steps 2-3 padding.
+//     n = 3: y_0 = 1 + 0.5 * 1 = 1.5 (stops at the end, no bootstrap), y_1 = 1.
+//   The same column with the end a time-out (not done, step 2 padding): y_0 = 1 + 0.5 + 0.25 * 8 = 3.5.
+TEST(QTargets, NStepSumsRewardsUntilTheSequenceOrTheEpisodeEnds) {
+  const std::vector<float> q{10, 8, 20, 8, 30, 8, 40, 8};  // online and target alike
+  const std::vector<float> rewards{1, 1, 2, 1, 3, 1, 4, 0};
+  std::vector<float> dones{0, 0, 0, 1, 0, 0, 0, 0}, mask{1, 1, 1, 1, 1, 0, 1, 0};
+  std::vector<float> y(8);
+  q_targets(q, q, 1, rewards, dones, mask, 2, 0.5, TargetRule::double_q, 2, y);
+  EXPECT_FLOAT_EQ(y[0], 7.0f);
+  EXPECT_FLOAT_EQ(y[2], 11.0f);
+  EXPECT_FLOAT_EQ(y[4], 15.0f);
+  EXPECT_FLOAT_EQ(y[6], 24.0f);
+  q_targets(q, q, 1, rewards, dones, mask, 2, 0.5, TargetRule::double_q, 3, y);
+  EXPECT_FLOAT_EQ(y[1], 1.5f);
+  EXPECT_FLOAT_EQ(y[3], 1.0f);
+  dones[3] = 0;
+  q_targets(q, q, 1, rewards, dones, mask, 2, 0.5, TargetRule::double_q, 3, y);
+  EXPECT_FLOAT_EQ(y[1], 3.5f);
+  EXPECT_THROW(q_targets(q, q, 1, rewards, dones, mask, 3, 0.5, TargetRule::double_q, 3, y), Error);
 }
 
 NetworkConfig small_network() {
@@ -45,32 +72,51 @@ SequenceBatch random_batch(const NetworkConfig& net, int tau, int batch, Rng& rn
 // the same tau + 1 step pass: recompute it from separate forward passes and compare.
 TEST(DoubleQLearner, LossMatchesTargetsFromSeparatePasses) {
   const NetworkConfig net = small_network();
-  UpdateConfig cfg;
-  cfg.gamma = 0.9;
-  DoubleQLearner learner(net, cfg, 3);
-  Rng rng(4);
-  const int tau = 5, batch = 4, na = 3;
-  SequenceBatch b = random_batch(net, tau, batch, rng);
-  // Make the target differ from the online network so the two roles matter.
-  for (float& v : learner.target().params().values()) v += 0.05f * static_cast<float>(rng.normal());
+  for (const int n_step : {1, 3}) {
+    UpdateConfig cfg;
+    cfg.gamma = 0.9;
+    cfg.n_step = n_step;
+    DoubleQLearner learner(net, cfg, 3);
+    Rng rng(4);
+    const int tau = 5, batch = 4, na = 3;
+    SequenceBatch b = random_batch(net, tau, batch, rng);
+    // Make the target differ from the online network so the two roles matter.
+    for (float& v : learner.target().params().values()) v += 0.05f * static_cast<float>(rng.normal());
 
-  const nn::Tensor<float> q = learner.online().forward(b.inputs);
-  const nn::Tensor<float> qt = learner.target().forward(b.inputs);
-  double loss = 0, weight = 0;
-  for (int t = 0; t < tau; ++t)
-    for (int i = 0; i < batch; ++i) {
-      const std::size_t k = static_cast<std::size_t>(t * batch + i), next = k + batch;
+    const nn::Tensor<float> q = learner.online().forward(b.inputs);
+    const nn::Tensor<float> qt = learner.target().forward(b.inputs);
+    // The double-Q bootstrap at o_{t+1} of step t in column i.
+    const auto bootstrap = [&](int t, int i) {
+      const std::size_t next = static_cast<std::size_t>((t + 1) * batch + i);
       int best = 0;
       for (int a = 1; a < na; ++a)
         if (q[next * na + a] > q[next * na + best]) best = a;
-      const double y = b.rewards[k] + cfg.gamma * (1 - b.dones[k]) * qt[next * na + best];
-      const double d = q[k * na + b.actions[k]] - y;
-      loss += b.mask[k] * d * d;
-      weight += b.mask[k];
-    }
-  const UpdateStats stats = learner.update(b);
-  EXPECT_NEAR(stats.loss, loss / weight, 1e-5);
-  EXPECT_GT(stats.flops, 0);
+      return static_cast<double>(qt[next * na + best]);
+    };
+    double loss = 0, weight = 0;
+    for (int t = 0; t < tau; ++t)
+      for (int i = 0; i < batch; ++i) {
+        // Rewards of up to n steps, stopping at a true end or before padding, then the bootstrap.
+        double y = 0, discount = 1;
+        for (int j = t; j < tau && j < t + n_step; ++j) {
+          const std::size_t k = static_cast<std::size_t>(j * batch + i);
+          y += discount * b.rewards[k];
+          discount *= cfg.gamma;
+          const bool stop = b.dones[k] > 0 || j + 1 == tau || j + 1 == t + n_step || b.mask[k + batch] == 0;
+          if (stop) {
+            y += discount * (1 - b.dones[k]) * bootstrap(j, i);
+            break;
+          }
+        }
+        const std::size_t k = static_cast<std::size_t>(t * batch + i);
+        const double d = q[k * na + b.actions[k]] - y;
+        loss += b.mask[k] * d * d;
+        weight += b.mask[k];
+      }
+    const UpdateStats stats = learner.update(b);
+    EXPECT_NEAR(stats.loss, loss / weight, 1e-5) << "n_step " << n_step;
+    EXPECT_GT(stats.flops, 0);
+  }
 }
 
 // Repeated updates on one fixed batch with a frozen target fit it: the TD loss falls.

@@ -62,11 +62,16 @@ struct SequenceBatch {
 // steps counted): what the benchmarks and tests time or exercise the update with.
 SequenceBatch random_sequence_batch(const NetworkConfig& network, int tau, int batch, std::uint64_t seed);
 
-// y_i = r_i + gamma (1 - done_i) Q_target(o'_i, a*_i), with a*_i = argmax_a Q_online(o'_i, a)
-// (double_q) or argmax_a Q_target(o'_i, a) (target_max). Q rows are `actions` wide, one per i.
+// The TD targets of a time-major batch (i = t * columns + b, one Q row of `actions` per i, taken
+// at o_{t+1}). With n_step = 1, y_i = r_i + gamma (1 - done_i) Q_target(o'_i, a*_i), where
+// a*_i = argmax_a Q_online(o'_i, a) (double_q) or argmax_a Q_target(o'_i, a) (target_max).
+// With n_step = n, y_t = r_t + gamma r_{t+1} + ... + gamma^(m-1) r_{t+m-1} + gamma^m (1 - done)
+// Q_target at o_{t+m}: m is n, or fewer where the sequence ends (its last step), a step is a true
+// end (done, no bootstrap) or the next step is padding (mask 0: the episode ended by time-out,
+// and its last observation bootstraps).
 void q_targets(std::span<const float> q_online_next, std::span<const float> q_target_next, int actions,
-               std::span<const float> rewards, std::span<const float> dones, double gamma, TargetRule rule,
-               std::span<float> out);
+               std::span<const float> rewards, std::span<const float> dones, std::span<const float> mask,
+               int columns, double gamma, TargetRule rule, int n_step, std::span<float> out);
 
 struct UpdateStats {
   double loss = 0;

@@ -55,6 +55,7 @@ struct UpdateConfig {
   TargetRule target = TargetRule::double_q;  // double | target_max
   double clip_value = 0.0;            // clamp gradients to [-v, v]; 0 = off
   double clip_norm = 0.0;             // then scale them to this global norm; 0 = off
+  int n_step = 1;                     // rewards summed before the bootstrap (within a sequence)
 
   template <class V>
   void visit(V& v) {
@@ -70,6 +71,9 @@ struct UpdateConfig {
     v.field("target", target, "double (double DQN) or target_max (the thesis's max over the target network)");
     v.field("clip_value", clip_value, "clamp each gradient to [-v, v] (0: off)", config::Range{0.0, 1e6});
     v.field("clip_norm", clip_norm, "clip the gradients' global norm (0: off)", config::Range{0.0, 1e6});
+    v.field("n_step", n_step,
+            "n-step returns: sum n rewards, then bootstrap (fewer where the sequence or the episode ends first)",
+            config::Range{1, 10000});
   }
 };
 
