@@ -83,7 +83,7 @@ void q_targets(std::span<const float> q_online_next, std::span<const float> q_ta
     fail("q_targets: Q rows, rewards, dones, mask and output differ in size");
   if (columns < 1 || n % static_cast<std::size_t>(columns) != 0 || n_step < 1)
     fail("q_targets: ", n, " entries do not make whole steps of ", columns, " columns, or n_step ", n_step, " < 1");
-  // The one-step target of every i first: the n-step sum below reuses them from the back.
+  // The one-step target of every i first: an n-step sum ends in the one of its last step.
   for (std::size_t i = 0; i < n; ++i) {
     const float* chooser = (rule == TargetRule::double_q ? q_online_next : q_target_next).data() + i * a;
     const std::size_t best = static_cast<std::size_t>(std::max_element(chooser, chooser + a) - chooser);
