@@ -91,27 +91,24 @@ void q_targets(std::span<const float> q_online_next, std::span<const float> q_ta
     out[i] = static_cast<float>(rewards[i] + gamma * (1.0 - dones[i]) * bootstrap);
   }
   if (n_step == 1) return;
+  // In place, forward: y_t reads only the one-step targets of steps t and later, still untouched.
   const std::size_t cols = static_cast<std::size_t>(columns), steps = n / cols;
-  std::vector<double> y(steps);
-  for (std::size_t b = 0; b < cols; ++b) {
+  for (std::size_t b = 0; b < cols; ++b)
     for (std::size_t t = 0; t < steps; ++t) {
-      // Sum forward from t; the last step summed contributes its own one-step target.
       double sum = 0, discount = 1;
       for (std::size_t j = t;; ++j) {
         const std::size_t i = j * cols + b;
         const bool last = j + 1 == steps || j + 1 - t == static_cast<std::size_t>(n_step) || dones[i] > 0 ||
                           mask[i + cols] == 0;
         if (last) {
-          sum += discount * out[i];
+          sum += discount * out[i];  // the last step summed brings its own one-step target
           break;
         }
         sum += discount * rewards[i];
         discount *= gamma;
       }
-      y[t] = sum;
+      out[t * cols + b] = static_cast<float>(sum);
     }
-    for (std::size_t t = 0; t < steps; ++t) out[t * cols + b] = static_cast<float>(y[t]);
-  }
 }
 
 DoubleQLearner::DoubleQLearner(const NetworkConfig& network, const UpdateConfig& update, std::uint64_t seed)
