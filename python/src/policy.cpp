@@ -39,14 +39,14 @@ Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_
   const std::filesystem::path file = checkpoint.empty() ? rl::agent_checkpoint(run_dir) : checkpoint;
   if (!is_file(file)) fail(file.string(), ": agent checkpoint not found (run `hernav train` first)");
   network_ = std::make_unique<rl::DrqnNetwork>(network, 1);
-  rl::load_agent_network(nn::Checkpoint::load(file), file.string(), *network_, scaler_);
+  rl::load_agent_network(nn::Checkpoint::load(file), file.string(), *network_, latent_transform_);
   network_->set_precision(nn::resolve_precision(config.precision));
   layout_ = rl::layout_for(network);
   x_.resize({1, 1, layout_.size()});
   h_.resize({1, network.lstm_units});
   c_.resize({1, network.lstm_units});
   code_.resize(static_cast<std::size_t>(layout_.latent));
-  frame_code_.resize(code_.size());
+  frame_code_.resize(static_cast<std::size_t>(encoder_.latent_size()));
   q_.resize(static_cast<std::size_t>(layout_.actions));
   begin_episode(0);
 }
@@ -60,8 +60,7 @@ void Policy::begin_episode(int previous_action) {
 }
 
 int Policy::act(const float* latent, const Eigen::Vector2f& position, const Eigen::Vector2f& goal) {
-  std::copy_n(latent, code_.size(), code_.data());
-  if (!scaler_.empty()) scaler_.apply(code_.data());
+  latent_transform_.apply(latent, encoder_.latent_size(), code_.data());
   rl::write_observation(layout_, code_.data(), position, goal, previous_action_, x_.data());
   const nn::Tensor<float>& q = network_->forward(x_, &h_, &c_);
   std::copy_n(network_->lstm().final_h().data(), h_.size(), h_.data());

@@ -1,6 +1,6 @@
 // The trained pieces of a run folder, for Python: the frozen encoder (frames to codes) and the
 // agent acting greedily, one LSTM state carried through an episode, on the same inputs the
-// trainer built (code standardised by the agent's scaler, position, goal, previous action).
+// trainer built (code through the agent's latent transform, position, goal, previous action).
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -12,7 +12,7 @@
 #include "hernav/nn/tensor.hpp"
 #include "hernav/pipeline/config.hpp"
 #include "hernav/rl/drqn_network.hpp"
-#include "hernav/rl/latent_cache.hpp"
+#include "hernav/rl/latent_transform.hpp"
 #include "hernav/rl/observation.hpp"
 
 namespace hernav::python {
@@ -41,7 +41,8 @@ class Policy {
   explicit Policy(const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint = {});
   Policy(const pipeline::Config& config, const std::filesystem::path& run_dir, const std::filesystem::path& checkpoint);
   int action_count() const { return layout_.actions; }
-  int latent_size() const { return layout_.latent; }
+  // The encoder's code size: what act() takes (the network may see fewer, rl.train.latent_components).
+  int latent_size() const { return encoder_.latent_size(); }
   bool sees_position() const { return layout_.position; }
   // Zeroes the LSTM state; `previous_action` is the episode's first previous action.
   void begin_episode(int previous_action);
@@ -55,10 +56,10 @@ class Policy {
  private:
   std::unique_ptr<rl::DrqnNetwork> network_;
   rl::ObservationLayout layout_;
-  rl::LatentScaler scaler_;
+  rl::LatentTransform latent_transform_;
   Encoder encoder_;
   nn::Tensor<float> x_, h_, c_;
-  std::vector<float> code_, frame_code_, q_;  // the standardised input code; a frame's raw code
+  std::vector<float> code_, frame_code_, q_;  // the transformed input code; a frame's raw code
   int previous_action_ = 0;
 };
 

@@ -40,7 +40,7 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
   ae::FrozenEncoder encoder(run_encoder(run, latents_from));
   latents_ = std::make_unique<rl::LatentTable>(encoder.latent_size());
   rl::encode_all_poses(*frames_, encoder, *latents_);
-  if (standardize) rl::LatentScaler::fit(*latents_, latents_->scenes()).apply(*latents_);
+  if (standardize) *latents_ = rl::LatentTransform::fit(*latents_, latents_->scenes(), true, 0).apply(*latents_);
   const auto dim = static_cast<std::size_t>(latents_->dim());
   latent_low_.assign(dim, std::numeric_limits<float>::infinity());
   latent_high_.assign(dim, -std::numeric_limits<float>::infinity());

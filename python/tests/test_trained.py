@@ -1,11 +1,14 @@
 """A run's agent from Python: replayed on hernav eval's own episodes (the same seeds), it takes
 the same actions and reaches the same metrics as the command line."""
+import json
+import shutil
+
 import numpy as np
 import pytest
 
 import hernav
 from hernav import _hernav
-from conftest import SMALL_ROOM, TINY
+from conftest import SMALL_ROOM, TINY, run_cli
 
 
 def replay_eval(run, episodes, observation):
@@ -34,6 +37,25 @@ def test_the_agent_replays_hernav_evals_episodes_exactly(tiny_run):
         success, collision, timeout = outcomes.mean(0)
         assert (success, collision, timeout) == (metrics["success_rate"], metrics["collision_rate"],
                                                  metrics["timeout_rate"])
+        assert actions.tolist() == metrics["action_counts"]
+
+
+def test_an_agent_on_principal_components_takes_the_encoders_whole_code(tiny_run, tmp_path):
+    """rl.train.latent_components: the agent's network sees 4 of the code's 16 numbers, and
+    load_agent projects the encoder's code itself, so it still replays hernav eval exactly."""
+    run = str(tmp_path / "run")
+    shutil.copytree(tiny_run[0], run)
+    components = ("--set", "rl.train.latent_components=4")
+    run_cli("train", TINY, "--run-dir", run, "--restart", *components)
+    metrics = json.loads(run_cli("eval", TINY, "--run-dir", run, "--episodes", "20", "--json",
+                                 *components).stdout.splitlines()[-1])
+    # The run's agent is another network than the config's without the key: one clear line.
+    refused = run_cli("eval", TINY, "--run-dir", run, "--episodes", "2", check=False)
+    assert refused.returncode != 0 and "made for another network" in refused.stderr
+    for observation in ("rgb", "latent"):
+        outcomes, actions = replay_eval(run, metrics["episodes"], observation)
+        assert tuple(outcomes.mean(0)) == (metrics["success_rate"], metrics["collision_rate"],
+                                           metrics["timeout_rate"])
         assert actions.tolist() == metrics["action_counts"]
 
 

@@ -17,17 +17,35 @@ void check_network(const nn::Checkpoint& c, const std::string& file, const Netwo
   if (stored != wanted) fail(file, ": made for another network (checkpoint: ", stored, "; config: ", wanted, ")");
 }
 
-void put_scaler(nn::Checkpoint& c, const LatentScaler& s) {
-  c.put_array<float>("latents.mean", s.mean, {static_cast<std::int64_t>(s.mean.size())});
-  c.put_array<float>("latents.std", s.stddev, {static_cast<std::int64_t>(s.stddev.size())});
+void put_transform(nn::Checkpoint& c, const LatentTransform& t) {
+  c.put_array<float>("latents.mean", t.mean, {static_cast<std::int64_t>(t.mean.size())});
+  c.put_array<float>("latents.std", t.stddev, {static_cast<std::int64_t>(t.stddev.size())});
+  if (!t.projects()) return;
+  // Row-major, one principal axis per row.
+  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = t.components;
+  c.put_array<float>("latents.components", std::span<const float>(rows.data(), static_cast<std::size_t>(rows.size())),
+                     {static_cast<std::int64_t>(rows.rows()), static_cast<std::int64_t>(rows.cols())});
 }
 
-void get_scaler(const nn::Checkpoint& c, LatentScaler& s) {
+// Checkpoints from before rl.train.latent_components have no components: no projection.
+void get_transform(const nn::Checkpoint& c, const std::string& file, int network_latent, LatentTransform& t) {
   const auto n = static_cast<std::size_t>(c.get("latents.mean").shape.at(0));
-  s.mean.resize(n);
-  s.stddev.resize(n);
-  c.read_array<float>("latents.mean", s.mean);
-  c.read_array<float>("latents.std", s.stddev);
+  t.mean.resize(n);
+  t.stddev.resize(n);
+  c.read_array<float>("latents.mean", t.mean);
+  c.read_array<float>("latents.std", t.stddev);
+  t.components.resize(0, static_cast<Eigen::Index>(n));
+  if (c.has("latents.components")) {
+    const std::vector<std::int64_t> shape = c.get("latents.components").shape;
+    if (shape.size() != 2 || shape[1] != static_cast<std::int64_t>(n))
+      fail(file, ": latents.components does not fit codes of ", n, " numbers");
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows(shape[0], shape[1]);
+    c.read_array<float>("latents.components", std::span<float>(rows.data(), static_cast<std::size_t>(rows.size())));
+    t.components = rows;
+  }
+  if (!t.empty() && t.out_dim(static_cast<int>(n)) != network_latent)
+    fail(file, ": its latent transform gives ", t.out_dim(static_cast<int>(n)), " numbers, the network takes ",
+         network_latent, " (rl.train.latent_components)");
 }
 
 }  // namespace
@@ -46,7 +64,7 @@ void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, AgentInpu
   c.put_text("rng", s.rng.save_state());
   s.replay.save(c, "replay.");
   s.log.save(c);
-  put_scaler(c, s.scaler);
+  put_transform(c, s.latent_transform);
 }
 
 int load_agent_state(const nn::Checkpoint& c, const std::string& file, const NetworkConfig& network, AgentState& s) {
@@ -61,14 +79,15 @@ int load_agent_state(const nn::Checkpoint& c, const std::string& file, const Net
   s.rng.load_state(c.get_text("rng"));
   s.replay.load(c, "replay.");
   s.log.load(c);
-  get_scaler(c, s.scaler);
+  get_transform(c, file, network.latent, s.latent_transform);
   return static_cast<int>(c.get_int("episode"));
 }
 
-void load_agent_network(const nn::Checkpoint& c, const std::string& file, DrqnNetwork& online, LatentScaler& scaler) {
+void load_agent_network(const nn::Checkpoint& c, const std::string& file, DrqnNetwork& online,
+                        LatentTransform& latent_transform) {
   check_network(c, file, online.config());
   nn::get_params(c, "online.", online.params());
-  get_scaler(c, scaler);
+  get_transform(c, file, online.config().latent, latent_transform);
 }
 
 }  // namespace hernav::rl

@@ -4,7 +4,7 @@ namespace hernav::rl {
 
 NetworkConfig network_for(const RlConfig& rl, int latent, int actions) {
   NetworkConfig n = rl.network;
-  n.latent = latent;
+  n.latent = rl.train.latent_components > 0 ? rl.train.latent_components : latent;
   n.position = rl.positions() ? 2 : 0;
   n.goal = 2;
   n.actions = actions;
@@ -42,11 +42,10 @@ sim::SimConfig evaluation_config(const sim::SimConfig& sim, const RlConfig& rl,
   return config;
 }
 
-LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, int latent, const LatentScaler& scaler) {
-  LatentTable table(latent);
+LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform) {
+  LatentTable table(encoder.latent_size());
   encode_all_poses(env, encoder, table);
-  if (!scaler.empty()) scaler.apply(table);
-  return table;
+  return transform.empty() ? table : transform.apply(table);
 }
 
 }  // namespace hernav::rl

@@ -17,14 +17,14 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const RlConfig& rl, co
   ae::FrozenEncoder encoder(encoder_checkpoint(rl, run_dir));
   const NetworkConfig network = network_for(rl, encoder.latent_size(), env.action_count());
   DrqnNetwork online(network, 1);
-  LatentScaler scaler;
+  LatentTransform latent_transform;
   const std::filesystem::path file = request.checkpoint.empty() ? agent_checkpoint(run_dir) : request.checkpoint;
   if (!std::filesystem::exists(file)) fail(file.string(), ": agent checkpoint not found (run `hernav train` first)");
   const nn::Checkpoint checkpoint = nn::Checkpoint::load(file);
-  load_agent_network(checkpoint, file.string(), online, scaler);
+  load_agent_network(checkpoint, file.string(), online, latent_transform);
   online.set_precision(request.precision);
 
-  const LatentTable latents = encode_scenes(env, encoder, network.latent, scaler);
+  const LatentTable latents = encode_scenes(env, encoder, latent_transform);
   Agent agent(online, layout_for(network), latents);
   EvalResult result;
   result.agent = std::filesystem::absolute(file);

@@ -1,38 +1,8 @@
 #include "hernav/rl/latent_cache.hpp"
 
-#include <cmath>
-
 #include "hernav/core/progress.hpp"
 
 namespace hernav::rl {
-
-LatentScaler LatentScaler::fit(const LatentTable& table, int scenes) {
-  const auto dim = static_cast<std::size_t>(table.dim());
-  std::vector<double> sum(dim, 0.0), sum2(dim, 0.0);
-  double count = 0;
-  for (int s = 0; s < scenes; ++s)
-    for (int p = 0; p < table.poses(s); ++p) {
-      const float* z = table.code(s, p);
-      for (std::size_t d = 0; d < dim; ++d) sum[d] += z[d], sum2[d] += double(z[d]) * z[d];
-      count += 1;
-    }
-  LatentScaler scaler;
-  for (std::size_t d = 0; d < dim; ++d) {
-    const double m = sum[d] / std::max(1.0, count);
-    scaler.mean.push_back(static_cast<float>(m));
-    scaler.stddev.push_back(static_cast<float>(std::sqrt(std::max(1e-8, sum2[d] / std::max(1.0, count) - m * m))));
-  }
-  return scaler;
-}
-
-void LatentScaler::apply(LatentTable& table) const {
-  for (int s = 0; s < table.scenes(); ++s)
-    for (int p = 0; p < table.poses(s); ++p) apply(table.code(s, p));
-}
-
-void LatentScaler::apply(float* z) const {
-  for (std::size_t d = 0; d < mean.size(); ++d) z[d] = (z[d] - mean[d]) / stddev[d];
-}
 
 void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, LatentTable& table) {
   constexpr int kBatch = 64;

@@ -85,8 +85,8 @@ class AgentTraining {
   Rng rng_;
   TrainingLog history_;
   int start_episode_ = 0;
-  LatentTable latents_;  // every pose's code from the frozen encoder, standardised by scaler_
-  LatentScaler scaler_;
+  LatentTable latents_;  // every pose's code from the frozen encoder, through latent_transform_
+  LatentTransform latent_transform_;
   // Rank 0 keeps the run's checkpoint; every other rank one of its own, for its replay and RNG.
   std::filesystem::path checkpoint_file_;
   // Evaluation follows the thesis's protocol in an env of its own (sharing the loaded scenes
@@ -129,7 +129,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const RlConfig& r
       replay_(rl.replay, rl.her, rules_),
       epsilon_(rl.epsilon),
       rng_(episode_stream_seed(seed, mpi::rank())),
-      latents_(encode_scenes(env_, encoder_, network_.latent)),
+      latents_(encode_scenes(env_, encoder_)),
       checkpoint_file_(agent_rank_checkpoint(run_dir, mpi::rank())),
       eval_latents_(network_.latent) {
   if (envs_ < 1) fail("rl.train.envs: expected at least 1, got ", envs_);
@@ -145,17 +145,17 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const RlConfig& r
   if (mpi::active())
     learner_.set_gradient_hook([](std::span<float> grads) { mpi::allreduce_mean(grads.data(), grads.size()); });
   check_encoder_lineage(rl, run_dir, encoder_);
-  if (tc_.normalize_latents) scaler_ = LatentScaler::fit(latents_, latents_.scenes());
+  latent_transform_ = LatentTransform::fit(latents_, latents_.scenes(), tc_.normalize_latents, tc_.latent_components);
   if (tc_.resume && std::filesystem::exists(checkpoint_file_)) resume();
   if (run_id_.empty()) run_id_ = new_run_id();
   check_ranks_agree();
-  if (!scaler_.empty()) scaler_.apply(latents_);
+  if (!latent_transform_.empty()) latents_ = latent_transform_.apply(latents_);
 
   const sim::SimConfig eval_config = evaluation_config(sim_config, rl);
   const bool separate_eval = !rl.eval.scenes.empty();
   eval_env_ = separate_eval ? std::make_unique<sim::Env>(eval_config)
                             : std::make_unique<sim::Env>(eval_config, env_.worlds());
-  if (separate_eval) eval_latents_ = encode_scenes(*eval_env_, encoder_, network_.latent, scaler_);
+  if (separate_eval) eval_latents_ = encode_scenes(*eval_env_, encoder_, latent_transform_);
   actor_ = std::make_unique<Agent>(learner_.online(), layout_, latents_, envs_);
   eval_actor_ = std::make_unique<Agent>(learner_.online(), layout_, separate_eval ? eval_latents_ : latents_);
   if (envs_ > 1)
@@ -174,7 +174,7 @@ void AgentTraining::resume() {
     fail(checkpoint_file_.string(), ": trained on the encoder of autoencoder run ", trained_on, ", but ",
          encoder_.file().string(), " is from run ", encoder_.run_id(), "; start the agent again with `hernav train --restart`");
   if (c.has("lineage.run")) run_id_ = c.get_text("lineage.run");
-  AgentState state{learner_, replay_, epsilon_, rng_, history_, scaler_};
+  AgentState state{learner_, replay_, epsilon_, rng_, history_, latent_transform_};
   start_episode_ = load_agent_state(c, checkpoint_file_.string(), network_, state);
   log::info("train: resuming from ", checkpoint_file_.string(), " at episode ", start_episode_);
   // Allowed (a resumed run may be given more envs), but it is then another run.
@@ -279,7 +279,7 @@ void AgentTraining::save(int episode) {
   nn::Checkpoint c;
   c.put_text("lineage.run", run_id_);
   if (!encoder_.run_id().empty()) c.put_text("lineage.encoder_run", encoder_.run_id());
-  AgentState state{learner_, replay_, epsilon_, rng_, history_, scaler_};
+  AgentState state{learner_, replay_, epsilon_, rng_, history_, latent_transform_};
   save_agent_state(c, network_, rl_.inputs, episode, state);
   if (ranks_ > 1) c.put_int("train.ranks", ranks_);
   c.put_int("train.envs", envs_);

@@ -11,6 +11,7 @@
 #include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/latent_cache.hpp"
+#include "hernav/rl/latent_transform.hpp"
 #include "hernav/rl/trainer.hpp"
 #include "hernav/sim/env.hpp"
 #include "../support/scoped_threads.hpp"
@@ -40,9 +41,9 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   rl::EpsilonSchedule epsilon(s.rl.epsilon);
   Rng rng(rl::episode_stream_seed(seed, 0));
   ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt");
-  rl::LatentTable latents(network.latent);
-  rl::encode_all_poses(env, encoder, latents);
-  rl::LatentScaler::fit(latents, latents.scenes()).apply(latents);
+  rl::LatentTable codes(network.latent);
+  rl::encode_all_poses(env, encoder, codes);
+  const rl::LatentTable latents = rl::LatentTransform::fit(codes, codes.scenes(), true, 0).apply(codes);
   rl::Agent actor(learner.online(), layout, latents);
   rl::SequenceBatch batch;
   for (int episode = 0; episode < s.rl.train.episodes; ++episode) {

@@ -97,7 +97,7 @@ inline int expect_identical_checkpoints(const nn::Checkpoint& a, const nn::Check
 
 // Entries every agent checkpoint holds (rl/agent_checkpoint.cpp, rl/trainer.cpp), one or more
 // of each part of the state a resumed run restores: networks, target, Adam, counters, ε, the
-// random stream, the replay, the training log and the latent scaler.
+// random stream, the replay, the training log and the latent transform.
 inline const std::vector<std::string>& agent_state_entries() {
   static const std::vector<std::string> names = {
       "agent.network",         "episode",          "online.lstm.weight_ih", "online.lstm.weight_hh",

@@ -32,11 +32,11 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
   sim::Env env(s.sim);
   const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, env.action_count());
   rl::DrqnNetwork online(network, 1);
-  rl::LatentScaler scaler;
-  rl::load_agent_network(checkpoint, "agent checkpoint", online, scaler);
+  rl::LatentTransform latent_transform;
+  rl::load_agent_network(checkpoint, "agent checkpoint", online, latent_transform);
   online.set_precision(s.precision);
   ae::FrozenEncoder encoder(rl::encoder_checkpoint(s.rl, s.run_dir));
-  const rl::LatentTable latents = rl::encode_scenes(env, encoder, network.latent, scaler);
+  const rl::LatentTable latents = rl::encode_scenes(env, encoder, latent_transform);
   const rl::ObservationLayout layout = rl::layout_for(network);
   rl::SequenceReplay replay(s.rl.replay, s.rl.her, rl::rules_for(s.sim, s.rl));
   replay.load(checkpoint, "replay.");

@@ -6,7 +6,7 @@
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/drqn_network.hpp"
 #include "hernav/rl/epsilon.hpp"
-#include "hernav/rl/latent_cache.hpp"
+#include "hernav/rl/latent_transform.hpp"
 #include "hernav/rl/replay.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/rl/training_log.hpp"
@@ -19,7 +19,7 @@ struct AgentState {
   EpsilonSchedule& epsilon;
   Rng& rng;
   TrainingLog& log;
-  LatentScaler& scaler;
+  LatentTransform& latent_transform;
 };
 
 void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, AgentInputs inputs, int episode,
@@ -28,8 +28,10 @@ void save_agent_state(nn::Checkpoint& c, const NetworkConfig& network, AgentInpu
 // checkpoint was made for another network.
 int load_agent_state(const nn::Checkpoint& c, const std::string& file, const NetworkConfig& network, AgentState& state);
 
-// Only the online network and the latent scaler (evaluation).
-void load_agent_network(const nn::Checkpoint& c, const std::string& file, DrqnNetwork& online, LatentScaler& scaler);
+// Only the online network and the latent transform (evaluation). An Error naming `file` when the
+// transform does not give the network's input size.
+void load_agent_network(const nn::Checkpoint& c, const std::string& file, DrqnNetwork& online,
+                        LatentTransform& latent_transform);
 
 std::string network_description(const NetworkConfig& network);
 

@@ -7,6 +7,7 @@
 
 #include "hernav/ae/encoder.hpp"
 #include "hernav/rl/latent_cache.hpp"
+#include "hernav/rl/latent_transform.hpp"
 #include "hernav/rl/observation.hpp"
 #include "hernav/rl/replay.hpp"
 #include "hernav/rl/rl_config.hpp"
@@ -15,8 +16,9 @@
 
 namespace hernav::rl {
 
-// The network sizes the config implies: the encoder's code of `latent` numbers, the position
-// when rl.inputs says so, the goal, and one-hot actions of the action set.
+// The network sizes the config implies: the encoder's code of `latent` numbers (or as many of its
+// principal components as rl.train.latent_components asks for), the position when rl.inputs
+// says so, the goal, and one-hot actions of the action set.
 NetworkConfig network_for(const RlConfig& rl, int latent, int actions);
 ObservationLayout layout_for(const NetworkConfig& network);
 TaskRules rules_for(const sim::SimConfig& sim, const RlConfig& rl);
@@ -32,7 +34,7 @@ std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesyst
 sim::SimConfig evaluation_config(const sim::SimConfig& sim, const RlConfig& rl,
                                  const std::vector<std::filesystem::path>& scenes = {});
 
-// The latent code of every reachable pose of env's scenes, standardised by `scaler` unless it is empty.
-LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, int latent, const LatentScaler& scaler = {});
+// The latent code of every reachable pose of env's scenes, through `transform` unless it is empty.
+LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform = {});
 
 }  // namespace hernav::rl

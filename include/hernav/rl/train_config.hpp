@@ -24,6 +24,7 @@ struct TrainLoopConfig {
   int checkpoint_every = 100;     // episodes between checkpoints (and train.csv flushes)
   config::Path encoder;           // empty: the run folder's ae_best.ckpt
   bool normalize_latents = true;  // standardise each latent dimension over the training poses
+  int latent_components = 0;      // > 0: the network sees the code's leading principal components
   bool resume = true;
 
   // Replay samples of batch_size behind each update: envs of them, or one with update_batch: fixed.
@@ -51,6 +52,10 @@ struct TrainLoopConfig {
     v.field("encoder", encoder,
             "autoencoder checkpoint (empty: <run_dir>/ae_best.ckpt); its own architecture, whatever ae.model says");
     v.field("normalize_latents", normalize_latents, "standardise latent codes per dimension (over training poses)");
+    v.field("latent_components", latent_components,
+            "0: the network sees the encoder's whole code; N: only its N leading principal components over "
+            "the training poses, each scaled to unit variance (a smaller, faster LSTM input; docs/agent.md)",
+            config::Range{0, 65536});
     v.field("resume", resume, "continue from <run_dir>/agent_latest.ckpt when there is one");
   }
 };
