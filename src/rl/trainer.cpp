@@ -145,8 +145,12 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const RlConfig& r
   if (mpi::active())
     learner_.set_gradient_hook([](std::span<float> grads) { mpi::allreduce_mean(grads.data(), grads.size()); });
   check_encoder_lineage(rl, run_dir, encoder_);
-  latent_transform_ = LatentTransform::fit(latents_, latents_.scenes(), tc_.normalize_latents, tc_.latent_components);
-  if (tc_.resume && std::filesystem::exists(checkpoint_file_)) resume();
+  // A resumed run reads its transform from the checkpoint; only a new one fits it (an
+  // eigen-decomposition with latent_components).
+  if (tc_.resume && std::filesystem::exists(checkpoint_file_))
+    resume();
+  else
+    latent_transform_ = LatentTransform::fit(latents_, latents_.scenes(), tc_.normalize_latents, tc_.latent_components);
   if (run_id_.empty()) run_id_ = new_run_id();
   check_ranks_agree();
   if (!latent_transform_.empty()) latents_ = latent_transform_.apply(latents_);
