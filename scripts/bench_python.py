@@ -2,7 +2,7 @@
 """Python-level steps per second of hernav.Env and hernav.VectorEnv beside MiniWorld's
 MiniWorld-OneRoom-v0, at the same resolutions, headless, on the same machine in the same minutes.
 
-Every case runs in a process of its own (one GL context each), and the cases are interleaved over
+Every case runs in a process of its own (its own GL contexts), and the cases are interleaved over
 --rounds rounds, so a slow minute of a shared machine hits them all; the table gives each case's
 median. Random actions, a reset at every episode end, as a user's loop would do them.
 
@@ -55,14 +55,17 @@ def run_case(case, seconds, run_dir):
         return steps_per_second(env, seconds)
     import hernav
 
-    settings = {"sim__camera__width": res, "sim__camera__height": res, "sim__pose_cache": mode != "live"}
+    live = mode.startswith("live")  # live1: on one display (sim.render_threads: 1)
+    settings = {"sim__camera__width": res, "sim__camera__height": res, "sim__pose_cache": not live}
+    if mode == "live1":
+        settings["sim__render_threads"] = 1
     if mode == "latent":
         settings.update(latents_from=run_dir, standardize_latents=True)
     if kind == "env":
         env = hernav.Env(SCENE, **settings)
     else:
         env = hernav.VectorEnv(count, SCENE, copy=False, **settings)
-    if mode != "live":
+    if not live:
         env.fill_pose_cache()
     return steps_per_second(env, seconds, vector=kind == "vector")
 
@@ -90,6 +93,7 @@ def main():
         ("hernav.VectorEnv(16), live", "vector:64:live:16"),
         ("hernav.VectorEnv(16), live", "vector:256:live:16"),
         ("hernav.VectorEnv(64), live", "vector:256:live:64"),
+        ("hernav.VectorEnv(64), live, one display", "vector:256:live1:64"),
         ("hernav.VectorEnv(16), pose cache", "vector:256:cache:16"),
     ]
     if args.run_dir:

@@ -43,7 +43,8 @@ def test_vector_env_matches_single_envs_with_autoreset():
 
 
 def test_vector_env_live_frames_match_single_envs():
-    # Without the pose cache the vector env draws all its envs' frames before reading any back.
+    # Without the pose cache the vector env draws all its envs' frames before reading any back,
+    # the later half on llvmpipe's second display (sim.render_threads).
     lockstep(5, 40, seed=12, sim__pose_cache=False)
 
 

@@ -29,6 +29,9 @@ void add_bench_sim(CLI::App& bench) {
       std::cout << "live rendering: " << static_cast<long>(r.live_steps_per_s) << " steps/s\n"
                 << "live frames:    " << static_cast<long>(r.live_frames_per_s) << " /s one at a time, "
                 << static_cast<long>(r.live_frames_in_flight_per_s) << " /s with " << r.kInFlight << " in flight\n"
+                << "live frames:    " << static_cast<long>(r.live_frames_batch_per_s) << " /s " << r.kBatch
+                << " at a time on " << r.displays << (r.displays == 1 ? " display, " : " displays, ")
+                << static_cast<long>(r.live_frames_batch_one_display_per_s) << " /s on one (sim.render_threads=1)\n"
                 << "pose cache:     " << static_cast<long>(r.cached_steps_per_s) << " steps/s (filled " << r.poses
                 << " poses in " << r.cache_fill_s << " s)\n";
     }

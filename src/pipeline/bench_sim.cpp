@@ -80,6 +80,16 @@ SimBenchResult bench_sim(Config config, const SimBenchOptions& options) {
   r.live_frames_per_s = frames_per_second(live.frames(0), r.poses, 1, rng, options.seconds, checksum);
   r.live_frames_in_flight_per_s =
       frames_per_second(live.frames(0), r.poses, SimBenchResult::kInFlight, rng, options.seconds, checksum);
+  r.displays = live.frames(0).has_helper() ? 2 : 1;
+  sim::SimConfig one_display_config = live_config;
+  one_display_config.render_threads = 1;
+  sim::Env one_display(one_display_config, {world});
+  for (int half = 0; half < 2; ++half) {
+    r.live_frames_batch_per_s +=
+        frames_per_second(live.frames(0), r.poses, SimBenchResult::kBatch, rng, options.seconds / 2, checksum) / 2;
+    r.live_frames_batch_one_display_per_s +=
+        frames_per_second(one_display.frames(0), r.poses, SimBenchResult::kBatch, rng, options.seconds / 2, checksum) / 2;
+  }
 
   sim::SimConfig cached_config = config.sim;
   cached_config.pose_cache = true;
@@ -99,6 +109,10 @@ JsonObject to_json(const SimBenchResult& r) {
       .add("live_frames_per_s", r.live_frames_per_s)
       .add("live_frames_in_flight_per_s", r.live_frames_in_flight_per_s)
       .add("frames_in_flight", SimBenchResult::kInFlight)
+      .add("live_frames_batch_per_s", r.live_frames_batch_per_s)
+      .add("live_frames_batch_one_display_per_s", r.live_frames_batch_one_display_per_s)
+      .add("frames_in_batch", SimBenchResult::kBatch)
+      .add("displays", r.displays)
       .add("cache_fill_s", r.cache_fill_s)
       .add("width", r.width)
       .add("height", r.height)

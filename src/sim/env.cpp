@@ -102,11 +102,14 @@ StepResult Env::step(Action action) {
 FrameSource& Env::frames(int scene) {
   auto& source = frame_sources_[static_cast<std::size_t>(scene)];
   if (!source) {
-    if (!context_) context_ = std::make_unique<GlContext>(config_.renderer);
+    if (!context_) {
+      context_ = std::make_unique<GlContext>(config_.renderer);
+      if (config_.render_threads > 1) helper_ = RenderThread::open_beside(*context_);
+    }
     const auto& world = worlds_[static_cast<std::size_t>(scene)];
     source = std::make_unique<FrameSource>(*context_, world, config_.camera,
                                            randomized_appearance(world->scene, config_.camera, config_.randomize),
-                                           config_.pose_cache);
+                                           config_.pose_cache, helper_.get());
   }
   return *source;
 }

@@ -1,18 +1,29 @@
 #include "hernav/sim/frame_source.hpp"
 
+#include <algorithm>
+
+#include "hernav/sim/render_thread.hpp"
+
 namespace hernav::sim {
 namespace {
 constexpr std::size_t kInFlight = 16;
 }  // namespace
 
 FrameSource::FrameSource(const GlContext& context, std::shared_ptr<const SceneWorld> world,
-                         const CameraConfig& camera, const Appearance& appearance, bool cache)
+                         const CameraConfig& camera, const Appearance& appearance, bool cache, RenderThread* helper)
     : world_(std::move(world)),
       renderer_(context, world_->scene, camera, appearance),
+      helper_(helper),
+      camera_(camera),
+      appearance_(appearance),
       cache_(cache),
       depth_(camera.depth) {
   if (cache_) frames_.resize(static_cast<std::size_t>(world_->grid->pose_count()));
   if (cache_ && depth_) depths_.resize(frames_.size());
+}
+
+FrameSource::~FrameSource() {
+  if (helper_renderer_) helper_->run([this] { helper_renderer_.reset(); });
 }
 
 CameraPose FrameSource::camera(int pose) const {
@@ -55,24 +66,47 @@ std::vector<FrameView> FrameSource::frames(const std::vector<int>& poses) {
       ++cached_;
     }
   }
-  // At most kInFlight framebuffers (0.5 MB each at 256²): more gain nothing on two cores.
-  std::vector<std::size_t> drawn;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (rgb[i]) {
-      renderer_.draw(camera(poses[i]), static_cast<int>(drawn.size()));
-      drawn.push_back(i);
+  std::vector<std::size_t> rows;  // the poses to draw now
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (rgb[i]) rows.push_back(i);
+  if (helper_ && rows.size() >= 2) {
+    if (!helper_renderer_)
+      helper_->run([&] { helper_renderer_ = std::make_unique<Renderer>(helper_->context(), world_->scene, camera_, appearance_); });
+    // The later half on the helper's display, at the same time; its job reads these locals, so
+    // it is waited for before they go, whatever this thread's half throws.
+    const std::vector<std::size_t> later(rows.begin() + static_cast<std::ptrdiff_t>(rows.size() / 2), rows.end());
+    rows.resize(rows.size() / 2);
+    helper_->start([&] { draw_and_read(*helper_renderer_, poses, later, rgb, depth); });
+    try {
+      draw_and_read(renderer_, poses, rows, rgb, depth);
+    } catch (...) {
+      try {
+        helper_->wait();
+      } catch (...) {
+      }
+      throw;
     }
-    if (!drawn.empty() && (drawn.size() == kInFlight || i + 1 == poses.size())) {
-      for (std::size_t slot = 0; slot < drawn.size(); ++slot)
-        renderer_.read(static_cast<int>(slot), rgb[drawn[slot]], depth[drawn[slot]]);
-      drawn.clear();
-    }
+    helper_->wait();
+  } else {
+    draw_and_read(renderer_, poses, rows, rgb, depth);
   }
   std::vector<FrameView> views(poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) {
     views[i] = cache_ ? cached(poses[i]) : FrameView{rgb[i], depth[i], renderer_.width(), renderer_.height()};
   }
   return views;
+}
+
+void FrameSource::draw_and_read(Renderer& renderer, const std::vector<int>& poses, const std::vector<std::size_t>& rows,
+                                const std::vector<std::uint8_t*>& rgb, const std::vector<float*>& depth) const {
+  // At most kInFlight framebuffers (0.5 MB each at 256²): more gain nothing on two cores.
+  for (std::size_t first = 0; first < rows.size(); first += kInFlight) {
+    const std::size_t count = std::min(kInFlight, rows.size() - first);
+    for (std::size_t slot = 0; slot < count; ++slot)
+      renderer.draw(camera(poses[rows[first + slot]]), static_cast<int>(slot));
+    for (std::size_t slot = 0; slot < count; ++slot)
+      renderer.read(static_cast<int>(slot), rgb[rows[first + slot]], depth[rows[first + slot]]);
+  }
 }
 
 void FrameSource::fill_cache() {

@@ -32,8 +32,10 @@ bool has_extension(const char* list, const char* name) {
   return false;
 }
 
-// Tries each EGL device in turn (GPUs first as the driver lists them); returns an initialised display.
-EGLDisplay open_device_display(std::string& description) {
+// Tries each EGL device in turn (GPUs first as the driver lists them); returns an initialised
+// display. Mesa also lists its software renderer (llvmpipe) as a device: `software` picks it
+// alone, else it is skipped, since the surfaceless platform covers it.
+EGLDisplay open_device_display(std::string& description, bool software) {
   auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
   auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
   auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -44,11 +46,10 @@ EGLDisplay open_device_display(std::string& description) {
   query_devices(count, devices.data(), &count);
   for (EGLint i = 0; i < count; ++i) {
     const char* extensions = query_string ? query_string(devices[static_cast<std::size_t>(i)], EGL_EXTENSIONS) : nullptr;
-    // Mesa also lists its software renderer as a device; the surfaceless platform covers it.
-    if (has_extension(extensions, "EGL_MESA_device_software")) continue;
+    if (has_extension(extensions, "EGL_MESA_device_software") != software) continue;
     EGLDisplay display = get_display(EGL_PLATFORM_DEVICE_EXT, devices[static_cast<std::size_t>(i)], nullptr);
     if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) {
-      description = "device " + std::to_string(i);
+      description = software ? "software device" : "device " + std::to_string(i);
       return display;
     }
   }
@@ -70,13 +71,24 @@ GlContext::GlContext(EglPlatform platform) : egl_(std::make_unique<Egl>()) {
   const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!client_extensions) fail("EGL is not available: ", kInstallHint);
   if (platform != EglPlatform::surfaceless && has_extension(client_extensions, "EGL_EXT_platform_device"))
-    egl_->display = open_device_display(description_);
+    egl_->display = open_device_display(description_, /*software=*/false);
   if (egl_->display == EGL_NO_DISPLAY && platform != EglPlatform::device &&
       has_extension(client_extensions, "EGL_MESA_platform_surfaceless"))
     egl_->display = open_surfaceless_display(description_);
   if (egl_->display == EGL_NO_DISPLAY)
     fail("no EGL display could be made (platform '", config::name_of(platform), "'): ", kInstallHint);
+  create_context();
+}
 
+GlContext::GlContext(SoftwareDevice) : egl_(std::make_unique<Egl>()) {
+  const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (client_extensions && has_extension(client_extensions, "EGL_EXT_platform_device"))
+    egl_->display = open_device_display(description_, /*software=*/true);
+  if (egl_->display == EGL_NO_DISPLAY) fail("EGL offers no software device (Mesa's EGL_MESA_device_software)");
+  create_context();
+}
+
+void GlContext::create_context() {
   if (!eglBindAPI(EGL_OPENGL_API)) fail("EGL cannot bind desktop OpenGL: ", kInstallHint);
   const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
@@ -89,6 +101,8 @@ GlContext::GlContext(EglPlatform platform) : egl_(std::make_unique<Egl>()) {
   if (egl_->context == EGL_NO_CONTEXT) fail("EGL cannot create an OpenGL 3.3 core context on ", description_);
   make_current();
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  renderer_ = std::string(renderer ? renderer : "unknown renderer") + ", OpenGL " + (version ? version : "?");
   description_ += std::string(": ") + (renderer ? renderer : "unknown renderer");
   log::debug("OpenGL context: ", description_);
 }

@@ -1,15 +1,17 @@
 // Rendering: real pictures (not flat), bit-identical for the same pose, different across
-// poses, and the pose cache and frames drawn together handing back the same pixels as live
-// rendering one frame at a time.
+// poses, and the pose cache, frames drawn together and frames drawn on the second display
+// handing back the same pixels as live rendering one frame at a time.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <map>
 #include <numeric>
+#include <thread>
 
 #include "hernav/core/error.hpp"
 #include "hernav/sim/env.hpp"
 #include "hernav/sim/gl_context.hpp"
+#include "hernav/sim/render_thread.hpp"
 #include "hernav/sim/renderer.hpp"
 #include "sim_test_support.hpp"
 
@@ -114,6 +116,62 @@ TEST(Renderer, FramesDrawnTogetherEqualFramesDrawnOneByOne) {
       EXPECT_EQ(views.back().rgb, views[3].rgb);
     }
   }
+}
+
+// The later half of a batch drawn on the second llvmpipe display (sim.render_threads: 2) gives
+// the pixels the first display gives, live and into the pose cache, with depth.
+TEST(Renderer, FramesDrawnOnTheSecondDisplayEqualTheFirstDisplays) {
+  const bool llvmpipe = sim::GlContext().renderer().rfind("llvmpipe", 0) == 0;
+  for (const bool cache : {false, true}) {
+    auto config = test::small_room_config();
+    config.pose_cache = cache;
+    config.camera.depth = true;
+    auto one_config = config;
+    one_config.render_threads = 1;
+    one_config.pose_cache = false;
+    sim::Env two(config), one(one_config);
+    EXPECT_EQ(two.frames(0).has_helper(), llvmpipe);  // this machine's CI renders with llvmpipe
+    EXPECT_FALSE(one.frames(0).has_helper());
+    std::vector<int> poses(static_cast<std::size_t>(two.world(0).grid->pose_count()));
+    std::iota(poses.begin(), poses.end(), 0);
+    const std::vector<sim::FrameView> views = two.frames(0).frames(poses);
+    const std::vector<sim::FrameView> expected = one.frames(0).frames(poses);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      ASSERT_EQ(views[k].bytes(), expected[k].bytes());
+      ASSERT_EQ(std::memcmp(views[k].rgb, expected[k].rgb, expected[k].bytes()), 0)
+          << "pose " << poses[k] << (cache ? " cached" : "");
+      ASSERT_EQ(std::memcmp(views[k].depth, expected[k].depth, sizeof(float) * expected[k].width * expected[k].height), 0)
+          << "pose " << poses[k];
+    }
+  }
+}
+
+TEST(RenderThread, RunsJobsOnItsOwnThreadAndHandsBackWhatTheyThrow) {
+  const sim::GlContext context;
+  const auto thread = sim::RenderThread::open_beside(context);
+  if (context.renderer().rfind("llvmpipe", 0) != 0) {
+    EXPECT_EQ(thread, nullptr);  // a GPU: no second display beside it
+    return;
+  }
+  ASSERT_NE(thread, nullptr);
+  EXPECT_EQ(thread->context().renderer(), context.renderer());
+  std::thread::id ran_on;
+  thread->run([&] { ran_on = std::this_thread::get_id(); });
+  EXPECT_NE(ran_on, std::this_thread::get_id());
+  thread->start([] { fail("a job that fails"); });
+  std::string message;
+  try {
+    thread->wait();
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message, "a job that fails");
+  int runs = 0;
+  thread->run([&] { ++runs; });  // still usable after a failure
+  EXPECT_EQ(runs, 1);
+  thread->start([] {});
+  EXPECT_THROW(thread->start([] {}), Error);  // one job at a time
+  thread->wait();
 }
 
 // A vertical quad facing the camera (which looks along +z) at z = 1, from x0 to x1, y 0..2, or

@@ -28,13 +28,21 @@ struct SimBenchResult {
   static constexpr int kInFlight = 16;
   double live_frames_per_s = 0;
   double live_frames_in_flight_per_s = 0;
+  // kBatch asked for at once (as hernav.VectorEnv(64) asks), on the displays the config gives
+  // (sim.render_threads) and on one display, in alternating halves of the same seconds.
+  static constexpr int kBatch = 64;
+  int displays = 1;  // that draw a batch here: 2 where llvmpipe's second display opened
+  double live_frames_batch_per_s = 0;
+  double live_frames_batch_one_display_per_s = 0;
   double cache_fill_s = 0;  // rendering every pose into the cache
 };
 
 SimBenchResult bench_sim(Config config, const SimBenchOptions& options);
 
 // {"live_steps_per_s": ..., "cached_steps_per_s": ..., "live_frames_per_s": ...,
-//  "live_frames_in_flight_per_s": ..., "frames_in_flight": ..., "cache_fill_s": ..., "width": ..., "height": ...,
+//  "live_frames_in_flight_per_s": ..., "frames_in_flight": ..., "live_frames_batch_per_s": ...,
+//  "live_frames_batch_one_display_per_s": ..., "frames_in_batch": ..., "displays": ..., "cache_fill_s": ...,
+//  "width": ..., "height": ...,
 //  "triangles": ..., "reachable_cells": ..., "scene": ...}
 JsonObject to_json(const SimBenchResult& result);
 

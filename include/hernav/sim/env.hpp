@@ -10,6 +10,7 @@
 #include "hernav/core/rng.hpp"
 #include "hernav/sim/frame_source.hpp"
 #include "hernav/sim/goal_split.hpp"
+#include "hernav/sim/render_thread.hpp"
 #include "hernav/sim/scene_world.hpp"
 #include "hernav/sim/sim_config.hpp"
 
@@ -74,6 +75,7 @@ class Env {
   std::vector<std::shared_ptr<const SceneWorld>> worlds_;
   std::vector<GoalCells> goal_cells_;  // per scene
   std::unique_ptr<GlContext> context_;  // made on the first frame request
+  std::unique_ptr<RenderThread> helper_;  // a second display beside it, on llvmpipe (sim.render_threads)
   std::vector<std::unique_ptr<FrameSource>> frame_sources_;
   int action_count_;
   Observation observation_;

@@ -11,6 +11,8 @@
 
 namespace hernav::sim {
 
+class RenderThread;
+
 struct FrameView {
   const std::uint8_t* rgb = nullptr;  // height rows of width*3 bytes, top row first
   const float* depth = nullptr;       // width*height metres, same layout; only with camera.depth
@@ -22,27 +24,41 @@ struct FrameView {
 class FrameSource {
  public:
   // The room as `appearance` makes it look (sim.randomize; scene_appearance for its own look).
+  // With a `helper` (which must outlive the source), frames() draws half of each batch on its
+  // display at the same time (with a renderer of its own, made on the first batch).
   FrameSource(const GlContext& context, std::shared_ptr<const SceneWorld> world, const CameraConfig& camera,
-              const Appearance& appearance, bool cache);
+              const Appearance& appearance, bool cache, RenderThread* helper = nullptr);
+  ~FrameSource();
+  FrameSource(const FrameSource&) = delete;
+  FrameSource& operator=(const FrameSource&) = delete;
 
   // The frame at a pose; valid until the next call (live) or for the source's life (cached).
   FrameView frame(int pose);
   // The frames of several poses, all drawn before any is read back (Renderer::draw), so llvmpipe
-  // rasterises one while the next is drawn; the same pixels as frame() pose by pose. The views
-  // are valid until the next call (live) or for the source's life (cached).
+  // rasterises one while the next is drawn, the later half on the helper's display where there
+  // is one; the same pixels as frame() pose by pose. The views are valid until the next call
+  // (live) or for the source's life (cached).
   std::vector<FrameView> frames(const std::vector<int>& poses);
   // Renders every pose not yet cached (no-op without the cache).
   void fill_cache();
   std::size_t cached_poses() const { return cached_; }
   int width() const { return renderer_.width(); }
   int height() const { return renderer_.height(); }
+  bool has_helper() const { return helper_ != nullptr; }
 
  private:
   CameraPose camera(int pose) const;
+  // Draws the poses at `rows` (up to kInFlight at a time) and reads each into rgb/depth[row].
+  void draw_and_read(Renderer& renderer, const std::vector<int>& poses, const std::vector<std::size_t>& rows,
+                     const std::vector<std::uint8_t*>& rgb, const std::vector<float*>& depth) const;
   FrameView cached(int pose) const;  // the stored frame (with the cache, once rendered)
 
   std::shared_ptr<const SceneWorld> world_;
   Renderer renderer_;
+  RenderThread* helper_;
+  CameraConfig camera_;  // for the helper's renderer
+  Appearance appearance_;
+  std::unique_ptr<Renderer> helper_renderer_;  // on the helper's context; made and freed on its thread
   bool cache_;
   bool depth_;
   std::vector<std::uint8_t> live_;  // without the cache: one frame per pose last asked for

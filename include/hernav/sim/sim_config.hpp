@@ -81,6 +81,7 @@ struct SimConfig {
   ActionSet actions = ActionSet::core;    // core {ahead, left, right}; extended adds back, sideways
   bool pose_cache = true;                 // render each (cell, heading) once and reuse it
   EglPlatform renderer = EglPlatform::automatic;  // auto | device | surfaceless (EGL platform)
+  int render_threads = 2;                 // 2: llvmpipe draws a batch's later half on a second display
   CameraConfig camera;
   GoalSplitConfig goal_split;             // held-out validation goals in every room
   RandomizeConfig randomize;              // domain randomisation: a look of its own per room
@@ -99,6 +100,10 @@ struct SimConfig {
     v.field("actions", actions, "core (ahead, turn left/right) or extended (+ back, left, right)");
     v.field("pose_cache", pose_cache, "render each (cell, heading) once and reuse the frame");
     v.field("renderer", renderer, "EGL platform: auto (GPU device, else Mesa surfaceless), device, surfaceless");
+    v.field("render_threads", render_threads,
+            "threads drawing frames asked for together: 2 adds a second llvmpipe display (the same pixels, more "
+            "frames per second on a CPU; a GPU draws with 1)",
+            config::Range{1, 2});
     v.section("camera", camera);
     v.section("goal_split", goal_split);
     v.section("randomize", randomize);
