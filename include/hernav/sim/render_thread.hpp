@@ -39,7 +39,7 @@ class RenderThread {
   RenderThread();
   void loop();
 
-  std::unique_ptr<GlContext> context_;  // made and used on the thread only
+  std::unique_ptr<GlContext> context_;  // made on the thread, current there only; null if that failed
   std::string open_error_;
   std::mutex mutex_;
   std::condition_variable changed_;
