@@ -13,7 +13,7 @@ RenderThread::RenderThread() : thread_([this] { loop(); }) {
 }
 
 std::unique_ptr<RenderThread> RenderThread::open_beside(const GlContext& context) {
-  if (context.renderer().rfind("llvmpipe", 0) != 0) return nullptr;  // a GPU: nothing to gain, other pixels
+  if (!context.llvmpipe()) return nullptr;  // a GPU: nothing to gain, other pixels
   std::unique_ptr<RenderThread> thread(new RenderThread());
   if (!thread->context_) {
     log::debug("no second display for rendering: ", thread->open_error_);

@@ -121,7 +121,7 @@ TEST(Renderer, FramesDrawnTogetherEqualFramesDrawnOneByOne) {
 // The later half of a batch drawn on the second llvmpipe display (sim.render_threads: 2) gives
 // the pixels the first display gives, live and into the pose cache, with depth.
 TEST(Renderer, FramesDrawnOnTheSecondDisplayEqualTheFirstDisplays) {
-  const bool llvmpipe = sim::GlContext().renderer().rfind("llvmpipe", 0) == 0;
+  const bool llvmpipe = sim::GlContext().llvmpipe();
   for (const bool cache : {false, true}) {
     auto config = test::small_room_config();
     config.pose_cache = cache;
@@ -149,7 +149,7 @@ TEST(Renderer, FramesDrawnOnTheSecondDisplayEqualTheFirstDisplays) {
 TEST(RenderThread, RunsJobsOnItsOwnThreadAndHandsBackWhatTheyThrow) {
   const sim::GlContext context;
   const auto thread = sim::RenderThread::open_beside(context);
-  if (context.renderer().rfind("llvmpipe", 0) != 0) {
+  if (!context.llvmpipe()) {
     EXPECT_EQ(thread, nullptr);  // a GPU: no second display beside it
     return;
   }

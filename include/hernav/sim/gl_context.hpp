@@ -27,6 +27,8 @@ class GlContext {
   const std::string& description() const { return description_; }
   // The driver's GL_RENDERER and GL_VERSION: two contexts that give the same draw the same pixels.
   const std::string& renderer() const { return renderer_; }
+  // Mesa's llvmpipe, on the CPU (RenderThread adds a second display only beside it).
+  bool llvmpipe() const { return renderer_.rfind("llvmpipe", 0) == 0; }
 
  private:
   void create_context();  // on the display opened, made current on the calling thread
