@@ -82,13 +82,22 @@ void BatchEnv::write_frames(const BatchOutput& out) {
     poses.clear();
     for (; last < rows.size() && env(rows[last]).observation().scene == scene; ++last)
       poses.push_back(env(rows[last]).observation().pose);
-    const std::vector<sim::FrameView> views = task_->frames().frames(scene).frames(poses);
-    for (std::size_t k = 0; k < views.size(); ++k) {
-      const sim::FrameView& f = views[k];
-      const auto row = static_cast<std::size_t>(rows[first + k]);
-      const std::size_t pixels = static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
-      if (out.rgb) std::copy_n(f.rgb, pixels * 3, out.rgb + row * pixels * 3);
-      if (out.depth) std::copy_n(f.depth, pixels, out.depth + row * pixels);
+    sim::FrameSource& source = task_->frames().frames(scene);
+    const std::size_t pixels = static_cast<std::size_t>(source.width()) * static_cast<std::size_t>(source.height());
+    if (out.rgb) {
+      // Live frames are read straight into the output arrays.
+      std::vector<std::uint8_t*> rgb;
+      std::vector<float*> depth;
+      for (std::size_t k = first; k < last; ++k) {
+        const auto row = static_cast<std::size_t>(rows[k]);
+        rgb.push_back(out.rgb + row * pixels * 3);
+        depth.push_back(out.depth ? out.depth + row * pixels : nullptr);
+      }
+      source.frames_into(poses, rgb, depth);
+    } else {
+      const std::vector<sim::FrameView> views = source.frames(poses);
+      for (std::size_t k = 0; k < views.size(); ++k)
+        std::copy_n(views[k].depth, pixels, out.depth + static_cast<std::size_t>(rows[first + k]) * pixels);
     }
     first = last;
   }

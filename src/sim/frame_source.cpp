@@ -1,7 +1,9 @@
 #include "hernav/sim/frame_source.hpp"
 
 #include <algorithm>
+#include <numeric>
 
+#include "hernav/core/error.hpp"
 #include "hernav/sim/render_thread.hpp"
 
 namespace hernav::sim {
@@ -69,6 +71,38 @@ std::vector<FrameView> FrameSource::frames(const std::vector<int>& poses) {
   std::vector<std::size_t> rows;  // the poses to draw now
   for (std::size_t i = 0; i < poses.size(); ++i)
     if (rgb[i]) rows.push_back(i);
+  draw_and_read(poses, rows, rgb, depth);
+  std::vector<FrameView> views(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    views[i] = cache_ ? cached(poses[i]) : FrameView{rgb[i], depth[i], renderer_.width(), renderer_.height()};
+  }
+  return views;
+}
+
+void FrameSource::frames_into(const std::vector<int>& poses, const std::vector<std::uint8_t*>& rgb,
+                              const std::vector<float*>& depth) {
+  if (rgb.size() != poses.size() || depth.size() != poses.size())
+    fail("frames_into: ", poses.size(), " poses but ", rgb.size(), " colour and ", depth.size(), " depth buffers");
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+    if (!rgb[i]) fail("frames_into: no colour buffer for pose ", poses[i]);
+  if (cache_) {
+    const std::vector<FrameView> views = frames(poses);
+    const std::size_t pixels = static_cast<std::size_t>(width()) * static_cast<std::size_t>(height());
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      std::copy_n(views[i].rgb, pixels * 3, rgb[i]);
+      if (depth[i] && views[i].depth) std::copy_n(views[i].depth, pixels, depth[i]);
+    }
+    return;
+  }
+  std::vector<std::size_t> rows(poses.size());
+  std::iota(rows.begin(), rows.end(), std::size_t{0});
+  std::vector<float*> wanted_depth = depth;
+  if (!depth_) std::fill(wanted_depth.begin(), wanted_depth.end(), nullptr);
+  draw_and_read(poses, rows, rgb, wanted_depth);
+}
+
+void FrameSource::draw_and_read(const std::vector<int>& poses, std::vector<std::size_t> rows,
+                                const std::vector<std::uint8_t*>& rgb, const std::vector<float*>& depth) {
   if (helper_ && rows.size() >= 2) {
     if (!helper_renderer_)
       helper_->run([&] { helper_renderer_ = std::make_unique<Renderer>(helper_->context(), world_->scene, camera_, appearance_); });
@@ -76,9 +110,9 @@ std::vector<FrameView> FrameSource::frames(const std::vector<int>& poses) {
     // it is waited for before they go, whatever this thread's half throws.
     const std::vector<std::size_t> later(rows.begin() + static_cast<std::ptrdiff_t>(rows.size() / 2), rows.end());
     rows.resize(rows.size() / 2);
-    helper_->start([&] { draw_and_read(*helper_renderer_, poses, later, rgb, depth); });
+    helper_->start([&] { draw_and_read_on(*helper_renderer_, poses, later, rgb, depth); });
     try {
-      draw_and_read(renderer_, poses, rows, rgb, depth);
+      draw_and_read_on(renderer_, poses, rows, rgb, depth);
     } catch (...) {
       try {
         helper_->wait();
@@ -88,17 +122,12 @@ std::vector<FrameView> FrameSource::frames(const std::vector<int>& poses) {
     }
     helper_->wait();
   } else {
-    draw_and_read(renderer_, poses, rows, rgb, depth);
+    draw_and_read_on(renderer_, poses, rows, rgb, depth);
   }
-  std::vector<FrameView> views(poses.size());
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    views[i] = cache_ ? cached(poses[i]) : FrameView{rgb[i], depth[i], renderer_.width(), renderer_.height()};
-  }
-  return views;
 }
 
-void FrameSource::draw_and_read(Renderer& renderer, const std::vector<int>& poses, const std::vector<std::size_t>& rows,
-                                const std::vector<std::uint8_t*>& rgb, const std::vector<float*>& depth) const {
+void FrameSource::draw_and_read_on(Renderer& renderer, const std::vector<int>& poses, const std::vector<std::size_t>& rows,
+                                   const std::vector<std::uint8_t*>& rgb, const std::vector<float*>& depth) const {
   // At most kInFlight framebuffers (0.5 MB each at 256²): more gain nothing on two cores.
   for (std::size_t first = 0; first < rows.size(); first += kInFlight) {
     const std::size_t count = std::min(kInFlight, rows.size() - first);

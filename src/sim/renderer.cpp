@@ -64,12 +64,35 @@ GLuint compile(GLenum kind, const char* source) {
   return shader;
 }
 
-// One draw call per texture: the indices of every part using it, contiguous.
-struct DrawRange {
+// One part's triangles in the index buffer, and the box around them, for culling.
+struct PartRange {
   GLsizei count;
   std::size_t offset;  // bytes into the index buffer
-  std::size_t texture;  // into Gl::textures; the last one is plain white
+  Eigen::AlignedBox3f box;
 };
+
+// One draw call per texture: the indices of every part using it, contiguous.
+struct DrawRange {
+  std::size_t texture;  // into Gl::textures; the last one is plain white
+  std::vector<PartRange> parts;
+};
+
+// True when the box lies wholly beyond one of the view's six clip planes, so that none of it can
+// reach a pixel. The margin (far above float rounding) keeps a box that only touches a plane.
+bool outside_view(const Eigen::AlignedBox3f& box, const Eigen::Matrix4f& view_projection) {
+  int beyond[6] = {0, 0, 0, 0, 0, 0};  // corners beyond -x, +x, -y, +y, -z, +z
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector4f c = view_projection * box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)).homogeneous();
+    for (int axis = 0; axis < 3; ++axis) {
+      const float margin = 1e-4f * (std::abs(c[axis]) + std::abs(c.w()));
+      beyond[2 * axis] += c[axis] + c.w() < -margin;
+      beyond[2 * axis + 1] += c[axis] - c.w() > margin;
+    }
+  }
+  for (const int n : beyond)
+    if (n == 8) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -85,6 +108,9 @@ struct Renderer::Gl {
   GLint u_view_projection = -1, u_light = -1, u_ambient = -1, u_map = -1;
   std::vector<GLuint> textures;
   std::vector<DrawRange> draws;
+  std::vector<GLsizei> counts;     // per frame: the index ranges drawn of one texture
+  std::vector<const void*> starts;
+  std::size_t triangles = 0, triangles_drawn = 0;  // in the scene; in the last frame drawn
   Eigen::Vector3f light_direction;
   float ambient = 0.35f;
   float floor_height = 0.0f;
@@ -146,6 +172,7 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   const std::size_t white = scene.textures.size();
   std::vector<float> vertices;
   std::vector<std::vector<std::uint32_t>> indices_by_texture(white + 1);
+  std::vector<std::vector<std::pair<std::size_t, Eigen::AlignedBox3f>>> parts_by_texture(white + 1);  // end, box
   for (const auto& part : scene.parts) {
     if (!part.render) continue;
     const Material& material = scene.materials[static_cast<std::size_t>(part.material)];
@@ -159,12 +186,29 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
       vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y(), c.x(), c.y(), c.z()});
     }
     for (const auto i : part.indices) indices_by_texture[texture].push_back(base + i);
+    Eigen::AlignedBox3f box;
+    for (const auto i : part.indices) box.extend(part.positions[i]);
+    if (!box.isEmpty()) parts_by_texture[texture].push_back({indices_by_texture[texture].size(), box});
   }
+  // The draw list is textures in order (plain white last), each texture's triangles in scene
+  // order; it is sent backwards, last triangle first (each keeps its winding), and drawn with
+  // GL_LEQUAL (Renderer::draw).
   std::vector<std::uint32_t> indices;
-  for (std::size_t t = 0; t < indices_by_texture.size(); ++t) {
-    if (indices_by_texture[t].empty()) continue;
-    g.draws.push_back({static_cast<GLsizei>(indices_by_texture[t].size()), indices.size() * sizeof(std::uint32_t), t});
-    indices.insert(indices.end(), indices_by_texture[t].begin(), indices_by_texture[t].end());
+  for (std::size_t t = indices_by_texture.size(); t-- > 0;) {
+    const std::vector<std::uint32_t>& group = indices_by_texture[t];
+    const auto& parts = parts_by_texture[t];
+    if (parts.empty()) continue;
+    DrawRange draw{t, {}};
+    for (std::size_t k = parts.size(); k-- > 0;) {
+      const std::size_t begin = k > 0 ? parts[k - 1].first : 0, end = parts[k].first;
+      const std::size_t whole = (end - begin) / 3 * 3;  // whole triangles
+      draw.parts.push_back({static_cast<GLsizei>(whole), indices.size() * sizeof(std::uint32_t), parts[k].second});
+      g.triangles += whole / 3;
+      for (std::size_t last = begin + whole; last >= begin + 3; last -= 3)
+        indices.insert(indices.end(), group.begin() + static_cast<std::ptrdiff_t>(last - 3),
+                       group.begin() + static_cast<std::ptrdiff_t>(last));
+    }
+    g.draws.push_back(std::move(draw));
   }
   glGenVertexArrays(1, &g.vao);
   glBindVertexArray(g.vao);
@@ -282,6 +326,14 @@ void Renderer::draw(const CameraPose& pose, int slot) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glViewport(0, 0, width_, height_);
   glEnable(GL_DEPTH_TEST);
+  // The draw list backwards with LEQUAL gives the pixels of the list in order with LESS: the
+  // nearest surface, and where surfaces lie at the same depth the one earlier in the list (it
+  // now comes later, and LEQUAL lets it through). But a room's floor, walls and ceiling, first in
+  // the list of the rooms hernav writes, are drawn last, so where furniture hides them their
+  // fragments fail the depth test before they are shaded: a fifth fewer shaded on the living
+  // room at 256². The one difference: a surface within the depth buffer's last step before the
+  // far plane (about a centimetre at 100 m) is drawn over the clear colour.
+  glDepthFunc(GL_LEQUAL);
   if (g.cull) {
     // The projection flips y, which turns counter-clockwise front faces clockwise on screen.
     glEnable(GL_CULL_FACE);
@@ -299,11 +351,34 @@ void Renderer::draw(const CameraPose& pose, int slot) {
   glUniform1i(g.u_map, 0);
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(g.vao);
+  // Parts wholly out of view are left out: seven in ten of the living room's triangles on random
+  // poses, whose vertices llvmpipe would shade and bin on this thread. Parts next to each other
+  // in the buffer go as one range.
+  g.triangles_drawn = 0;
   for (const auto& draw : g.draws) {
+    g.counts.clear();
+    g.starts.clear();
+    std::size_t next = 0;  // where the last range ends
+    for (const PartRange& part : draw.parts) {
+      if (outside_view(part.box, view_projection)) continue;
+      if (!g.counts.empty() && part.offset == next) {
+        g.counts.back() += part.count;
+      } else {
+        g.counts.push_back(part.count);
+        g.starts.push_back(reinterpret_cast<const void*>(part.offset));
+      }
+      next = part.offset + static_cast<std::size_t>(part.count) * sizeof(std::uint32_t);
+      g.triangles_drawn += static_cast<std::size_t>(part.count) / 3;
+    }
+    if (g.counts.empty()) continue;
     glBindTexture(GL_TEXTURE_2D, g.textures[draw.texture]);
-    glDrawElements(GL_TRIANGLES, draw.count, GL_UNSIGNED_INT, reinterpret_cast<void*>(draw.offset));
+    glMultiDrawElements(GL_TRIANGLES, g.counts.data(), GL_UNSIGNED_INT, g.starts.data(),
+                        static_cast<GLsizei>(g.counts.size()));
   }
 }
+
+std::size_t Renderer::triangle_count() const { return gl_->triangles; }
+std::size_t Renderer::triangles_drawn() const { return gl_->triangles_drawn; }
 
 void Renderer::read(int slot, std::uint8_t* rgb, float* depth) {
   Gl& g = *gl_;

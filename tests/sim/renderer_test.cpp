@@ -1,7 +1,10 @@
 // Rendering: real pictures (not flat), bit-identical for the same pose, different across
-// poses, and the pose cache, frames drawn together and frames drawn on the second display
-// handing back the same pixels as live rendering one frame at a time.
+// poses, the nearest surface seen, parts out of view left out without changing a picture, and
+// the pose cache, frames drawn together and frames drawn on the second display handing back the
+// same pixels as live rendering one frame at a time.
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 #include <cstring>
 #include <map>
@@ -115,6 +118,23 @@ TEST(Renderer, FramesDrawnTogetherEqualFramesDrawnOneByOne) {
       EXPECT_EQ(together.frames(0).cached_poses(), poses.size() - 1);  // the repeated pose once
       EXPECT_EQ(views.back().rgb, views[3].rgb);
     }
+    // Into the caller's buffers (live: read straight there), the same pixels.
+    const std::size_t pixels = static_cast<std::size_t>(views[0].width) * static_cast<std::size_t>(views[0].height);
+    std::vector<std::uint8_t> rgb(poses.size() * pixels * 3);
+    std::vector<float> depth(poses.size() * pixels);
+    std::vector<std::uint8_t*> rgb_at;
+    std::vector<float*> depth_at;
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      rgb_at.push_back(rgb.data() + k * pixels * 3);
+      depth_at.push_back(depth.data() + k * pixels);
+    }
+    sim::Env into(config);
+    into.frames(0).frames_into(poses, rgb_at, depth_at);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      const sim::FrameView one = alone.frames(0).frame(poses[k]);
+      EXPECT_EQ(std::memcmp(rgb_at[k], one.rgb, one.bytes()), 0) << "into, pose " << poses[k] << (cache ? " cached" : "");
+      EXPECT_EQ(std::memcmp(depth_at[k], one.depth, sizeof(float) * pixels), 0) << "into, pose " << poses[k];
+    }
   }
 }
 
@@ -191,6 +211,15 @@ sim::MeshPart quad(float x0, float x1, int material, bool floor = false) {
   return p;
 }
 
+// The scene from the origin, looking along +z, size x size pixels.
+sim::Frame front_view(const sim::Scene& scene, int size) {
+  sim::CameraConfig camera;
+  camera.width = camera.height = size;
+  const sim::GlContext context;
+  sim::Renderer renderer(context, scene, camera);
+  return renderer.render(sim::CameraPose{{0.0, 0.0}, 0.0});
+}
+
 // Every part must show its own texture, whatever the sizes of the textures. Screen left is world +x.
 TEST(Renderer, EachPartShowsItsOwnTextureWhateverTheTextureSizes) {
   sim::Scene scene;
@@ -201,11 +230,7 @@ TEST(Renderer, EachPartShowsItsOwnTextureWhateverTheTextureSizes) {
   scene.parts = {quad(0.4f, 1.5f, 0), quad(-0.4f, 0.4f, 1), quad(-1.5f, -0.4f, 2), quad(-1.5f, 1.5f, 3, true)};
   scene.light_direction = {0, 0, 1};  // straight at the walls and grazing the floor
   scene.ambient = 0.5f;
-  sim::CameraConfig camera;
-  camera.width = camera.height = 64;
-  const sim::GlContext context;
-  sim::Renderer renderer(context, scene, camera);
-  const sim::Frame frame = renderer.render(sim::CameraPose{{0.0, 0.0}, 0.0});
+  const sim::Frame frame = front_view(scene, 64);
   const auto pixel = [&](int row, int col) {
     const std::uint8_t* p = frame.rgb.data() + 3 * (static_cast<std::size_t>(row) * 64 + static_cast<std::size_t>(col));
     return cv::Vec3i(p[0], p[1], p[2]);
@@ -216,6 +241,74 @@ TEST(Renderer, EachPartShowsItsOwnTextureWhateverTheTextureSizes) {
   EXPECT_EQ(dominant(pixel(32, 58)), 2) << "right: blue texture " << pixel(32, 58);
   const cv::Vec3i floor = pixel(63, 32);
   EXPECT_TRUE(floor[1] > 2 * floor[0] && floor[2] > 2 * floor[0]) << "bottom: cyan texture " << floor;
+}
+
+// The renderer sends its draw list backwards with GL_LEQUAL (faster: the room's shell comes
+// last). That must keep the pixels of the list drawn in order with GL_LESS: the nearest surface
+// is seen whatever the order, and of two at the same depth, the one listed first.
+TEST(Renderer, TheNearestSurfaceIsSeenAndAtTheSameDepthTheFirstListed) {
+  const auto wall = [](float z, int material) {
+    sim::MeshPart p = quad(-1.5f, 1.5f, material);
+    for (auto& v : p.positions) v.z() = z;
+    return p;
+  };
+  const auto centre = [](const std::vector<sim::MeshPart>& parts) {
+    sim::Scene scene;
+    scene.materials = {{{0.9f, 0.1f, 0.1f}, -1}, {{0.1f, 0.9f, 0.1f}, -1}};  // red, green
+    scene.parts = parts;
+    scene.light_direction = {0, 0, 1};
+    scene.ambient = 1.0f;
+    const sim::Frame frame = front_view(scene, 16);
+    const std::uint8_t* p = frame.rgb.data() + 3 * (8 * 16 + 8);
+    return p[0] > p[1] ? std::string("red") : std::string("green");
+  };
+  EXPECT_EQ(centre({wall(1, 0), wall(1, 1)}), "red") << "same depth: the first listed";
+  EXPECT_EQ(centre({wall(1, 1), wall(1, 0)}), "green") << "same depth: the first listed";
+  EXPECT_EQ(centre({wall(1, 0), wall(2, 1)}), "red") << "the nearer, listed first";
+  EXPECT_EQ(centre({wall(2, 1), wall(1, 0)}), "red") << "the nearer, listed last";
+}
+
+// Parts wholly out of view are not sent to OpenGL (most of a room's triangles on most poses),
+// and the pictures stay as they were. The reference is the same room with every part's box
+// stretched over the whole room by a zero-area triangle (which covers no pixel), so that no part
+// is ever out of view.
+TEST(Renderer, PartsOutOfViewAreLeftOutAndThePicturesKept) {
+  sim::SimConfig config;
+  config.scenes = {config::Path{test::default_scene().string()}};
+  config.camera.width = config.camera.height = 64;
+  config.camera.depth = true;
+  sim::Env env(config);
+  const sim::SceneWorld& world = env.world(0);
+  Eigen::AlignedBox3f room;
+  for (const auto& part : world.scene.parts)
+    for (const auto& p : part.positions) room.extend(p);
+  sim::Scene stretched = world.scene;
+  for (auto& part : stretched.parts) {
+    const auto first = static_cast<std::uint32_t>(part.positions.size());
+    part.positions.insert(part.positions.end(), {room.min(), room.max(), room.max()});
+    part.normals.insert(part.normals.end(), 3, Eigen::Vector3f::UnitY());
+    if (!part.uvs.empty()) part.uvs.insert(part.uvs.end(), 3, Eigen::Vector2f::Zero());
+    part.indices.insert(part.indices.end(), {first, first + 1, first + 2});
+  }
+  const sim::GlContext context;
+  sim::Renderer culled(context, world.scene, config.camera), reference(context, stretched, config.camera);
+  const auto& grid = *world.grid;
+  std::size_t drawn = 0, all = 0, differing = 0, pixels = 0;
+  for (int pose = 0; pose < grid.pose_count(); pose += 3) {
+    const sim::CameraPose camera =
+        sim::camera_pose(grid.position(sim::NavGrid::pose_cell(pose)), sim::NavGrid::pose_heading(pose));
+    const sim::Frame a = culled.render(camera), b = reference.render(camera);
+    drawn += culled.triangles_drawn();
+    all += culled.triangle_count();
+    ASSERT_EQ(reference.triangles_drawn(), reference.triangle_count()) << "pose " << pose;
+    for (std::size_t i = 0; i < a.depth.size(); ++i)
+      differing += a.depth[i] != b.depth[i] || std::memcmp(&a.rgb[3 * i], &b.rgb[3 * i], 3) != 0;
+    pixels += a.depth.size();
+  }
+  EXPECT_LT(drawn, all / 2) << "most triangles are out of view on most poses";
+  // Leaving parts out changed two pixels in 15,100 frames at 256² and none at 64² of eleven rooms
+  // (docs/simulator.md); a part left out wrongly costs many.
+  EXPECT_LE(differing, pixels / 100000) << differing << " of " << pixels << " pixels differ";
 }
 
 // A room where many places look alike cannot be learned from pixels: the default scene, at the

@@ -39,6 +39,11 @@ class FrameSource {
   // is one; the same pixels as frame() pose by pose. The views are valid until the next call
   // (live) or for the source's life (cached).
   std::vector<FrameView> frames(const std::vector<int>& poses);
+  // The same frames written to the caller's buffers: rgb[i] (width*height*3 bytes) and, where
+  // given and the camera has depth, depth[i]. Live, they are read straight there (no copy);
+  // cached, copied from the cache.
+  void frames_into(const std::vector<int>& poses, const std::vector<std::uint8_t*>& rgb,
+                   const std::vector<float*>& depth);
   // Renders every pose not yet cached (no-op without the cache).
   void fill_cache();
   std::size_t cached_poses() const { return cached_; }
@@ -48,9 +53,13 @@ class FrameSource {
 
  private:
   CameraPose camera(int pose) const;
-  // Draws the poses at `rows` (up to kInFlight at a time) and reads each into rgb/depth[row].
-  void draw_and_read(Renderer& renderer, const std::vector<int>& poses, const std::vector<std::size_t>& rows,
-                     const std::vector<std::uint8_t*>& rgb, const std::vector<float*>& depth) const;
+  // Draws the poses at `rows` and reads each into rgb/depth[row]: the later half on the helper's
+  // display at the same time, where there is one.
+  void draw_and_read(const std::vector<int>& poses, std::vector<std::size_t> rows,
+                     const std::vector<std::uint8_t*>& rgb, const std::vector<float*>& depth);
+  // The same on one renderer, up to kInFlight at a time.
+  void draw_and_read_on(Renderer& renderer, const std::vector<int>& poses, const std::vector<std::size_t>& rows,
+                        const std::vector<std::uint8_t*>& rgb, const std::vector<float*>& depth) const;
   FrameView cached(int pose) const;  // the stored frame (with the cache, once rendered)
 
   std::shared_ptr<const SceneWorld> world_;

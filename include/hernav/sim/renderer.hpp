@@ -58,6 +58,11 @@ class Renderer {
   void draw(const CameraPose& pose, int slot);
   void read(int slot, std::uint8_t* rgb, float* depth = nullptr);
 
+  // The scene's triangles, and those sent for the last frame drawn: parts wholly out of view
+  // are left out.
+  std::size_t triangle_count() const;
+  std::size_t triangles_drawn() const;
+
  private:
   struct Gl;
   unsigned target(int slot);  // the slot's framebuffer, made on first use
