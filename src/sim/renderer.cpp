@@ -71,7 +71,8 @@ struct PartRange {
   Eigen::AlignedBox3f box;
 };
 
-// One draw call per texture: the indices of every part using it, contiguous.
+// One draw call per texture: the indices of every part using it, contiguous; each frame sends
+// the ranges of the parts in view.
 struct DrawRange {
   std::size_t texture;  // into Gl::textures; the last one is plain white
   std::vector<PartRange> parts;
@@ -186,9 +187,10 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
       vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y(), c.x(), c.y(), c.z()});
     }
     for (const auto i : part.indices) indices_by_texture[texture].push_back(base + i);
+    if (part.indices.empty()) continue;
     Eigen::AlignedBox3f box;
     for (const auto i : part.indices) box.extend(part.positions[i]);
-    if (!box.isEmpty()) parts_by_texture[texture].push_back({indices_by_texture[texture].size(), box});
+    parts_by_texture[texture].push_back({indices_by_texture[texture].size(), box});
   }
   // The draw list is textures in order (plain white last), each texture's triangles in scene
   // order; it is sent backwards, last triangle first (each keeps its winding), and drawn with

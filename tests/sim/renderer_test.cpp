@@ -254,18 +254,22 @@ TEST(Renderer, TheNearestSurfaceIsSeenAndAtTheSameDepthTheFirstListed) {
   };
   const auto centre = [](const std::vector<sim::MeshPart>& parts) {
     sim::Scene scene;
-    scene.materials = {{{0.9f, 0.1f, 0.1f}, -1}, {{0.1f, 0.9f, 0.1f}, -1}};  // red, green
+    scene.textures = {cv::Mat(2, 2, CV_8UC3, cv::Scalar(230, 30, 30))};  // red
+    // Red and green untextured, then white under the red texture.
+    scene.materials = {{{0.9f, 0.1f, 0.1f}, -1}, {{0.1f, 0.9f, 0.1f}, -1}, {{1, 1, 1}, 0}};
     scene.parts = parts;
     scene.light_direction = {0, 0, 1};
     scene.ambient = 1.0f;
     const sim::Frame frame = front_view(scene, 16);
     const std::uint8_t* p = frame.rgb.data() + 3 * (8 * 16 + 8);
-    return p[0] > p[1] ? std::string("red") : std::string("green");
+    return p[0] > 180 && p[1] < 80 ? "red" : p[1] > 180 && p[0] < 80 ? "green" : "neither";
   };
-  EXPECT_EQ(centre({wall(1, 0), wall(1, 1)}), "red") << "same depth: the first listed";
-  EXPECT_EQ(centre({wall(1, 1), wall(1, 0)}), "green") << "same depth: the first listed";
-  EXPECT_EQ(centre({wall(1, 0), wall(2, 1)}), "red") << "the nearer, listed first";
-  EXPECT_EQ(centre({wall(2, 1), wall(1, 0)}), "red") << "the nearer, listed last";
+  EXPECT_STREQ(centre({wall(1, 0), wall(1, 1)}), "red") << "same depth: the first listed";
+  EXPECT_STREQ(centre({wall(1, 1), wall(1, 0)}), "green") << "same depth: the first listed";
+  EXPECT_STREQ(centre({wall(1, 0), wall(2, 1)}), "red") << "the nearer, listed first";
+  EXPECT_STREQ(centre({wall(2, 1), wall(1, 0)}), "red") << "the nearer, listed last";
+  // Textured parts come before untextured ones in the list, whatever the scene's order.
+  EXPECT_STREQ(centre({wall(1, 1), wall(1, 2)}), "red") << "same depth: the textured";
 }
 
 // Parts wholly out of view are not sent to OpenGL (most of a room's triangles on most poses),
@@ -307,8 +311,8 @@ TEST(Renderer, PartsOutOfViewAreLeftOutAndThePicturesKept) {
   }
   EXPECT_LT(drawn, all / 2) << "most triangles are out of view on most poses";
   // Leaving parts out changed two pixels in 15,100 frames at 256² and none at 64² of eleven rooms
-  // (docs/simulator.md); a part left out wrongly costs many.
-  EXPECT_LE(differing, pixels / 100000) << differing << " of " << pixels << " pixels differ";
+  // (docs/simulator.md); a part left out wrongly costs many more than the four allowed here.
+  EXPECT_LE(differing, pixels / 1000000) << differing << " of " << pixels << " pixels differ";
 }
 
 // A room where many places look alike cannot be learned from pixels: the default scene, at the

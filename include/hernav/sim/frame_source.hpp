@@ -24,8 +24,9 @@ struct FrameView {
 class FrameSource {
  public:
   // The room as `appearance` makes it look (sim.randomize; scene_appearance for its own look).
-  // With a `helper` (which must outlive the source), frames() draws half of each batch on its
-  // display at the same time (with a renderer of its own, made on the first batch).
+  // With a `helper` (which must outlive the source), frames() and frames_into() draw half of
+  // each batch on its display at the same time (with a renderer of its own, made on the first
+  // batch).
   FrameSource(const GlContext& context, std::shared_ptr<const SceneWorld> world, const CameraConfig& camera,
               const Appearance& appearance, bool cache, RenderThread* helper = nullptr);
   ~FrameSource();
