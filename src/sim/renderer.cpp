@@ -172,8 +172,12 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   constexpr int kFloats = 11;
   const std::size_t white = scene.textures.size();
   std::vector<float> vertices;
-  std::vector<std::vector<std::uint32_t>> indices_by_texture(white + 1);
-  std::vector<std::vector<std::pair<std::size_t, Eigen::AlignedBox3f>>> parts_by_texture(white + 1);  // end, box
+  struct Placed {  // a part with triangles, where its vertices start, and its box
+    const MeshPart* part;
+    std::uint32_t base;
+    Eigen::AlignedBox3f box;
+  };
+  std::vector<std::vector<Placed>> parts_by_texture(white + 1);
   for (const auto& part : scene.parts) {
     if (!part.render) continue;
     const Material& material = scene.materials[static_cast<std::size_t>(part.material)];
@@ -186,29 +190,25 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
       const Eigen::Vector2f uv = part.uvs.empty() ? Eigen::Vector2f::Zero() : part.uvs[v];
       vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), uv.x(), uv.y(), c.x(), c.y(), c.z()});
     }
-    for (const auto i : part.indices) indices_by_texture[texture].push_back(base + i);
-    if (part.indices.empty()) continue;
+    if (part.indices.size() < 3) continue;
     Eigen::AlignedBox3f box;
     for (const auto i : part.indices) box.extend(part.positions[i]);
-    parts_by_texture[texture].push_back({indices_by_texture[texture].size(), box});
+    parts_by_texture[texture].push_back({&part, base, box});
   }
   // The draw list is textures in order (plain white last), each texture's triangles in scene
   // order; it is sent backwards, last triangle first (each keeps its winding), and drawn with
   // GL_LEQUAL (Renderer::draw).
   std::vector<std::uint32_t> indices;
-  for (std::size_t t = indices_by_texture.size(); t-- > 0;) {
-    const std::vector<std::uint32_t>& group = indices_by_texture[t];
-    const auto& parts = parts_by_texture[t];
-    if (parts.empty()) continue;
+  for (std::size_t t = parts_by_texture.size(); t-- > 0;) {
+    if (parts_by_texture[t].empty()) continue;
     DrawRange draw{t, {}};
-    for (std::size_t k = parts.size(); k-- > 0;) {
-      const std::size_t begin = k > 0 ? parts[k - 1].first : 0, end = parts[k].first;
-      const std::size_t whole = (end - begin) / 3 * 3;  // whole triangles
-      draw.parts.push_back({static_cast<GLsizei>(whole), indices.size() * sizeof(std::uint32_t), parts[k].second});
+    for (auto placed = parts_by_texture[t].rbegin(); placed != parts_by_texture[t].rend(); ++placed) {
+      const std::vector<std::uint32_t>& own = placed->part->indices;
+      const std::size_t whole = own.size() / 3 * 3;  // whole triangles
+      draw.parts.push_back({static_cast<GLsizei>(whole), indices.size() * sizeof(std::uint32_t), placed->box});
       g.triangles += whole / 3;
-      for (std::size_t last = begin + whole; last >= begin + 3; last -= 3)
-        indices.insert(indices.end(), group.begin() + static_cast<std::ptrdiff_t>(last - 3),
-                       group.begin() + static_cast<std::ptrdiff_t>(last));
+      for (std::size_t last = whole; last >= 3; last -= 3)
+        for (std::size_t k = last - 3; k < last; ++k) indices.push_back(placed->base + own[k]);
     }
     g.draws.push_back(std::move(draw));
   }
