@@ -57,12 +57,18 @@ set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/src/core/source_revisio
 target_include_directories(hernav_core PRIVATE "${CMAKE_BINARY_DIR}/generated")
 hernav_module(sim      DEPS core)
 hernav_module(scenegen DEPS core sim)
+hernav_module(task     DEPS core sim)
 hernav_module(nn       DEPS core)
 target_link_libraries(hernav_nn PRIVATE hernav_dnnl)  # only nn's sources include oneDNN
-hernav_module(report   DEPS core)
-hernav_module(ae       DEPS nn sim scenegen report)
-hernav_module(rl       DEPS nn sim ae report)
-hernav_module(pipeline DEPS core sim scenegen nn ae rl report)
+# GCC 12 reports a false "maybe uninitialized" inside Eigen's AVX-512 GEMM packing
+# (_mm256_undefined_pd), which nn's kernels instantiate; clang has no such warning.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(hernav_nn PRIVATE -Wno-maybe-uninitialized)
+endif()
+hernav_module(plot     DEPS core)
+hernav_module(ae       DEPS nn sim scenegen task plot)
+hernav_module(rl       DEPS nn sim ae task plot)
+hernav_module(pipeline DEPS core sim scenegen task nn ae rl plot)
 hernav_module(exp      DEPS pipeline)
 hernav_module(cli      DEPS pipeline exp)
 

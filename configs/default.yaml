@@ -1,7 +1,7 @@
 # hernav's default preset: small and fast, for a laptop's CPU. The whole pipeline
 # (collect -> train-ae -> train -> eval) takes about 6 minutes on 2 cores with AMX, where
 # `precision: auto` runs the networks in bf16; elsewhere auto means fp32 and the autoencoder's
-# steps take about 3x as long (docs/nn.md).
+# steps take about 3x as long (experiments/bf16/).
 # Paths are relative to this file; run_dir is relative to the folder you run hernav from.
 # `hernav config show` lists every key with its default and meaning.
 run_dir: runs/default
@@ -12,11 +12,13 @@ precision: auto  # bf16 where the CPU has AMX, else fp32
 sim:
   scenes: [../scenes/living_room/scene.yaml]  # thesis scale: about 781 reachable cells
   grid_size: 0.18
+  actions: core
+  camera: {width: 64, height: 64}
+task:
   success_distance: 0.36
   max_steps: 200
-  actions: core
-  collision_ends_episode: false   # hernav variant: a blocked move fails and costs (see rl.reward)
-  camera: {width: 64, height: 64}
+  collision_ends_episode: false   # hernav variant: a blocked move fails and costs (task.reward.collision)
+  reward: {kind: shaped, collision: -1.0}
 dataset:
   frames_per_scene: 160
   include_sim_scenes: true
@@ -25,7 +27,8 @@ ae:
   model:
     resolution: 64
     # 512 numbers and a linear autoencoder beside the convolutions: 26-27 dB PSNR instead of about
-    # 22 (table A.3's convolutions alone code these frames worse than PCA; docs/autoencoder.md).
+    # 22 (table A.3's convolutions alone code these frames worse than PCA;
+    # experiments/autoencoder-probes/).
     latent: 512
     linear_path: true
     bottleneck_channels: 16
@@ -43,7 +46,6 @@ ae:
 rl:
   inputs: images_and_positions
   network: {lstm_units: 128, fc_units: 256}
-  reward: {kind: shaped, collision: -1.0}
   her: {enabled: true, strategy: future, k: 4}
   epsilon: {n: 150, decay_per: episode}
   replay: {capacity: 200000, sequence_length: 8, batch_size: 32}

@@ -10,11 +10,13 @@ adapt_threads: true  # drop to one thread while that is faster (a busy machine);
 sim:
   scenes: [../scenes/living_room/scene.yaml]
   grid_size: 0.18
+  actions: core
+  camera: {width: 256, height: 256, fov_deg: 90}
+task:
   success_distance: 0.36
   max_steps: 200
-  actions: core
   collision_ends_episode: true
-  camera: {width: 256, height: 256, fov_deg: 90}
+  reward: {kind: shaped, collision: -1.0}
 dataset:
   frames_per_scene: 160
   include_sim_scenes: true
@@ -40,7 +42,6 @@ rl:
   inputs: images_and_positions
   network: {lstm_units: 256, fc_units: 512}
   update: {gamma: 0.98, learning_rate: 0.001, target: target_max, target_update: copy, copy_every: 1000}
-  reward: {kind: shaped, collision: -1.0}
   her: {enabled: true, strategy: thesis, k: 4}
   epsilon: {start: 1.0, floor: 0.01, n: 1000, decay_per: episode}
   replay: {capacity: 200000, sequence_length: 8, batch_size: 32}

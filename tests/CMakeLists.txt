@@ -9,7 +9,7 @@ include(GoogleTest)
 # autoencoder's tests read the pipeline's config), and sees only what that module sees.
 # `learning` holds the small runs that must learn: the slowest, so CI's sanitizer pass leaves them
 # out (ctest -LE learning).
-set(test_links core=core sim=sim scenegen=scenegen nn=ae report=report ae=pipeline rl=rl
+set(test_links core=core sim=sim scenegen=scenegen task=task nn=ae plot=plot ae=pipeline rl=rl
                pipeline=pipeline exp=exp cli=cli learning=rl)
 foreach(entry IN LISTS test_links)
   string(REPLACE "=" ";" pair "${entry}")
@@ -45,6 +45,14 @@ add_test(NAME architecture.sim_cannot_include_rl
          COMMAND ${CMAKE_CXX_COMPILER} ${probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/sim_includes_rl.cpp")
 set_tests_properties(architecture.sim_sees_core PROPERTIES LABELS architecture)
 set_tests_properties(architecture.sim_cannot_include_rl PROPERTIES LABELS architecture PASS_REGULAR_EXPRESSION "hernav/rl/agent.hpp: No such file or directory")
+# The same for the task module, between sim and rl.
+set(task_probe_flags -std=c++20 -fsyntax-only -I "${CMAKE_BINARY_DIR}/include-views/task")
+add_test(NAME architecture.task_sees_core
+         COMMAND ${CMAKE_CXX_COMPILER} ${task_probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/task_includes_core.cpp")
+add_test(NAME architecture.task_cannot_include_rl
+         COMMAND ${CMAKE_CXX_COMPILER} ${task_probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/task_includes_rl.cpp")
+set_tests_properties(architecture.task_sees_core PROPERTIES LABELS architecture)
+set_tests_properties(architecture.task_cannot_include_rl PROPERTIES LABELS architecture PASS_REGULAR_EXPRESSION "hernav/rl/replay.hpp: No such file or directory")
 
 # Data-parallel training under `mpirun -np 2` on this machine (label mpi; the learning run also
 # carries `learning`). Added only to an MPI build with an mpirun; otherwise skipped with a note.

@@ -14,7 +14,7 @@ model = DQN("MultiInputPolicy", env, replay_buffer_class=HerReplayBuffer, replay
 model.learn(total_timesteps=steps)
 
 # Greedy episodes under the thesis's protocol: a collision ends the episode as a failure.
-test = hernav.GoalEnv("living_room", latents_from=run, standardize_latents=True, sim__collision_ends_episode=True)
+test = hernav.GoalEnv("living_room", latents_from=run, standardize_latents=True, task__collision_ends_episode=True)
 successes = 0
 for episode in range(100):
     obs, info, done = *test.reset(seed=episode), False

@@ -18,8 +18,8 @@ class Env(gym.Env):
     scene: a bundled room's name ("living_room", ...), a scene.yaml or its folder, or a generated
         room {"category": "kitchen", "seed": 3}; None keeps the config's sim.scenes.
     config: a hernav YAML config (None: the bundled default, configs/default.yaml).
-    overrides / keyword arguments: config keys as for `--set` ({"sim.max_steps": 100}, or
-        sim__max_steps=100). Rewards, ends and actions follow the config (rl.reward, sim.*).
+    overrides / keyword arguments: config keys as for `--set` ({"task.max_steps": 100}, or
+        task__max_steps=100). Rewards and ends follow the config's task section, actions sim.actions.
     depth: also observe a depth image (metres).
     latents_from: a run folder; observations then carry its frozen encoder's code of the frame
         ("latent") instead of the pixels ("rgb"). standardize_latents scales each dimension to
@@ -29,7 +29,9 @@ class Env(gym.Env):
     the pose cache instead of a copy, when sim.pose_cache is on) or "latent", optionally "depth",
     "position" and "goal" (x, z in metres, float64: the values the rewards are computed from) and
     "previous_action". Reaching the goal and a collision under the thesis's rule terminate;
-    sim.max_steps truncates.
+    task.max_steps truncates. The info of each step carries "success" (and, under the name SB3's
+    callbacks and Monitor read, "is_success"), "collision", "distance", "pose", "scene",
+    "shortest_path_m" and "steps".
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -48,6 +50,7 @@ class Env(gym.Env):
         self.action_space = spaces.Discrete(self._task.action_count)
         self.observation_space = spaces.Dict(self._observation_spaces())
         self._seeded = False
+        self._closed = False
 
     # --- spaces -------------------------------------------------------------------------
     def _observation_spaces(self):
@@ -71,17 +74,22 @@ class Env(gym.Env):
     def _info(self, outcome=None):
         e = self._env
         x, z = e.position
+        success = bool(outcome.reached) if outcome else False
         return {
-            "success": bool(outcome.reached) if outcome else False,
+            "success": success,
+            "is_success": success,
             "collision": bool(outcome.collided) if outcome else False,
             "distance": e.distance,
             "pose": np.array([x, z, e.heading], dtype=np.float64),
+            "scene": e.scene,
             "shortest_path_m": e.shortest_path_m,
             "steps": e.steps,
         }
 
     # --- the Gymnasium API ------------------------------------------------------------------
     def reset(self, *, seed=None, options=None):
+        self._check_open("reset")
+        seed = check_seed(seed)
         super().reset(seed=seed)
         # Unseeded first resets draw from Gymnasium's own (randomly seeded) generator.
         if seed is None and not self._seeded:
@@ -91,7 +99,7 @@ class Env(gym.Env):
         start, goal = options.pop("start_pose", -1), options.pop("goal_cell", -1)
         scene = options.pop("scene", -1)
         # Which goals a drawn episode asks for: "train", "validation" (the held-out goal blocks,
-        # sim.goal_split) or "any".
+        # task.goal_split) or "any".
         goals = options.pop("goals", "train")
         if options:
             raise _hernav.HernavError(f"reset: unknown option(s) {', '.join(map(str, options))} "
@@ -100,6 +108,7 @@ class Env(gym.Env):
         return self._observation(), self._info()
 
     def step(self, action):
+        self._check_open("step")
         outcome = self._env.step(_action_index(action))
         return self._observation(), outcome.reward, outcome.terminated, outcome.truncated, self._info(outcome)
 
@@ -110,7 +119,11 @@ class Env(gym.Env):
         return np.array(self._env.rgb())
 
     def close(self):
-        pass
+        self._closed = True
+
+    def _check_open(self, what):
+        if self._closed:
+            raise _hernav.HernavError(f"{what}: the environment is closed")
 
     # --- for users and wrappers -----------------------------------------------------------
     def fill_pose_cache(self):
@@ -154,6 +167,18 @@ def observation_spaces(task):
     out["goal"] = place_space(task)
     out["previous_action"] = spaces.Discrete(task.action_count)
     return out
+
+
+def check_seed(seed, count=1):
+    """A seed as an int, checked: None, or an integer with seed + count - 1 within 64 bits."""
+    if seed is None:
+        return None
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise _hernav.HernavError(f"reset: a seed is one integer, got {seed!r}")
+    seed = int(seed)
+    if not 0 <= seed <= 2**64 - count:
+        raise _hernav.HernavError(f"reset: a seed lies in 0..{2**64 - count} (64 bits), got {seed}")
+    return seed
 
 
 def _action_index(action):

@@ -44,6 +44,8 @@ class GoalEnv(Env):
                               "with SB3 give HerReplayBuffer copy_info_dict=True")
         previous = np.array([i["previous_achieved_goal"] for i in infos], dtype=np.float64).reshape(-1, 2)
         collided = np.array([bool(i["collision"]) for i in infos], dtype=bool)
+        scenes = np.array([int(i.get("scene", 0)) for i in infos], dtype=np.int64)
         shape = achieved.shape[:-1]
-        rewards = self._task.rewards(previous, achieved.reshape(-1, 2).copy(), desired.reshape(-1, 2).copy(), collided)
+        rewards = self._task.rewards(scenes, previous, achieved.reshape(-1, 2).copy(), desired.reshape(-1, 2).copy(),
+                                     collided)
         return float(rewards[0]) if single and shape == () else rewards.reshape(shape)

@@ -1,5 +1,5 @@
 """Config keys from Python: the same dotted keys as `--set`, given as a dict or as keyword
-arguments with `__` for the dots (sim__max_steps=100 is sim.max_steps=100)."""
+arguments with `__` for the dots (task__max_steps=100 is task.max_steps=100)."""
 import json
 import os
 
@@ -14,7 +14,7 @@ def override_list(overrides=None, keywords=None, scene=None):
     out = []
     for key, value in items.items():
         if not isinstance(key, str) or not key:
-            raise HernavError(f"config: keys are dotted strings such as 'sim.max_steps', got {key!r}")
+            raise HernavError(f"config: keys are dotted strings such as 'task.max_steps', got {key!r}")
         if isinstance(value, os.PathLike):
             value = os.fspath(value)
         out.append(f"{key}={value if isinstance(value, str) else json.dumps(value)}")

@@ -7,7 +7,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv as _GymVectorEnv
 from gymnasium.vector.utils import batch_space
 
 from . import _hernav
-from .env import make_task, observation_spaces
+from .env import check_seed, make_task, observation_spaces
 from .scenes import resolve_scene
 from .settings import override_list
 
@@ -65,14 +65,17 @@ class VectorEnv(_GymVectorEnv):
     def _results(self):
         observation = {k: self._take(k) for k in self._OBSERVATION_KEYS if k in self._arrays}
         info = {k: self._take(k) for k in ("success", "collision", "distance", "shortest_path_m")}
+        info["is_success"] = self._take("success")  # the name SB3's callbacks read
         info.update({"_" + k: np.ones(self.num_envs, bool) for k in list(info)})
         return observation, info
 
     def reset(self, *, seed=None, options=None):
+        self._check_open("reset")
         if options:
             raise _hernav.HernavError("reset: VectorEnv takes no options")
         if seed is not None and not isinstance(seed, (int, np.integer)):
             raise _hernav.HernavError("reset: VectorEnv takes one integer seed (env i gets seed + i)")
+        seed = check_seed(seed, self.num_envs)
         if seed is None and not getattr(self, "_seeded", False):
             seed = int(np.random.default_rng().integers(0, 2**62))
         self._seeded = True
@@ -80,6 +83,7 @@ class VectorEnv(_GymVectorEnv):
         return self._results()
 
     def step(self, actions):
+        self._check_open("step")
         actions = np.asarray(actions)
         if not np.issubdtype(actions.dtype, np.integer):
             raise _hernav.HernavError(f"step: actions are integers, got an array of {actions.dtype}")
@@ -93,4 +97,8 @@ class VectorEnv(_GymVectorEnv):
         self._task.fill_pose_cache()
 
     def close_extras(self, **kwargs):
-        pass
+        self._closed = True
+
+    def _check_open(self, what):
+        if getattr(self, "_closed", False):
+            raise _hernav.HernavError(f"{what}: the environment is closed")

@@ -30,12 +30,12 @@ void BatchEnv::step(const std::int64_t* actions, const BatchOutput& out) {
   // Check every action first, so a bad one leaves no env stepped.
   const int n = task_->action_count();
   for (int i = 0; i < count(); ++i)
-    if (!env(i).over() && (actions[i] < 0 || actions[i] >= n))
+    if (!env(i).episodes().over() && (actions[i] < 0 || actions[i] >= n))
       fail("step: action ", actions[i], " of env ", i, " is out of range 0..", n - 1);
   for (int i = 0; i < count(); ++i) {
     TaskEnv& e = env(i);
-    StepOutcome r;
-    const bool restart = e.over();
+    task::TaskStep r;
+    const bool restart = e.episodes().over();
     if (restart) {
       e.reset(std::nullopt);
     } else {
@@ -54,17 +54,17 @@ void BatchEnv::step(const std::int64_t* actions, const BatchOutput& out) {
 
 void BatchEnv::write_observation(int i, const BatchOutput& out) {
   TaskEnv& e = env(i);
-  const sim::Observation& o = e.observation();
+  const task::TaskState& o = e.state();
   const auto row = static_cast<std::size_t>(i);
   if (out.latent) {
     const auto dim = static_cast<std::size_t>(task_->latent_size());
     std::copy_n(e.latent(), dim, out.latent + row * dim);
   }
-  if (out.position) out.position[2 * row] = o.position.x(), out.position[2 * row + 1] = o.position.y();
+  if (out.position) out.position[2 * row] = o.agent.position.x(), out.position[2 * row + 1] = o.agent.position.y();
   if (out.goal) out.goal[2 * row] = o.goal.x(), out.goal[2 * row + 1] = o.goal.y();
-  if (out.previous_action) out.previous_action[i] = e.previous_action();
+  if (out.previous_action) out.previous_action[i] = o.previous_action;
   if (out.distance) out.distance[i] = o.distance;
-  if (out.shortest_path_m) out.shortest_path_m[i] = e.shortest_path_m();
+  if (out.shortest_path_m) out.shortest_path_m[i] = e.episodes().record().episode.shortest_path_m;
 }
 
 void BatchEnv::write_frames(const BatchOutput& out) {
@@ -74,14 +74,14 @@ void BatchEnv::write_frames(const BatchOutput& out) {
   std::vector<int> rows(static_cast<std::size_t>(count()));
   std::iota(rows.begin(), rows.end(), 0);
   std::stable_sort(rows.begin(), rows.end(),
-                   [&](int a, int b) { return env(a).observation().scene < env(b).observation().scene; });
+                   [&](int a, int b) { return env(a).state().agent.scene < env(b).state().agent.scene; });
   std::vector<int> poses;
   for (std::size_t first = 0; first < rows.size();) {
-    const int scene = env(rows[first]).observation().scene;
+    const int scene = env(rows[first]).state().agent.scene;
     std::size_t last = first;
     poses.clear();
-    for (; last < rows.size() && env(rows[last]).observation().scene == scene; ++last)
-      poses.push_back(env(rows[last]).observation().pose);
+    for (; last < rows.size() && env(rows[last]).state().agent.scene == scene; ++last)
+      poses.push_back(env(rows[last]).state().agent.pose);
     sim::FrameSource& source = task_->frames().frames(scene);
     const std::size_t pixels = static_cast<std::size_t>(source.width()) * static_cast<std::size_t>(source.height());
     if (out.rgb) {

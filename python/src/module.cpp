@@ -14,7 +14,6 @@
 #include "batch_env.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/pipeline/config.hpp"
-#include "hernav/rl/reward.hpp"
 #include "hernav/scenegen/scene_generator.hpp"
 #include "hernav/sim/renderer.hpp"
 #include "policy.hpp"
@@ -60,9 +59,9 @@ void bind_task(nb::module_& m) {
       .def_prop_ro("width", [](const Task& t) { return t.config().sim.camera.width; })
       .def_prop_ro("height", [](const Task& t) { return t.config().sim.camera.height; })
       .def_prop_ro("depth", [](const Task& t) { return t.config().sim.camera.depth; })
-      .def_prop_ro("max_steps", [](const Task& t) { return t.config().sim.max_steps; })
+      .def_prop_ro("max_steps", [](const Task& t) { return t.config().task.max_steps; })
       .def_prop_ro("pose_cache", [](const Task& t) { return t.config().sim.pose_cache; })
-      .def_prop_ro("success_distance", [](const Task& t) { return t.config().sim.success_distance; })
+      .def_prop_ro("success_distance", [](const Task& t) { return t.rules().success_distance(); })
       .def_prop_ro("low", [](const Task& t) { return xz(t.low()); })
       .def_prop_ro("high", [](const Task& t) { return xz(t.high()); })
       .def_prop_ro("scenes",
@@ -73,48 +72,53 @@ void bind_task(nb::module_& m) {
                    })
       .def("fill_pose_cache", &Task::fill_pose_cache, nb::call_guard<nb::gil_scoped_release>())
       .def_prop_ro("resolved_config", [](const Task& t) { return config::to_yaml(t.config()); })
-      // Rewards of many transitions at once (HER relabelling): the same function as the env's.
+      // Rewards of many transitions at once (HER relabelling): the task's rules, as the env's steps.
       .def(
           "rewards",
-          [](const Task& t, Array<const double> from, Array<const double> to, Array<const double> goal,
-             Array<const bool> collided) {
+          [](const Task& t, Array<const std::int64_t> scene, Array<const double> from, Array<const double> to,
+             Array<const double> goal, Array<const bool> collided) {
             const std::size_t n = collided.size();
-            if (from.size() != 2 * n || to.size() != 2 * n || goal.size() != 2 * n)
+            if (scene.size() != n || from.size() != 2 * n || to.size() != 2 * n || goal.size() != 2 * n)
               fail("compute_reward: achieved_goal, desired_goal and the infos must describe the same transitions");
             std::vector<double> r(n);
-            for (std::size_t i = 0; i < n; ++i)
-              r[i] = t.reward({from.data()[2 * i], from.data()[2 * i + 1]}, {to.data()[2 * i], to.data()[2 * i + 1]},
-                              {goal.data()[2 * i], goal.data()[2 * i + 1]}, collided.data()[i]);
+            for (std::size_t i = 0; i < n; ++i) {
+              const auto room = static_cast<int>(scene.data()[i]);
+              if (room < 0 || room >= static_cast<int>(t.worlds().size()))
+                fail("compute_reward: info scene ", room, " is not a scene of this env");
+              r[i] = t.rules().reward(room, Eigen::Vector2d{from.data()[2 * i], from.data()[2 * i + 1]},
+                                      Eigen::Vector2d{to.data()[2 * i], to.data()[2 * i + 1]},
+                                      Eigen::Vector2d{goal.data()[2 * i], goal.data()[2 * i + 1]}, collided.data()[i]);
+            }
             return owned_copy(r.data(), {n});
           },
-          "previous_achieved"_a, "achieved"_a, "desired"_a, "collided"_a);
+          "scene"_a, "previous_achieved"_a, "achieved"_a, "desired"_a, "collided"_a);
 }
 
 void bind_task_env(nb::module_& m) {
-  nb::class_<StepOutcome>(m, "StepOutcome")
-      .def_ro("reward", &StepOutcome::reward)
-      .def_ro("terminated", &StepOutcome::terminated)
-      .def_ro("truncated", &StepOutcome::truncated)
-      .def_ro("collided", &StepOutcome::collided)
-      .def_ro("reached", &StepOutcome::reached);
+  nb::class_<task::TaskStep>(m, "StepOutcome")
+      .def_ro("reward", &task::TaskStep::reward)
+      .def_ro("terminated", &task::TaskStep::terminated)
+      .def_ro("truncated", &task::TaskStep::truncated)
+      .def_ro("collided", &task::TaskStep::collided)
+      .def_ro("reached", &task::TaskStep::reached);
   nb::class_<TaskEnv>(m, "TaskEnv")
       .def(nb::init<std::shared_ptr<Task>>(), "task"_a)
       .def("reset", &TaskEnv::reset, "seed"_a = nb::none(), "scene"_a = -1, "start_pose"_a = -1, "goal_cell"_a = -1,
            "goals"_a = "train")
       .def("step", &TaskEnv::step, "action"_a)
-      .def_prop_ro("position", [](const TaskEnv& e) { return xz(e.observation().position); })
-      .def_prop_ro("previous_position", [](const TaskEnv& e) { return xz(e.previous_position()); })
-      .def_prop_ro("goal", [](const TaskEnv& e) { return xz(e.observation().goal); })
-      .def_prop_ro("heading", [](const TaskEnv& e) { return e.observation().heading; })
-      .def_prop_ro("pose", [](const TaskEnv& e) { return e.observation().pose; })
-      .def_prop_ro("cell", [](const TaskEnv& e) { return e.observation().cell; })
-      .def_prop_ro("goal_cell", [](const TaskEnv& e) { return e.observation().goal_cell; })
-      .def_prop_ro("scene", [](const TaskEnv& e) { return e.observation().scene; })
-      .def_prop_ro("distance", [](const TaskEnv& e) { return e.observation().distance; })
-      .def_prop_ro("previous_action", &TaskEnv::previous_action)
-      .def_prop_ro("steps", &TaskEnv::steps)
-      .def_prop_ro("over", &TaskEnv::over)
-      .def_prop_ro("shortest_path_m", &TaskEnv::shortest_path_m)
+      .def_prop_ro("position", [](const TaskEnv& e) { return xz(e.state().agent.position); })
+      .def_prop_ro("previous_position", [](const TaskEnv& e) { return xz(e.state().previous_position); })
+      .def_prop_ro("goal", [](const TaskEnv& e) { return xz(e.state().goal); })
+      .def_prop_ro("heading", [](const TaskEnv& e) { return e.state().agent.heading; })
+      .def_prop_ro("pose", [](const TaskEnv& e) { return e.state().agent.pose; })
+      .def_prop_ro("cell", [](const TaskEnv& e) { return e.state().agent.cell; })
+      .def_prop_ro("goal_cell", [](const TaskEnv& e) { return e.state().goal_cell; })
+      .def_prop_ro("scene", [](const TaskEnv& e) { return e.state().agent.scene; })
+      .def_prop_ro("distance", [](const TaskEnv& e) { return e.state().distance; })
+      .def_prop_ro("previous_action", [](const TaskEnv& e) { return e.state().previous_action; })
+      .def_prop_ro("steps", [](const TaskEnv& e) { return e.state().steps; })
+      .def_prop_ro("over", [](const TaskEnv& e) { return e.episodes().over(); })
+      .def_prop_ro("shortest_path_m", [](const TaskEnv& e) { return e.episodes().record().episode.shortest_path_m; })
       // The frame: a copy, or with view=True a read-only view into the pose cache (it lives as long
       // as the env; without the cache the renderer's buffer is overwritten by the next frame, so
       // that is always a copy).

@@ -4,6 +4,7 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/nn/precision.hpp"
 #include "hernav/rl/agent_checkpoint.hpp"
@@ -36,7 +37,7 @@ Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_
     : encoder_(config, run_dir) {
   const rl::NetworkConfig network =
       rl::network_for(config.rl, encoder_.latent_size(), sim::action_count(config.sim.actions));
-  const std::filesystem::path file = checkpoint.empty() ? rl::agent_checkpoint(run_dir) : checkpoint;
+  const std::filesystem::path file = checkpoint.empty() ? RunFiles(run_dir).agent_latest() : checkpoint;
   if (!is_file(file)) fail(file.string(), ": agent checkpoint not found (run `hernav train` first)");
   network_ = std::make_unique<rl::DrqnNetwork>(network, 1);
   rl::load_agent_network(nn::Checkpoint::load(file), file.string(), *network_, latent_transform_);
@@ -61,7 +62,7 @@ void Policy::begin_episode(int previous_action) {
 
 int Policy::act(const float* latent, const Eigen::Vector2f& position, const Eigen::Vector2f& goal) {
   latent_transform_.apply(latent, encoder_.latent_size(), code_.data());
-  rl::write_observation(layout_, code_.data(), position, goal, previous_action_, x_.data());
+  task::write_observation(layout_, code_.data(), position, goal, previous_action_, x_.data());
   const nn::Tensor<float>& q = network_->forward(x_, &h_, &c_);
   std::copy_n(network_->lstm().final_h().data(), h_.size(), h_.data());
   std::copy_n(network_->lstm().final_c().data(), c_.size(), c_.data());

@@ -13,7 +13,7 @@
 #include "hernav/pipeline/config.hpp"
 #include "hernav/rl/drqn_network.hpp"
 #include "hernav/rl/latent_transform.hpp"
-#include "hernav/rl/observation.hpp"
+#include "hernav/task/observation.hpp"
 
 namespace hernav::python {
 
@@ -55,7 +55,7 @@ class Policy {
 
  private:
   std::unique_ptr<rl::DrqnNetwork> network_;
-  rl::ObservationLayout layout_;
+  task::ObservationLayout layout_;
   rl::LatentTransform latent_transform_;
   Encoder encoder_;
   nn::Tensor<float> x_, h_, c_;

@@ -7,15 +7,16 @@
 #include "hernav/ae/encoder.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/rl/agent_setup.hpp"
-#include "hernav/rl/evaluation.hpp"
-#include "hernav/rl/reward.hpp"
+#include "hernav/rl/latent_transform.hpp"
 
 namespace hernav::python {
 
 pipeline::Config run_config(const std::filesystem::path& run_dir) {
-  const std::filesystem::path file = run_dir / "config.resolved.yaml";
-  if (!is_file(file)) fail(run_dir.string(), ": not a run folder (no config.resolved.yaml; run `hernav train` there first)");
+  const std::filesystem::path file = RunFiles(run_dir).config();
+  if (!is_file(file))
+    fail(run_dir.string(), ": not a run folder (no ", file.filename().string(), "; run `hernav train` there first)");
   return pipeline::load_config(file.string(), {});
 }
 
@@ -27,7 +28,9 @@ std::filesystem::path run_encoder(const pipeline::Config& config, const std::fil
 
 Task::Task(const std::string& config_file, const std::vector<std::string>& overrides,
            const std::filesystem::path& latents_from, bool standardize)
-    : config_(pipeline::load_config(config_file, overrides)), frames_(std::make_unique<sim::Env>(config_.sim)) {
+    : config_(pipeline::load_config(config_file, overrides)),
+      frames_(std::make_unique<sim::Env>(config_.sim)),
+      rules_(config_.task) {
   low_.setConstant(std::numeric_limits<double>::infinity());
   high_ = -low_;
   for (const auto& world : frames_->worlds())
@@ -38,7 +41,7 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
   if (latents_from.empty()) return;
   const pipeline::Config run = run_config(latents_from);
   ae::FrozenEncoder encoder(run_encoder(run, latents_from));
-  latents_ = std::make_unique<rl::LatentTable>(encoder.latent_size());
+  latents_ = std::make_unique<task::LatentTable>(encoder.latent_size());
   rl::encode_all_poses(*frames_, encoder, *latents_);
   if (standardize) *latents_ = rl::LatentTransform::fit(*latents_, latents_->scenes(), true, 0).apply(*latents_);
   const auto dim = static_cast<std::size_t>(latents_->dim());
@@ -56,67 +59,36 @@ void Task::fill_pose_cache() {
   for (int s = 0; s < frames_->scene_count(); ++s) frames_->frames(s).fill_cache();
 }
 
-double Task::reward(const Eigen::Vector2d& from, const Eigen::Vector2d& to, const Eigen::Vector2d& goal,
-                    bool collided) const {
-  return rl::reward(config_.rl.reward, (from - goal).norm(), (to - goal).norm(), collided,
-                    config_.sim.success_distance);
-}
-
-TaskEnv::TaskEnv(std::shared_ptr<Task> task) : task_(std::move(task)), env_(task_->config().sim, task_->worlds()) {}
+TaskEnv::TaskEnv(std::shared_ptr<Task> task)
+    : task_(std::move(task)), episodes_(task_->config().sim, task_->config().task, task_->worlds()) {}
 
 void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose, int goal_cell,
                     const std::string& goals) {
-  const auto goal_set = config::from_name<sim::GoalSet>(goals);
+  const auto goal_set = config::from_name<task::GoalSet>(goals);
   if (!goal_set) fail("reset: goals: expected train, validation or any, got '", goals, "'");
   if (seed) {
     rng_ = Rng(*seed);
-  } else if (!started_) {
+  } else if (!episodes_.started()) {
     rng_ = Rng((static_cast<std::uint64_t>(std::random_device{}()) << 32) ^ std::random_device{}());
   }
   if (start_pose >= 0 || goal_cell >= 0) {
     if (start_pose < 0 || goal_cell < 0) fail("reset: give both start_pose and goal_cell, or neither");
-    env_.reset_to(scene < 0 ? 0 : scene, start_pose, goal_cell);
+    const task::EpisodeSpec episode = episodes_.episode(scene < 0 ? 0 : scene, start_pose, goal_cell);
+    episodes_.begin(episode, static_cast<int>(rng_.below(static_cast<std::uint64_t>(episodes_.action_count()))));
   } else {
-    env_.reset(rng_, *goal_set);
+    episodes_.reset(rng_, *goal_set);
   }
-  previous_action_ = static_cast<int>(rng_.below(static_cast<std::uint64_t>(env_.action_count())));
-  const sim::Observation& o = env_.observation();
-  previous_position_ = o.position;
-  shortest_m_ = rl::shortest_path_m(*env_.world(o.scene).grid, o.cell, o.goal, env_.config().success_distance);
-  steps_ = 0;
-  started_ = true;
-  over_ = false;
-}
-
-StepOutcome TaskEnv::step(int action) {
-  if (!started_) fail("step: call reset before the first step");
-  if (over_) fail("step: the episode is over; call reset first");
-  if (action < 0 || action >= env_.action_count())
-    fail("step: action ", action, " is out of range: the ", config::name_of(env_.config().actions),
-         " action set has actions 0..", env_.action_count() - 1);
-  previous_position_ = env_.observation().position;
-  const sim::StepResult r = env_.step(static_cast<sim::Action>(action));
-  previous_action_ = action;
-  ++steps_;
-  over_ = r.over();
-  StepOutcome out;
-  out.reward = task_->reward(previous_position_, r.observation.position, r.observation.goal, r.collided);
-  out.terminated = r.done;
-  out.truncated = r.timed_out;
-  out.collided = r.collided;
-  out.reached = r.reached;
-  return out;
 }
 
 sim::FrameView TaskEnv::frame() {
-  const sim::Observation& o = env_.observation();
-  return task_->frames().frames(o.scene).frame(o.pose);
+  const sim::AgentState& a = state().agent;
+  return task_->frames().frames(a.scene).frame(a.pose);
 }
 
 const float* TaskEnv::latent() const {
   if (!task_->has_latents()) fail("latent: this environment was made without latents_from (a run folder)");
-  const sim::Observation& o = env_.observation();
-  return task_->latent(o.scene, o.pose);
+  const sim::AgentState& a = state().agent;
+  return task_->latent(a.scene, a.pose);
 }
 
 }  // namespace hernav::python

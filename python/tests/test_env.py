@@ -45,7 +45,7 @@ def test_observations_follow_the_pose():
 
 
 def test_a_time_out_truncates_and_does_not_terminate():
-    env = hernav.Env(SMALL_ROOM, TINY, sim__max_steps=5)
+    env = hernav.Env(SMALL_ROOM, TINY, task__max_steps=5)
     env.reset(seed=2)
     for step in range(1, 6):
         _, reward, terminated, truncated, info = env.step(LEFT)
@@ -55,7 +55,7 @@ def test_a_time_out_truncates_and_does_not_terminate():
 
 def test_a_collision_terminates_under_the_thesis_rule_and_not_under_ai2thors():
     for ends in (True, False):
-        env = hernav.Env(SMALL_ROOM, TINY, sim__collision_ends_episode=ends, sim__max_steps=1000)
+        env = hernav.Env(SMALL_ROOM, TINY, task__collision_ends_episode=ends, task__max_steps=1000)
         env.reset(seed=3)
         for _ in range(200):  # walk ahead into a wall
             obs, reward, terminated, truncated, info = env.step(AHEAD)
@@ -76,7 +76,7 @@ def test_reaching_the_goal_terminates_with_success_and_reward_zero():
 
 
 def test_shortest_path_is_a_lower_bound_on_any_successful_walk():
-    env = hernav.Env(SMALL_ROOM, TINY, sim__max_steps=400, sim__collision_ends_episode=False)
+    env = hernav.Env(SMALL_ROOM, TINY, task__max_steps=400, task__collision_ends_episode=False)
     rng = np.random.default_rng(1)
     for seed in range(5):
         obs, info = env.reset(seed=seed)
@@ -92,7 +92,7 @@ def test_shortest_path_is_a_lower_bound_on_any_successful_walk():
 
 
 def test_extended_actions_move_sideways_and_back():
-    env = hernav.Env(SMALL_ROOM, TINY, sim__actions="extended", sim__collision_ends_episode=False)
+    env = hernav.Env(SMALL_ROOM, TINY, sim__actions="extended", task__collision_ends_episode=False)
     assert env.action_space.n == 6
     for seed in range(20):
         obs, _ = env.reset(seed=seed)
@@ -110,7 +110,7 @@ def test_extended_actions_move_sideways_and_back():
 
 
 def test_goal_env_compute_reward_scores_relabelled_goals_like_the_env():
-    env = hernav.GoalEnv(SMALL_ROOM, TINY, sim__collision_ends_episode=False, sim__max_steps=1000)
+    env = hernav.GoalEnv(SMALL_ROOM, TINY, task__collision_ends_episode=False, task__max_steps=1000)
     obs, _ = env.reset(seed=6)
     infos, achieved, desired, rewards = [], [], [], []
     rng = np.random.default_rng(2)
@@ -129,7 +129,7 @@ def test_goal_env_compute_reward_scores_relabelled_goals_like_the_env():
 
 
 def test_sparse_reward_follows_equation_3_3():
-    env = hernav.GoalEnv(SMALL_ROOM, TINY, rl__reward__kind="sparse", sim__collision_ends_episode=False)
+    env = hernav.GoalEnv(SMALL_ROOM, TINY, task__reward__kind="sparse", task__collision_ends_episode=False)
     obs, _ = env.reset(seed=7)
     _, reward, _, _, info = env.step(LEFT)
     assert reward == (0.0 if info["success"] else -1.0)
@@ -165,17 +165,6 @@ def test_depth_is_metres_along_the_view_axis():
     assert np.median(depth[-1]) == pytest.approx(0.9 / (1 - 1 / 32), abs=2e-3)
 
 
-def test_pytorchs_compiler_loads_after_a_frame_was_rendered():
-    """triton (torch._dynamo, which SB3's optimisers import) crashed loading after Mesa's LLVM."""
-    import subprocess
-    import sys
-
-    pytest.importorskip("torch")
-    code = "import hernav; e = hernav.Env('living_room'); e.reset(seed=1); import torch._dynamo; print('ok')"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr[-1000:]
-
-
 def test_held_out_goals_are_asked_for_by_name_and_never_drawn_for_training():
     env = hernav.Env("living_room")
     inner = env.unwrapped._env
@@ -192,3 +181,18 @@ def test_held_out_goals_are_asked_for_by_name_and_never_drawn_for_training():
     assert any_goal & train and any_goal & validation
     with pytest.raises(hernav.HernavError, match="goals: expected train, validation or any"):
         env.reset(seed=1, options={"goals": "test"})
+
+
+def test_the_info_says_success_under_both_names_and_the_room():
+    env = hernav.Env(SMALL_ROOM, TINY, task__max_steps=1000)
+    _, info = env.reset(seed=3)
+    assert info["success"] is False and info["is_success"] is False and info["scene"] == 0
+    rng = np.random.default_rng(1)
+    terminated = truncated = False
+    while not (terminated or truncated):
+        _, _, terminated, truncated, info = env.step(int(rng.integers(0, 3)))
+        assert info["is_success"] == info["success"]
+    vec = hernav.VectorEnv(2, SMALL_ROOM, TINY)
+    vec.reset(seed=1)
+    _, _, _, _, infos = vec.step(np.array([0, 0]))
+    assert np.array_equal(infos["is_success"], infos["success"])

@@ -24,8 +24,8 @@ def python_error(make):
     return message
 
 
-@pytest.mark.parametrize("key, value", [("bogus.key", "1"), ("sim.max_steps", "many"), ("sim.grid_size", "-3"),
-                                        ("sim.actions", "sideways"), ("rl.reward.kind", "dense")])
+@pytest.mark.parametrize("key, value", [("bogus.key", "1"), ("task.max_steps", "many"), ("sim.grid_size", "-3"),
+                                        ("sim.actions", "sideways"), ("task.reward.kind", "dense")])
 def test_config_errors_carry_the_command_lines_message(key, value):
     expected = cli_error("config", "show", "--set", f"{key}={value}")
     assert python_error(lambda: hernav.Env("living_room", overrides={key: value})) == expected
@@ -53,7 +53,7 @@ def test_an_action_out_of_range_or_of_the_wrong_type_is_an_error(action):
 
 
 def test_stepping_after_the_end_or_before_a_reset_is_an_error():
-    env = hernav.Env(SMALL_ROOM, TINY, sim__max_steps=1)
+    env = hernav.Env(SMALL_ROOM, TINY, task__max_steps=1)
     assert "reset" in python_error(lambda: env.step(0))
     env.reset(seed=1)
     _, _, terminated, truncated, _ = env.step(1)
@@ -92,3 +92,25 @@ def test_compute_reward_without_the_steps_info_says_what_it_needs():
     obs, _ = env.reset(seed=1)
     message = python_error(lambda: env.compute_reward(obs["achieved_goal"][None], obs["desired_goal"][None], [{}]))
     assert "copy_info_dict=True" in message
+
+
+def test_a_closed_env_refuses_to_step_or_reset():
+    env = hernav.Env(SMALL_ROOM, TINY)
+    env.reset(seed=1)
+    env.close()
+    assert python_error(lambda: env.step(0)) == "step: the environment is closed"
+    assert python_error(lambda: env.reset(seed=1)) == "reset: the environment is closed"
+    vec = hernav.VectorEnv(2, SMALL_ROOM, TINY)
+    vec.reset(seed=1)
+    vec.close()
+    assert python_error(lambda: vec.step(np.array([0, 1]))) == "step: the environment is closed"
+
+
+@pytest.mark.parametrize("seed", [2**64, -1, 1.5, "7", True])
+def test_a_seed_that_is_no_64_bit_integer_is_our_error(seed):
+    env = hernav.Env(SMALL_ROOM, TINY)
+    assert "seed" in python_error(lambda: env.reset(seed=seed))
+    env.reset(seed=2**64 - 1)  # the largest seed works
+    vec = hernav.VectorEnv(3, SMALL_ROOM, TINY)
+    assert "seed" in python_error(lambda: vec.reset(seed=2**64 - 2))  # env 2 would get 2**64
+    vec.reset(seed=2**64 - 3)

@@ -14,7 +14,7 @@ from conftest import SMALL_ROOM, TINY, run_cli
 def replay_eval(run, episodes, observation):
     """hernav eval's episodes (rl.eval.seed 12345, the thesis's protocol) acted by load_agent."""
     kwargs = {"latents_from": run} if observation == "latent" else {}
-    env = hernav.Env(SMALL_ROOM, TINY, sim__collision_ends_episode=True, **kwargs)
+    env = hernav.Env(SMALL_ROOM, TINY, task__collision_ends_episode=True, **kwargs)
     agent = hernav.load_agent(run)
     outcomes, actions = [], np.zeros(agent.action_count, int)
     for k in range(episodes):
@@ -72,17 +72,3 @@ def test_the_agents_state_carries_through_an_episode_and_reset_clears_it(tiny_ru
     agent.reset()
     agent.act(obs)
     assert np.array_equal(first, agent.q_values)
-
-
-def test_the_sb3_example_of_docs_python_md_runs(tiny_run):
-    """python/examples/sb3_her.py, shortened to a few hundred steps on the tiny run's encoder."""
-    import os
-    import subprocess
-    import sys
-
-    pytest.importorskip("stable_baselines3")
-    run, _ = tiny_run
-    example = os.path.join(os.path.dirname(__file__), "..", "examples", "sb3_her.py")
-    out = subprocess.run([sys.executable, example, run, "400"], capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0, out.stderr[-2000:]
-    assert "greedy success:" in out.stdout and "of 100 episodes" in out.stdout

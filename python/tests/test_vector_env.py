@@ -55,8 +55,8 @@ def test_vector_env_with_latents_matches_single_envs(tiny_run):
 
 def test_latents_are_the_encoders_codes_of_the_frames(tiny_run):
     run, _ = tiny_run
-    pixels = hernav.Env(SMALL_ROOM, TINY, sim__collision_ends_episode=False)
-    latents = hernav.Env(SMALL_ROOM, TINY, sim__collision_ends_episode=False, latents_from=run)
+    pixels = hernav.Env(SMALL_ROOM, TINY, task__collision_ends_episode=False)
+    latents = hernav.Env(SMALL_ROOM, TINY, task__collision_ends_episode=False, latents_from=run)
     encoder = hernav.Encoder(run)
     a, _ = pixels.reset(seed=13)
     b, _ = latents.reset(seed=13)

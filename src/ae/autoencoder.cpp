@@ -37,7 +37,7 @@ Autoencoder<T>::Autoencoder(const ModelConfig& config, std::uint64_t seed)
   fc2_.init(rng);
   for (auto& b : decoder_) b->init(rng);
   // The linear path starts at zero, so training starts from table A.3's model (a random one
-  // swamped the reconstruction: docs/autoencoder.md).
+  // swamped the reconstruction: experiments/autoencoder-probes/).
 }
 
 template <class T>

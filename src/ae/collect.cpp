@@ -9,9 +9,10 @@
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
 #include "hernav/core/rng.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/core/stop_request.hpp"
-#include "hernav/sim/env.hpp"
 #include "hernav/scenegen/scene_generator.hpp"
+#include "hernav/task/nav_task.hpp"
 
 namespace hernav::ae {
 namespace {
@@ -43,29 +44,31 @@ void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& 
   progress.finish();
 }
 
-// Random-policy rollouts in one scene until `frames` frames are taken; each step's view counts.
-void roll_out(const std::string& scene_path, int scene_index, int frames, const sim::SimConfig& sim, Rng& rng,
-              FrameDataset& out, Progress& progress, std::int64_t& done) {
+// Random-policy episodes of the task in one scene until `frames` frames are taken; each step's
+// view counts, and an episode that ends starts the next.
+void roll_out(const std::string& scene_path, int scene_index, int frames, const sim::SimConfig& sim,
+              const task::TaskConfig& rules, Rng& rng, FrameDataset& out, Progress& progress, std::int64_t& done) {
   sim::SimConfig config = sim;
   config.scenes = {config::Path{scene_path}};
   config.pose_cache = false;  // each frame is used once
-  sim::Env env(config);
-  env.reset(rng);
+  task::NavTask walker(config, rules);
+  const auto next_episode = [&] { walker.begin(walker.draw(rng, task::GoalSet::train)); };
+  next_episode();
   // The walk first, then its frames drawn together (FrameSource::frames), a chunk at a time: the
   // actions never depend on the pixels.
   constexpr int kChunk = 256;
-  std::vector<sim::Observation> walk;
+  std::vector<sim::AgentState> walk;
   std::vector<int> poses;
   for (int begin = 0; begin < frames; begin += kChunk) {
     walk.clear();
     poses.clear();
     for (int k = begin; k < std::min(frames, begin + kChunk); ++k) {
-      walk.push_back(env.observation());
-      poses.push_back(env.observation().pose);
-      const auto result = env.step(static_cast<sim::Action>(rng.below(static_cast<std::uint64_t>(env.action_count()))));
-      if (result.over()) env.reset(rng);
+      walk.push_back(walker.state().agent);
+      poses.push_back(walker.state().agent.pose);
+      const auto result = walker.step(static_cast<int>(rng.below(static_cast<std::uint64_t>(walker.action_count()))));
+      if (result.over()) next_episode();
     }
-    const std::vector<sim::FrameView> views = env.frames(0).frames(poses);
+    const std::vector<sim::FrameView> views = walker.sim().frames(0).frames(poses);
     for (std::size_t k = 0; k < walk.size(); ++k) {
       const auto& o = walk[k];
       out.add(scene_index, o.pose, o.heading, o.position.cast<float>(), views[k].rgb);
@@ -89,11 +92,11 @@ void write_manifest(const std::filesystem::path& file, const FrameDataset& train
 }  // namespace
 
 std::filesystem::path dataset_dir(const DatasetConfig& dataset, const std::filesystem::path& run_dir) {
-  return dataset.path.empty() ? run_dir / "dataset" : dataset.path.path();
+  return dataset.path.empty() ? RunFiles(run_dir).dataset() : dataset.path.path();
 }
 
-CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, const std::filesystem::path& run_dir,
-                       std::uint64_t seed) {
+CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, const task::TaskConfig& rules,
+                       const std::filesystem::path& run_dir, std::uint64_t seed) {
   const std::filesystem::path dir = dataset_dir(dataset, run_dir);
   if (std::filesystem::exists(split_file(dir, "train")) && !dataset.overwrite)
     fail(dir.string(), ": a dataset is already there; set dataset.overwrite=true (or --force) to replace it");
@@ -132,7 +135,7 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
       if (recorded.rfind(staging.string(), 0) == 0) recorded = dir.string() + recorded.substr(staging.string().size());
       set->scenes.push_back(recorded);
       Rng scene_rng(rng.split());
-      roll_out((*names)[i], static_cast<int>(i), dataset.frames_per_scene, sim, scene_rng, *set, progress, done);
+      roll_out((*names)[i], static_cast<int>(i), dataset.frames_per_scene, sim, rules, scene_rng, *set, progress, done);
     }
   }
   progress.finish();

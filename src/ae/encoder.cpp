@@ -13,7 +13,7 @@ FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint) : file_(ch
   const nn::Checkpoint c = nn::Checkpoint::load(checkpoint);
   model_ = std::make_unique<Autoencoder<float>>(get_architecture(c, checkpoint.string()));
   normalizer_ = get_model(c, checkpoint.string(), *model_);
-  if (c.has("lineage.run")) run_id_ = c.get_text("lineage.run");
+  run_id_ = nn::run_id_of(c);
 }
 
 void FrozenEncoder::encode(const std::vector<const std::uint8_t*>& frames, int width, int height, float* out) {

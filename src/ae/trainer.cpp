@@ -14,11 +14,12 @@
 #include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/core/run_id.hpp"
 #include "hernav/core/stop_request.hpp"
 #include "hernav/core/thread_tuner.hpp"
 #include "hernav/nn/loss.hpp"
-#include "hernav/report/plot.hpp"
+#include "hernav/plot/plot.hpp"
 
 namespace hernav::ae {
 namespace {
@@ -100,15 +101,15 @@ void save_reconstructions(Autoencoder<float>& model, const Normalizer& normalize
       cv::resize(bgr, big, cv::Size(cell, cell), 0, 0, cv::INTER_NEAREST);
       big.copyTo(grid(cv::Rect(static_cast<int>(i) * cell, row * cell, cell, cell)));
     }
-  report::write_png(png, grid);
+  plot::write_png(png, grid);
 }
 
 void write_loss_files(const LossHistory& h, const std::filesystem::path& run_dir) {
   std::string csv = "iteration,train_loss,validation_loss,test_loss\n";
-  report::Series train{"training loss", {}, {}, report::palette(0)};
-  report::Series validation{"validation loss (held-out frames of the training rooms)", {}, {}, report::palette(1)};
-  report::Series test{"test loss (rooms never trained on)", {}, {}, report::palette(2)};
-  const auto add = [&](report::Series& series, double value, std::int64_t iteration) {
+  plot::Series train{"training loss", {}, {}, plot::palette(0)};
+  plot::Series validation{"validation loss (held-out frames of the training rooms)", {}, {}, plot::palette(1)};
+  plot::Series test{"test loss (rooms never trained on)", {}, {}, plot::palette(2)};
+  const auto add = [&](plot::Series& series, double value, std::int64_t iteration) {
     if (!std::isfinite(value)) return std::string();
     series.x.push_back(double(iteration));
     series.y.push_back(value);
@@ -120,34 +121,26 @@ void write_loss_files(const LossHistory& h, const std::filesystem::path& run_dir
     train.x.push_back(double(h.iteration[i]));
     train.y.push_back(h.train[i]);
   }
-  write_file_atomic(run_dir / "ae_loss.csv", csv);
+  write_file_atomic(RunFiles(run_dir).ae_loss_csv(), csv);
   // Per-iteration losses are noisy: plot a running mean over 1 % of the run.
   const std::size_t window = std::max<std::size_t>(1, train.y.size() / 100);
-  report::Series smooth = train;
+  plot::Series smooth = train;
   double acc = 0;
   for (std::size_t i = 0; i < train.y.size(); ++i) {
     acc += train.y[i];
     if (i >= window) acc -= train.y[i - window];
     smooth.y[i] = acc / double(std::min(i + 1, window));
   }
-  report::LinePlot plot;
+  plot::LinePlot plot;
   plot.title = "autoencoder reconstruction loss (MSE, normalised pixels)";
   plot.x_label = "iteration";
   plot.y_label = "loss";
   plot.log_y = true;
   plot.series = {smooth, validation, test};
-  plot.save(run_dir / "ae_loss.png");
+  plot.save(RunFiles(run_dir).ae_loss_png());
 }
 
 }  // namespace
-
-std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "ae_latest.ckpt"; }
-
-std::string run_id_of(const std::filesystem::path& checkpoint) {
-  const nn::Checkpoint c = nn::Checkpoint::load(checkpoint);
-  return c.has("lineage.run") ? c.get_text("lineage.run") : "";
-}
-std::filesystem::path best_checkpoint(const std::filesystem::path& run_dir) { return run_dir / "ae_best.ckpt"; }
 
 TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::path& dataset_dir,
                                const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision) {
@@ -174,7 +167,8 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   TrainSummary summary;
   std::string run_id;  // this run's, kept across resumes
 
-  const auto latest = latest_checkpoint(run_dir);
+  const RunFiles files(run_dir);
+  const auto latest = files.ae_latest();
   if (tc.resume && std::filesystem::exists(latest)) {
     const nn::Checkpoint c = nn::Checkpoint::load(latest);
     normalizer = get_model(c, latest.string(), model);
@@ -184,7 +178,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     history = get_history(c);
     // A checkpoint from before held-out frames picked its best on the test rooms: pick again.
     if (c.has("best_selection")) c.read_array<double>("best_selection", std::span<double>(&best, 1));
-    if (c.has("lineage.run")) run_id = c.get_text("lineage.run");
+    run_id = nn::run_id_of(c);
     summary.resumed = true;
     log::info("train-ae: resuming from ", latest.string(), " at iteration ", start);
   }
@@ -245,7 +239,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
         c.put_text("lineage.run", run_id);
         put_model(c, model, normalizer);
         c.put_int("iteration", it + 1);
-        c.save(best_checkpoint(run_dir));
+        c.save(files.ae_best());
       }
     }
     history.iteration.push_back(it + 1);
@@ -270,10 +264,10 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   // ae_summary.json describes the checkpoint the agents use, ae_best.ckpt: measured on fixed
   // subsets of each split, without augmentation (training batches are augmented, and the model
   // changes while they are measured).
-  const nn::Checkpoint best_file = nn::Checkpoint::load(best_checkpoint(run_dir));
+  const nn::Checkpoint best_file = nn::Checkpoint::load(files.ae_best());
   Autoencoder<float> chosen(config.model, seed);
   chosen.set_precision(precision);
-  const Normalizer chosen_normalizer = get_model(best_file, best_checkpoint(run_dir).string(), chosen);
+  const Normalizer chosen_normalizer = get_model(best_file, files.ae_best().string(), chosen);
   const SubsetScore on_train = evaluate(chosen, chosen_normalizer, train, train_subset, tc.eval_batch_size);
   const SubsetScore on_validation = held_out ? evaluate(chosen, chosen_normalizer, train, validation_subset, tc.eval_batch_size)
                                              : SubsetScore{NAN, NAN};
@@ -287,7 +281,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   summary.test_psnr_db = on_test.psnr_db;
   const JsonObject ae_summary = JsonObject()
                                     .add("run_id", run_id)
-                                    .add("checkpoint", "ae_best.ckpt")
+                                    .add("checkpoint", RunFiles::kAeBest)
                                     .add("iteration", summary.best_iteration)
                                     .add("iterations_trained", std::max<std::int64_t>(start, tc.iterations))
                                     .add("selected_on", held_out ? "validation" : "test")
@@ -299,10 +293,10 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
                                     .add("train_psnr_db", summary.train_psnr_db)
                                     .add("validation_psnr_db", summary.validation_psnr_db)
                                     .add("test_psnr_db", summary.test_psnr_db);
-  write_file_atomic(run_dir / "ae_summary.json", ae_summary.str() + "\n");
-  save_reconstructions(chosen, chosen_normalizer, train, frames.train, run_dir / "recon_train.png");
-  if (held_out) save_reconstructions(chosen, chosen_normalizer, train, frames.validation, run_dir / "recon_validation.png");
-  save_reconstructions(chosen, chosen_normalizer, test, spread(test.size(), test.size()), run_dir / "recon_test.png");
+  write_file_atomic(files.ae_summary(), ae_summary.str() + "\n");
+  save_reconstructions(chosen, chosen_normalizer, train, frames.train, files.reconstructions("train"));
+  if (held_out) save_reconstructions(chosen, chosen_normalizer, train, frames.validation, files.reconstructions("validation"));
+  save_reconstructions(chosen, chosen_normalizer, test, spread(test.size(), test.size()), files.reconstructions("test"));
 
   summary.iterations = tc.iterations;
   const std::size_t tail = std::min<std::size_t>(history.train.size(), static_cast<std::size_t>(tc.eval_every));

@@ -28,15 +28,15 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--scene", options->scenes, "scene.yaml to evaluate on, e.g. one it was not trained on (repeatable)")
       ->check(CLI::ExistingFile);
   command->add_option("--goals", options->goals,
-                      "goals to evaluate on: train, validation (held-out goal blocks, sim.goal_split) or any; "
+                      "goals to evaluate on: train, validation (held-out goal blocks, task.goal_split) or any; "
                       "repeatable, each into <run-dir>/eval-<goals> (default: rl.eval.goals, into <run-dir>/eval)")
       ->check(CLI::IsMember({"train", "validation", "any"}));
   command->add_option("--episodes", options->episodes, "greedy episodes (default: rl.eval.episodes)")->check(CLI::Range(1, 10000000));
   command->add_flag("--json", options->json, "print the metrics as one JSON object");
   command->callback([options] {
     const Config config = options->config.load();
-    std::vector<std::optional<sim::GoalSet>> sets;
-    for (const auto& g : options->goals) sets.push_back(config::from_name<sim::GoalSet>(g));  // checked by IsMember
+    std::vector<std::optional<task::GoalSet>> sets;
+    for (const auto& g : options->goals) sets.push_back(config::from_name<task::GoalSet>(g));  // checked by IsMember
     if (sets.empty()) sets.emplace_back();  // rl.eval.goals
     JsonObject all;
     for (const auto& goals : sets) {
@@ -50,9 +50,9 @@ void add_eval_command(CLI::App& app) {
       const auto& m = result.metrics;
       const std::string name(config::name_of(result.goals));
       if (options->json && sets.size() > 1) {
-        all.add_raw(name, rl::metrics_json(m));
+        all.add_raw(name, task::metrics_json(m));
       } else if (options->json) {
-        std::cout << rl::metrics_json(m) << "\n";
+        std::cout << task::metrics_json(m) << "\n";
       } else {
         // Each rate with its 95 % Wilson interval.
         const auto rate = [](double r, const Interval& ci) { return cat(r, " [", ci.low, ", ", ci.high, "]"); };

@@ -28,7 +28,7 @@ void add_experiment_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand(
       "experiment", "run a set of configurations over seeds (resumable) and write a report (docs/experiments.md)");
-  command->add_option("file", options->file, "experiment file, e.g. configs/table-a4.yaml")->required();
+  command->add_option("file", options->file, "experiment file, e.g. experiments/table-a4/config.yaml")->required();
   command->add_option("--set", options->overrides, "override a key of the experiment file: --set seeds=1 (repeatable)");
   command->add_option("--run-dir", options->run_dir, "experiment folder (default: the file's run_dir)");
   command->add_option("--only", options->only, "run only this configuration (repeatable); the report covers all");

@@ -4,7 +4,7 @@
 
 #include "hernav/cli/cli.hpp"
 #include "hernav/core/log.hpp"
-#include "hernav/report/plot.hpp"
+#include "hernav/plot/plot.hpp"
 #include "hernav/sim/renderer.hpp"
 
 namespace hernav::cli {
@@ -48,13 +48,13 @@ void add_render_command(CLI::App& app) {
     cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
     cv::Mat bgr;
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    report::write_png(options->output, bgr);
+    plot::write_png(options->output, bgr);
     log::info("wrote ", options->output, " (", frame.width, "x", frame.height, ", ", context.description(), ")");
     if (camera.depth) {
       cv::Mat depth(frame.height, frame.width, CV_32F, const_cast<float*>(frame.depth.data()));
       cv::Mat millimetres;
       depth.convertTo(millimetres, CV_16U, 1000.0);
-      report::write_png(options->depth_output, millimetres);
+      plot::write_png(options->depth_output, millimetres);
       log::info("wrote ", options->depth_output);
     }
   });

@@ -254,6 +254,59 @@ void Document::apply_override(const std::string& assignment) {
 
 namespace {
 
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+// The map holding the last part of `parts`, or an undefined node when a section on the way is
+// missing; with `make`, missing sections are made.
+YAML::Node parent_of(YAML::Node root, const std::vector<std::string>& parts, bool make) {
+  YAML::Node current;
+  current.reset(root);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = current[parts[i]];
+    if (!next.IsDefined() || next.IsNull()) {
+      if (!make) return YAML::Node(YAML::NodeType::Undefined);
+      current[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(current[parts[i]]);
+    }
+    if (!next.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    current.reset(next);
+  }
+  return current;
+}
+
+}  // namespace
+
+void Document::move_key(const std::string& from, const std::string& to) {
+  const std::vector<std::string> old_parts = split_path(from), new_parts = split_path(to);
+  YAML::Node old_parent = parent_of(root_, old_parts, false);
+  if (!old_parent.IsDefined() || !old_parent.IsMap() || !old_parent[old_parts.back()].IsDefined()) return;
+  const YAML::Node value = old_parent[old_parts.back()];
+  YAML::Node new_parent = parent_of(root_, new_parts, true);
+  if (!new_parent.IsDefined()) fail(from, " moved to ", to, ", but a key on the way there is a value");
+  if (new_parent[new_parts.back()].IsDefined())
+    fail(from, " is the earlier place of ", to, ": give one of them (", to, ")");
+  new_parent[new_parts.back()] = value;
+  old_parent.remove(old_parts.back());
+  // Errors about a value given with --set keep saying --set, under the key's new path.
+  std::set<std::string> renamed;
+  for (const auto& set_path : origin_.set_paths)
+    if (set_path == from || set_path.rfind(from + ".", 0) == 0)
+      renamed.insert(to + set_path.substr(from.size()));
+    else
+      renamed.insert(set_path);
+  origin_.set_paths = std::move(renamed);
+}
+
+namespace {
+
 std::string scalar_text(const YAML::Node& n) { return n.IsScalar() ? n.Scalar() : n.IsNull() ? "null" : "(a block)"; }
 
 std::string difference(const YAML::Node& a, const YAML::Node& b, const std::string& key) {

@@ -27,14 +27,6 @@ int rank_ = 0, size_ = 1;
 
 }  // namespace
 
-bool built_with_mpi() {
-#if HERNAV_HAVE_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 Session::Session(int* argc, char*** argv) {
   const int launched = launched_size();
 #if HERNAV_HAVE_MPI

@@ -67,7 +67,11 @@ void Progress::draw(bool final_line) {
                 format_duration(final_line ? elapsed : eta).c_str());
   line += buffer;
   for (const auto& [name, value] : figures_) {
-    std::snprintf(buffer, sizeof buffer, "  %s %.4g", name.c_str(), value);
+    // A figure not measured yet (a validation before the first evaluation) is NaN: shown as a dash.
+    if (std::isfinite(value))
+      std::snprintf(buffer, sizeof buffer, "  %s %.4g", name.c_str(), value);
+    else
+      std::snprintf(buffer, sizeof buffer, "  %s \u2013", name.c_str());
     line += buffer;
   }
   if (terminal_) {

@@ -15,6 +15,7 @@
 #include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/core/stop_request.hpp"
 #include "hernav/exp/report.hpp"
 #include "hernav/exp/run_clock.hpp"
@@ -91,7 +92,7 @@ std::vector<std::filesystem::path> bundled_scenes() {
 // Environment steps of the run's training episodes (train.csv's steps column): the frames its
 // agent trained on.
 std::int64_t training_steps(const std::filesystem::path& folder) {
-  const auto file = folder / "train.csv";
+  const auto file = RunFiles(folder).train_log();
   if (!is_file(file)) return 0;
   std::istringstream in(read_file(file));
   std::string line;
@@ -145,16 +146,16 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
         for (const auto& s : scenes.get("test")) request.scenes.emplace_back(s);
       else
         request.scenes = bundled_scenes();
-      request.goals = sim::GoalSet::any;
+      request.goals = task::GoalSet::any;
       eval_config.sim.pose_cache = false;  // only the codes are kept; many scenes' frames would fill memory
       eval_config.sim.randomize = sim::RandomizeConfig{};  // the rooms as they are: randomisation is for training
     } else {
       for (const auto& s : c.sim.scenes) request.scenes.push_back(s.path());
-      request.goals = set == "validation" ? sim::GoalSet::validation : sim::GoalSet::train;
+      request.goals = set == "validation" ? task::GoalSet::validation : task::GoalSet::train;
     }
     request.output = folder / ("eval-" + set);
     const auto evaluated = pipeline::eval(eval_config, request);
-    evals.add_raw(set, rl::metrics_json(evaluated.metrics));
+    evals.add_raw(set, task::metrics_json(evaluated.metrics));
     log::info("experiment: ", entry.name, " (", run.rules, ", seed ", run.seed, ") on ", set, ": success ",
               evaluated.metrics.success_rate, ", SPL ", evaluated.metrics.spl);
   }
@@ -285,7 +286,7 @@ pipeline::Config run_config(const ExperimentConfig& e, const PlannedRun& run, co
   const pipeline::Config shared = shared_config(e, root);
   c.run_dir = run.folder.string();
   c.dataset.path = shared.dataset.path;
-  c.rl.train.encoder = config::Path{ae::best_checkpoint(shared.run_dir).string()};
+  c.rl.train.encoder = config::Path{RunFiles(shared.run_dir).ae_best().string()};
   return c;
 }
 

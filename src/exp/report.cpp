@@ -14,9 +14,10 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/json_writer.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/core/statistics.hpp"
-#include "hernav/report/plot.hpp"
-#include "hernav/rl/evaluation.hpp"
+#include "hernav/plot/plot.hpp"
+#include "hernav/task/measures.hpp"
 
 namespace hernav::exp {
 namespace {
@@ -249,7 +250,7 @@ std::vector<std::string> run_revisions(const std::vector<Cell>& cells) {
 // (episode, greedy success) of a run's eval.csv.
 std::vector<std::pair<double, double>> eval_curve(const fs::path& folder) {
   std::vector<std::pair<double, double>> curve;
-  const fs::path file = folder / "eval.csv";
+  const fs::path file = RunFiles(folder).eval_log();
   if (!fs::exists(file)) return curve;
   std::istringstream in(read_file(file));
   std::string line;
@@ -265,8 +266,8 @@ std::vector<std::pair<double, double>> eval_curve(const fs::path& folder) {
 JsonObject cell_json(const Cell& c) {
   const ExperimentEntry& e = *c.entry;
   const auto headline = c.values(c.headline(), "success_rate");
-  // The metrics rl::for_each_metric marks for a summary over seeds.
-  static const std::vector<std::string> summarised = rl::summarised_metrics();
+  // The metrics task::for_each_metric marks for a summary over seeds.
+  static const std::vector<std::string> summarised = task::summarised_metrics();
   JsonObject means, spreads, intervals;
   for (const auto& set : e.evaluate) {
     JsonObject m, s, ci;
@@ -275,7 +276,7 @@ JsonObject cell_json(const Cell& c) {
       m.add(key, mean(v));
       s.add(key, spread(v));
     }
-    rl::for_each_rate(rl::EvalMetrics{}, [&](const char* rate, double, const Interval&) {
+    task::for_each_rate(task::EvalMetrics{}, [&](const char* rate, double, const Interval&) {
       const Interval pooled = c.pooled(set, rate);
       ci.add(rate, std::vector<double>{pooled.low, pooled.high});
     });
@@ -346,7 +347,7 @@ std::string verdict(const Cell* c) {
 void copy_figure(const fs::path& from, const fs::path& to) {
   const cv::Mat image = cv::imread(from.string(), cv::IMREAD_COLOR);
   if (image.empty()) fail(from.string(), ": cannot read the figure");
-  report::write_png(to, image);
+  plot::write_png(to, image);
 }
 
 // Copies the first finished seed's figures into the report, returning their report-relative paths.
@@ -369,7 +370,7 @@ std::vector<std::string> copy_figures(const Cell& c, const fs::path& report) {
 }
 
 void plot_ablation(const std::vector<Cell>& cells, const fs::path& png) {
-  report::LinePlot plot;
+  plot::LinePlot plot;
   plot.title = "HER ablation: greedy success over training (mean over seeds)";
   plot.x_label = "episode";
   plot.y_label = "greedy success";
@@ -381,9 +382,9 @@ void plot_ablation(const std::vector<Cell>& cells, const fs::path& png) {
     for (const auto& run : c.runs)
       if (fs::exists(result_file(run)))
         for (const auto& [episode, success] : eval_curve(run.folder)) by_episode[episode].push_back(success);
-    report::Series s;
+    plot::Series s;
     s.name = c.entry->name + " (" + c.rules + ")";
-    s.color = report::palette(static_cast<int>(plot.series.size()));
+    s.color = plot::palette(static_cast<int>(plot.series.size()));
     for (const auto& [episode, values] : by_episode) s.x.push_back(episode), s.y.push_back(mean(values));
     if (!s.x.empty()) plot.series.push_back(std::move(s));
   }
@@ -393,7 +394,7 @@ void plot_ablation(const std::vector<Cell>& cells, const fs::path& png) {
 // Success on unseen rooms against the number of training rooms: one line per curve, rules and
 // evaluation set, the pooled 95 % Wilson interval as whiskers.
 void plot_generalisation(const std::vector<Cell>& cells, const fs::path& png) {
-  report::LinePlot plot;
+  plot::LinePlot plot;
   plot.title = "Greedy success on unseen rooms against training rooms";
   plot.x_label = "generated training rooms (log scale)";
   plot.y_label = "greedy success (95 % interval)";
@@ -420,11 +421,11 @@ void plot_generalisation(const std::vector<Cell>& cells, const fs::path& png) {
   for (const auto& name : order) {
     auto& points = lines[name];
     std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.rooms < b.rooms; });
-    report::Series line;
+    plot::Series line;
     for (const auto& p : points)
       line.x.push_back(p.rooms), line.y.push_back(p.success), line.low.push_back(p.low), line.high.push_back(p.high);
     line.name = name;
-    line.color = report::palette(static_cast<int>(plot.series.size()));
+    line.color = plot::palette(static_cast<int>(plot.series.size()));
     plot.series.push_back(std::move(line));
   }
   if (!plot.series.empty()) plot.save(png);
@@ -481,7 +482,7 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
   if (const auto table = section("table"); !table.empty()) {
     md << "## Table A.4: validation success\n\n"
        << "Success on each configuration's first evaluation set (validation: goals in the held-out blocks of "
-          "the rooms it trained on, sim.goal_split; train: its training goals; test: rooms never seen) over "
+          "the rooms it trained on, task.goal_split; train: its training goals; test: rooms never seen) over "
           "the greedy evaluation episodes: mean ± sample standard deviation over seeds, and in parentheses the "
           "95 % Wilson interval of the success rate pooled over the seeds' episodes.\n\n"
        << "| row | configuration | thesis | hernav, thesis rules | hernav, hernav rules | target (hernav rules) |\n"
@@ -570,13 +571,15 @@ std::string markdown(const ExperimentConfig& e, const std::vector<Cell>& cells, 
     for (const auto& f : figures) md << "![" << fs::path(f).stem().string() << "](" << f << ") ";
     md << "\n\n";
   }
-  const fs::path shared = root / "shared";
-  if (fs::exists(shared / "ae_loss.png")) {
+  const RunFiles shared(root / "shared");
+  if (fs::exists(shared.ae_loss_png())) {
     make_directories(report / "figures" / "autoencoder");
     md << "### Shared autoencoder\n\n";
-    for (const char* f : {"ae_loss.png", "recon_train.png", "recon_validation.png", "recon_test.png"})
-      if (fs::exists(shared / f)) {
-        copy_figure(shared / f, report / "figures" / "autoencoder" / f);
+    for (const fs::path& file : {shared.ae_loss_png(), shared.reconstructions("train"),
+                                 shared.reconstructions("validation"), shared.reconstructions("test")})
+      if (fs::exists(file)) {
+        const std::string f = file.filename().string();
+        copy_figure(file, report / "figures" / "autoencoder" / f);
         md << "![" << f << "](figures/autoencoder/" << f << ") ";
       }
     md << "\n";

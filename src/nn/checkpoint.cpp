@@ -284,4 +284,8 @@ template void put_adam(Checkpoint&, const std::string&, Adam<double>&);
 template void get_adam(const Checkpoint&, const std::string&, Adam<float>&);
 template void get_adam(const Checkpoint&, const std::string&, Adam<double>&);
 
+std::string run_id_of(const Checkpoint& checkpoint) {
+  return checkpoint.has("lineage.run") ? checkpoint.get_text("lineage.run") : "";
+}
+
 }  // namespace hernav::nn

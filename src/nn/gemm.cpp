@@ -1,9 +1,3 @@
-// GCC 12 reports a false "maybe uninitialized" inside Eigen's AVX-512 GEMM packing (_mm256_undefined_pd);
-// the pragma must precede the Eigen headers.
-#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-
 #include "hernav/nn/gemm.hpp"
 
 #include <omp.h>

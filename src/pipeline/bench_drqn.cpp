@@ -9,6 +9,7 @@
 #include "hernav/ae/ae_checkpoint.hpp"
 #include "hernav/ae/autoencoder.hpp"
 #include "hernav/core/mpi.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/core/threads.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/agent_setup.hpp"
@@ -40,7 +41,7 @@ rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs, rl
     ae::Autoencoder<float> model(config.ae.model, 1);
     nn::Checkpoint c;
     ae::put_model(c, model, ae::Normalizer());
-    c.save(run / "ae_best.ckpt");
+    c.save(RunFiles(run).ae_best());
   }
   rl::RlConfig rl = config.rl;
   rl.train.episodes = episodes;
@@ -49,11 +50,11 @@ rl::AgentTrainSummary time_loop(const Config& config, int episodes, int envs, rl
   rl.train.warmup_transitions = 0;
   rl.train.eval_every = 1 << 30;
   rl.train.checkpoint_every = 1 << 30;
-  rl.train.encoder = config::Path{(run / "ae_best.ckpt").string()};
+  rl.train.encoder = config::Path{RunFiles(run).ae_best().string()};
   rl.train.resume = false;
   rl::AgentTrainSummary loop;
   try {
-    loop = rl::train_agent(config.sim, rl, run, static_cast<std::uint64_t>(config.seed), 0,
+    loop = rl::train_agent(config.sim, config.task, rl, run, static_cast<std::uint64_t>(config.seed), 0,
                            nn::resolve_precision(config.precision));
   } catch (...) {
     std::filesystem::remove_all(run);

@@ -8,26 +8,26 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/rng.hpp"
-#include "hernav/sim/env.hpp"
 #include "hernav/sim/scene_world.hpp"
+#include "hernav/task/nav_task.hpp"
 
 namespace hernav::pipeline {
 namespace {
 
-// Random actions for `seconds`, resetting at episode ends; returns steps per second.
-double steps_per_second(sim::Env& env, Rng& rng, double seconds, std::uint64_t& checksum) {
+// Random actions for `seconds`, a new episode after each end; returns steps per second.
+double steps_per_second(task::NavTask& episodes, Rng& rng, double seconds, std::uint64_t& checksum) {
   using clock = std::chrono::steady_clock;
-  env.reset(rng);
+  episodes.reset(rng);
   std::int64_t steps = 0;
   const auto began = clock::now();
   double elapsed = 0;
   while (elapsed < seconds) {
     for (int k = 0; k < 64; ++k) {
-      const auto result = env.step(static_cast<sim::Action>(rng.below(static_cast<std::uint64_t>(env.action_count()))));
-      const sim::FrameView frame = env.frame();
+      const auto result = episodes.step(static_cast<int>(rng.below(static_cast<std::uint64_t>(episodes.action_count()))));
+      const sim::FrameView frame = episodes.sim().frame();
       checksum += frame.rgb[frame.bytes() / 2];  // keeps the frame from being optimised away
       ++steps;
-      if (result.over()) env.reset(rng);
+      if (result.over()) episodes.reset(rng);
     }
     elapsed = std::chrono::duration<double>(clock::now() - began).count();
   }
@@ -75,8 +75,9 @@ SimBenchResult bench_sim(Config config, const SimBenchOptions& options) {
 
   sim::SimConfig live_config = config.sim;
   live_config.pose_cache = false;
-  sim::Env live(live_config, {world});
-  r.live_steps_per_s = steps_per_second(live, rng, options.seconds, checksum);
+  task::NavTask live_episodes(live_config, config.task, {world});
+  sim::Env& live = live_episodes.sim();
+  r.live_steps_per_s = steps_per_second(live_episodes, rng, options.seconds, checksum);
   r.live_frames_per_s = frames_per_second(live.frames(0), r.poses, 1, rng, options.seconds, checksum);
   r.live_frames_in_flight_per_s =
       frames_per_second(live.frames(0), r.poses, SimBenchResult::kInFlight, rng, options.seconds, checksum);
@@ -93,9 +94,9 @@ SimBenchResult bench_sim(Config config, const SimBenchOptions& options) {
 
   sim::SimConfig cached_config = config.sim;
   cached_config.pose_cache = true;
-  sim::Env cached(cached_config, {world});
+  task::NavTask cached(cached_config, config.task, {world});
   const auto fill_began = std::chrono::steady_clock::now();
-  cached.frames(0).fill_cache();
+  cached.sim().frames(0).fill_cache();
   r.cache_fill_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - fill_began).count();
   r.cached_steps_per_s = steps_per_second(cached, rng, options.seconds, checksum);
   log::debug("frame checksum ", checksum);

@@ -13,7 +13,11 @@ std::filesystem::path data_dir() {
 
 Config load_config(const std::string& file, const std::vector<std::string>& overrides) {
   const std::filesystem::path path = file.empty() ? data_dir() / "configs" / "default.yaml" : std::filesystem::path(file);
-  const auto document = config::Document::load(path, overrides);
+  auto document = config::Document::load(path, overrides);
+  // The episode's rules had no section of their own before the task module (sim.* and rl.reward).
+  for (const char* key : {"success_distance", "max_steps", "collision_ends_episode", "goal_split"})
+    document.move_key(std::string("sim.") + key, std::string("task.") + key);
+  document.move_key("rl.reward", "task.reward");
   Config config;
   document.read_into(config);
   return config;

@@ -2,6 +2,7 @@
 
 #include "hernav/core/files.hpp"
 #include "hernav/core/mpi.hpp"
+#include "hernav/core/run_files.hpp"
 
 namespace hernav::pipeline {
 
@@ -16,7 +17,7 @@ PreparedRun prepare_run_dir(Config& config, std::string_view command) {
   make_directories(run.dir);
   if (mpi::rank() != 0) return run;  // under MPI rank 0 alone writes the run's files
   run.lock.emplace(run.dir, command);
-  write_file_atomic(run.dir / "config.resolved.yaml",
+  write_file_atomic(RunFiles(run.dir).config(),
                     "# The full config of this run, every default filled in; `hernav <command> this-file` reruns it.\n" +
                         config::to_yaml(config));
   return run;

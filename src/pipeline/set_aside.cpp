@@ -8,6 +8,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/mpi.hpp"
+#include "hernav/core/run_files.hpp"
 
 namespace hernav::pipeline {
 
@@ -21,11 +22,7 @@ const char* name_of(Stage stage) { return stage == Stage::train_ae ? "train-ae" 
 // stages write (their temporary files included) are moved. The rest stays: collect's dataset,
 // the resolved config, the lock, earlier set-asides and whatever the user keeps there.
 bool belongs_to(const std::string& name, Stage stage) {
-  const bool autoencoder = name.starts_with("ae_") || name.starts_with("recon_");
-  // train's checkpoints and logs, eval's folder, an experiment's evaluations and result.
-  const bool agent = name.starts_with("agent_") || name.starts_with("train.csv") || name.starts_with("eval.csv") ||
-                     name == "eval" || name.starts_with("eval-") || name.starts_with("result.json");
-  return agent || (stage == Stage::train_ae && autoencoder);
+  return RunFiles::agent_output(name) || (stage == Stage::train_ae && RunFiles::autoencoder_output(name));
 }
 
 // The move is made in a staging folder named for its stage, renamed once every file is in: a

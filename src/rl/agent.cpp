@@ -8,13 +8,12 @@
 
 namespace hernav::rl {
 
-Agent::Agent(DrqnNetwork& network, const ObservationLayout& layout, const LatentTable& latents, int count)
+Agent::Agent(DrqnNetwork& network, const task::ObservationLayout& layout, const task::LatentTable& latents, int count)
     : network_(network),
       layout_(layout),
       latents_(latents),
       count_(count),
-      hidden_(network.config().lstm_units),
-      previous_action_(static_cast<std::size_t>(count), 0) {
+      hidden_(network.config().lstm_units) {
   x_.resize({1, count, layout.size()});
   x_.zero();
   h_.resize({count, hidden_});
@@ -25,16 +24,13 @@ Agent::Agent(DrqnNetwork& network, const ObservationLayout& layout, const Latent
   q_.zero();
 }
 
-void Agent::begin_episode(int row, int previous_action) {
+void Agent::begin_episode(int row) {
   std::fill_n(h_.data() + static_cast<std::size_t>(row) * hidden_, hidden_, 0.0f);
   std::fill_n(c_.data() + static_cast<std::size_t>(row) * hidden_, hidden_, 0.0f);
-  previous_action_[static_cast<std::size_t>(row)] = previous_action;
 }
 
-void Agent::observe(int row, const sim::Observation& o) {
-  write_observation(layout_, latents_.code(o.scene, o.pose), o.position.cast<float>(), o.goal.cast<float>(),
-                    previous_action_[static_cast<std::size_t>(row)],
-                    x_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(layout_.size()));
+void Agent::observe(int row, const task::NavTask& task) {
+  task.observe(layout_, latents_, x_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(layout_.size()));
 }
 
 void Agent::forward() {
@@ -44,11 +40,10 @@ void Agent::forward() {
   std::copy_n(q.data(), q.size(), q_.data());
 }
 
-int Agent::choose(int row, double epsilon, Rng& rng) {
+int Agent::choose(int row, double epsilon, Rng& rng) const {
   const float* q = q_values(row);
   int action = static_cast<int>(std::max_element(q, q + layout_.actions) - q);
   if (epsilon > 0 && rng.chance(epsilon)) action = static_cast<int>(rng.below(static_cast<std::uint64_t>(layout_.actions)));
-  previous_action_[static_cast<std::size_t>(row)] = action;
   return action;
 }
 
@@ -66,70 +61,51 @@ void for_each_row(int count, int threads, const F& f) {
   }
 }
 
-// The outcome's and the lived episode's start, from the env's current reset.
-void begin_records(const sim::Env& env, int first_previous, EpisodeOutcome& out, Episode* lived) {
-  const sim::Observation& start = env.observation();
-  out.scene = start.scene;
-  out.start_pose = start.pose;
-  out.goal_cell = start.goal_cell;
-  out.poses.push_back(start.pose);
-  if (lived) {
-    *lived = Episode();
-    lived->scene = start.scene;
-    lived->goal = start.goal.cast<float>();
-    lived->first_previous_action = first_previous;
-  }
+// The lived episode's start, from the task's current reset.
+void begin_lived(const task::NavTask& task, Episode& lived) {
+  const task::TaskState& start = task.state();
+  lived = Episode();
+  lived.scene = start.agent.scene;
+  lived.goal = start.goal.cast<float>();
+  lived.first_previous_action = start.previous_action;
 }
 
-// One step's share of the outcome and the lived episode; ends the outcome when the step did.
-void record_step(const sim::Env& env, const TaskRules& rules, const sim::Observation& o, int action,
-                 const sim::StepResult& r, EpisodeOutcome& out, Episode* lived) {
-  out.actions.push_back(action);
-  out.poses.push_back(r.observation.pose);
-  out.episode_return += reward(rules.reward, r.previous_distance, r.observation.distance, r.collided, rules.success_distance);
-  if (r.observation.cell != o.cell) out.path_m += env.world(o.scene).grid->grid_size();
-  out.collision = out.collision || r.collided;
-  if (lived) {
-    EpisodeStep step;
-    step.pose = o.pose;
-    step.next_pose = r.observation.pose;
-    step.action = static_cast<std::uint8_t>(action);
-    step.collided = r.collided;
-    step.position = o.position.cast<float>();
-    step.next_position = r.observation.position.cast<float>();
-    lived->steps.push_back(step);
-  }
-  if (r.over()) {
-    out.success = r.reached;
-    out.timeout = r.timed_out;
-    out.steps = r.steps;
-  }
+// One step's share of the lived episode: the state before it and the task's state after it.
+void record_lived(const task::TaskState& before, const task::NavTask& task, int action, bool collided, Episode& lived) {
+  EpisodeStep step;
+  step.pose = before.agent.pose;
+  step.next_pose = task.state().agent.pose;
+  step.action = static_cast<std::uint8_t>(action);
+  step.collided = collided;
+  step.position = before.agent.position.cast<float>();
+  step.next_position = task.state().agent.position.cast<float>();
+  lived.steps.push_back(step);
 }
 
 }  // namespace
 
-std::vector<EpisodeOutcome> run_episodes(std::span<sim::Env* const> envs, Agent& agent, std::span<Rng* const> rngs,
-                                         const TaskRules& rules, const ActOptions& options, std::vector<Episode>* lived) {
-  const int count = static_cast<int>(envs.size());
-  if (count > agent.count() || rngs.size() != envs.size())
+std::vector<task::EpisodeRecord> run_episodes(std::span<task::NavTask* const> tasks, Agent& agent,
+                                              std::span<Rng* const> rngs, const ActOptions& options,
+                                              std::vector<Episode>* lived) {
+  const int count = static_cast<int>(tasks.size());
+  if (count > agent.count() || rngs.size() != tasks.size())
     fail("run_episodes: ", count, " episodes need as many agent rows and random streams");
-  std::vector<EpisodeOutcome> out(static_cast<std::size_t>(count));
+  const auto index = [](int i) { return static_cast<std::size_t>(i); };
   if (lived) lived->assign(static_cast<std::size_t>(count), Episode());
   std::vector<char> running(static_cast<std::size_t>(count), 1);
-  const auto index = [](int i) { return static_cast<std::size_t>(i); };
   for (int i = 0; i < count; ++i) {
-    const int first_previous = static_cast<int>(rngs[index(i)]->below(static_cast<std::uint64_t>(envs[index(i)]->action_count())));
-    agent.begin_episode(i, first_previous);
-    begin_records(*envs[index(i)], first_previous, out[index(i)], lived ? &(*lived)[index(i)] : nullptr);
+    if (tasks[index(i)]->over()) fail("run_episodes: task ", i, " has no episode running; reset it first");
+    agent.begin_episode(i);
+    if (lived) begin_lived(*tasks[index(i)], (*lived)[index(i)]);
   }
   const bool store_state = lived && options.store_state;
   // With the pose cache a step's per-env work (input row, choice, grid step, records) is about
   // a microsecond, less than handing it to another thread costs; on a shared 2-core machine 4
-  // threaded envs collected 5 episodes/s against 1,400 on one thread (docs/scaling.md). So the
+  // threaded envs collected 5 episodes/s against 1,400 on one thread (experiments/parallel-training/). So the
   // worker threads take the per-env work only from kThreadedEnvs envs up.
   constexpr int kThreadedEnvs = 16;
   const int threads = count >= kThreadedEnvs ? std::max(1, std::min(count, omp_get_max_threads())) : 1;
-  // Finished envs keep their row (batch N throughout); its outputs are ignored. The state a
+  // Finished tasks keep their row (batch N throughout); its outputs are ignored. The state a
   // lived step records is the one its observation is fed into.
   const auto observe = [&](int i) {
     if (!running[index(i)]) return;
@@ -138,15 +114,15 @@ std::vector<EpisodeOutcome> run_episodes(std::span<sim::Env* const> envs, Agent&
       episode.h.insert(episode.h.end(), agent.h(i), agent.h(i) + agent.hidden());
       episode.c.insert(episode.c.end(), agent.c(i), agent.c(i) + agent.hidden());
     }
-    agent.observe(i, envs[index(i)]->observation());
+    agent.observe(i, *tasks[index(i)]);
   };
   const auto step = [&](int i) {
     if (!running[index(i)]) return;
-    sim::Env& env = *envs[index(i)];
-    const sim::Observation o = env.observation();
+    task::NavTask& t = *tasks[index(i)];
+    const task::TaskState before = t.state();
     const int action = agent.choose(i, options.epsilon, *rngs[index(i)]);
-    const sim::StepResult r = env.step(static_cast<sim::Action>(action));
-    record_step(env, rules, o, action, r, out[index(i)], lived ? &(*lived)[index(i)] : nullptr);
+    const task::TaskStep r = t.step(action);
+    if (lived) record_lived(before, t, action, r.collided, (*lived)[index(i)]);
     if (r.over()) running[index(i)] = 0;
   };
   for (int left = count; left > 0;) {
@@ -157,15 +133,18 @@ std::vector<EpisodeOutcome> run_episodes(std::span<sim::Env* const> envs, Agent&
       for (int k = 0; k < left; ++k) options.after_step();  // every running env stepped once
     left = static_cast<int>(std::count(running.begin(), running.end(), 1));
   }
-  return out;
+  std::vector<task::EpisodeRecord> records;
+  records.reserve(static_cast<std::size_t>(count));
+  for (task::NavTask* t : tasks) records.push_back(t->record());
+  return records;
 }
 
-EpisodeOutcome run_episode(sim::Env& env, Agent& agent, Rng& rng, const TaskRules& rules, const ActOptions& options,
-                           Episode* lived) {
-  sim::Env* const envs[] = {&env};
+task::EpisodeRecord run_episode(task::NavTask& task, Agent& agent, Rng& rng, const ActOptions& options,
+                                Episode* lived) {
+  task::NavTask* const tasks[] = {&task};
   Rng* const rngs[] = {&rng};
   std::vector<Episode> one;
-  std::vector<EpisodeOutcome> out = run_episodes(envs, agent, rngs, rules, options, lived ? &one : nullptr);
+  std::vector<task::EpisodeRecord> out = run_episodes(tasks, agent, rngs, options, lived ? &one : nullptr);
   if (lived) *lived = std::move(one.front());
   return std::move(out.front());
 }

@@ -5,7 +5,7 @@
 #include <deque>
 #include <opencv2/imgproc.hpp>
 
-#include "hernav/report/plot.hpp"
+#include "hernav/plot/plot.hpp"
 #include "hernav/sim/top_down_map.hpp"
 
 namespace hernav::rl {
@@ -17,12 +17,12 @@ constexpr std::size_t kTrajectoryScenes = 4;  // maps drawn side by side in traj
 
 // One scene's top-down map with up to `count` of its evaluation episodes drawn (start dot, goal
 // star, the path coloured by outcome), titled with the scene's index when there are several.
-cv::Mat draw_trajectories(const sim::SceneWorld& world, int scene, const std::vector<EpisodeOutcome>& outcomes,
+cv::Mat draw_trajectories(const sim::SceneWorld& world, int scene, const std::vector<task::EpisodeRecord>& outcomes,
                           double agent_height, int count, bool titled) {
   sim::TopDownMap map = sim::draw_top_down_map(world, agent_height, 60.0);
   int drawn = 0;
   for (const auto& o : outcomes) {
-    if (o.scene != scene || drawn >= count || o.poses.empty()) continue;
+    if (o.episode.scene != scene || drawn >= count || o.poses.empty()) continue;
     const cv::Scalar color = o.success ? kSuccess : o.collision ? kCollision : kTimeout;
     std::vector<cv::Point> line;
     for (const int pose : o.poses) {
@@ -31,7 +31,7 @@ cv::Mat draw_trajectories(const sim::SceneWorld& world, int scene, const std::ve
     }
     cv::polylines(map.image, line, false, color, 2, cv::LINE_AA);
     cv::circle(map.image, line.front(), 5, cv::Scalar(200, 90, 30), cv::FILLED, cv::LINE_AA);
-    const cv::Point2f goal = map.projection.to_pixel(world.grid->position(o.goal_cell));
+    const cv::Point2f goal = map.projection.to_pixel(world.grid->position(o.episode.goal_cell));
     cv::drawMarker(map.image, goal, cv::Scalar(20, 20, 20), cv::MARKER_STAR, 14, 2, cv::LINE_AA);
     ++drawn;
   }
@@ -103,41 +103,41 @@ void plot_training(const TrainingLog& log, const std::filesystem::path& folder) 
   }
   std::vector<double> ex, es;
   for (std::size_t i = 0; i < log.eval_episode.size(); ++i) ex.push_back(log.eval_episode[i]), es.push_back(log.eval_success[i]);
-  report::LinePlot rates;
+  plot::LinePlot rates;
   rates.title = "training episodes (rolling mean of 100) and greedy evaluations";
   rates.x_label = "episode";
   rates.y_label = "rate";
   rates.y_min = 0;
   rates.y_max = 1;
-  rates.series = {{"success", x, s, report::palette(2)},
-                  {"failure", x, failure, report::palette(3)},
-                  {"F1", x, f1, report::palette(4)},
-                  {"greedy success", ex, es, report::palette(0)}};
+  rates.series = {{"success", x, s, plot::palette(2)},
+                  {"failure", x, failure, plot::palette(3)},
+                  {"F1", x, f1, plot::palette(4)},
+                  {"greedy success", ex, es, plot::palette(0)}};
   rates.save(folder / "learning_curves.png");
 
-  report::LinePlot r;
+  plot::LinePlot r;
   r.title = "success / failure ratio (rolling mean of 100 episodes)";
   r.x_label = "episode";
   r.y_label = "ratio";
-  r.series = {{"success / failure", x, ratio, report::palette(1)}};
+  r.series = {{"success / failure", x, ratio, plot::palette(1)}};
   r.save(folder / "success_ratio.png");
 
   std::vector<double> lx, ly;
   for (std::size_t i = 0; i < log.loss.size(); ++i)
     if (std::isfinite(log.loss[i])) lx.push_back(log.episode[i]), ly.push_back(log.loss[i]);
-  report::LinePlot loss;
+  plot::LinePlot loss;
   loss.title = "TD loss (mean over each episode's updates)";
   loss.x_label = "episode";
   loss.y_label = "loss";
   loss.log_y = true;
-  loss.series = {{"loss", lx, ly, report::palette(0)}, {"rolling mean of 100", lx, rolling_mean(ly, 100), report::palette(1)}};
+  loss.series = {{"loss", lx, ly, plot::palette(0)}, {"rolling mean of 100", lx, rolling_mean(ly, 100), plot::palette(1)}};
   loss.save(folder / "loss.png");
 }
 
-void plot_evaluation(const std::vector<EpisodeOutcome>& outcomes, const EvalMetrics& metrics,
+void plot_evaluation(const std::vector<task::EpisodeRecord>& outcomes, const task::EvalMetrics& metrics,
                      const std::vector<std::shared_ptr<const sim::SceneWorld>>& worlds, double agent_height,
                      const std::filesystem::path& folder, int trajectories) {
-  report::BarPlot steps;
+  plot::BarPlot steps;
   steps.title = "steps per evaluation episode";
   steps.x_label = "episode";
   steps.y_label = "steps";
@@ -147,25 +147,25 @@ void plot_evaluation(const std::vector<EpisodeOutcome>& outcomes, const EvalMetr
   steps.save(folder / "steps.png");
 
   static const char* names[] = {"ahead", "left", "right", "back", "step left", "step right"};
-  report::BarPlot actions;
+  plot::BarPlot actions;
   actions.title = "actions taken in evaluation";
   actions.y_label = "times";
   for (std::size_t a = 0; a < metrics.action_counts.size(); ++a)
-    actions.bars.push_back({a < 6 ? names[a] : std::to_string(a), double(metrics.action_counts[a]), report::palette(int(a))});
+    actions.bars.push_back({a < 6 ? names[a] : std::to_string(a), double(metrics.action_counts[a]), plot::palette(int(a))});
   actions.save(folder / "actions.png");
 
   // Trajectories on the maps of the first scenes the evaluation visited, side by side.
   std::vector<int> scenes;
   for (const auto& o : outcomes)
-    if (std::find(scenes.begin(), scenes.end(), o.scene) == scenes.end() && scenes.size() < kTrajectoryScenes &&
-        o.scene >= 0 && o.scene < int(worlds.size()))
-      scenes.push_back(o.scene);
+    if (std::find(scenes.begin(), scenes.end(), o.episode.scene) == scenes.end() && scenes.size() < kTrajectoryScenes &&
+        o.episode.scene >= 0 && o.episode.scene < int(worlds.size()))
+      scenes.push_back(o.episode.scene);
   if (scenes.empty()) return;
   const int per_scene = std::max(3, (trajectories + int(scenes.size()) - 1) / int(scenes.size()));
   std::vector<cv::Mat> tiles;
   for (const int scene : scenes) tiles.push_back(draw_trajectories(*worlds[std::size_t(scene)], scene, outcomes,
                                                                    agent_height, per_scene, scenes.size() > 1));
-  report::write_png(folder / "trajectories.png", side_by_side_with_legend(tiles));
+  plot::write_png(folder / "trajectories.png", side_by_side_with_legend(tiles));
 }
 
 }  // namespace hernav::rl

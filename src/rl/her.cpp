@@ -1,7 +1,6 @@
 #include "hernav/rl/her.hpp"
 
 #include "hernav/core/error.hpp"
-#include "hernav/rl/reward.hpp"
 
 namespace hernav::rl {
 
@@ -33,7 +32,7 @@ std::optional<Eigen::Vector2f> relabelled_goal(HerStrategy strategy, const Episo
   return std::nullopt;
 }
 
-std::vector<Episode> thesis_copies(const Episode& episode, int k, double success_distance, Rng& rng,
+std::vector<Episode> thesis_copies(const Episode& episode, int k, const task::TaskRules& rules, Rng& rng,
                                    const GoalAllowed& allowed) {
   std::vector<Episode> copies;
   if (episode.length() == 0) return copies;
@@ -55,7 +54,7 @@ std::vector<Episode> thesis_copies(const Episode& episode, int k, double success
         copy.c.insert(copy.c.end(), episode.c.begin() + static_cast<std::ptrdiff_t>(t * hidden),
                       episode.c.begin() + static_cast<std::ptrdiff_t>((t + 1) * hidden));
       }
-      if (within((step.next_position - copy.goal).norm(), success_distance)) break;
+      if (rules.reached(episode.scene, step.next_position, copy.goal)) break;
     }
     copies.push_back(std::move(copy));
   }

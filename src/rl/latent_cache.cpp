@@ -4,7 +4,7 @@
 
 namespace hernav::rl {
 
-void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, LatentTable& table) {
+void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTable& table) {
   constexpr int kBatch = 64;
   std::int64_t total = 0;
   for (int s = 0; s < env.scene_count(); ++s) total += env.world(s).grid->pose_count();

@@ -12,7 +12,7 @@ namespace hernav::rl {
 namespace {
 
 // Every pose's code of the first `scenes` scenes, one row each, in double.
-Eigen::MatrixXd codes_of(const LatentTable& table, int scenes) {
+Eigen::MatrixXd codes_of(const task::LatentTable& table, int scenes) {
   Eigen::Index rows = 0;
   for (int s = 0; s < scenes; ++s) rows += table.poses(s);
   Eigen::MatrixXd x(rows, table.dim());
@@ -25,7 +25,7 @@ Eigen::MatrixXd codes_of(const LatentTable& table, int scenes) {
 
 }  // namespace
 
-LatentTransform LatentTransform::fit(const LatentTable& table, int scenes, bool standardize, int components) {
+LatentTransform LatentTransform::fit(const task::LatentTable& table, int scenes, bool standardize, int components) {
   if (components < 0 || components > table.dim())
     fail("rl.train.latent_components: expected 0 (every dimension) to the encoder's ", table.dim(), ", got ",
          components);
@@ -66,8 +66,8 @@ LatentTransform LatentTransform::fit(const LatentTable& table, int scenes, bool 
   return t;
 }
 
-LatentTable LatentTransform::apply(const LatentTable& table) const {
-  LatentTable out(out_dim(table.dim()));
+task::LatentTable LatentTransform::apply(const task::LatentTable& table) const {
+  task::LatentTable out(out_dim(table.dim()));
   for (int s = 0; s < table.scenes(); ++s) {
     const int scene = out.add_scene(table.poses(s));
     for (int p = 0; p < table.poses(s); ++p) apply(table.code(s, p), table.dim(), out.code(scene, p));

@@ -13,14 +13,14 @@ constexpr std::size_t kEpisodeFields = 5;
 
 }  // namespace
 
-std::vector<EpisodeOutcome> gather_episodes(const std::vector<EpisodeOutcome>& mine) {
+std::vector<task::EpisodeRecord> gather_episodes(const std::vector<task::EpisodeRecord>& mine) {
   if (!mpi::active()) return mine;
   std::vector<double> packed;
   for (const auto& o : mine)
     packed.insert(packed.end(), {double(o.steps), double(o.success), double(o.collision), double(o.timeout),
                                  o.episode_return});
   const std::vector<double> all = mpi::allgather(packed);
-  std::vector<EpisodeOutcome> out(all.size() / kEpisodeFields);
+  std::vector<task::EpisodeRecord> out(all.size() / kEpisodeFields);
   for (std::size_t i = 0; i < out.size(); ++i) {
     const double* p = all.data() + i * kEpisodeFields;
     out[i].steps = static_cast<int>(p[0]);
@@ -32,12 +32,11 @@ std::vector<EpisodeOutcome> gather_episodes(const std::vector<EpisodeOutcome>& m
   return out;
 }
 
-EvalMetrics evaluate_split(sim::Env& env, Agent& actor, int episodes, std::uint64_t seed, const TaskRules& rules,
-                           sim::GoalSet goals) {
-  const int actions = env.action_count();
-  std::vector<double> shortest;
-  const auto mine = evaluate_greedy(env, actor, episodes, seed, rules, goals, &shortest, mpi::rank(), mpi::size());
-  if (!mpi::active()) return summarize(mine, shortest, actions);
+task::EvalMetrics evaluate_split(task::NavTask& task, Agent& actor, int episodes, std::uint64_t seed,
+                                 task::GoalSet goals) {
+  const int actions = task.action_count();
+  const auto mine = evaluate_greedy(task, actor, episodes, seed, goals, mpi::rank(), mpi::size());
+  if (!mpi::active()) return task::summarize(mine, actions);
   // Per episode: its index, success, collision, time-out, steps, metres, shortest metres and the
   // count of each action (the metrics count actions; their order is not needed).
   const std::size_t fields = 7 + static_cast<std::size_t>(actions);
@@ -45,25 +44,25 @@ EvalMetrics evaluate_split(sim::Env& env, Agent& actor, int episodes, std::uint6
   for (std::size_t j = 0; j < mine.size(); ++j) {
     const auto& o = mine[j];
     packed.insert(packed.end(), {double(mpi::rank() + static_cast<int>(j) * mpi::size()), double(o.success),
-                                 double(o.collision), double(o.timeout), double(o.steps), o.path_m, shortest[j]});
+                                 double(o.collision), double(o.timeout), double(o.steps), o.path_m,
+                                 o.episode.shortest_path_m});
     for (int a = 0; a < actions; ++a) packed.push_back(double(std::count(o.actions.begin(), o.actions.end(), a)));
   }
   const std::vector<double> all = mpi::allgather(packed);
-  std::vector<EpisodeOutcome> outcomes(static_cast<std::size_t>(episodes));
-  std::vector<double> shortest_all(static_cast<std::size_t>(episodes), NAN);
+  std::vector<task::EpisodeRecord> outcomes(static_cast<std::size_t>(episodes));
   for (std::size_t i = 0; i + fields <= all.size(); i += fields) {
     const double* p = all.data() + i;
     const auto k = static_cast<std::size_t>(p[0]);
-    EpisodeOutcome& o = outcomes.at(k);
+    task::EpisodeRecord& o = outcomes.at(k);
     o.success = p[1] != 0;
     o.collision = p[2] != 0;
     o.timeout = p[3] != 0;
     o.steps = static_cast<int>(p[4]);
     o.path_m = p[5];
-    shortest_all[k] = p[6];
+    o.episode.shortest_path_m = p[6];
     for (int a = 0; a < actions; ++a) o.actions.insert(o.actions.end(), static_cast<std::size_t>(p[7 + a]), a);
   }
-  return summarize(outcomes, shortest_all, actions);
+  return task::summarize(outcomes, actions);
 }
 
 }  // namespace hernav::rl

@@ -7,14 +7,14 @@
 
 namespace hernav::rl {
 
-SequenceReplay::SequenceReplay(const ReplayConfig& config, const HerConfig& her, const TaskRules& rules)
+SequenceReplay::SequenceReplay(const ReplayConfig& config, const HerConfig& her, const task::TaskRules& rules)
     : config_(config), her_(her), rules_(rules) {}
 
 void SequenceReplay::add(const Episode& episode, Rng& rng) {
   if (episode.length() == 0) return;
   std::vector<Episode> incoming{episode};
   if (her_.enabled && her_.strategy == HerStrategy::thesis) {
-    auto copies = thesis_copies(episode, her_.k, rules_.success_distance, rng, allowed_);
+    auto copies = thesis_copies(episode, her_.k, rules_, rng, allowed_);
     incoming.insert(incoming.end(), std::make_move_iterator(copies.begin()), std::make_move_iterator(copies.end()));
   }
   for (auto& e : incoming) {
@@ -58,10 +58,8 @@ void SequenceReplay::targets(const SequenceSample& sample, float* rewards, float
     rewards[i] = dones[i] = mask[i] = 0.0f;
     if (ended || t >= e.length()) continue;
     const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
-    const double d_t = (step.position - sample.goal).norm();
-    const double d_next = (step.next_position - sample.goal).norm();
-    rewards[i] = static_cast<float>(reward(rules_.reward, d_t, d_next, step.collided, rules_.success_distance));
-    const bool done = within(d_next, rules_.success_distance) || (step.collided && rules_.collision_terminal);
+    rewards[i] = static_cast<float>(rules_.reward(e.scene, step.position, step.next_position, sample.goal, step.collided));
+    const bool done = rules_.terminal(rules_.reached(e.scene, step.next_position, sample.goal), step.collided);
     dones[i] = done ? 1.0f : 0.0f;
     // Burn-in steps (before the sequence's start) warm the LSTM up but carry no loss.
     const bool in_loss = t >= sample.start && t < sample.start + config_.sequence_length;
@@ -73,8 +71,8 @@ void SequenceReplay::targets(const SequenceSample& sample, float* rewards, float
     for (int i = 0; i < length; ++i) mask[i] = i == last ? 1.0f : 0.0f;
 }
 
-void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const ObservationLayout& layout,
-                          const LatentTable& latents, SequenceBatch& batch) const {
+void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const task::ObservationLayout& layout,
+                          const task::LatentTable& latents, SequenceBatch& batch) const {
   const int tau = config_.window();
   const int b_count = static_cast<int>(samples.size());
   const int width = layout.size();
@@ -104,10 +102,10 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const Obse
       float* out = batch.inputs.data() + (static_cast<std::size_t>(i) * static_cast<std::size_t>(b_count) + static_cast<std::size_t>(b)) * static_cast<std::size_t>(width);
       if (t < e.length()) {
         const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
-        write_observation(layout, latents.code(e.scene, step.pose), step.position, s.goal, e.previous_action(t), out);
+        task::write_observation(layout, latents.code(e.scene, step.pose), step.position, s.goal, e.previous_action(t), out);
       } else {
         const EpisodeStep& last = e.steps.back();
-        write_observation(layout, latents.code(e.scene, last.next_pose), last.next_position, s.goal, last.action, out);
+        task::write_observation(layout, latents.code(e.scene, last.next_pose), last.next_position, s.goal, last.action, out);
       }
     }
   }

@@ -8,11 +8,11 @@
 #include <numeric>
 
 #include "hernav/ae/encoder.hpp"
-#include "hernav/ae/trainer.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/mpi.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/core/run_id.hpp"
 #include "hernav/core/stop_request.hpp"
 #include "hernav/core/thread_tuner.hpp"
@@ -31,16 +31,16 @@ namespace {
 
 using clock = std::chrono::steady_clock;
 
-// The run folder's own encoder (ae_best.ckpt) must come from the autoencoder run that the
-// folder's ae_latest.ckpt continues: otherwise the folder mixes two autoencoder runs
-// (docs/reliability.md). Checkpoints from before run ids carry none and pass.
+// The run folder's own encoder (its best autoencoder checkpoint) must come from the autoencoder
+// run that the folder's latest autoencoder checkpoint continues: otherwise the folder mixes two
+// autoencoder runs (docs/reliability.md). Checkpoints from before run ids carry none and pass.
 void check_encoder_lineage(const RlConfig& rl, const std::filesystem::path& run_dir, const ae::FrozenEncoder& encoder) {
-  const std::filesystem::path latest = ae::latest_checkpoint(run_dir);
+  const std::filesystem::path latest = RunFiles(run_dir).ae_latest();
   if (!rl.train.encoder.empty() || encoder.run_id().empty() || !std::filesystem::exists(latest)) return;
-  const std::string folder_run = ae::run_id_of(latest);
+  const std::string folder_run = nn::run_id_of(nn::Checkpoint::load(latest));
   if (!folder_run.empty() && folder_run != encoder.run_id())
     fail(encoder.file().string(), " is from autoencoder run ", encoder.run_id(), " but ", latest.string(), " from run ",
-         folder_run, "; finish that run with `hernav train-ae` (it rewrites ae_best.ckpt) or start it again with "
+         folder_run, "; finish that run with `hernav train-ae` (it rewrites the best checkpoint) or start it again with "
          "`hernav train-ae --restart`");
 }
 
@@ -51,17 +51,17 @@ void check_encoder_lineage(const RlConfig& rl, const std::filesystem::path& run_
 // the ranks' gradients averaged. With one env and one rank a round is one episode and its updates.
 class AgentTraining {
  public:
-  AgentTraining(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir,
-                std::uint64_t seed, nn::Precision precision);
+  AgentTraining(const sim::SimConfig& sim_config, const task::TaskConfig& task_config, const RlConfig& rl,
+                const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision);
 
   AgentTrainSummary run(int stop_after);
 
  private:
   void resume();
   void check_ranks_agree() const;
-  std::vector<EpisodeOutcome> play_round(int mine, std::vector<Episode>& lived);
+  std::vector<task::EpisodeRecord> play_round(int mine, std::vector<Episode>& lived);
   double update();  // the mean loss of the round's updates over all ranks (NaN when none ran)
-  void record_round(int episode, const std::vector<EpisodeOutcome>& outcomes, double mean_loss);
+  void record_round(int episode, const std::vector<task::EpisodeRecord>& outcomes, double mean_loss);
   void evaluate(int episode);
   void save(int episode);
 
@@ -72,11 +72,10 @@ class AgentTraining {
   // One process with one env decays a per-step ε inside the episode, as always; otherwise ε
   // stays put during a round and decays after it by every rank's steps.
   bool decay_inside_;
-  sim::Env env_;
+  task::NavTask task_;
   ae::FrozenEncoder encoder_;  // first: its code's size sizes the network
   NetworkConfig network_;
-  ObservationLayout layout_;
-  TaskRules rules_;
+  task::ObservationLayout layout_;
   // The same seed on every rank: the networks start identical and the averaged gradients keep
   // them so. Episodes, replay sampling and HER draw from a stream of the rank's own.
   DoubleQLearner learner_;
@@ -85,18 +84,18 @@ class AgentTraining {
   Rng rng_;
   TrainingLog history_;
   int start_episode_ = 0;
-  LatentTable latents_;  // every pose's code from the frozen encoder, through latent_transform_
+  task::LatentTable latents_;  // every pose's code from the frozen encoder, through latent_transform_
   LatentTransform latent_transform_;
   // Rank 0 keeps the run's checkpoint; every other rank one of its own, for its replay and RNG.
   std::filesystem::path checkpoint_file_;
-  // Evaluation follows the thesis's protocol in an env of its own (sharing the loaded scenes
+  // Evaluation follows the thesis's protocol in a task of its own (sharing the loaded scenes
   // unless rl.eval.scenes names others).
-  std::unique_ptr<sim::Env> eval_env_;
-  LatentTable eval_latents_;
-  // envs > 1: the environments share the loaded scenes (read-only while they step); each draws
-  // from a stream split off the rank's stream at the start of every round, so the checkpointed
-  // stream alone decides them. One env draws from the rank's stream itself.
-  std::vector<std::unique_ptr<sim::Env>> pool_;
+  std::unique_ptr<task::NavTask> eval_task_;
+  task::LatentTable eval_latents_;
+  // envs > 1: the tasks share the loaded scenes (read-only while they step); each draws from a
+  // stream split off the rank's stream at the start of every round, so the checkpointed stream
+  // alone decides them. One env draws from the rank's stream itself.
+  std::vector<std::unique_ptr<task::NavTask>> pool_;
   std::vector<Rng> env_rngs_;
   std::unique_ptr<Agent> actor_, eval_actor_;
   SequenceBatch batch_;
@@ -104,7 +103,7 @@ class AgentTraining {
   std::int64_t updates_ = 0, sequences_ = 0;
   std::string run_id_;  // this agent run's (core/run_id.hpp), kept across resumes
   std::deque<int> recent_;  // successes of the last 100 episodes
-  EvalMetrics last_eval_;
+  task::EvalMetrics last_eval_;
   // When the episode loop began, and the seconds its evaluations took: the evaluation log line
   // gives the training time without them (what a comparison with other trainers counts).
   clock::time_point loop_began_;
@@ -113,33 +112,32 @@ class AgentTraining {
   ThreadTuner episode_threads_ = phase_tuner(), update_threads_ = phase_tuner();
 };
 
-AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const RlConfig& rl, const std::filesystem::path& run_dir,
-                             std::uint64_t seed, nn::Precision precision)
+AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskConfig& task_config, const RlConfig& rl,
+                             const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision)
     : rl_(rl),
       tc_(rl.train),
       run_dir_(run_dir),
       envs_(rl.train.envs),
       decay_inside_(rl.train.envs == 1 && mpi::size() == 1),
-      env_(sim_config),
+      task_(sim_config, task_config),
       encoder_(encoder_checkpoint(rl, run_dir)),
-      network_(network_for(rl, encoder_.latent_size(), env_.action_count())),
+      network_(network_for(rl, encoder_.latent_size(), task_.action_count())),
       layout_(layout_for(network_)),
-      rules_(rules_for(sim_config, rl)),
       learner_(network_, rl.update, seed),
-      replay_(rl.replay, rl.her, rules_),
+      replay_(rl.replay, rl.her, task_.rules()),
       epsilon_(rl.epsilon),
       rng_(episode_stream_seed(seed, mpi::rank())),
-      latents_(encode_scenes(env_, encoder_)),
-      checkpoint_file_(agent_rank_checkpoint(run_dir, mpi::rank())),
+      latents_(encode_scenes(task_.sim(), encoder_)),
+      checkpoint_file_(RunFiles(run_dir).agent_rank(mpi::rank())),
       eval_latents_(network_.latent) {
   if (envs_ < 1) fail("rl.train.envs: expected at least 1, got ", envs_);
   log::info("train: the encoder ", encoder_.file().string(), " codes each frame in ", encoder_.latent_size(), " numbers");
   learner_.set_precision(precision);
   // Held-out goals stay held out from HER too: a relabelled goal must be a training goal.
-  if (sim_config.goal_split.validation > 0)
+  if (task_config.goal_split.validation > 0)
     replay_.set_goal_filter([this](int scene, const Eigen::Vector2f& position) {
-      const int cell = env_.world(scene).grid->cell_near(position.cast<double>());
-      return cell >= 0 && !env_.goal_cells(scene).is_validation[static_cast<std::size_t>(cell)];
+      const int cell = task_.sim().world(scene).grid->cell_near(position.cast<double>());
+      return cell >= 0 && !task_.goal_cells(scene).is_validation[static_cast<std::size_t>(cell)];
     });
   env_rngs_.resize(static_cast<std::size_t>(envs_));
   if (mpi::active())
@@ -155,15 +153,17 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const RlConfig& r
   check_ranks_agree();
   if (!latent_transform_.empty()) latents_ = latent_transform_.apply(latents_);
 
-  const sim::SimConfig eval_config = evaluation_config(sim_config, rl);
+  const sim::SimConfig eval_scenes = evaluation_scenes(sim_config, rl);
+  const task::TaskConfig eval_rules = evaluation_rules(task_config);
   const bool separate_eval = !rl.eval.scenes.empty();
-  eval_env_ = separate_eval ? std::make_unique<sim::Env>(eval_config)
-                            : std::make_unique<sim::Env>(eval_config, env_.worlds());
-  if (separate_eval) eval_latents_ = encode_scenes(*eval_env_, encoder_, latent_transform_);
+  eval_task_ = separate_eval ? std::make_unique<task::NavTask>(eval_scenes, eval_rules)
+                             : std::make_unique<task::NavTask>(eval_scenes, eval_rules, task_.sim().worlds());
+  if (separate_eval) eval_latents_ = encode_scenes(eval_task_->sim(), encoder_, latent_transform_);
   actor_ = std::make_unique<Agent>(learner_.online(), layout_, latents_, envs_);
   eval_actor_ = std::make_unique<Agent>(learner_.online(), layout_, separate_eval ? eval_latents_ : latents_);
   if (envs_ > 1)
-    for (int i = 0; i < envs_; ++i) pool_.push_back(std::make_unique<sim::Env>(sim_config, env_.worlds()));
+    for (int i = 0; i < envs_; ++i)
+      pool_.push_back(std::make_unique<task::NavTask>(sim_config, task_config, task_.sim().worlds()));
 }
 
 void AgentTraining::resume() {
@@ -202,19 +202,19 @@ void AgentTraining::check_ranks_agree() const {
          highest, "); start again with --restart");
 }
 
-std::vector<EpisodeOutcome> AgentTraining::play_round(int mine, std::vector<Episode>& lived) {
+std::vector<task::EpisodeRecord> AgentTraining::play_round(int mine, std::vector<Episode>& lived) {
   if (mine == 0) return {};
-  std::vector<sim::Env*> envs;
+  std::vector<task::NavTask*> tasks;
   std::vector<Rng*> streams;
   if (envs_ == 1) {
-    env_.reset(rng_);
-    envs.push_back(&env_);
+    task_.reset(rng_);
+    tasks.push_back(&task_);
     streams.push_back(&rng_);
   } else {
     for (std::size_t i = 0; i < static_cast<std::size_t>(mine); ++i) {
       env_rngs_[i] = Rng(rng_.split());
       pool_[i]->reset(env_rngs_[i]);
-      envs.push_back(pool_[i].get());
+      tasks.push_back(pool_[i].get());
       streams.push_back(&env_rngs_[i]);
     }
   }
@@ -222,7 +222,7 @@ std::vector<EpisodeOutcome> AgentTraining::play_round(int mine, std::vector<Epis
   act.epsilon = epsilon_.value();
   act.store_state = rl_.replay.stored_state;
   if (decay_inside_) act.after_step = [this] { epsilon_.after_step(); };
-  return run_episodes(envs, *actor_, streams, rules_, act, &lived);
+  return run_episodes(tasks, *actor_, streams, act, &lived);
 }
 
 double AgentTraining::update() {
@@ -252,9 +252,9 @@ double AgentTraining::update() {
   return loss[1] > 0 ? loss[0] / loss[1] : NAN;
 }
 
-void AgentTraining::record_round(int episode, const std::vector<EpisodeOutcome>& outcomes, double mean_loss) {
+void AgentTraining::record_round(int episode, const std::vector<task::EpisodeRecord>& outcomes, double mean_loss) {
   // Every rank keeps the same log and ε from all ranks' episodes; rank 0 writes them.
-  const std::vector<EpisodeOutcome> all = gather_episodes(outcomes);
+  const std::vector<task::EpisodeRecord> all = gather_episodes(outcomes);
   if (!decay_inside_)
     for (const auto& o : all)
       for (int k = 0; k < o.steps; ++k) epsilon_.after_step();
@@ -270,8 +270,8 @@ void AgentTraining::evaluate(int episode) {
   const auto began = clock::now();
   const double learning_s = std::chrono::duration<double>(began - loop_began_).count() - eval_s_;
   episode_threads_.use_next();
-  last_eval_ = evaluate_split(*eval_env_, *eval_actor_, tc_.eval_episodes, static_cast<std::uint64_t>(rl_.eval.seed),
-                              rules_, rl_.eval.goals);
+  last_eval_ = evaluate_split(*eval_task_, *eval_actor_, tc_.eval_episodes, static_cast<std::uint64_t>(rl_.eval.seed),
+                              rl_.eval.goals);
   history_.add_eval(episode, last_eval_);
   log::info("train: episode ", episode, ": greedy success ", last_eval_.success_rate, ", collisions ",
             last_eval_.collision_rate, ", SPL ", last_eval_.spl, ", after ", learning_s,
@@ -303,7 +303,7 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
   while (episode < end_episode) {
     const int round = std::min(envs_ * ranks_, end_episode - episode);
     const int mine = round / ranks_ + (rank_ < round % ranks_ ? 1 : 0);
-    std::vector<EpisodeOutcome> outcomes;
+    std::vector<task::EpisodeRecord> outcomes;
     std::vector<Episode> lived;
     episode_threads_.run([&] {
       outcomes = play_round(mine, lived);
@@ -348,11 +348,11 @@ AgentTrainSummary AgentTraining::run(int stop_after) {
 
 }  // namespace
 
-AgentTrainSummary train_agent(const sim::SimConfig& sim, const RlConfig& rl,
+AgentTrainSummary train_agent(const sim::SimConfig& sim, const task::TaskConfig& task, const RlConfig& rl,
                               const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after,
                               nn::Precision precision) {
   const auto began = clock::now();
-  AgentTraining training(sim, rl, run_dir, seed, precision);
+  AgentTraining training(sim, task, rl, run_dir, seed, precision);
   AgentTrainSummary summary = training.run(stop_after);
   summary.seconds = std::chrono::duration<double>(clock::now() - began).count();
   return summary;

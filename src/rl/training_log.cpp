@@ -4,6 +4,7 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/core/run_files.hpp"
 
 namespace hernav::rl {
 namespace {
@@ -23,7 +24,7 @@ std::string number(double v) { return std::isfinite(v) ? cat(v) : std::string();
 
 }  // namespace
 
-void TrainingLog::add_episode(int number_, const EpisodeOutcome& o, double eps, double mean_loss) {
+void TrainingLog::add_episode(int number_, const task::EpisodeRecord& o, double eps, double mean_loss) {
   episode.push_back(number_);
   steps.push_back(o.steps);
   success.push_back(o.success);
@@ -33,7 +34,7 @@ void TrainingLog::add_episode(int number_, const EpisodeOutcome& o, double eps, 
   loss.push_back(mean_loss);
 }
 
-void TrainingLog::add_eval(int number_, const EvalMetrics& m) {
+void TrainingLog::add_eval(int number_, const task::EvalMetrics& m) {
   eval_episode.push_back(number_);
   eval_success.push_back(m.success_rate);
   eval_collision.push_back(m.collision_rate);
@@ -48,12 +49,12 @@ void TrainingLog::write_csv(const std::filesystem::path& run_dir) const {
   for (std::size_t i = 0; i < episode.size(); ++i)
     train += cat(episode[i], ",", episode_return[i], ",", steps[i], ",", success[i], ",", collision[i], ",", epsilon[i],
                  ",", number(loss[i]), "\n");
-  write_file_atomic(run_dir / "train.csv", train);
+  write_file_atomic(RunFiles(run_dir).train_log(), train);
   std::string eval = "episode,success_rate,collision_rate,timeout_rate,spl,f1,mean_steps_success\n";
   for (std::size_t i = 0; i < eval_episode.size(); ++i)
     eval += cat(eval_episode[i], ",", eval_success[i], ",", eval_collision[i], ",", eval_timeout[i], ",", eval_spl[i],
                 ",", eval_f1[i], ",", number(eval_steps[i]), "\n");
-  write_file_atomic(run_dir / "eval.csv", eval);
+  write_file_atomic(RunFiles(run_dir).eval_log(), eval);
 }
 
 void TrainingLog::save(nn::Checkpoint& c) const {

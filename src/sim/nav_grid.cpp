@@ -28,8 +28,6 @@ const char* action_name(Action action) {
   return "?";
 }
 
-Eigen::Vector2d heading_direction(int heading) { return kSteps[static_cast<std::size_t>(heading & 3)].cast<double>(); }
-
 NavGrid::NavGrid(const Scene& scene, const CollisionWorld& collision, double grid_size)
     : grid_size_(grid_size), origin_(scene.start) {
   const std::string where = scene.file.string();

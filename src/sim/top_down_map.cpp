@@ -18,7 +18,7 @@ cv::Point2f MapProjection::to_pixel(const Eigen::Vector2d& xz) const {
 }
 
 TopDownMap draw_top_down_map(const SceneWorld& world, double agent_height, double pixels_per_metre,
-                             const GoalCells* goals) {
+                             const std::vector<char>* held_out) {
   const Scene& scene = world.scene;
   const NavGrid& grid = *world.grid;
   // Show a little beyond the navigable bounds so walls are visible.
@@ -50,9 +50,9 @@ TopDownMap draw_top_down_map(const SceneWorld& world, double agent_height, doubl
   }
   const int radius = std::max(1, static_cast<int>(grid.grid_size() * pixels_per_metre * 0.18));
   for (int c = 0; c < grid.cell_count(); ++c) {
-    const bool held_out = goals && goals->is_validation[static_cast<std::size_t>(c)];
+    const bool marked = held_out && (*held_out)[static_cast<std::size_t>(c)];
     cv::circle(map.image, map.projection.to_pixel(grid.position(c)), radius,
-               held_out ? cv::Scalar(30, 140, 240) : cv::Scalar(90, 170, 60), cv::FILLED, cv::LINE_AA);
+               marked ? cv::Scalar(30, 140, 240) : cv::Scalar(90, 170, 60), cv::FILLED, cv::LINE_AA);
   }
   cv::circle(map.image, map.projection.to_pixel(grid.position(grid.start_cell())),
              static_cast<int>(grid.grid_size() * pixels_per_metre * 0.45), cv::Scalar(40, 40, 220), 2, cv::LINE_AA);

@@ -6,12 +6,14 @@
 #include "hernav/ae/collect.hpp"
 #include "hernav/ae/dataset_config.hpp"
 #include "hernav/sim/sim_config.hpp"
+#include "hernav/task/task_config.hpp"
 
 namespace hernav::test {
 
 struct AeRun {
   std::filesystem::path dir;
   sim::SimConfig sim;
+  task::TaskConfig task;  // when a random walk's episode ends (collect)
   ae::DatasetConfig dataset;
   ae::AeConfig ae;
   explicit AeRun(const std::string& name) {

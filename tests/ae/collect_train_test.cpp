@@ -32,8 +32,8 @@ std::string error_of(const std::function<void()>& f) {
 
 TEST(Collect, IsDeterministicAndSplitsByScene) {
   AeRun a("collect_a"), b("collect_b");
-  const auto sa = ae::collect(a.dataset, a.sim, a.dir, 7);
-  ae::collect(b.dataset, b.sim, b.dir, 7);
+  const auto sa = ae::collect(a.dataset, a.sim, a.task, a.dir, 7);
+  ae::collect(b.dataset, b.sim, b.task, b.dir, 7);
   EXPECT_EQ(sa.train_frames, 48u);
   EXPECT_EQ(sa.test_frames, 48u);
   EXPECT_EQ(read_file(ae::split_file(a.data_dir(), "train")), read_file(ae::split_file(b.data_dir(), "train")));
@@ -55,20 +55,20 @@ TEST(Collect, IsDeterministicAndSplitsByScene) {
 
 TEST(Collect, RefusesToReplaceADatasetSilently) {
   AeRun s("collect_twice");
-  ae::collect(s.dataset, s.sim, s.dir, 1);
-  const std::string e = error_of([&] { ae::collect(s.dataset, s.sim, s.dir, 2); });
+  ae::collect(s.dataset, s.sim, s.task, s.dir, 1);
+  const std::string e = error_of([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 2); });
   EXPECT_NE(e.find("a dataset is already there"), std::string::npos) << e;
   s.dataset.overwrite = true;
-  EXPECT_NO_THROW(ae::collect(s.dataset, s.sim, s.dir, 2));
+  EXPECT_NO_THROW(ae::collect(s.dataset, s.sim, s.task, s.dir, 2));
 }
 
 TEST(Collect, NeedsTestScenesThatDifferFromTraining) {
   AeRun s("collect_split");
   s.dataset.test_scenes = s.sim.scenes;
-  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.dir, 1); }).find("in both the training and the test split"),
+  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 1); }).find("in both the training and the test split"),
             std::string::npos);
   s.dataset.test_scenes.clear();
-  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.dir, 1); }).find("no test scenes"), std::string::npos);
+  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 1); }).find("no test scenes"), std::string::npos);
 }
 
 TEST(TrainAe, BadInputsGiveClearErrors) {
@@ -76,7 +76,7 @@ TEST(TrainAe, BadInputsGiveClearErrors) {
   // No dataset yet.
   EXPECT_NE(error_of([&] { ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 1); }).find("dataset not found"),
             std::string::npos);
-  ae::collect(s.dataset, s.sim, s.dir, 1);
+  ae::collect(s.dataset, s.sim, s.task, s.dir, 1);
   // A damaged frame file.
   const auto train_file = ae::split_file(s.data_dir(), "train");
   std::string bytes = read_file(train_file);

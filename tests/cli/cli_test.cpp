@@ -80,7 +80,7 @@ TEST(Cli, OutOfRangeIsOneLineWithTheRange) {
   const CommandRun run = hernav("config show " + file);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(count_lines(run.out), 1) << run.out;
-  EXPECT_NE(run.out.find("range.yaml:2: sim.max_steps: expected a value in [1, 1e+06], got 0"), std::string::npos)
+  EXPECT_NE(run.out.find("range.yaml:2: task.max_steps: expected a value in [1, 1e+06], got 0"), std::string::npos)
       << run.out;
 }
 

@@ -225,8 +225,8 @@ TEST_F(RunFolderTest, RunIdsTieEachFileToItsRunAndTrainRefusesAForeignEncoder) {
 
   const CommandRun train = hernav("train " + args_);
   ASSERT_EQ(train.exit_code, 0) << train.out;
-  // The evaluation line gives the training seconds, evaluations left out (scripts/compare_sb3.py
-  // and tune_hernav.py time hernav by them, through tune_hernav.EVALUATION_LINE).
+  // The evaluation line gives the training seconds, evaluations left out (experiments/sb3-comparison/
+  // compare_sb3.py and tune_hernav.py time hernav by them, through tune_hernav.EVALUATION_LINE).
   std::smatch seconds;
   ASSERT_TRUE(std::regex_search(
       train.out, seconds,

@@ -3,8 +3,9 @@
 threads: 1
 sim:
   scenes: [small_room/scene.yaml]
-  max_steps: 30
   camera: {width: 32, height: 32}
+task:
+  max_steps: 30
 dataset:
   frames_per_scene: 24
   generated: {train_per_category: 0, test_per_category: 1, categories: [bathroom], seed: 3}

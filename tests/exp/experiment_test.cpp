@@ -136,12 +136,12 @@ class ExperimentTest : public ::testing::Test {
                                         "seeds: 1\n"
                                         "notes: A tiny run of the test suite.\n"
                                         "rules:\n"
-                                        "  thesis: [sim.collision_ends_episode=true, rl.her.strategy=thesis]\n"
-                                        "  hernav: [sim.collision_ends_episode=false, rl.her.strategy=future]\n"
+                                        "  thesis: [task.collision_ends_episode=true, rl.her.strategy=thesis]\n"
+                                        "  hernav: [task.collision_ends_episode=false, rl.her.strategy=future]\n"
                                         "configs:\n"
-                                        "  - {name: shaped, row: '1', set: [rl.reward.kind=shaped], thesis_success: 0.72,\n"
+                                        "  - {name: shaped, row: '1', set: [task.reward.kind=shaped], thesis_success: 0.72,\n"
                                         "     target: 0.95, evaluate: [validation, train, test]}\n"
-                                        "  - {name: sparse, row: '2', rules: [hernav], set: [rl.reward.kind=sparse, rl.inputs=images_only]}\n";
+                                        "  - {name: sparse, row: '2', rules: [hernav], set: [task.reward.kind=sparse, rl.inputs=images_only]}\n";
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
@@ -226,7 +226,7 @@ TEST_F(ExperimentTest, RunsEveryConfigurationWritesTheReportAndResumes) {
 
   const std::string report = slurp(root / "report" / "report.md");
   EXPECT_NE(report.find("A tiny run of the test suite."), std::string::npos) << report;
-  EXPECT_NE(report.find("- Rules: **thesis** = `sim.collision_ends_episode=true` `rl.her.strategy=thesis`; **hernav** = "),
+  EXPECT_NE(report.find("- Rules: **thesis** = `task.collision_ends_episode=true` `rl.her.strategy=thesis`; **hernav** = "),
             std::string::npos)
       << report;
   // Table A.4's row shows the runs' own successes, under thesis rules and under hernav rules.
@@ -483,10 +483,11 @@ TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {
   EXPECT_FALSE(fs::exists(dir_ / "bad" / "shared"));
 }
 
-// The experiment files shipped in configs/ stay readable and plan the runs their docs describe.
+// The studies' experiment files (experiments/<study>/) stay readable and plan the runs their
+// READMEs describe.
 TEST(BundledExperiments, LoadAndPlan) {
-  for (const auto& [file, runs] : {std::pair{"table-a4.yaml", 44}, std::pair{"generalisation.yaml", 18}}) {
-    const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/configs/" + file + " --list");
+  for (const auto& [file, runs] : {std::pair{"table-a4/config.yaml", 44}, std::pair{"room-scaling/config.yaml", 18}}) {
+    const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/experiments/" + file + " --list");
     ASSERT_EQ(run.exit_code, 0) << file << ": " << run.out;
     EXPECT_EQ(listed_folders(run.out).size(), std::size_t(runs)) << file;
   }

@@ -11,6 +11,7 @@
 #include "../support/test_precision.hpp"
 #include "hernav/ae/trainer.hpp"
 #include "hernav/core/json_writer.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 
 namespace hernav {
@@ -21,7 +22,7 @@ using test::AeRun;
 TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   AeRun s("train");
   s.dataset.frames_per_scene = 64;
-  ae::collect(s.dataset, s.sim, s.dir, 3);
+  ae::collect(s.dataset, s.sim, s.task, s.dir, 3);
   s.ae.train.iterations = 400;
   const auto full = ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 11, test::precision());
   std::ifstream csv(s.dir / "ae_loss.csv");
@@ -48,7 +49,7 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   // ae_best.ckpt is the lowest loss on the held-out frames of the training rooms (not on the
   // test rooms), and the summary describes that checkpoint: measured again, the same loss.
   EXPECT_EQ(full.best_iteration, lowest_at);
-  EXPECT_EQ(nn::Checkpoint::load(ae::best_checkpoint(s.dir)).get_int("iteration"), lowest_at);
+  EXPECT_EQ(nn::Checkpoint::load(RunFiles(s.dir).ae_best()).get_int("iteration"), lowest_at);
   // ae_loss.csv keeps 6 significant digits: half a unit in the sixth is up to 5e-6 relative.
   EXPECT_NEAR(full.validation_loss, lowest_validation, 5e-6 * lowest_validation);
   EXPECT_LE(full.train_loss, 0.5 * first_loss);
@@ -75,7 +76,7 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   r.dataset = s.dataset;
   r.ae.train.augment.flip = true;
   r.ae.train.augment.brightness = 0.2;
-  ae::collect(r.dataset, r.sim, r.dir, 3);
+  ae::collect(r.dataset, r.sim, r.task, r.dir, 3);
   r.ae.train.iterations = 100;
   ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11, test::precision());
   r.ae.train.iterations = 150;
@@ -83,11 +84,11 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   AeRun straight("straight");
   straight.dataset = s.dataset;
   straight.ae.train.augment = r.ae.train.augment;
-  ae::collect(straight.dataset, straight.sim, straight.dir, 3);
+  ae::collect(straight.dataset, straight.sim, straight.task, straight.dir, 3);
   straight.ae.train.iterations = 150;
   ae::train_autoencoder(straight.ae, straight.data_dir(), straight.dir, 11, test::precision());
-  const auto a = nn::Checkpoint::load(ae::latest_checkpoint(r.dir));
-  const auto b = nn::Checkpoint::load(ae::latest_checkpoint(straight.dir));
+  const auto a = nn::Checkpoint::load(RunFiles(r.dir).ae_latest());
+  const auto b = nn::Checkpoint::load(RunFiles(straight.dir).ae_latest());
   EXPECT_TRUE(a.get("adam.m").bytes == b.get("adam.m").bytes);
   EXPECT_TRUE(a.get("ae.fc1.weight").bytes == b.get("ae.fc1.weight").bytes);
   EXPECT_EQ(a.get_int("iteration"), 150);

@@ -22,9 +22,9 @@ double greedy_success(test::TinyAgentSetup& s) {
 // The sparse-reward task of these tests: short episodes (20 steps), where random walks rarely
 // reach the goal, so only HER's relabelled successes teach much; 300 episodes.
 void use_sparse_task(test::TinyAgentSetup& s, bool her) {
-  s.sim.max_steps = 20;
+  s.task.max_steps = 20;
   s.rl.train.updates_per_episode = 16;
-  s.rl.reward.kind = rl::RewardKind::sparse;
+  s.task.reward.kind = task::RewardKind::sparse;
   s.rl.her = {her, rl::HerStrategy::future, 4};
   s.rl.train.episodes = 300;
 }
@@ -73,27 +73,27 @@ TEST(Learning, TwoParallelEnvsWithAFixedUpdateBatchLearn) {
 TEST(Learning, ImagesOnlyAgentFindsItsWay) {
   test::TinyAgentSetup s("images");
   s.rl.inputs = rl::AgentInputs::images_only;
-  s.rl.reward.kind = rl::RewardKind::shaped;
+  s.task.reward.kind = task::RewardKind::shaped;
   s.rl.train.episodes = 300;
   const double success = greedy_success(s);
   std::printf("images only: greedy success %.2f\n", success);
   EXPECT_GE(success, 0.60);
 }
 
-// With held-out goals (the default sim.goal_split), the agent trains on the other blocks' goals
+// With held-out goals (the default task.goal_split), the agent trains on the other blocks' goals
 // only, HER included, and must still reach the held-out ones: the small room's validation goals.
 TEST(Learning, HeldOutGoalsAreReachedToo) {
   test::TinyAgentSetup s("heldout");
-  s.sim.goal_split = sim::GoalSplitConfig{};
-  s.rl.reward.kind = rl::RewardKind::shaped;
+  s.task.goal_split = task::GoalSplitConfig{};
+  s.task.reward.kind = task::RewardKind::shaped;
   s.rl.her = {true, rl::HerStrategy::future, 4};
   s.rl.train.episodes = 300;
   test::train_agent(s, 5);
   rl::EvalRequest request;
   request.episodes = 500;
-  request.goals = sim::GoalSet::train;
+  request.goals = task::GoalSet::train;
   const double train = test::evaluate(s, request).metrics.success_rate;
-  request.goals = sim::GoalSet::validation;
+  request.goals = task::GoalSet::validation;
   const double validation = test::evaluate(s, request).metrics.success_rate;
   std::printf("held-out goals: greedy success %.2f on training goals, %.2f on validation goals\n", train, validation);
   // 0.97 on both here (deterministic runs); 500 episodes at 0.9 give an interval of about ±3 points.

@@ -14,8 +14,8 @@ namespace {
 
 TEST(MpiLearning, TwoRanksLearnTheSmallRoom) {
   test::TinyAgentSetup s("mpi_learn");
-  s.sim.max_steps = 20;
-  s.rl.reward.kind = rl::RewardKind::sparse;
+  s.task.max_steps = 20;
+  s.task.reward.kind = task::RewardKind::sparse;
   s.rl.her = {true, rl::HerStrategy::future, 4};
   s.rl.train.episodes = 600;  // over both ranks: 300 each, the single-process test's updates
   s.rl.train.updates_per_episode = 16;

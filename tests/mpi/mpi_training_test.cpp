@@ -9,9 +9,11 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/mpi.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
-#include "hernav/rl/evaluate_run.hpp"
 #include "hernav/rl/agent_setup.hpp"
+#include "hernav/rl/evaluate_run.hpp"
+#include "hernav/rl/replay.hpp"
 #include "hernav/rl/trainer.hpp"
 #include "hernav/rl/training_log.hpp"
 #include "../rl/rl_test_support.hpp"
@@ -39,7 +41,7 @@ Digest digest_of(const nn::Checkpoint& c, std::initializer_list<const char*> pre
 }
 
 nn::Checkpoint own_checkpoint(const test::TinyAgentSetup& s) {
-  return nn::Checkpoint::load(rl::agent_rank_checkpoint(s.run_dir, mpi::rank()));
+  return nn::Checkpoint::load(RunFiles(s.run_dir).agent_rank(mpi::rank()));
 }
 
 TEST(MpiTraining, RunsUnderTwoRanks) {
@@ -56,9 +58,9 @@ TEST(MpiTraining, ParametersStayBitIdenticalAcrossRanks) {
   // Each rank wrote its own checkpoint (rank 0 the run's, rank 1 agent_latest.rank1.ckpt), and
   // only rank 0 the run's files: the ranks' run folders differ here (the set-up's name has the pid).
   const int rank = mpi::rank();
-  ASSERT_TRUE(std::filesystem::exists(rl::agent_rank_checkpoint(s.run_dir, rank))) << "rank " << rank;
-  EXPECT_EQ(std::filesystem::exists(rl::agent_checkpoint(s.run_dir)), rank == 0) << "rank " << rank;
-  EXPECT_EQ(std::filesystem::exists(s.run_dir / "train.csv"), rank == 0) << "rank " << rank;
+  ASSERT_TRUE(std::filesystem::exists(RunFiles(s.run_dir).agent_rank(rank))) << "rank " << rank;
+  EXPECT_EQ(std::filesystem::exists(RunFiles(s.run_dir).agent_latest()), rank == 0) << "rank " << rank;
+  EXPECT_EQ(std::filesystem::exists(RunFiles(s.run_dir).train_log()), rank == 0) << "rank " << rank;
   const nn::Checkpoint c = own_checkpoint(s);
   EXPECT_EQ(c.get_int("train.ranks"), 2);
   EXPECT_EQ(c.get_int("episode"), 12);
@@ -70,7 +72,7 @@ TEST(MpiTraining, ParametersStayBitIdenticalAcrossRanks) {
   ASSERT_EQ(history.episode.size(), 12u);
   ASSERT_EQ(history.steps.size(), 12u);
   for (int i = 0; i < 12; ++i) EXPECT_EQ(history.episode[static_cast<std::size_t>(i)], i + 1);
-  rl::SequenceReplay replay(s.rl.replay, s.rl.her, rl::rules_for(s.sim, s.rl));
+  rl::SequenceReplay replay(s.rl.replay, s.rl.her, task::TaskRules(s.task));
   replay.load(c, "replay.");
   EXPECT_EQ(replay.episode_count(), 6u) << "rank " << rank;
   std::size_t own_steps = 0;

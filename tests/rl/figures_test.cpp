@@ -17,11 +17,11 @@ namespace hernav {
 namespace {
 
 // An episode that walks the grid's cells first .. first + cells - 1 and succeeds.
-rl::EpisodeOutcome walk(int scene, int first, int cells) {
-  rl::EpisodeOutcome o;
-  o.scene = scene;
+task::EpisodeRecord walk(int scene, int first, int cells) {
+  task::EpisodeRecord o;
+  o.episode.scene = scene;
   for (int c = first; c < first + cells; ++c) o.poses.push_back(sim::NavGrid::pose_index(c, 0));
-  o.goal_cell = first + cells - 1;
+  o.episode.goal_cell = first + cells - 1;
   o.steps = cells - 1;
   o.success = true;
   return o;
@@ -45,9 +45,9 @@ TEST(Figures, TrajectoriesDrawEveryVisitedSceneSideBySide) {
   ASSERT_EQ(env.worlds().size(), 2u);
   const sim::TopDownMap map = sim::draw_top_down_map(*env.worlds()[0], s.sim.agent_height, 60.0);
   const auto pixel = [&](int cell) { return map.projection.to_pixel(env.worlds()[0]->grid->position(cell)); };
-  rl::EvalMetrics metrics;
+  task::EvalMetrics metrics;
   metrics.action_counts = {1, 1, 1};
-  const auto read = [&](const std::vector<rl::EpisodeOutcome>& outcomes) {
+  const auto read = [&](const std::vector<task::EpisodeRecord>& outcomes) {
     rl::plot_evaluation(outcomes, metrics, env.worlds(), s.sim.agent_height, s.run_dir);
     return cv::imread((s.run_dir / "trajectories.png").string(), cv::IMREAD_COLOR);
   };

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hernav/core/error.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/latent_transform.hpp"
@@ -20,10 +21,10 @@ namespace {
 
 // `poses` codes of `dim` numbers: 3 x a along u, 1.5 x b along v (a, b standard normal, u and v
 // orthonormal), plus noise of 0.05, so the two leading axes are u and v in that order.
-rl::LatentTable planar_codes(int poses, int dim, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+task::LatentTable planar_codes(int poses, int dim, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
   std::mt19937 gen(7);
   std::normal_distribution<double> normal;
-  rl::LatentTable table(dim);
+  task::LatentTable table(dim);
   const int scene = table.add_scene(poses);
   for (int p = 0; p < poses; ++p) {
     const double a = normal(gen), b = normal(gen);
@@ -34,7 +35,7 @@ rl::LatentTable planar_codes(int poses, int dim, const Eigen::VectorXd& u, const
 }
 
 TEST(LatentTransform, StandardisesEachDimensionOverTheFittedScenesOnly) {
-  rl::LatentTable table(2);
+  task::LatentTable table(2);
   const int first = table.add_scene(3), second = table.add_scene(1);
   const float codes[3][2] = {{1, 10}, {2, 10}, {3, 16}};
   for (int p = 0; p < 3; ++p) std::copy_n(codes[p], 2, table.code(first, p));
@@ -47,7 +48,7 @@ TEST(LatentTransform, StandardisesEachDimensionOverTheFittedScenesOnly) {
   EXPECT_FLOAT_EQ(t.stddev[0], std::sqrt(2.0f / 3));
   EXPECT_FLOAT_EQ(t.stddev[1], std::sqrt(8.0f));  // (4 + 4 + 16) / 3
   EXPECT_FALSE(t.projects());
-  const rl::LatentTable out = t.apply(table);
+  const task::LatentTable out = t.apply(table);
   ASSERT_EQ(out.dim(), 2);
   ASSERT_EQ(out.poses(1), 1);
   EXPECT_FLOAT_EQ(out.code(1, 0)[0], (100 - 2.0f) / std::sqrt(2.0f / 3));
@@ -66,7 +67,7 @@ TEST(LatentTransform, KeepsTheLeadingPrincipalAxesEachWithUnitVariance) {
   u.normalize();
   v -= v.dot(u) * u;
   v.normalize();
-  const rl::LatentTable table = planar_codes(poses, dim, u, v);
+  const task::LatentTable table = planar_codes(poses, dim, u, v);
   const rl::LatentTransform t = rl::LatentTransform::fit(table, 1, /*standardize=*/false, /*components=*/2);
   ASSERT_TRUE(t.projects());
   ASSERT_EQ(t.components.rows(), 2);
@@ -87,7 +88,7 @@ TEST(LatentTransform, KeepsTheLeadingPrincipalAxesEachWithUnitVariance) {
     EXPECT_GT(t.components(k, largest), 0) << k;
   }
   // Over the fitted codes the outputs are centred, uncorrelated and of unit variance.
-  const rl::LatentTable out = t.apply(table);
+  const task::LatentTable out = t.apply(table);
   ASSERT_EQ(out.dim(), 2);
   Eigen::MatrixXd y(poses, 2);
   for (int p = 0; p < poses; ++p) y.row(p) << out.code(0, p)[0], out.code(0, p)[1];
@@ -102,7 +103,7 @@ TEST(LatentTransform, KeepsTheLeadingPrincipalAxesEachWithUnitVariance) {
 }
 
 TEST(LatentTransform, RefusesAComponentCountOrACodeSizeItCannotServe) {
-  const rl::LatentTable table = planar_codes(20, 6, Eigen::VectorXd::Unit(6, 0), Eigen::VectorXd::Unit(6, 1));
+  const task::LatentTable table = planar_codes(20, 6, Eigen::VectorXd::Unit(6, 0), Eigen::VectorXd::Unit(6, 1));
   try {
     rl::LatentTransform::fit(table, 1, true, 7);
     ADD_FAILURE() << "7 components of a 6-number code were fitted";
@@ -125,8 +126,8 @@ TEST(LatentTransform, AProjectedAgentResumesExactlyAndEvaluatesWithItsTransform)
   test::train_agent(straight, 5);
   test::train_agent(resumed, 5, /*stop_after=*/4);
   test::train_agent(resumed, 5);
-  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
-  const auto b = nn::Checkpoint::load(rl::agent_checkpoint(resumed.run_dir));
+  const auto a = nn::Checkpoint::load(RunFiles(straight.run_dir).agent_latest());
+  const auto b = nn::Checkpoint::load(RunFiles(resumed.run_dir).agent_latest());
   EXPECT_GT(test::expect_identical_checkpoints(a, b), 20);
   ASSERT_TRUE(a.has("latents.components"));
   EXPECT_EQ(a.get("latents.components").shape, (std::vector<std::int64_t>{8, 32}));

@@ -5,15 +5,18 @@
 
 #include <numeric>
 
+#include "hernav/core/error.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/agent.hpp"
-#include "hernav/rl/epsilon.hpp"
 #include "hernav/rl/agent_setup.hpp"
+#include "hernav/rl/epsilon.hpp"
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/latent_cache.hpp"
 #include "hernav/rl/latent_transform.hpp"
+#include "hernav/rl/replay.hpp"
 #include "hernav/rl/trainer.hpp"
-#include "hernav/sim/env.hpp"
+#include "hernav/task/nav_task.hpp"
 #include "../support/scoped_threads.hpp"
 #include "rl_test_support.hpp"
 
@@ -31,25 +34,24 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   const std::uint64_t seed = 4;
   test::train_agent(s, seed);
 
-  sim::Env env(s.sim);
-  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, env.action_count());
-  const rl::ObservationLayout layout = rl::layout_for(network);
-  const rl::TaskRules rules = rl::rules_for(s.sim, s.rl);
+  task::NavTask episodes(s.sim, s.task);
+  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, episodes.action_count());
+  const task::ObservationLayout layout = rl::layout_for(network);
   rl::DoubleQLearner learner(network, s.rl.update, seed);
   learner.set_precision(s.precision);
-  rl::SequenceReplay replay(s.rl.replay, s.rl.her, rules);
+  rl::SequenceReplay replay(s.rl.replay, s.rl.her, episodes.rules());
   rl::EpsilonSchedule epsilon(s.rl.epsilon);
   Rng rng(rl::episode_stream_seed(seed, 0));
-  ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt");
-  rl::LatentTable codes(network.latent);
-  rl::encode_all_poses(env, encoder, codes);
-  const rl::LatentTable latents = rl::LatentTransform::fit(codes, codes.scenes(), true, 0).apply(codes);
+  ae::FrozenEncoder encoder(RunFiles(s.run_dir).ae_best());
+  task::LatentTable codes(network.latent);
+  rl::encode_all_poses(episodes.sim(), encoder, codes);
+  const task::LatentTable latents = rl::LatentTransform::fit(codes, codes.scenes(), true, 0).apply(codes);
   rl::Agent actor(learner.online(), layout, latents);
   rl::SequenceBatch batch;
   for (int episode = 0; episode < s.rl.train.episodes; ++episode) {
-    env.reset(rng);
+    episodes.reset(rng);
     rl::Episode lived;
-    rl::run_episode(env, actor, rng, rules,
+    rl::run_episode(episodes, actor, rng,
                     rl::ActOptions{.epsilon = epsilon.value(), .after_step = [&] { epsilon.after_step(); }}, &lived);
     replay.add(lived, rng);
     if (replay.transitions() >= static_cast<std::size_t>(s.rl.train.warmup_transitions))
@@ -61,7 +63,7 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
   }
   ASSERT_GT(learner.updates(), 0);
 
-  const auto c = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
+  const auto c = nn::Checkpoint::load(RunFiles(s.run_dir).agent_latest());
   EXPECT_EQ(c.get_int("learner.updates"), learner.updates());
   rl::DrqnNetwork trained(network, 99);
   nn::get_params(c, "online.", trained.params());
@@ -81,18 +83,18 @@ TEST(ParallelEnvs, SeveralEnvsMakeValidEpisodesAndBatchedUpdates) {
   EXPECT_EQ(summary.episodes, 10);
   EXPECT_EQ(summary.updates, 4 * 2);  // updates_per_episode after each round
   EXPECT_EQ(summary.sequences, summary.updates * 3 * s.rl.replay.batch_size);  // update_batch: scaled
-  const auto c = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
+  const auto c = nn::Checkpoint::load(RunFiles(s.run_dir).agent_latest());
   std::vector<std::int32_t> numbers(10), steps(10);
   c.read_array<std::int32_t>("log.episode", numbers);
   c.read_array<std::int32_t>("log.steps", steps);
   for (int i = 0; i < 10; ++i) {
     EXPECT_EQ(numbers[static_cast<std::size_t>(i)], i + 1);
     EXPECT_GE(steps[static_cast<std::size_t>(i)], 1);
-    EXPECT_LE(steps[static_cast<std::size_t>(i)], s.sim.max_steps);
+    EXPECT_LE(steps[static_cast<std::size_t>(i)], s.task.max_steps);
   }
   // Every step of every env reached the replay (future HER stores no copies), each episode in
   // the log's order: env by env within a round.
-  rl::SequenceReplay replay(s.rl.replay, s.rl.her, rl::rules_for(s.sim, s.rl));
+  rl::SequenceReplay replay(s.rl.replay, s.rl.her, task::TaskRules(s.task));
   replay.load(c, "replay.");
   ASSERT_EQ(replay.episode_count(), 10u);
   EXPECT_EQ(replay.transitions(), static_cast<std::size_t>(std::accumulate(steps.begin(), steps.end(), 0)));
@@ -100,14 +102,16 @@ TEST(ParallelEnvs, SeveralEnvsMakeValidEpisodesAndBatchedUpdates) {
   // The first round's three envs start where the trainer's streams put them: env i resets from
   // the i-th stream split off the rank's episode stream, before anything else draws from it.
   Rng stream(rl::episode_stream_seed(3, 0));
-  sim::Env fresh(s.sim);
+  task::NavTask fresh(s.sim, s.task);
   for (int i = 0; i < 3; ++i) {
     Rng own(stream.split());
-    const sim::Observation start = fresh.reset(own);
+    fresh.reset(own);
+    const task::TaskState& start = fresh.state();
     const rl::Episode& e = replay.episode(i);
-    EXPECT_EQ(e.scene, start.scene) << "env " << i;
-    EXPECT_EQ(e.steps[0].pose, start.pose) << "env " << i;
+    EXPECT_EQ(e.scene, start.agent.scene) << "env " << i;
+    EXPECT_EQ(e.steps[0].pose, start.agent.pose) << "env " << i;
     EXPECT_TRUE(e.goal == start.goal.cast<float>()) << "env " << i;
+    EXPECT_EQ(e.first_previous_action, start.previous_action) << "env " << i;
   }
   // Each env lives its own episode: no two of the round's three are the same walk.
   const auto same_walk = [](const rl::Episode& x, const rl::Episode& y) {
@@ -151,8 +155,8 @@ TEST(ParallelEnvs, ResumesExactlyAtTheEndOfARound) {
   const auto second = test::train_agent(resumed, 9);
   EXPECT_EQ(second.start_episode, 4);
   EXPECT_GT(second.updates, 0);  // the resumed call made updates of its own, which are compared below
-  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
-  const auto b = nn::Checkpoint::load(rl::agent_checkpoint(resumed.run_dir));
+  const auto a = nn::Checkpoint::load(RunFiles(straight.run_dir).agent_latest());
+  const auto b = nn::Checkpoint::load(RunFiles(resumed.run_dir).agent_latest());
   EXPECT_EQ(a.get_int("episode"), 8);
   test::expect_identical_agent_checkpoints(a, b);
 }
@@ -165,7 +169,7 @@ TEST(ParallelEnvs, ResumingWithOtherEnvsSaysSo) {
   s.rl.train.warmup_transitions = 0;
   s.rl.train.updates_per_episode = 1;
   test::train_agent(s, 1);
-  const auto c = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
+  const auto c = nn::Checkpoint::load(RunFiles(s.run_dir).agent_latest());
   EXPECT_EQ(c.get_int("train.envs"), 2);
   EXPECT_EQ(c.get_text("train.update_batch"), "scaled");
 
@@ -197,20 +201,20 @@ TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
     s->rl.replay.stored_state = true;
     test::train_agent(*s, 2);
   }
-  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(first.run_dir));
-  const auto b = nn::Checkpoint::load(rl::agent_checkpoint(second.run_dir));
+  const auto a = nn::Checkpoint::load(RunFiles(first.run_dir).agent_latest());
+  const auto b = nn::Checkpoint::load(RunFiles(second.run_dir).agent_latest());
   EXPECT_GT(a.get_int("learner.updates"), 0);
   test::expect_identical_agent_checkpoints(a, b);
   // Each threaded env's episode is stored whole, under its own place in the round.
   std::vector<std::int32_t> steps(32);
   a.read_array<std::int32_t>("log.steps", steps);
-  rl::SequenceReplay replay(first.rl.replay, first.rl.her, rl::rules_for(first.sim, first.rl));
+  rl::SequenceReplay replay(first.rl.replay, first.rl.her, task::TaskRules(first.task));
   replay.load(a, "replay.");
   ASSERT_EQ(replay.episode_count(), 32u);
   const std::size_t hidden = static_cast<std::size_t>(first.rl.network.lstm_units);
   for (int i = 0; i < 32; ++i) {
     const int n = steps[static_cast<std::size_t>(i)];
-    EXPECT_TRUE(n >= 1 && n <= first.sim.max_steps) << n;
+    EXPECT_TRUE(n >= 1 && n <= first.task.max_steps) << n;
     EXPECT_EQ(replay.episode(i).length(), n) << i;
     EXPECT_EQ(replay.episode(i).h.size(), static_cast<std::size_t>(n) * hidden) << i;  // a stored state per step
   }
@@ -218,29 +222,28 @@ TEST(ParallelEnvs, ThreadedEnvsGiveTheSameRunEveryTime) {
 
 TEST(ParallelEnvs, SplitEvaluationEqualsTheUnsplitOne) {
   test::TinyAgentSetup s("envs_eval");
-  sim::SimConfig config = s.sim;
-  config.collision_ends_episode = true;
-  sim::Env env(config);
-  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, env.action_count());
+  task::NavTask episodes(s.sim, rl::evaluation_rules(s.task));
+  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, episodes.action_count());
   rl::DrqnNetwork net(network, 6);
-  ae::FrozenEncoder encoder(s.run_dir / "ae_best.ckpt");
-  rl::LatentTable latents(network.latent);
-  rl::encode_all_poses(env, encoder, latents);
+  ae::FrozenEncoder encoder(RunFiles(s.run_dir).ae_best());
+  task::LatentTable latents(network.latent);
+  rl::encode_all_poses(episodes.sim(), encoder, latents);
   rl::Agent agent(net, rl::layout_for(network), latents);
-  const rl::TaskRules rules = rl::rules_for(config, s.rl);
-  std::vector<double> shortest, shortest0, shortest1;
-  const auto whole = rl::evaluate_greedy(env, agent, 9, 77, rules, sim::GoalSet::train, &shortest);
-  const auto part0 = rl::evaluate_greedy(env, agent, 9, 77, rules, sim::GoalSet::train, &shortest0, 0, 2);
-  const auto part1 = rl::evaluate_greedy(env, agent, 9, 77, rules, sim::GoalSet::train, &shortest1, 1, 2);
+  const auto whole = rl::evaluate_greedy(episodes, agent, 9, 77, task::GoalSet::train);
+  const auto part0 = rl::evaluate_greedy(episodes, agent, 9, 77, task::GoalSet::train, 0, 2);
+  const auto part1 = rl::evaluate_greedy(episodes, agent, 9, 77, task::GoalSet::train, 1, 2);
   ASSERT_EQ(part0.size(), 5u);
   ASSERT_EQ(part1.size(), 4u);
   for (std::size_t k = 0; k < whole.size(); ++k) {
     const auto& p = k % 2 ? part1[k / 2] : part0[k / 2];
-    EXPECT_EQ(p.start_pose, whole[k].start_pose) << k;
-    EXPECT_EQ(p.goal_cell, whole[k].goal_cell) << k;
+    EXPECT_EQ(p.episode.start_pose, whole[k].episode.start_pose) << k;
+    EXPECT_EQ(p.episode.goal_cell, whole[k].episode.goal_cell) << k;
     EXPECT_EQ(p.actions, whole[k].actions) << k;
-    EXPECT_EQ(k % 2 ? shortest1[k / 2] : shortest0[k / 2], shortest[k]) << k;
+    EXPECT_EQ(p.episode.shortest_path_m, whole[k].episode.shortest_path_m) << k;
   }
+  // The thesis's protocol: a task whose collisions do not end the episode is refused.
+  task::NavTask lenient(s.sim, s.task);
+  EXPECT_THROW(rl::evaluate_greedy(lenient, agent, 1, 77, task::GoalSet::train), Error);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "hernav/rl/replay.hpp"
+#include "hernav/task/reward.hpp"
 
 namespace hernav::rl {
 namespace {
@@ -30,18 +31,22 @@ Episode walk(int id, int length, float x0 = 0.0f, int scene = 0) {
 struct Fixture {
   ReplayConfig config;
   HerConfig her;
-  TaskRules rules;
+  task::TaskRules rules{sparse_rules()};
   Fixture() {
     config.sequence_length = 8;
     config.batch_size = 64;
     her.enabled = false;
-    rules.reward.kind = RewardKind::sparse;
+  }
+  static task::TaskConfig sparse_rules() {
+    task::TaskConfig rules;
+    rules.reward.kind = task::RewardKind::sparse;
+    return rules;
   }
 };
 
 // A latent table whose code for pose p is (p, p, ...): observations reveal their pose.
-LatentTable pose_revealing_table(int poses, int dim) {
-  LatentTable table(dim);
+task::LatentTable pose_revealing_table(int poses, int dim) {
+  task::LatentTable table(dim);
   table.add_scene(poses);
   for (int p = 0; p < poses; ++p)
     for (int d = 0; d < dim; ++d) table.code(0, p)[d] = float(p);
@@ -64,8 +69,8 @@ TEST(Replay, NeverSamplesAcrossEpisodeBoundaries) {
   SequenceReplay replay(f.config, f.her, f.rules);
   Rng rng(2);
   for (int i = 1; i <= 6; ++i) replay.add(walk(i, 3 + 5 * i), rng);
-  ObservationLayout layout{4, true, 3};
-  const LatentTable latents = pose_revealing_table(7000, 4);
+  task::ObservationLayout layout{4, true, 3};
+  const task::LatentTable latents = pose_revealing_table(7000, 4);
   SequenceBatch batch;
   for (int round = 0; round < 20; ++round) {
     const auto samples = replay.sample(rng);
@@ -89,7 +94,7 @@ TEST(Replay, ShortEpisodesArePaddedAndMaskedNotDropped) {
   Rng rng(3);
   replay.add(walk(1, 3), rng);
   const auto samples = replay.sample(rng);
-  ObservationLayout layout{2, false, 3};
+  task::ObservationLayout layout{2, false, 3};
   SequenceBatch batch;
   replay.fill(samples, layout, pose_revealing_table(2000, 2), batch);
   ASSERT_EQ(batch.steps(), 8);
@@ -122,7 +127,7 @@ TEST(Replay, RewardsAndEndsAreRecomputedWithTheRewardFunction) {
   for (int t = 0; t < 3; ++t) {
     const double d_t = (e.steps[std::size_t(t)].position - s.goal).norm();
     const double d_n = (e.steps[std::size_t(t)].next_position - s.goal).norm();
-    EXPECT_FLOAT_EQ(rewards[t], float(sparse_reward(d_t, d_n, false, 0.36)));
+    EXPECT_FLOAT_EQ(rewards[t], float(task::sparse_reward(d_t, d_n, false, 0.36)));
   }
   EXPECT_EQ(dones[1], 0.0f);
   EXPECT_EQ(dones[2], 1.0f);
@@ -137,7 +142,7 @@ TEST(Replay, BurnInStepsWarmUpWithoutLoss) {
   SequenceReplay replay(f.config, f.her, f.rules);
   Rng rng(10);
   replay.add(walk(1, 30), rng);
-  ObservationLayout layout{2, false, 3};
+  task::ObservationLayout layout{2, false, 3};
   SequenceBatch batch;
   const auto samples = replay.sample(rng);
   replay.fill(samples, layout, pose_revealing_table(2000, 2), batch);
@@ -197,7 +202,7 @@ TEST(Her, EveryStrategyRelabelsWithReachedPositions) {
 TEST(Her, ThesisCopiesEndWhereTheyFirstReachTheirGoal) {
   Rng rng(6);
   const Episode e = walk(1, 20);
-  const auto copies = thesis_copies(e, 4, 0.36, rng);
+  const auto copies = thesis_copies(e, 4, task::TaskRules(task::TaskConfig{}), rng);
   ASSERT_EQ(copies.size(), 4u);
   for (const auto& c : copies) {
     EXPECT_TRUE(c.relabelled);
@@ -229,7 +234,7 @@ TEST(Her, RelabelsOnlyWithAllowedGoals) {
   }
   EXPECT_GT(kept, 0) << "late future starts reach only forbidden positions";
   EXPECT_FALSE(relabelled_goal(HerStrategy::final, e, 0, rng, below_three).has_value()) << "x = 4.6 is forbidden";
-  const auto copies = thesis_copies(e, 50, 0.36, rng, below_three);
+  const auto copies = thesis_copies(e, 50, task::TaskRules(task::TaskConfig{}), rng, below_three);
   EXPECT_GT(copies.size(), 30u);
   for (const auto& c : copies) EXPECT_LT(c.goal.x(), 3.0f);
 
@@ -314,7 +319,7 @@ TEST(Replay, StoredStateStartsSequencesFromTheLivedState) {
   config.sequence_length = 4;
   config.batch_size = 16;
   config.stored_state = true;
-  SequenceReplay replay(config, HerConfig{false, HerStrategy::future, 4}, TaskRules{});
+  SequenceReplay replay(config, HerConfig{false, HerStrategy::future, 4}, task::TaskRules(task::TaskConfig{}));
   Episode e = walk(1, 12);
   const int hidden = 3;
   for (int t = 0; t < 12; ++t)
@@ -323,7 +328,7 @@ TEST(Replay, StoredStateStartsSequencesFromTheLivedState) {
   replay.add(e, rng);
   SequenceBatch batch;
   const auto samples = replay.sample(rng);
-  replay.fill(samples, ObservationLayout{2, false, 3}, pose_revealing_table(2000, 2), batch);
+  replay.fill(samples, task::ObservationLayout{2, false, 3}, pose_revealing_table(2000, 2), batch);
   ASSERT_EQ(batch.h0.dim(1), hidden);
   for (int b = 0; b < 16; ++b) {
     const int t = samples[std::size_t(b)].window_start;
@@ -332,7 +337,7 @@ TEST(Replay, StoredStateStartsSequencesFromTheLivedState) {
   }
   nn::Checkpoint c;
   replay.save(c, "r.");
-  SequenceReplay back(config, HerConfig{false, HerStrategy::future, 4}, TaskRules{});
+  SequenceReplay back(config, HerConfig{false, HerStrategy::future, 4}, task::TaskRules(task::TaskConfig{}));
   back.load(nn::Checkpoint::parse(c.serialize(), "test"), "r.");
   EXPECT_EQ(back.episode(0).h, replay.episode(0).h);
 }

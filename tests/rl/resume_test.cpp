@@ -2,6 +2,7 @@
 // uninterrupted run makes: same networks, optimiser, replay, ε and random streams.
 #include <gtest/gtest.h>
 
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/trainer.hpp"
@@ -26,8 +27,8 @@ TEST(AgentResume, ContinuesWithTheSameNextUpdates) {
   EXPECT_EQ(second.episodes, 8);
   EXPECT_GT(second.updates, 0);  // the resumed call made updates of its own, which are compared below
 
-  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(straight.run_dir));
-  const auto b = nn::Checkpoint::load(rl::agent_checkpoint(resumed.run_dir));
+  const auto a = nn::Checkpoint::load(RunFiles(straight.run_dir).agent_latest());
+  const auto b = nn::Checkpoint::load(RunFiles(resumed.run_dir).agent_latest());
   EXPECT_EQ(a.get_int("episode"), 8);
   EXPECT_EQ(b.get_int("episode"), 8);
   // The parts a resume must restore, each named so a failure says which; a missing one fails.

@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "hernav/ae/ae_checkpoint.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/evaluate_run.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/rl/trainer.hpp"
 #include "hernav/sim/sim_config.hpp"
+#include "hernav/task/task_config.hpp"
 #include "../support/test_precision.hpp"
 
 namespace hernav::test {
@@ -22,6 +24,7 @@ namespace hernav::test {
 struct TinyAgentSetup {
   std::filesystem::path run_dir;
   sim::SimConfig sim;
+  task::TaskConfig task;
   ae::ModelConfig ae_model;
   rl::RlConfig rl;
   nn::Precision precision = test::precision();  // the Q-networks' (test_precision.hpp)
@@ -33,13 +36,13 @@ struct TinyAgentSetup {
     sim.scenes = {config::Path{(std::filesystem::path(HERNAV_TEST_DATA) / "small_room" / "scene.yaml").string()}};
 
     sim.camera.width = sim.camera.height = 32;
-    sim.max_steps = 60;
+    task.max_steps = 60;
     // The hernav variant: a blocked move fails and costs -2 (the thesis's terminal -1 makes
     // crashing pay under the sparse reward; evaluation still fails an episode at a collision).
-    sim.collision_ends_episode = false;
+    task.collision_ends_episode = false;
     // Every goal may be trained on: held out, two of the small room's nine blocks would be a
     // fifth of its floor. Learning.HeldOutGoalsAreReachedToo trains with the split.
-    sim.goal_split.validation = 0;
+    task.goal_split.validation = 0;
     ae_model.resolution = 32;
     ae_model.latent = 32;
     ae_model.bottleneck_channels = 4;
@@ -50,12 +53,12 @@ struct TinyAgentSetup {
     ae::Autoencoder<float> model(ae_model, 3);
     nn::Checkpoint c;
     ae::put_model(c, model, ae::Normalizer());
-    c.save(run_dir / "ae_best.ckpt");
+    c.save(RunFiles(run_dir).ae_best());
     rl.network.lstm_units = 64;
     rl.network.fc_units = 64;
     rl.replay.capacity = 50000;
     rl.epsilon.n = 40;
-    rl.reward.collision = -2.0;
+    task.reward.collision = -2.0;
     rl.train.updates_per_episode = 16;
     rl.train.warmup_transitions = 300;
     rl.train.eval_every = 1000000;
@@ -68,11 +71,11 @@ struct TinyAgentSetup {
 
 // Training and evaluation of a set-up, in its precision.
 inline rl::AgentTrainSummary train_agent(const TinyAgentSetup& s, std::uint64_t seed, int stop_after = 0) {
-  return rl::train_agent(s.sim, s.rl, s.run_dir, seed, stop_after, s.precision);
+  return rl::train_agent(s.sim, s.task, s.rl, s.run_dir, seed, stop_after, s.precision);
 }
 inline rl::EvalResult evaluate(const TinyAgentSetup& s, rl::EvalRequest request) {
   request.precision = s.precision;
-  return rl::evaluate_run(s.sim, s.rl, s.run_dir, request);
+  return rl::evaluate_run(s.sim, s.task, s.rl, s.run_dir, request);
 }
 
 // Expects `a` and `b` to hold the same entries (no name in one only) with the same bytes (two

@@ -8,9 +8,11 @@
 #include <cmath>
 
 #include "hernav/ae/encoder.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/rl/agent_checkpoint.hpp"
 #include "hernav/rl/agent_setup.hpp"
+#include "hernav/rl/replay.hpp"
 #include "hernav/rl/trainer.hpp"
 #include "rl_test_support.hpp"
 
@@ -28,7 +30,7 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
   s.rl.replay.stored_state = true;
   test::train_agent(s, 3);
 
-  const nn::Checkpoint checkpoint = nn::Checkpoint::load(rl::agent_checkpoint(s.run_dir));
+  const nn::Checkpoint checkpoint = nn::Checkpoint::load(RunFiles(s.run_dir).agent_latest());
   sim::Env env(s.sim);
   const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, env.action_count());
   rl::DrqnNetwork online(network, 1);
@@ -36,9 +38,9 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
   rl::load_agent_network(checkpoint, "agent checkpoint", online, latent_transform);
   online.set_precision(s.precision);
   ae::FrozenEncoder encoder(rl::encoder_checkpoint(s.rl, s.run_dir));
-  const rl::LatentTable latents = rl::encode_scenes(env, encoder, latent_transform);
-  const rl::ObservationLayout layout = rl::layout_for(network);
-  rl::SequenceReplay replay(s.rl.replay, s.rl.her, rl::rules_for(s.sim, s.rl));
+  const task::LatentTable latents = rl::encode_scenes(env, encoder, latent_transform);
+  const task::ObservationLayout layout = rl::layout_for(network);
+  rl::SequenceReplay replay(s.rl.replay, s.rl.her, task::TaskRules(s.task));
   replay.load(checkpoint, "replay.");
   ASSERT_EQ(replay.episode_count(), 8u);
 
@@ -66,8 +68,8 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
         EXPECT_GT(norm, 0.0) << "episode " << e << ", step " << t;
       }
       const rl::EpisodeStep& step = episode.steps[static_cast<std::size_t>(t)];
-      rl::write_observation(layout, latents.code(episode.scene, step.pose), step.position, episode.goal,
-                            episode.previous_action(t), x.data());
+      task::write_observation(layout, latents.code(episode.scene, step.pose), step.position, episode.goal,
+                              episode.previous_action(t), x.data());
       online.forward(x, &h, &c);
       std::copy_n(online.lstm().final_h().data(), h.size(), h.data());
       std::copy_n(online.lstm().final_c().data(), c.size(), c.data());

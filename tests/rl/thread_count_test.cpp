@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "hernav/core/run_files.hpp"
 #include "hernav/nn/checkpoint.hpp"
 #include "hernav/nn/precision.hpp"
 #include "hernav/rl/agent_setup.hpp"
@@ -26,12 +27,12 @@ void expect_same_bits_on_one_thread_or_two(nn::Precision precision, const std::s
     s->rl.train.warmup_transitions = 50;
     s->rl.train.updates_per_episode = 4;
     const test::ScopedThreads scoped(threads, s == &adapted);
-    rl::train_agent(s->sim, s->rl, s->run_dir, 5, 0, precision);
+    rl::train_agent(s->sim, s->task, s->rl, s->run_dir, 5, 0, precision);
   }
-  const auto a = nn::Checkpoint::load(rl::agent_checkpoint(one.run_dir));
+  const auto a = nn::Checkpoint::load(RunFiles(one.run_dir).agent_latest());
   ASSERT_GT(a.get_int("learner.updates"), 0);
   for (const auto* s : {&two, &adapted})
-    test::expect_identical_agent_checkpoints(a, nn::Checkpoint::load(rl::agent_checkpoint(s->run_dir)),
+    test::expect_identical_agent_checkpoints(a, nn::Checkpoint::load(RunFiles(s->run_dir).agent_latest()),
                                              " (" + s->run_dir.filename().string() + ")");
 }
 

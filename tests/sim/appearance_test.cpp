@@ -155,8 +155,7 @@ TEST(Appearance, TheEnvRendersEachRoomsLook) {
     auto c = config;
     c.randomize = r;
     sim::Env env(c);
-    Rng rng(1);
-    env.reset(rng);
+    env.place(0, sim::NavGrid::pose_index(env.world(0).grid->start_cell(), 0));  // into the room, over the floor
     const sim::FrameView f = env.frame();
     return std::pair{std::vector<std::uint8_t>(f.rgb, f.rgb + f.bytes()),
                      std::vector<float>(f.depth, f.depth + std::size_t(f.width) * std::size_t(f.height))};

@@ -32,7 +32,7 @@ double pixel_variance(const sim::FrameView& f) {
 TEST(Renderer, FrameIsNotFlat) {
   sim::Env env(test::small_room_config());
   Rng rng(1);
-  env.reset(rng);
+  test::place_at_random(env, rng);
   const auto f = env.frame();
   EXPECT_EQ(f.width, 64);
   EXPECT_EQ(f.height, 64);
@@ -44,7 +44,7 @@ TEST(Renderer, SamePoseRendersBitIdentically) {
   config.pose_cache = false;
   sim::Env env(config);
   Rng rng(2);
-  env.reset(rng);
+  test::place_at_random(env, rng);
   const auto first = env.frame();
   const std::vector<std::uint8_t> copy(first.rgb, first.rgb + first.bytes());
   env.step(sim::Action::RotateLeft);
@@ -60,8 +60,8 @@ TEST(Renderer, PoseCacheMatchesLiveRendering) {
   live_config.pose_cache = false;
   sim::Env live(live_config), cached(test::small_room_config());
   for (int pose : {0, 5, 17, 101, 250}) {
-    live.reset_to(0, pose, 0);
-    cached.reset_to(0, pose, 0);
+    live.place(0, pose);
+    cached.place(0, pose);
     const auto a = live.frame();
     const std::vector<std::uint8_t> copy(a.rgb, a.rgb + a.bytes());
     const auto b = cached.frame();
@@ -79,9 +79,9 @@ TEST(Renderer, PoseCacheKeepsDepthBesideColour) {
   cached_config.pose_cache = true;
   sim::Env live(live_config), cached(cached_config), plain(test::small_room_config());
   for (int pose : {3, 40, 123}) {
-    live.reset_to(0, pose, 0);
-    cached.reset_to(0, pose, 0);
-    plain.reset_to(0, pose, 0);
+    live.place(0, pose);
+    cached.place(0, pose);
+    plain.place(0, pose);
     const auto a = live.frame();
     ASSERT_NE(a.depth, nullptr);
     const std::vector<float> copy(a.depth, a.depth + a.width * a.height);
@@ -311,7 +311,7 @@ TEST(Renderer, PartsOutOfViewAreLeftOutAndThePicturesKept) {
   }
   EXPECT_LT(drawn, all / 2) << "most triangles are out of view on most poses";
   // Leaving parts out changed two pixels in 15,100 frames at 256² and none at 64² of eleven rooms
-  // (docs/simulator.md); a part left out wrongly costs many more than the four allowed here.
+  // (experiments/simulator-speed/); a part left out wrongly costs many more than the four allowed here.
   EXPECT_LE(differing, pixels / 1000000) << differing << " of " << pixels << " pixels differ";
 }
 

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <string>
 
+#include "hernav/core/rng.hpp"
+#include "hernav/sim/env.hpp"
 #include "hernav/sim/sim_config.hpp"
 
 namespace hernav::test {
@@ -20,6 +22,11 @@ inline sim::SimConfig small_room_config() {
   config.camera.width = 64;
   config.camera.height = 64;
   return config;
+}
+
+// Puts the agent at a random pose of the env's first scene.
+inline void place_at_random(sim::Env& env, Rng& rng) {
+  env.place(0, static_cast<int>(rng.below(static_cast<std::uint64_t>(env.world(0).grid->pose_count()))));
 }
 
 // A fresh folder under the system temp dir, removed when the object goes.

@@ -1,10 +1,12 @@
-// `hernav collect`: random-policy rollouts through the dataset's scenes, split by scene into
-// train and validation, written as two frame files and a manifest.
+// `hernav collect`: random-policy episodes of the task (`rules`: when an episode ends and the
+// next begins) through the dataset's scenes, split by scene into train and test, written as two
+// frame files and a manifest.
 #pragma once
 #include <filesystem>
 
 #include "hernav/ae/dataset_config.hpp"
 #include "hernav/sim/sim_config.hpp"
+#include "hernav/task/task_config.hpp"
 
 namespace hernav::ae {
 
@@ -21,7 +23,7 @@ std::filesystem::path dataset_dir(const DatasetConfig& dataset, const std::files
 
 // Collects the dataset. Deterministic for a seed. Refuses to replace an existing dataset unless
 // dataset.overwrite; writes into a temporary folder and renames it, so a crash leaves no half dataset.
-CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, const std::filesystem::path& run_dir,
-                       std::uint64_t seed);
+CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, const task::TaskConfig& rules,
+                       const std::filesystem::path& run_dir, std::uint64_t seed);
 
 }  // namespace hernav::ae

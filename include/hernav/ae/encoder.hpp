@@ -17,7 +17,7 @@ class FrozenEncoder {
   explicit FrozenEncoder(const std::filesystem::path& checkpoint);
 
   int latent_size() const { return model_->config().latent; }
-  // The autoencoder run that wrote the checkpoint (ae/trainer.hpp's run_id_of); may be empty.
+  // The autoencoder run that wrote the checkpoint (nn::run_id_of); may be empty.
   const std::string& run_id() const { return run_id_; }
   const std::filesystem::path& file() const { return file_; }
   // Encodes frames (RGB8, width x height, resized as needed) into `out`: frames.size() x latent.

@@ -37,12 +37,4 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
                                const std::filesystem::path& run_dir, std::uint64_t seed,
                                nn::Precision precision = nn::Precision::fp32);
 
-// The files train-ae writes.
-std::filesystem::path latest_checkpoint(const std::filesystem::path& run_dir);
-std::filesystem::path best_checkpoint(const std::filesystem::path& run_dir);
-
-// The id of the autoencoder run that wrote a checkpoint (core/run_id.hpp), kept in both its
-// checkpoints and ae_summary.json; empty for a checkpoint from before run ids.
-std::string run_id_of(const std::filesystem::path& checkpoint);
-
 }  // namespace hernav::ae

@@ -284,6 +284,10 @@ class Document {
 
   const Origin& origin() const { return origin_; }
 
+  // A key that moved to another section ("sim.max_steps" to "task.max_steps"): a file or --set
+  // that still gives the old path reads as if it gave the new one (an Error when both are given).
+  void move_key(const std::string& from, const std::string& to);
+
  private:
   void apply_override(const std::string& assignment);
   YAML::Node root_;

@@ -8,9 +8,6 @@
 
 namespace hernav::mpi {
 
-// Whether this binary was built with MPI.
-bool built_with_mpi();
-
 // Initialises MPI when the process was launched by mpirun or srun (their environment variables
 // say so) and finalises it at the end. A launch with several processes of a binary built without
 // MPI is an Error: every process would train alone and write the same files.

@@ -1,8 +1,8 @@
 // How many OpenMP threads a repeated phase of work (the agent's updates after each episode, its
 // episodes, the autoencoder's steps) runs on: `most` or one, whichever timed faster. On an idle machine that is `most`.
 // When other processes keep a core busy, the threads of every small parallel region wait on a
-// descheduled partner and one thread is several times faster (docs/scaling.md: 35-95 against 260
-// updates/s with one busy core of two). The count not in use is timed again, for one run of the
+// descheduled partner and one thread is several times faster (experiments/parallel-training/:
+// 35-95 against 260 updates/s with one busy core of two). The count not in use is timed again, for one run of the
 // phase, once `recheck_s` seconds of the phase have passed and 50 times its last run's time (so
 // rechecks cost at most a few per cent). Only for work whose results do not depend on the
 // thread count, which then stays a matter of speed.

@@ -1,4 +1,4 @@
-// An experiment file (`hernav experiment configs/table-a4.yaml`): a base preset, the two sets of
+// An experiment file (`hernav experiment experiments/table-a4/config.yaml`): a base preset, the two sets of
 // task rules, and a list of configurations, each a name and the config keys it changes. Every
 // configuration runs under each of its rules for each seed; docs/experiments.md describes the file.
 #pragma once
@@ -64,7 +64,7 @@ struct ExperimentEntry {
   TrainScenes train_scenes = TrainScenes::config;  // config | dataset | generated (see TrainScenes)
   int train_rooms = 0;             // rooms of generated_rooms (train_scenes: generated)
   std::string curve;               // entries with the same curve form one line of the scaling plot
-  // validation: held-out goals in the rooms it trained on (sim.goal_split); train: its training
+  // validation: held-out goals in the rooms it trained on (task.goal_split); train: its training
   // goals there; test: the dataset's test rooms, never seen by the agent or the autoencoder;
   // bundled: the four hand-made rooms of scenes/, which the generator never made.
   std::vector<std::string> evaluate{"validation", "train"};

@@ -73,6 +73,10 @@ class Checkpoint {
   std::string source_ = "checkpoint";
 };
 
+// The id of the run that wrote a checkpoint (core/run_id.hpp; its "lineage.run" text), or empty
+// for a checkpoint from before run ids.
+std::string run_id_of(const Checkpoint& checkpoint);
+
 // A network's parameters, one entry per tensor named prefix + tensor name ("online." + "fc.weight").
 template <class T>
 void put_params(Checkpoint& checkpoint, const std::string& prefix, const Params<T>& params);

@@ -1,7 +1,7 @@
 // `hernav bench nn`: the thesis's networks timed on hernav's kernels. The autoencoder's forward
 // pass and training step (forward + MSE + backward + clip + Adam) on batches of 32 at each
 // resolution; one DRQN double-Q update (batch 32, sequences of 8). Each figure is the median of a
-// few runs after a warm-up, as ../shared/tools/torch_reference.py does.
+// few runs after a warm-up, as experiments/nn-speed/torch_reference.py does.
 #pragma once
 #include <cstddef>
 #include <optional>

@@ -10,6 +10,7 @@
 #include "hernav/nn/precision.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
+#include "hernav/task/task_config.hpp"
 
 namespace hernav::pipeline {
 
@@ -18,9 +19,10 @@ struct Config {
   int seed = 1;
   int threads = 2;
   bool adapt_threads = true;
-  // fp32 until the default preset's bf16 autoencoder is shown as good as its fp32 one (docs/nn.md).
+  // fp32 until the default preset's bf16 autoencoder is shown as good as its fp32 one (experiments/bf16/).
   nn::Precision precision = nn::Precision::fp32;
   sim::SimConfig sim;
+  task::TaskConfig task;
   ae::DatasetConfig dataset;
   ae::AeConfig ae;
   rl::RlConfig rl;
@@ -41,6 +43,7 @@ struct Config {
             "bf16 (operands and activations in bfloat16 through oneDNN; fp32 accumulation, weights, Adam and "
             "loss), or auto (bf16 where the CPU has AMX, else fp32); docs/nn.md");
     v.section("sim", sim);
+    v.section("task", task);
     v.section("dataset", dataset);
     v.section("ae", ae);
     v.section("rl", rl);

@@ -10,22 +10,24 @@
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
+#include "hernav/task/measures.hpp"
+#include "hernav/task/task_config.hpp"
 
 namespace hernav::rl {
 
 struct EvalRequest {
-  std::filesystem::path checkpoint;          // empty: <run_dir>/agent_latest.ckpt
+  std::filesystem::path checkpoint;          // empty: the run folder's latest agent checkpoint
   std::vector<std::filesystem::path> scenes;  // empty: rl.eval.scenes, else sim.scenes
   int episodes = 0;                           // 0: rl.eval.episodes
-  std::optional<sim::GoalSet> goals;          // none: rl.eval.goals
+  std::optional<task::GoalSet> goals;         // none: rl.eval.goals
   std::filesystem::path output;               // figures and eval.json; empty: <run_dir>/eval
   nn::Precision precision = nn::Precision::fp32;  // the Q-network's products (resolved)
 };
 
 struct EvalResult {
-  EvalMetrics metrics;
-  sim::GoalSet goals = sim::GoalSet::train;  // the goals its episodes drew
-  std::vector<EpisodeOutcome> outcomes;
+  task::EvalMetrics metrics;
+  task::GoalSet goals = task::GoalSet::train;  // the goals its episodes drew
+  std::vector<task::EpisodeRecord> outcomes;
   std::filesystem::path output;
   // What was evaluated, as eval.json's "used" says: the agent and encoder checkpoints and the ids
   // of the runs that wrote them (empty for checkpoints from before run ids).
@@ -33,7 +35,7 @@ struct EvalResult {
   std::string agent_run, encoder_run;
 };
 
-EvalResult evaluate_run(const sim::SimConfig& sim, const RlConfig& rl,
+EvalResult evaluate_run(const sim::SimConfig& sim, const task::TaskConfig& task, const RlConfig& rl,
                         const std::filesystem::path& run_dir, const EvalRequest& request);
 
 }  // namespace hernav::rl

@@ -1,87 +1,26 @@
-// Greedy evaluation under the thesis's protocol (a collision ends the episode as a failure) and
-// its metrics: success, collision and time-out rates, success/failure ratio, steps of successful
-// episodes, SPL (Anderson et al. 2018) and F1 (docs/agent.md defines it).
+// Greedy evaluation under the thesis's protocol (a collision ends the episode as a failure); its
+// measures are the task's (task/measures.hpp).
 #pragma once
-#include <optional>
-#include <string>
+#include <cstdint>
 #include <vector>
 
-#include "hernav/core/json_writer.hpp"
-#include "hernav/core/statistics.hpp"
 #include "hernav/rl/agent.hpp"
-#include "hernav/sim/nav_grid.hpp"
+#include "hernav/task/measures.hpp"
+#include "hernav/task/nav_task.hpp"
 
 namespace hernav::rl {
 
-struct EvalMetrics {
-  int episodes = 0;
-  double success_rate = 0;
-  double collision_rate = 0;
-  double timeout_rate = 0;
-  Interval success_ci95, collision_ci95, timeout_ci95;  // Wilson intervals of the three rates
-  std::optional<double> success_failure_ratio;  // none when nothing failed
-  double mean_steps_success = 0;                // NaN when nothing succeeded
-  double median_steps_success = 0;
-  double spl = 0;
-  double f1 = 0;
-  std::vector<int> action_counts;
-};
-
-// How a scalar metric is named in JSON and where the experiment report puts it: its place (1, 2,
-// ...) among the metrics results.json gives the mean and spread over seeds of, or 0 when it gives
-// none.
-struct EvalMetricInfo {
-  const char* name;
-  int summary_rank;
-};
-
-// Calls f(info, value) for every scalar metric, in the order metrics_json writes them (the action
-// counts, a list, follow them); value is an int, a double or an optional<double>. The one list of
-// the metrics: a new one needs a line here, and metrics_json and the report follow.
-template <class F>
-void for_each_metric(const EvalMetrics& m, F&& f) {
-  f(EvalMetricInfo{"episodes", 0}, m.episodes);
-  f(EvalMetricInfo{"success_rate", 1}, m.success_rate);
-  f(EvalMetricInfo{"collision_rate", 2}, m.collision_rate);
-  f(EvalMetricInfo{"timeout_rate", 3}, m.timeout_rate);
-  f(EvalMetricInfo{"success_failure_ratio", 0}, m.success_failure_ratio);
-  f(EvalMetricInfo{"mean_steps_success", 6}, m.mean_steps_success);
-  f(EvalMetricInfo{"median_steps_success", 0}, m.median_steps_success);
-  f(EvalMetricInfo{"spl", 4}, m.spl);
-  f(EvalMetricInfo{"f1", 5}, m.f1);
-}
-
-// Calls f(name, rate, interval) for each rate with a 95 % Wilson interval; metrics_json writes
-// the interval as "<name>_ci95": [low, high].
-template <class F>
-void for_each_rate(const EvalMetrics& m, F&& f) {
-  f("success_rate", m.success_rate, m.success_ci95);
-  f("collision_rate", m.collision_rate, m.collision_ci95);
-  f("timeout_rate", m.timeout_rate, m.timeout_ci95);
-}
-
-// The names of the metrics the experiment report summarises over seeds, by summary_rank.
-std::vector<std::string> summarised_metrics();
-
-// Metres of the shortest collision-free way from `start_cell` to any cell within the success
-// distance of `goal` (breadth-first over the grid's moves; turns cost no distance).
-double shortest_path_m(const sim::NavGrid& grid, int start_cell, const Eigen::Vector2d& goal, double success_distance);
-
-EvalMetrics summarize(const std::vector<EpisodeOutcome>& outcomes, const std::vector<double>& shortest_m, int actions);
+// The task config of greedy evaluation: the thesis's protocol (a collision ends the episode as a
+// failure), whatever the training rule.
+task::TaskConfig evaluation_rules(const task::TaskConfig& config);
 
 // `episodes` greedy episodes drawn from `seed` (the same set for every call), under the thesis's
-// protocol whatever rules the env was made with.
+// protocol: `task` must end its episodes at a collision (evaluation_rules).
 // Episode k draws its start, goal and random previous action from a stream of its own
 // (Rng::stream_seed(seed, k)). With parts > 1 only episodes k with k % parts == part are run:
 // the MPI ranks' shares, each episode the same as in an unsplit evaluation.
-// Goals come from `goals` (sim.goal_split): training, held-out validation or any goals.
-std::vector<EpisodeOutcome> evaluate_greedy(sim::Env& env, Agent& agent, int episodes, std::uint64_t seed,
-                                            const TaskRules& rules, sim::GoalSet goals,
-                                            std::vector<double>* shortest_m = nullptr, int part = 0, int parts = 1);
-
-// The metrics as one JSON object (the keys `hernav eval --json` prints), and as a JsonObject
-// that more members may follow.
-std::string metrics_json(const EvalMetrics& m);
-JsonObject metrics_object(const EvalMetrics& m);
+// Goals come from `goals` (task.goal_split): training, held-out validation or any goals.
+std::vector<task::EpisodeRecord> evaluate_greedy(task::NavTask& task, Agent& agent, int episodes, std::uint64_t seed,
+                                                 task::GoalSet goals, int part = 0, int parts = 1);
 
 }  // namespace hernav::rl

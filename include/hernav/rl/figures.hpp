@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "hernav/rl/agent.hpp"
-#include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/training_log.hpp"
 #include "hernav/sim/scene_world.hpp"
+#include "hernav/task/measures.hpp"
 
 namespace hernav::rl {
 
@@ -18,7 +18,7 @@ void plot_training(const TrainingLog& log, const std::filesystem::path& folder);
 // steps.png (bars coloured by outcome), actions.png (how often each action was taken) and
 // trajectories.png (the first episodes drawn on the maps of up to four of the scenes evaluated,
 // side by side, start and goal marked; about `trajectories` episodes in all, at least 3 per scene).
-void plot_evaluation(const std::vector<EpisodeOutcome>& outcomes, const EvalMetrics& metrics,
+void plot_evaluation(const std::vector<task::EpisodeRecord>& outcomes, const task::EvalMetrics& metrics,
                      const std::vector<std::shared_ptr<const sim::SceneWorld>>& worlds, double agent_height,
                      const std::filesystem::path& folder, int trajectories = 12);
 

@@ -8,7 +8,7 @@
 // thesis relabels when an episode is stored (memory grows with k); the others relabel when a
 // sequence is sampled, with probability k / (k + 1).
 //
-// With held-out goals (sim.goal_split), a relabelled goal must be a training goal too: a reached
+// With held-out goals (task.goal_split), a relabelled goal must be a training goal too: a reached
 // position inside a validation block is drawn again (up to kRelabelTries draws), and when every
 // draw falls there the sequence keeps its own goal (the thesis's copy is dropped).
 #pragma once
@@ -19,6 +19,7 @@
 #include "hernav/core/rng.hpp"
 #include "hernav/rl/episode.hpp"
 #include "hernav/rl/her_config.hpp"
+#include "hernav/task/rules.hpp"
 
 namespace hernav::rl {
 
@@ -32,9 +33,9 @@ std::optional<Eigen::Vector2f> relabelled_goal(HerStrategy strategy, const Episo
                                                const GoalAllowed& allowed = {});
 
 // The thesis's stored copies: k episodes whose goal is the position reached at a random step,
-// each cut after the first step that reaches it (within `success_distance`); fewer when some
-// copy found no allowed goal.
-std::vector<Episode> thesis_copies(const Episode& episode, int k, double success_distance, Rng& rng,
+// each cut after the first step that reaches it (by the task's rules); fewer when some copy found
+// no allowed goal.
+std::vector<Episode> thesis_copies(const Episode& episode, int k, const task::TaskRules& rules, Rng& rng,
                                    const GoalAllowed& allowed = {});
 
 }  // namespace hernav::rl

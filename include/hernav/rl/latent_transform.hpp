@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "hernav/rl/observation.hpp"
+#include "hernav/task/observation.hpp"
 
 namespace hernav::rl {
 
@@ -25,9 +25,9 @@ struct LatentTransform {
 
   // Over every pose of the table's first `scenes` scenes (the training rooms). `components` 0
   // keeps every dimension; otherwise it must lie in 1..table.dim().
-  static LatentTransform fit(const LatentTable& table, int scenes, bool standardize, int components);
+  static LatentTransform fit(const task::LatentTable& table, int scenes, bool standardize, int components);
   // A new table of out_dim(table.dim()) numbers per code.
-  LatentTable apply(const LatentTable& table) const;
+  task::LatentTable apply(const task::LatentTable& table) const;
   // One code: in_dim floats from `in`, out_dim(in_dim) floats to `out` (they must not overlap
   // when projecting).
   void apply(const float* in, int in_dim, float* out) const;

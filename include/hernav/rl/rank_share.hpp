@@ -7,17 +7,16 @@
 
 #include "hernav/rl/agent.hpp"
 #include "hernav/rl/evaluation.hpp"
-#include "hernav/sim/env.hpp"
 
 namespace hernav::rl {
 
 // Every rank's episodes of a round, in rank order (with one rank: `mine` itself). Only what the
 // training log, ε and the progress need is carried: steps, success, collision, time-out, return.
-std::vector<EpisodeOutcome> gather_episodes(const std::vector<EpisodeOutcome>& mine);
+std::vector<task::EpisodeRecord> gather_episodes(const std::vector<task::EpisodeRecord>& mine);
 
 // Greedy evaluation, its episodes split across the ranks and gathered back in their order, so
 // every rank gets the metrics one process would have computed.
-EvalMetrics evaluate_split(sim::Env& env, Agent& actor, int episodes, std::uint64_t seed, const TaskRules& rules,
-                           sim::GoalSet goals);
+task::EvalMetrics evaluate_split(task::NavTask& task, Agent& actor, int episodes, std::uint64_t seed,
+                                 task::GoalSet goals);
 
 }  // namespace hernav::rl

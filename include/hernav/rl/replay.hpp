@@ -1,7 +1,7 @@
 // Sequence replay of whole episodes (DRQN's bootstrapped random updates): a batch is B random
 // sequences of tau steps, each from a random episode at a random start, the LSTM state zeroed.
 // Short episodes are padded and masked, never dropped; rewards and ends are recomputed from
-// positions and the sequence's goal with the same reward function the environment uses.
+// positions and the sequence's goal by the task's rules, as the environment's steps are.
 #pragma once
 #include <deque>
 #include <string>
@@ -12,9 +12,9 @@
 #include "hernav/rl/drqn_network.hpp"
 #include "hernav/rl/episode.hpp"
 #include "hernav/rl/her.hpp"
-#include "hernav/rl/observation.hpp"
 #include "hernav/rl/replay_config.hpp"
-#include "hernav/rl/reward.hpp"
+#include "hernav/task/observation.hpp"
+#include "hernav/task/rules.hpp"
 
 namespace hernav::rl {
 
@@ -30,7 +30,7 @@ struct SequenceSample {
 
 class SequenceReplay {
  public:
-  SequenceReplay(const ReplayConfig& config, const HerConfig& her, const TaskRules& rules);
+  SequenceReplay(const ReplayConfig& config, const HerConfig& her, const task::TaskRules& rules);
   // With held-out goals: HER relabels only with goals this allows (her.hpp).
   void set_goal_filter(GoalAllowed allowed) { allowed_ = std::move(allowed); }
 
@@ -44,7 +44,8 @@ class SequenceReplay {
   // Rewards, true ends and the mask of one sequence (window() entries each).
   void targets(const SequenceSample& sample, float* rewards, float* dones, float* mask) const;
   // The batch for these samples: observations of window() + 1 steps, actions, rewards, ends, mask.
-  void fill(const std::vector<SequenceSample>& samples, const ObservationLayout& layout, const LatentTable& latents,
+  void fill(const std::vector<SequenceSample>& samples, const task::ObservationLayout& layout,
+            const task::LatentTable& latents,
             SequenceBatch& batch) const;
 
   void save(nn::Checkpoint& checkpoint, const std::string& prefix) const;
@@ -53,7 +54,7 @@ class SequenceReplay {
  private:
   ReplayConfig config_;
   HerConfig her_;
-  TaskRules rules_;
+  task::TaskRules rules_;
   GoalAllowed allowed_;
   std::deque<Episode> episodes_;
   std::size_t transitions_ = 0;

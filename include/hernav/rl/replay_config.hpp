@@ -1,7 +1,6 @@
-// `rl.replay`: the sequence replay's size and shape, and the task's rules it recomputes rewards with.
+// `rl.replay`: the sequence replay's size and shape.
 #pragma once
 #include "hernav/core/config_schema.hpp"
-#include "hernav/rl/reward_config.hpp"
 
 namespace hernav::rl {
 
@@ -32,13 +31,6 @@ struct ReplayConfig {
     v.field("stored_state", stored_state,
             "start each sequence from the LSTM state the agent had there (R2D2), not from zeros");
   }
-};
-
-// The task's rules the replay needs to recompute rewards and ends.
-struct TaskRules {
-  double success_distance = 0.36;
-  bool collision_terminal = true;
-  RewardConfig reward;
 };
 
 }  // namespace hernav::rl

@@ -1,12 +1,11 @@
-// The `rl:` section of a config: the agent's inputs, network, update, replay, HER, rewards,
-// exploration, training loop and evaluation.
+// The `rl:` section of a config: the agent's inputs, network, update, replay, HER, exploration,
+// training loop and evaluation (the reward is the task's, task.reward).
 #pragma once
 #include "hernav/core/config_schema.hpp"
 #include "hernav/rl/epsilon_config.hpp"
 #include "hernav/rl/her_config.hpp"
 #include "hernav/rl/network_config.hpp"
 #include "hernav/rl/replay_config.hpp"
-#include "hernav/rl/reward_config.hpp"
 #include "hernav/rl/train_config.hpp"
 
 namespace hernav::rl {
@@ -24,7 +23,6 @@ struct RlConfig {
   UpdateConfig update;
   ReplayConfig replay;
   HerConfig her;
-  RewardConfig reward;
   EpsilonConfig epsilon;
   TrainLoopConfig train;
   EvalConfig eval;
@@ -39,7 +37,6 @@ struct RlConfig {
     v.section("update", update);
     v.section("replay", replay);
     v.section("her", her);
-    v.section("reward", reward);
     v.section("epsilon", epsilon);
     v.section("train", train);
     v.section("eval", eval);

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "hernav/core/config_schema.hpp"
-#include "hernav/sim/goal_split.hpp"
+#include "hernav/task/goal_split.hpp"
 
 namespace hernav::rl {
 
@@ -64,14 +64,14 @@ struct EvalConfig {
   int episodes = 100;
   std::vector<config::Path> scenes;  // empty: sim.scenes
   int seed = 12345;                  // evaluation episodes are the same for every checkpoint
-  sim::GoalSet goals = sim::GoalSet::train;  // which goals (sim.goal_split) the episodes draw
+  task::GoalSet goals = task::GoalSet::train;  // which goals (task.goal_split) the episodes draw
 
   template <class V>
   void visit(V& v) {
     v.field("episodes", episodes, "greedy episodes", config::Range{1, 1e7});
     v.field("scenes", scenes, "scenes to evaluate on (empty: sim.scenes)");
     v.field("goals", goals,
-            "goals of the evaluation episodes: train, validation (the held-out goal blocks, sim.goal_split) or any");
+            "goals of the evaluation episodes: train, validation (the held-out goal blocks, task.goal_split) or any");
     v.field("seed", seed, "seed of the evaluation episodes (the same set for every checkpoint)",
             config::Range{0, 2147483647});
   }

@@ -9,9 +9,10 @@
 #include <filesystem>
 
 #include "hernav/nn/precision.hpp"
-#include "hernav/rl/evaluation.hpp"
 #include "hernav/rl/rl_config.hpp"
 #include "hernav/sim/sim_config.hpp"
+#include "hernav/task/measures.hpp"
+#include "hernav/task/task_config.hpp"
 
 namespace hernav::rl {
 
@@ -23,13 +24,13 @@ struct AgentTrainSummary {
   double updates_per_s = 0;  // over the whole loop: environment, replay and updates together
   std::int64_t updates = 0;
   std::int64_t sequences = 0;  // replayed sequences behind those updates, on this rank
-  EvalMetrics last_eval;
+  task::EvalMetrics last_eval;
 };
 
 // Stops after `stop_after` episodes of this call when > 0 (benchmarks, tests of resuming). The
 // Q-networks' products run in `precision` (nn/precision.hpp; resolved). The encoder is
 // rl.train.encoder (else the run folder's), with the architecture its checkpoint holds.
-AgentTrainSummary train_agent(const sim::SimConfig& sim, const RlConfig& rl,
+AgentTrainSummary train_agent(const sim::SimConfig& sim, const task::TaskConfig& task, const RlConfig& rl,
                               const std::filesystem::path& run_dir, std::uint64_t seed, int stop_after = 0,
                               nn::Precision precision = nn::Precision::fp32);
 

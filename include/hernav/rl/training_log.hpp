@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "hernav/nn/checkpoint.hpp"
-#include "hernav/rl/agent.hpp"
-#include "hernav/rl/evaluation.hpp"
+#include "hernav/task/episode.hpp"
+#include "hernav/task/measures.hpp"
 
 namespace hernav::rl {
 
@@ -16,8 +16,8 @@ struct TrainingLog {
   std::vector<std::int32_t> eval_episode;
   std::vector<double> eval_success, eval_collision, eval_timeout, eval_spl, eval_f1, eval_steps;
 
-  void add_episode(int number, const EpisodeOutcome& outcome, double eps, double mean_loss);
-  void add_eval(int number, const EvalMetrics& m);
+  void add_episode(int number, const task::EpisodeRecord& outcome, double eps, double mean_loss);
+  void add_eval(int number, const task::EvalMetrics& m);
   void write_csv(const std::filesystem::path& run_dir) const;
   void save(nn::Checkpoint& c) const;
   void load(const nn::Checkpoint& c);

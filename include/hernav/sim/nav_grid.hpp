@@ -22,7 +22,6 @@ const char* action_name(Action action);
 // Headings 0..3 look along +z, -x, -z, +x: each RotateRight adds one (clockwise seen from
 // above, in a right-handed world with y up).
 constexpr int kHeadings = 4;
-Eigen::Vector2d heading_direction(int heading);
 
 class NavGrid {
  public:

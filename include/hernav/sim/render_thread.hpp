@@ -3,7 +3,7 @@
 // cores partly idle, most likely at its sync points (a read waits for its frame; the rasteriser
 // threads wait for each other and for the next frame's setup). A second display, drawing other
 // frames at the same time, fills some of that (FrameSource::frames splits a batch between the
-// two): on 2 cores 1.04-1.29x the frames at 256x256 through Python (docs/simulator.md).
+// two): on 2 cores 1.04-1.29x the frames at 256x256 through Python (experiments/simulator-speed/).
 #pragma once
 #include <condition_variable>
 #include <exception>

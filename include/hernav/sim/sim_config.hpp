@@ -1,9 +1,8 @@
-// The `sim:` section: scenes, grid, agent body, camera and episode rules.
+// The `sim:` section: scenes, grid, agent body, actions, camera, rendering and randomised looks.
 #pragma once
 #include <vector>
 
 #include "hernav/core/config_schema.hpp"
-#include "hernav/sim/goal_split.hpp"
 
 namespace hernav::sim {
 
@@ -75,15 +74,11 @@ struct SimConfig {
   double grid_size = 0.18;                // metres between neighbouring cells
   double agent_radius = 0.15;             // the agent is an upright cylinder of this radius
   double agent_height = 1.0;              // ... and this height
-  double success_distance = 0.36;         // an episode succeeds within this distance of its goal
-  int max_steps = 200;                    // a time-out after this many steps (not a true end)
-  bool collision_ends_episode = true;     // the thesis's rule; false: AI2-THOR's (the move fails)
   ActionSet actions = ActionSet::core;    // core {ahead, left, right}; extended adds back, sideways
   bool pose_cache = true;                 // render each (cell, heading) once and reuse it
   EglPlatform renderer = EglPlatform::automatic;  // auto | device | surfaceless (EGL platform)
   int render_threads = 2;                 // 2: llvmpipe draws a batch's later half on a second display
   CameraConfig camera;
-  GoalSplitConfig goal_split;             // held-out validation goals in every room
   RandomizeConfig randomize;              // domain randomisation: a look of its own per room
 
   template <class V>
@@ -92,11 +87,6 @@ struct SimConfig {
     v.field("grid_size", grid_size, "grid cell size in metres", config::Range{0.01, 5.0});
     v.field("agent_radius", agent_radius, "agent cylinder radius in metres", config::Range{0.01, 2.0});
     v.field("agent_height", agent_height, "agent cylinder height in metres", config::Range{0.05, 3.0});
-    v.field("success_distance", success_distance, "success within this distance of the goal (m)",
-            config::Range{0.0, 100.0});
-    v.field("max_steps", max_steps, "steps before a time-out", config::Range{1, 1000000});
-    v.field("collision_ends_episode", collision_ends_episode,
-            "true: a collision fails the episode (thesis); false: the move fails and the episode goes on");
     v.field("actions", actions, "core (ahead, turn left/right) or extended (+ back, left, right)");
     v.field("pose_cache", pose_cache, "render each (cell, heading) once and reuse the frame");
     v.field("renderer", renderer, "EGL platform: auto (GPU device, else Mesa surfaceless), device, surfaceless");
@@ -105,7 +95,6 @@ struct SimConfig {
             "frames per second on a CPU; a GPU draws with 1)",
             config::Range{1, 2});
     v.section("camera", camera);
-    v.section("goal_split", goal_split);
     v.section("randomize", randomize);
   }
 };

@@ -4,7 +4,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "hernav/sim/goal_split.hpp"
+#include <vector>
+
 #include "hernav/sim/scene_world.hpp"
 
 namespace hernav::sim {
@@ -30,9 +31,9 @@ struct TopDownMap {
 };
 
 // Draws the map: floor, obstacle footprints (the colliding geometry between the step height
-// and the agent's height), every reachable cell (green; orange where `goals` holds it out as a
-// validation goal), and the start cell as a ring.
+// and the agent's height), every reachable cell (green; orange where `held_out` marks it, as the
+// task's held-out validation goals), and the start cell as a ring.
 TopDownMap draw_top_down_map(const SceneWorld& world, double agent_height, double pixels_per_metre = 80.0,
-                             const GoalCells* goals = nullptr);
+                             const std::vector<char>* held_out = nullptr);
 
 }  // namespace hernav::sim

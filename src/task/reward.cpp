@@ -1,8 +1,8 @@
-#include "hernav/rl/reward.hpp"
+#include "hernav/task/reward.hpp"
 
 #include <cmath>
 
-namespace hernav::rl {
+namespace hernav::task {
 
 double shaped_reward(double d_t, double d_next, bool collided, double success_distance, double collision_reward) {
   if (collided) return collision_reward;
@@ -23,4 +23,4 @@ double reward(const RewardConfig& config, double d_t, double d_next, bool collid
              : shaped_reward(d_t, d_next, collided, success_distance, config.collision);
 }
 
-}  // namespace hernav::rl
+}  // namespace hernav::task

@@ -1,4 +1,4 @@
-// Held-out goals (sim.goal_split): the split of a room's cells into training and validation
+// Held-out goals (task.goal_split): the split of a room's cells into training and validation
 // goals by blocks, and resets that draw only from the set they are asked for.
 #include <gtest/gtest.h>
 
@@ -6,16 +6,16 @@
 #include <set>
 
 #include "hernav/core/error.hpp"
-#include "hernav/sim/env.hpp"
-#include "hernav/sim/goal_split.hpp"
-#include "sim_test_support.hpp"
+#include "hernav/task/goal_split.hpp"
+#include "hernav/task/nav_task.hpp"
+#include "../sim/sim_test_support.hpp"
 
 namespace hernav {
 namespace {
 
-using sim::GoalCells;
-using sim::GoalSet;
-using sim::GoalSplitConfig;
+using task::GoalCells;
+using task::GoalSet;
+using task::GoalSplitConfig;
 
 sim::SimConfig living_room_config() {
   sim::SimConfig config;
@@ -24,10 +24,10 @@ sim::SimConfig living_room_config() {
 }
 
 TEST(GoalSplit, HoldsOutWholeBlocksOfTheShareAskedFor) {
-  sim::Env env(living_room_config());
+  const sim::Env env(living_room_config());
   const auto& grid = *env.world(0).grid;
   const GoalSplitConfig config;  // 20 % of 0.72 m blocks
-  const GoalCells cells = sim::split_goal_cells(grid, config);
+  const GoalCells cells = task::split_goal_cells(grid, config);
   ASSERT_EQ(int(cells.all.size()), grid.cell_count());
   EXPECT_EQ(cells.train.size() + cells.validation.size(), cells.all.size());
   std::set<int> train(cells.train.begin(), cells.train.end()), validation(cells.validation.begin(), cells.validation.end());
@@ -49,28 +49,28 @@ TEST(GoalSplit, HoldsOutWholeBlocksOfTheShareAskedFor) {
   EXPECT_EQ(cells.blocks, int(sides.size()));
   EXPECT_EQ(cells.held_out_blocks, held);
   // The same split every time; another seed holds out other blocks; no share, no split.
-  EXPECT_EQ(sim::split_goal_cells(grid, config).validation, cells.validation);
+  EXPECT_EQ(task::split_goal_cells(grid, config).validation, cells.validation);
   GoalSplitConfig other = config;
   other.seed = 2;
-  EXPECT_NE(sim::split_goal_cells(grid, other).validation, cells.validation);
+  EXPECT_NE(task::split_goal_cells(grid, other).validation, cells.validation);
   GoalSplitConfig none = config;
   none.validation = 0;
-  EXPECT_TRUE(sim::split_goal_cells(grid, none).validation.empty());
-  EXPECT_EQ(sim::split_goal_cells(grid, none).train.size(), cells.all.size());
+  EXPECT_TRUE(task::split_goal_cells(grid, none).validation.empty());
+  EXPECT_EQ(task::split_goal_cells(grid, none).train.size(), cells.all.size());
 }
 
 TEST(GoalSplit, ResetsDrawGoalsOnlyFromTheirSet) {
-  sim::Env env(living_room_config());
-  const GoalCells& cells = env.goal_cells(0);
+  const task::NavTask episodes(living_room_config(), task::TaskConfig{});
+  const GoalCells& cells = episodes.goal_cells(0);
   ASSERT_FALSE(cells.validation.empty());
   Rng rng(4);
   std::set<int> seen_validation, seen_any_validation;
   for (int k = 0; k < 3000; ++k) {
-    EXPECT_FALSE(cells.is_validation[std::size_t(env.reset(rng).goal_cell)]) << "a training reset";
-    const int v = env.reset(rng, GoalSet::validation).goal_cell;
+    EXPECT_FALSE(cells.is_validation[std::size_t(episodes.draw(rng, GoalSet::train).goal_cell)]) << "a training draw";
+    const int v = episodes.draw(rng, GoalSet::validation).goal_cell;
     EXPECT_TRUE(cells.is_validation[std::size_t(v)]);
     seen_validation.insert(v);
-    const int a = env.reset(rng, GoalSet::any).goal_cell;
+    const int a = episodes.draw(rng, GoalSet::any).goal_cell;
     if (cells.is_validation[std::size_t(a)]) seen_any_validation.insert(a);
   }
   EXPECT_GT(seen_validation.size(), cells.validation.size() / 2) << "validation goals spread over the held-out blocks";
@@ -78,13 +78,13 @@ TEST(GoalSplit, ResetsDrawGoalsOnlyFromTheirSet) {
 }
 
 TEST(GoalSplit, AskingForValidationGoalsWithoutASplitIsAClearError) {
-  sim::SimConfig config = test::small_room_config();
-  config.goal_split.validation = 0;
-  sim::Env env(config);
+  task::TaskConfig rules;
+  rules.goal_split.validation = 0;
+  task::NavTask episodes(test::small_room_config(), rules);
   Rng rng(5);
-  EXPECT_NO_THROW(env.reset(rng));
+  EXPECT_NO_THROW(episodes.reset(rng));
   try {
-    env.reset(rng, GoalSet::validation);
+    episodes.reset(rng, GoalSet::validation);
     FAIL() << "expected an Error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no validation goal cell"), std::string::npos) << e.what();
@@ -92,7 +92,7 @@ TEST(GoalSplit, AskingForValidationGoalsWithoutASplitIsAClearError) {
 }
 
 TEST(NavGrid, CellNearFindsTheCellOfAPosition) {
-  sim::Env env(test::small_room_config());
+  const sim::Env env(test::small_room_config());
   const auto& grid = *env.world(0).grid;
   for (int c = 0; c < grid.cell_count(); ++c) {
     EXPECT_EQ(grid.cell_near(grid.position(c)), c);

@@ -7,7 +7,7 @@
 
 #include <opencv2/core.hpp>
 
-namespace hernav::report {
+namespace hernav::plot {
 
 struct Series {
   std::string name;
@@ -65,4 +65,4 @@ std::vector<double> nice_ticks(double lo, double hi, int target_count = 6);
 // more, round linear steps (0.2, 0.3, ...) on a shorter span, so labels read like the data.
 std::vector<double> log_ticks(double lo, double hi);
 
-}  // namespace hernav::report
+}  // namespace hernav::plot

@@ -3,10 +3,9 @@
 
 #include <cmath>
 
-#include "hernav/rl/epsilon.hpp"
-#include "hernav/rl/reward.hpp"
+#include "hernav/task/reward.hpp"
 
-namespace hernav::rl {
+namespace hernav::task {
 namespace {
 
 constexpr double kThreshold = 0.36;
@@ -48,28 +47,5 @@ TEST(RewardConfig, DispatchesOnKind) {
   EXPECT_EQ(reward(config, 1.08, 0.90, false, kThreshold), -0.1);
 }
 
-TEST(Epsilon, FollowsEquation41AndStopsAtTheFloor) {
-  EpsilonConfig config;
-  config.n = 10;
-  config.decay_per = EpsilonDecay::episode;
-  EpsilonSchedule schedule(config);
-  EXPECT_EQ(schedule.value(), 1.0);
-  schedule.after_step();  // decays per episode, not per step
-  EXPECT_EQ(schedule.value(), 1.0);
-  schedule.after_episode();
-  EXPECT_DOUBLE_EQ(schedule.value(), 0.9);
-  schedule.after_episode();
-  EXPECT_DOUBLE_EQ(schedule.value(), 0.81);
-  for (int k = 0; k < 1000; ++k) schedule.after_episode();
-  EXPECT_EQ(schedule.value(), 0.01);
-
-  config.decay_per = EpsilonDecay::step;
-  EpsilonSchedule per_step(config);
-  per_step.after_episode();
-  EXPECT_EQ(per_step.value(), 1.0);
-  for (int k = 0; k < 5; ++k) per_step.after_step();
-  EXPECT_NEAR(per_step.value(), std::pow(0.9, 5), 1e-12);
-}
-
 }  // namespace
-}  // namespace hernav::rl
+}  // namespace hernav::task

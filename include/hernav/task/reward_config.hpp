@@ -1,8 +1,8 @@
-// `rl.reward`: which of the thesis's rewards (eq. 3.2 shaped, eq. 3.3 sparse) and the collision's.
+// `task.reward`: which of the thesis's rewards (eq. 3.2 shaped, eq. 3.3 sparse) and the collision's.
 #pragma once
 #include "hernav/core/config_schema.hpp"
 
-namespace hernav::rl {
+namespace hernav::task {
 
 enum class RewardKind { shaped, sparse };
 constexpr auto enum_names(RewardKind) {
@@ -22,4 +22,4 @@ struct RewardConfig {
   }
 };
 
-}  // namespace hernav::rl
+}  // namespace hernav::task

@@ -1,4 +1,4 @@
-#include "hernav/report/plot.hpp"
+#include "hernav/plot/plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 
-namespace hernav::report {
+namespace hernav::plot {
 namespace {
 
 const cv::Scalar kInk(40, 40, 40);
@@ -140,7 +140,7 @@ cv::Scalar palette(int i) {
 }
 
 void write_png(const std::filesystem::path& png, const cv::Mat& image) {
-  // Full compression: figures are small and often committed (docs/results/), so bytes matter more
+  // Full compression: figures are small and often committed (experiments/), so bytes matter more
   // than time. Encoded in memory, then written atomically: a failed write (a full disk) keeps the
   // previous file and says why.
   std::vector<std::uint8_t> bytes;
@@ -226,4 +226,4 @@ cv::Mat BarPlot::draw() const {
 
 void BarPlot::save(const std::filesystem::path& png) const { write_png(png, draw()); }
 
-}  // namespace hernav::report
+}  // namespace hernav::plot

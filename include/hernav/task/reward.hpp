@@ -2,9 +2,9 @@
 // before and after a step and whether it collided. The environment loop and the HER relabeller
 // both call these, so a relabelled transition is scored exactly like a lived one.
 #pragma once
-#include "hernav/rl/reward_config.hpp"
+#include "hernav/task/reward_config.hpp"
 
-namespace hernav::rl {
+namespace hernav::task {
 
 // Grid distances are sums of float steps: compare them with this tolerance (0.36 m is exactly
 // two cells of 0.18 m and must count as reached).
@@ -20,4 +20,4 @@ inline bool within(double distance, double success_distance) {
   return distance <= success_distance + kDistanceTolerance;
 }
 
-}  // namespace hernav::rl
+}  // namespace hernav::task

@@ -1,12 +1,13 @@
-// What the LSTM sees at each step (thesis §3.2.2): the frozen encoder's latent code of the frame,
-// the agent's position (for `images_and_positions`), the episode's goal, and the previous action
-// as a one-hot. Acting and replay build it with the same function.
+// The task's sensors: what the agent sees at each step (thesis §3.2.2) — the frozen encoder's
+// latent code of the frame, the agent's position (for `images_and_positions`), the episode's goal,
+// and the previous action as a one-hot. NavTask::observe (acting) and the replay build it with
+// the same function, so a new input is one change here.
 #pragma once
 #include <Eigen/Core>
 
 #include <vector>
 
-namespace hernav::rl {
+namespace hernav::task {
 
 struct ObservationLayout {
   int latent = 512;
@@ -38,4 +39,4 @@ class LatentTable {
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
                        const Eigen::Vector2f& goal, int previous_action, float* out);
 
-}  // namespace hernav::rl
+}  // namespace hernav::task

@@ -1,4 +1,4 @@
-#include "hernav/sim/goal_split.hpp"
+#include "hernav/task/goal_split.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,8 @@
 #include <utility>
 
 #include "hernav/core/rng.hpp"
-#include "hernav/sim/nav_grid.hpp"
 
-namespace hernav::sim {
+namespace hernav::task {
 namespace {
 
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
@@ -24,7 +23,7 @@ const std::vector<int>& GoalCells::of(GoalSet set) const {
   return all;
 }
 
-GoalCells split_goal_cells(const NavGrid& grid, const GoalSplitConfig& config) {
+GoalCells split_goal_cells(const sim::NavGrid& grid, const GoalSplitConfig& config) {
   GoalCells cells;
   const int n = grid.cell_count();
   cells.is_validation.assign(static_cast<std::size_t>(n), 0);
@@ -54,4 +53,4 @@ GoalCells split_goal_cells(const NavGrid& grid, const GoalSplitConfig& config) {
   return cells;
 }
 
-}  // namespace hernav::sim
+}  // namespace hernav::task

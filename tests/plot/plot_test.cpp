@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "hernav/report/plot.hpp"
+#include "hernav/plot/plot.hpp"
 
-namespace hernav::report {
+namespace hernav::plot {
 namespace {
 
 TEST(NiceTicks, CoverTheRangeWithRoundSteps) {
@@ -87,4 +87,4 @@ TEST(BarPlot, BarHeightsFollowValues) {
 }
 
 }  // namespace
-}  // namespace hernav::report
+}  // namespace hernav::plot

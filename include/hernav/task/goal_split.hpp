@@ -7,10 +7,9 @@
 #include <vector>
 
 #include "hernav/core/config_schema.hpp"
+#include "hernav/sim/nav_grid.hpp"
 
-namespace hernav::sim {
-
-class NavGrid;
+namespace hernav::task {
 
 // Which goals an episode may draw: train (the training blocks), validation (the held-out
 // blocks), or any cell.
@@ -49,6 +48,6 @@ struct GoalCells {
 // with a reachable cell, round(validation x blocks) are held out (at least one when the share is
 // positive and the room has two blocks or more), chosen by a shuffle seeded by `seed` and the
 // room's block count.
-GoalCells split_goal_cells(const NavGrid& grid, const GoalSplitConfig& config);
+GoalCells split_goal_cells(const sim::NavGrid& grid, const GoalSplitConfig& config);
 
-}  // namespace hernav::sim
+}  // namespace hernav::task

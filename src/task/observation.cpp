@@ -1,8 +1,8 @@
-#include "hernav/rl/observation.hpp"
+#include "hernav/task/observation.hpp"
 
 #include <algorithm>
 
-namespace hernav::rl {
+namespace hernav::task {
 
 int LatentTable::add_scene(int poses) {
   codes_.emplace_back(static_cast<std::size_t>(poses) * static_cast<std::size_t>(dim_), 0.0f);
@@ -22,4 +22,4 @@ void write_observation(const ObservationLayout& layout, const float* latent, con
   if (previous_action >= 0 && previous_action < layout.actions) out[previous_action] = 1.0f;
 }
 
-}  // namespace hernav::rl
+}  // namespace hernav::task

@@ -1,0 +1,120 @@
+#include "hernav/task/nav_task.hpp"
+
+#include "hernav/core/error.hpp"
+#include "hernav/task/shortest_path.hpp"
+
+namespace hernav::task {
+
+NavTask::NavTask(const sim::SimConfig& sim, const TaskConfig& config) : env_(sim), rules_(config) {
+  for (const auto& world : env_.worlds()) goal_cells_.push_back(split_goal_cells(*world->grid, config.goal_split));
+}
+
+NavTask::NavTask(const sim::SimConfig& sim, const TaskConfig& config,
+                 std::vector<std::shared_ptr<const sim::SceneWorld>> worlds)
+    : env_(sim, std::move(worlds)), rules_(config) {
+  for (const auto& world : env_.worlds()) goal_cells_.push_back(split_goal_cells(*world->grid, config.goal_split));
+}
+
+EpisodeSpec NavTask::draw(Rng& rng, GoalSet goals) const {
+  const int scene = static_cast<int>(rng.below(static_cast<std::uint64_t>(env_.scene_count())));
+  const sim::NavGrid& grid = *env_.world(scene).grid;
+  const std::vector<int>& candidates = goal_cells(scene).of(goals);
+  const auto& file = env_.world(scene).scene.file;
+  if (candidates.empty())
+    fail(file.string(), ": no ", config::name_of(goals),
+         " goal cell (task.goal_split.validation is 0, or the room is a single block)");
+  // Rejection sampling; a scene where no two cells are far enough apart cannot make a task.
+  for (int attempt = 0; attempt < 10000; ++attempt) {
+    const int start = static_cast<int>(rng.below(static_cast<std::uint64_t>(grid.cell_count())));
+    const int goal = candidates[rng.below(candidates.size())];
+    if (rules_.reached(rules_.distance(scene, grid.position(start), grid.position(goal)))) continue;
+    const int heading = static_cast<int>(rng.below(sim::kHeadings));
+    return episode(scene, sim::NavGrid::pose_index(start, heading), goal);
+  }
+  fail(file.string(), ": no start and goal farther apart than task.success_distance");
+}
+
+EpisodeSpec NavTask::episode(int scene, int start_pose, int goal_cell) const {
+  if (scene < 0 || scene >= env_.scene_count()) fail("reset: no scene ", scene);
+  const sim::NavGrid& grid = *env_.world(scene).grid;
+  if (start_pose < 0 || start_pose >= grid.pose_count() || goal_cell < 0 || goal_cell >= grid.cell_count())
+    fail("reset: pose ", start_pose, " or goal cell ", goal_cell, " is not on the grid");
+  EpisodeSpec e;
+  e.scene = scene;
+  e.start_pose = start_pose;
+  e.goal_cell = goal_cell;
+  e.goal = grid.position(goal_cell);
+  const int start_cell = sim::NavGrid::pose_cell(start_pose);
+  e.euclidean_m = rules_.distance(scene, grid.position(start_cell), e.goal);
+  e.shortest_path_m = shortest_path_m(grid, scene, start_cell, e.goal, rules_);
+  return e;
+}
+
+void NavTask::begin(const EpisodeSpec& episode, int previous_action) {
+  state_ = TaskState();
+  state_.agent = env_.place(episode.scene, episode.start_pose);
+  if (episode.goal_cell < 0 || episode.goal_cell >= env_.world(episode.scene).grid->cell_count())
+    fail("reset: goal cell ", episode.goal_cell, " is not on the grid");
+  state_.goal_cell = episode.goal_cell;
+  state_.goal = episode.goal;
+  state_.distance = rules_.distance(episode.scene, state_.agent.position, state_.goal);
+  state_.previous_position = state_.agent.position;
+  state_.previous_action = previous_action;
+  record_ = EpisodeRecord();
+  record_.episode = episode;
+  record_.poses.push_back(state_.agent.pose);
+  started_ = true;
+  over_ = false;
+}
+
+void NavTask::reset(Rng& rng, GoalSet goals) {
+  const EpisodeSpec e = draw(rng, goals);
+  begin(e, static_cast<int>(rng.below(static_cast<std::uint64_t>(action_count()))));
+}
+
+TaskStep NavTask::step(int action) {
+  if (!started_) fail("step: call reset before the first step");
+  if (over_) fail("step: the episode is over; call reset first");
+  if (action < 0 || action >= action_count())
+    fail("step: action ", action, " is out of range: the ", config::name_of(env_.config().actions),
+         " action set has actions 0..", action_count() - 1);
+  const int scene = state_.agent.scene;
+  const sim::AgentState before = state_.agent;
+  const double d_t = state_.distance;
+  const sim::Move move = env_.step(static_cast<sim::Action>(action));
+  state_.previous_position = before.position;
+  state_.agent = env_.state();
+  state_.distance = rules_.distance(scene, state_.agent.position, state_.goal);
+  state_.previous_action = action;
+  ++state_.steps;
+
+  TaskStep out;
+  out.collided = move.collided;
+  out.moved = move.moved;
+  out.reached = rules_.reached(state_.distance);
+  out.reward = rules_.reward(d_t, state_.distance, move.collided);
+  out.terminated = rules_.terminal(out.reached, move.collided);
+  out.truncated = !out.terminated && state_.steps >= config().max_steps;
+  over_ = out.over();
+
+  record_.actions.push_back(action);
+  record_.poses.push_back(state_.agent.pose);
+  record_.episode_return += out.reward;
+  if (state_.agent.cell != before.cell) record_.path_m += env_.world(scene).grid->grid_size();
+  if (move.collided && !record_.collision) record_.first_collision_step = state_.steps;
+  record_.collision = record_.collision || move.collided;
+  if (over_) {
+    record_.success = out.reached;
+    record_.timeout = out.truncated;
+    record_.steps = state_.steps;
+  }
+  return out;
+}
+
+void NavTask::observe(const ObservationLayout& layout, const LatentTable& latents, float* out) const {
+  const sim::AgentState& a = state_.agent;
+  write_observation(layout, latents.code(a.scene, a.pose), a.position.cast<float>(), state_.goal.cast<float>(),
+                    state_.previous_action, out);
+}
+
+}  // namespace hernav::task

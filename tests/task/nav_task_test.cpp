@@ -1,0 +1,199 @@
+// The navigation task: draws, success within the distance, collisions under both rules,
+// time-outs, the rewards of lived and relabelled steps, the episode's record and the agent's input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "hernav/core/error.hpp"
+#include "hernav/task/nav_task.hpp"
+#include "hernav/task/reward.hpp"
+#include "../sim/sim_test_support.hpp"
+
+namespace hernav {
+namespace {
+
+using sim::Action;
+using sim::NavGrid;
+
+int act(Action a) { return static_cast<int>(a); }
+
+std::string error_of(const auto& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(NavTask, DrawsAGoalFartherThanTheSuccessDistance) {
+  task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
+  Rng rng(3);
+  for (int k = 0; k < 200; ++k) {
+    episodes.reset(rng);
+    const task::TaskState& s = episodes.state();
+    EXPECT_GT(s.distance, 0.36 + 1e-6);
+    EXPECT_NEAR(s.distance, (s.agent.position - s.goal).norm(), 1e-12);
+    EXPECT_GE(s.previous_action, 0);
+    EXPECT_LT(s.previous_action, episodes.action_count());
+  }
+}
+
+TEST(NavTask, ReachingTwoCellsFromTheGoalSucceeds) {
+  task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
+  const auto& grid = *episodes.sim().world(0).grid;
+  const int start = grid.start_cell();  // (-0.72, -0.72)
+  // Goal three cells along +z: one move ahead leaves 0.36 m, the success distance.
+  const int goal = grid.cell_at(0, 3);
+  ASSERT_GE(goal, 0);
+  const task::EpisodeSpec e = episodes.episode(0, NavGrid::pose_index(start, 0), goal);
+  EXPECT_NEAR(e.euclidean_m, 0.54, 1e-9);
+  EXPECT_NEAR(e.shortest_path_m, 0.18, 1e-9);
+  episodes.begin(e, 2);
+  EXPECT_NEAR(episodes.state().distance, 0.54, 1e-9);
+  const auto r = episodes.step(act(Action::MoveAhead));
+  EXPECT_NEAR(episodes.state().distance, 0.36, 1e-9);
+  EXPECT_TRUE(r.reached);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_EQ(r.reward, 0.0);  // the shaped reward's success
+  EXPECT_TRUE(episodes.over());
+  EXPECT_TRUE(episodes.record().success);
+  EXPECT_NE(error_of([&] { episodes.step(act(Action::MoveAhead)); }).find("the episode is over"), std::string::npos);
+}
+
+TEST(NavTask, CollisionEndsTheEpisodeUnderTheThesisRule) {
+  task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
+  const auto& grid = *episodes.sim().world(0).grid;
+  const int wall_cell = grid.cell_at(-1, 0);  // x = -0.90, next to the west wall
+  ASSERT_GE(wall_cell, 0);
+  episodes.begin(episodes.episode(0, NavGrid::pose_index(wall_cell, 1), grid.cell_at(3, 3)));
+  const auto r = episodes.step(act(Action::MoveAhead));
+  EXPECT_TRUE(r.collided);
+  EXPECT_FALSE(r.moved);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.reached);
+  EXPECT_EQ(r.reward, -1.0);
+  EXPECT_TRUE(episodes.record().collision);
+  EXPECT_EQ(episodes.record().first_collision_step, 1);
+}
+
+TEST(NavTask, CollisionOnlyFailsTheMoveUnderAi2ThorRules) {
+  task::TaskConfig rules;
+  rules.collision_ends_episode = false;
+  rules.reward.collision = -5.0;
+  task::NavTask episodes(test::small_room_config(), rules);
+  const auto& grid = *episodes.sim().world(0).grid;
+  const int wall_cell = grid.cell_at(-1, 0);
+  episodes.begin(episodes.episode(0, NavGrid::pose_index(wall_cell, 1), grid.cell_at(3, 3)));
+  EXPECT_FALSE(episodes.step(act(Action::RotateLeft)).over());
+  episodes.step(act(Action::RotateRight));
+  const auto r = episodes.step(act(Action::MoveAhead));
+  EXPECT_TRUE(r.collided);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(r.reward, -5.0);
+  EXPECT_EQ(episodes.state().agent.cell, wall_cell);
+  EXPECT_EQ(episodes.record().first_collision_step, 3);
+  EXPECT_FALSE(episodes.step(act(Action::RotateLeft)).over());
+}
+
+TEST(NavTask, TimeOutIsNotATrueEnd) {
+  task::TaskConfig rules;
+  rules.max_steps = 5;
+  task::NavTask episodes(test::small_room_config(), rules);
+  const auto& grid = *episodes.sim().world(0).grid;
+  episodes.begin(episodes.episode(0, NavGrid::pose_index(grid.start_cell(), 0), grid.cell_at(4, 4)));
+  task::TaskStep r;
+  for (int k = 0; k < 5; ++k) r = episodes.step(act(Action::RotateLeft));
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(episodes.state().steps, 5);
+  EXPECT_TRUE(episodes.record().timeout);
+  EXPECT_EQ(episodes.record().steps, 5);
+}
+
+TEST(NavTask, SameSeedGivesTheSameEpisodes) {
+  task::NavTask a(test::small_room_config(), task::TaskConfig{}), b(test::small_room_config(), task::TaskConfig{});
+  Rng ra(11), rb(11);
+  for (int k = 0; k < 20; ++k) {
+    a.reset(ra);
+    b.reset(rb);
+    EXPECT_EQ(a.state().agent.pose, b.state().agent.pose);
+    EXPECT_EQ(a.state().goal_cell, b.state().goal_cell);
+    EXPECT_EQ(a.state().previous_action, b.state().previous_action);
+  }
+}
+
+TEST(NavTask, MisuseIsAClearError) {
+  task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
+  EXPECT_NE(error_of([&] { episodes.step(0); }).find("call reset before the first step"), std::string::npos);
+  Rng rng(2);
+  episodes.reset(rng);
+  EXPECT_NE(error_of([&] { episodes.step(3); }).find("action 3 is out of range"), std::string::npos);
+  EXPECT_NE(error_of([&] { episodes.episode(0, 1 << 20, 0); }).find("is not on the grid"), std::string::npos);
+  EXPECT_NE(error_of([&] { episodes.episode(4, 0, 0); }).find("no scene 4"), std::string::npos);
+}
+
+// The record is the sum of its steps, and the rules score a step of any goal (HER's relabelling)
+// exactly as the episode scored it.
+TEST(NavTask, TheRecordAddsUpItsStepsAndTheRulesScoreThemAgain) {
+  task::TaskConfig rules;
+  rules.collision_ends_episode = false;
+  task::NavTask episodes(test::small_room_config(), rules);
+  const double cell = episodes.sim().world(0).grid->grid_size();
+  Rng rng(7);
+  int collisions_seen = 0;
+  for (int k = 0; k < 30; ++k) {
+    episodes.reset(rng);
+    double sum = 0;
+    int moves = 0, first_collision = 0;
+    while (!episodes.over()) {
+      const task::TaskState before = episodes.state();
+      const auto r = episodes.step(static_cast<int>(rng.below(3)));
+      const task::TaskState& after = episodes.state();
+      sum += r.reward;
+      moves += after.agent.cell != before.agent.cell;
+      if (r.collided && first_collision == 0) first_collision = after.steps;
+      EXPECT_EQ(r.reward, episodes.rules().reward(0, before.agent.position, after.agent.position, before.goal, r.collided));
+      EXPECT_EQ(r.reward, task::reward(rules.reward, before.distance, after.distance, r.collided, rules.success_distance));
+      EXPECT_EQ(after.previous_position, before.agent.position);
+    }
+    const task::EpisodeRecord& record = episodes.record();
+    EXPECT_DOUBLE_EQ(record.episode_return, sum);
+    EXPECT_EQ(record.poses.size(), record.actions.size() + 1);
+    EXPECT_EQ(int(record.actions.size()), record.steps);
+    EXPECT_NEAR(record.path_m, moves * cell, 1e-9);
+    EXPECT_EQ(record.first_collision_step, first_collision);
+    EXPECT_EQ(record.collision, first_collision > 0);
+    EXPECT_NE(record.success, record.timeout);
+    collisions_seen += record.collision;
+  }
+  EXPECT_GT(collisions_seen, 0) << "random walks in a small room bump into walls";
+}
+
+TEST(NavTask, ObserveWritesTheCodeThePositionTheGoalAndThePreviousAction) {
+  task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
+  const int poses = episodes.sim().world(0).grid->pose_count();
+  task::LatentTable latents(3);
+  latents.add_scene(poses);
+  for (int p = 0; p < poses; ++p)
+    for (int d = 0; d < 3; ++d) latents.code(0, p)[d] = float(p) + 0.25f * float(d);
+  const task::ObservationLayout layout{3, true, 3};
+  Rng rng(9);
+  episodes.reset(rng);
+  episodes.step(act(Action::RotateRight));
+  std::vector<float> x(static_cast<std::size_t>(layout.size()), -1.0f);
+  episodes.observe(layout, latents, x.data());
+  const task::TaskState& s = episodes.state();
+  EXPECT_EQ(x[0], float(s.agent.pose));
+  EXPECT_EQ(x[2], float(s.agent.pose) + 0.5f);
+  EXPECT_EQ(x[3], float(s.agent.position.x()));
+  EXPECT_EQ(x[4], float(s.agent.position.y()));
+  EXPECT_EQ(x[5], float(s.goal.x()));
+  EXPECT_EQ(x[6], float(s.goal.y()));
+  EXPECT_EQ(std::vector<float>(x.begin() + 7, x.end()), (std::vector<float>{0, 0, 1}));  // RotateRight
+}
+
+}  // namespace
+}  // namespace hernav
