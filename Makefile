@@ -1,14 +1,17 @@
 # Two commands do all the set-up: `make demo` runs the default pipeline, `make test` the tests.
 # Both install the Debian packages first (scripts/install-deps.sh does nothing when they are there).
-# `make test` also makes a Python virtual environment ($(PYTHON_ENV), scripts/python-env.sh) and
-# builds the Python package's extension with it, so ctest runs its pytest suite as well.
+# `make test` also makes a small Python virtual environment ($(PYTHON_ENV): NumPy, Gymnasium,
+# pytest, nanobind) and builds the Python package's extension with it, so ctest runs its pytest
+# suite as well. `make test-sb3` runs the tests that need Stable-Baselines3 and PyTorch in a
+# second environment ($(SB3_ENV), several GB).
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 RUN ?= runs/demo
 PYTHON_ENV ?= $(BUILD)/venv
+SB3_ENV ?= $(BUILD)/venv-sb3
 
-.PHONY: all deps configure build test demo clean python-env
+.PHONY: all deps configure build test test-sb3 demo clean python-env
 
 all: build
 
@@ -30,7 +33,15 @@ test: python-env
 	@$(MAKE) --no-print-directory build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-demo: build
+test-sb3: python-env
+	@$(MAKE) --no-print-directory build
+	@scripts/python-env.sh $(SB3_ENV) python/requirements-sb3.txt
+	@PYTHONPATH=$(abspath $(BUILD))/python HERNAV_BINARY=$(abspath $(BUILD))/bin/hernav OMP_NUM_THREADS=1 \
+	  $(SB3_ENV)/bin/python -m pytest -q -p no:cacheprovider -m sb3 python/tests
+
+# The demo builds the binary alone (the test programs are `make test`'s).
+demo: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target hernav
 	@scripts/demo.sh $(BUILD)/bin/hernav $(RUN)
 
 clean:

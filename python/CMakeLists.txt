@@ -35,10 +35,12 @@ else()
     file(CREATE_LINK "${file}" "${package}/${name}" SYMBOLIC)
   endforeach()
   if(HERNAV_TESTS)
-    # One ctest entry for the whole pytest suite (label python); it runs on one OpenMP thread like
-    # the C++ tests, and finds the binary for the run folders its fixtures train.
+    # One ctest entry for the pytest suite (label python); it runs on one OpenMP thread like the
+    # C++ tests, and finds the binary for the run folders its fixtures train. The tests marked
+    # sb3 need PyTorch and run in an environment of their own (`make test-sb3`).
     add_test(NAME python.pytest
-             COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+             COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider -m "not sb3"
+                     "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 900
                          ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;OMP_NUM_THREADS=1;HERNAV_BINARY=$<TARGET_FILE:hernav>")
   endif()
