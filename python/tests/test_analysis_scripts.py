@@ -1,6 +1,7 @@
-"""The learning comparison's analysis scripts (scripts/compare_report.py, scripts/tune_hernav.py):
-the numbers docs/python.md reports come from these functions, so they are checked on curves whose
-answers are worked out by hand."""
+"""The learning comparison's analysis scripts (experiments/sb3-comparison/compare_report.py and
+tune_hernav.py): the numbers that study's README reports come from these functions, so they are
+checked on curves whose answers are worked out by hand. Marked sb3: they run with the comparison's
+environment (make test-sb3)."""
 import importlib.util
 import json
 import os
@@ -11,7 +12,9 @@ import pytest
 
 from conftest import SOURCE
 
-SCRIPTS = os.path.join(SOURCE, "scripts")
+pytestmark = pytest.mark.sb3
+
+SCRIPTS = os.path.join(SOURCE, "experiments", "sb3-comparison")
 
 
 def load(name):
