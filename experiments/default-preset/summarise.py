@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""Adds one run of the default pipeline to results.json beside this script: the CPU it ran on
+(model and ISA class), the precision the run resolved, the seed, the autoencoder's PSNR
+(ae_summary.json), the greedy evaluation (eval-500.json, or the last line of `hernav eval --json`)
+and the stages' seconds. A run of the same CPU, precision, seed and revision replaces its row.
+
+    summarise.py RUN [collect=S train-ae=S train=S eval=S] [--revision R]
+
+Without the stages' seconds (a run on a busy machine) the row gives no time. The revision is the
+source tree's (git HEAD) unless --revision names the one the binary was built from.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join(HERE, "results.json")
+
+
+def cpu():
+    """The CPU's model name and the ISA class the presets are measured per (AMX, AVX512-BF16, AVX-512, AVX2)."""
+    info = open("/proc/cpuinfo").read()
+    model = re.search(r"^model name\s*:\s*(.+)$", info, re.M).group(1).strip()
+    flags = set(re.search(r"^flags\s*:\s*(.+)$", info, re.M).group(1).split())
+    for flag, name in (("amx_bf16", "AMX"), ("avx512_bf16", "AVX512-BF16"), ("avx512f", "AVX-512"), ("avx2", "AVX2")):
+        if flag in flags:
+            return model, name
+    return model, "other"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("run")
+    parser.add_argument("seconds", nargs="*", help="STAGE=SECONDS of each stage")
+    parser.add_argument("--revision")
+    args = parser.parse_args()
+    run = args.run
+    seconds = {k: round(float(v), 1) for k, v in (a.split("=", 1) for a in args.seconds)}
+    summary = json.load(open(os.path.join(run, "ae_summary.json")))
+    evaluation = json.loads(open(os.path.join(run, "eval-500.json")).read().strip().splitlines()[-1])
+    resolved = open(os.path.join(run, "config.resolved.yaml")).read()
+    precision = re.search(r"^precision: (\w+)", resolved, re.M).group(1)
+    revision = args.revision or subprocess.run(["git", "-C", HERE, "rev-parse", "--short", "HEAD"],
+                                               capture_output=True, text=True).stdout.strip()
+    model, isa = cpu()
+    seed = int(re.search(r"^seed: (\d+)", resolved, re.M).group(1))
+    row = {"cpu": isa, "cpu_model": model, "precision": precision, "seed": seed, "revision": revision,
+           "train_psnr_db": summary["train_psnr_db"], "validation_psnr_db": summary["validation_psnr_db"],
+           "test_psnr_db": summary["test_psnr_db"], "episodes": evaluation["episodes"],
+           "success_rate": evaluation["success_rate"], "success_ci95": evaluation["success_rate_ci95"],
+           "spl": evaluation["spl"], "collision_rate": evaluation["collision_rate"], "seconds": seconds,
+           "pipeline_s": round(sum(seconds.values()), 1) if seconds else None}
+    results = json.load(open(RESULTS)) if os.path.exists(RESULTS) else {"runs": []}
+    key = ("cpu", "precision", "seed", "revision")
+    results["runs"] = [r for r in results["runs"] if tuple(r[k] for k in key) != tuple(row[k] for k in key)] + [row]
+    with open(RESULTS, "w") as f:
+        json.dump(results, f, indent=1)
+        f.write("\n")
+    print(json.dumps(row))
+
+
+if __name__ == "__main__":
+    main()

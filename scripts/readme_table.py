@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""The README's results table, made from the studies' results files (experiments/<study>/).
+
+    scripts/readme_table.py           rewrites the table between the README's two markers
+    scripts/readme_table.py --check   exits 1, saying where, when the README's table is not what
+                                      the files give (the ctest docs.readme_table)
+    scripts/readme_table.py --print   prints the table
+
+Needs nothing beyond Python's standard library. Each row names the study it comes from; a figure
+changes in the README only by changing its study's results file and running this script.
+"""
+import argparse
+import importlib.util
+import json
+import os
+import statistics
+import sys
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+README = os.path.join(ROOT, "README.md")
+BEGIN = "<!-- results table: made by scripts/readme_table.py from experiments/; do not edit by hand -->"
+END = "<!-- end of results table -->"
+
+
+def load(study, name):
+    with open(os.path.join(ROOT, "experiments", study, name)) as f:
+        return json.load(f)
+
+
+def link(study):
+    return f"[{study}](experiments/{study}/)"
+
+
+def pct(x):
+    return f"{100 * x:.1f} %"
+
+
+def default_preset_rows():
+    """The default pipeline's quality per CPU it ran on (experiments/default-preset/results.json)."""
+    rows = []
+    for run in load("default-preset", "results.json")["runs"]:
+        rows.append((f"`make demo`, {run['cpu']} ({run['precision']}), seed {run['seed']}",
+                     f"{run['test_psnr_db']:.1f} dB on unseen rooms; {pct(run['success_rate'])} greedy success, "
+                     f"SPL {run['spl']:.2f}", "thesis: 72 %", link("default-preset")))
+    return rows
+
+
+def table_a4_rows():
+    """Table A.4's rows 1-5 under hernav's rules on held-out goals (experiments/table-a4)."""
+    rows = []
+    for c in load("table-a4", "results.json")["configs"]:
+        if c.get("group") == "table" and c["rules"] == "hernav" and c["row"] in {"1", "2", "3", "4", "5"}:
+            short = (c["description"].replace(" reward", "").replace("images and positions", "images + positions")
+                     .replace("extended actions (6)", "6 actions"))
+            rows.append((f"table A.4 row {c['row']}: {short}",
+                         f"{pct(c['val_success_mean'])} ± {100 * c['val_success_std']:.1f} (held-out goals)",
+                         f"thesis: {100 * c['thesis_success']:.0f} %", link("table-a4")))
+    return rows
+
+
+def unseen_rooms_row():
+    """The best agent of the room-scaling study on rooms it never saw (experiments/room-scaling/budget)."""
+    c = next(c for c in load("room-scaling", "budget/results.json")["configs"] if c["name"] == "rooms-300-long")
+    return [("rooms never seen (trained on 300 generated rooms)",
+             f"{pct(c['mean']['test']['success_rate'])} on 100 test rooms, "
+             f"{pct(c['mean']['bundled']['success_rate'])} on the 4 bundled",
+             "thesis: 1 of 50", link("room-scaling"))]
+
+
+def sb3_row():
+    """hernav against SB3 DQN + HER, round 4 (experiments/sb3-comparison)."""
+    path = os.path.join(ROOT, "experiments", "sb3-comparison", "compare_report.py")
+    spec = importlib.util.spec_from_file_location("compare_report", path)
+    report = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(report)
+    files = [os.path.join(ROOT, "experiments", "sb3-comparison", "results", f)
+             for f in ("compare_pca.json", "compare_pca456.json")]
+    by_method = report.by_method_of(report.read_runs(files))
+    peer, level, _ = report.best_peer_and_level(by_method)
+    _, ratios = report.sooner(by_method, peer, level, 1)
+    pooled = report.pooled_finals(by_method)
+    (k1, n1, seeds), (k2, n2, _) = pooled["hernav"], pooled[peer]
+    return [("learning beside Stable-Baselines3",
+             f"{statistics.median(ratios):.1f}× sooner to the peer's final ({seeds} seeds); final {k1 / n1:.3f}",
+             f"DQN + HER: final {k2 / n2:.3f}", link("sb3-comparison"))]
+
+
+def throughput_row():
+    """hernav.VectorEnv(64) live at 256² against MiniWorld (experiments/python-throughput)."""
+    ratios = []
+    for name in ("bench_python_culled.json", "bench_python_culled_b.json", "bench_python_culled_c.json"):
+        cases = load("python-throughput", "results/" + name)["results"]
+        ratios.append(next(c["vs_miniworld"] for c in cases if c["spec"] == "vector:256:live:64"))
+    return [("steps/s, `VectorEnv(64)` live at 256²",
+             ", ".join(f"{r:.1f}×" for r in ratios) + " MiniWorld (three runs)",
+             "MiniWorld-OneRoom-v0", link("python-throughput"))]
+
+
+def table():
+    rows = default_preset_rows() + table_a4_rows() + unseen_rooms_row() + sb3_row() + throughput_row()
+    lines = ["| result | hernav | thesis or peer | study |", "|---|---|---|---|"]
+    lines += [f"| {what} | {ours} | {theirs} | {study} |" for what, ours, theirs, study in rows]
+    return "\n".join(lines)
+
+
+def split_readme(text, path):
+    if text.count(BEGIN) != 1 or text.count(END) != 1 or text.index(BEGIN) > text.index(END):
+        sys.exit(f"readme_table: {path}: expected one '{BEGIN}' line and, after it, one '{END}' line")
+    head, rest = text.split(BEGIN, 1)
+    body, tail = rest.split(END, 1)
+    return head, body, tail
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--check", action="store_true", help="exit 1 when the README's table is stale")
+    group.add_argument("--print", action="store_true", help="print the table")
+    parser.add_argument("--readme", default=README, help="the README to rewrite or check (default: the repository's)")
+    args = parser.parse_args()
+    made = table()
+    if args.print:
+        print(made)
+        return
+    with open(args.readme) as f:
+        text = f.read()
+    head, body, tail = split_readme(text, args.readme)
+    if args.check:
+        if body.strip() != made:
+            sys.exit(f"readme_table: {args.readme}: the results table is not what experiments/ gives; "
+                     "run scripts/readme_table.py to rewrite it")
+        return
+    with open(args.readme, "w") as f:
+        f.write(head + BEGIN + "\n" + made + "\n" + END + tail)
+
+
+if __name__ == "__main__":
+    main()
