@@ -24,10 +24,14 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HernavWarnings)
 include(HernavSanitizers)
 include(HernavDependencies)
+include(HernavPch)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # ccache caches sources compiled with a precompiled header only with these sloppiness settings
+  # (its manual, "Precompiled headers"; cmake/HernavPch.cmake).
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND}" -E env CCACHE_SLOPPINESS=pch_defines,time_macros
+      "${CCACHE_PROGRAM}")
 endif()
 
 if(HERNAV_NATIVE)
@@ -70,7 +74,10 @@ hernav_module(ae       DEPS nn sim scenegen task plot)
 hernav_module(rl       DEPS nn sim ae task plot)
 hernav_module(pipeline DEPS core sim scenegen task nn ae rl plot)
 hernav_module(exp      DEPS pipeline)
-hernav_module(cli      DEPS pipeline exp)
+hernav_module(cli      DEPS pipeline exp PCH <CLI/CLI.hpp>)
+# CLI11 is header-only: each source that includes it compiles its inline code again. A unity
+# build of the command line (its sources in two batches) compiles it twice instead of 15 times.
+set_target_properties(hernav_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 
 add_executable(hernav apps/hernav.cpp)
 hernav_enable_warnings(hernav)

@@ -5,7 +5,7 @@
 #include <exception>
 #include <optional>
 
-#include "hernav/cli/cli.hpp"
+#include "hernav/cli/run_cli.hpp"
 #include "hernav/core/float_mode.hpp"
 #include "hernav/core/mpi.hpp"
 

@@ -6,10 +6,11 @@
 # (docs/architecture.md; the test architecture.* checks it).
 #
 #   hernav_module(sim DEPS core)
+#   hernav_module(cli DEPS pipeline exp PCH <CLI/CLI.hpp>)   # a precompiled header of its own
 #
 # Modules must be declared bottom-up: a module's view is its own folder plus its dependencies' views.
 function(hernav_module name)
-  cmake_parse_arguments(MODULE "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(MODULE "" "" "DEPS;PCH" ${ARGN})
   set(visible ${name})
   foreach(dep IN LISTS MODULE_DEPS)
     if(NOT TARGET hernav_${dep})
@@ -33,6 +34,13 @@ function(hernav_module name)
   # Private headers of a module (scenegen's parts) sit beside its sources.
   target_include_directories(hernav_${name} PUBLIC "${view}" PRIVATE "${PROJECT_SOURCE_DIR}/src/${name}")
   hernav_enable_warnings(hernav_${name})
+  # core precompiles the common headers and the other modules reuse them, unless a module names
+  # headers of its own (cmake/HernavPch.cmake).
+  if(name STREQUAL "core" OR MODULE_PCH)
+    hernav_precompile(hernav_${name} HEADERS ${MODULE_PCH})
+  else()
+    hernav_precompile(hernav_${name} REUSE_FROM hernav_core)
+  endif()
   foreach(dep IN LISTS MODULE_DEPS)
     target_link_libraries(hernav_${name} PUBLIC hernav_${dep})
   endforeach()

@@ -19,6 +19,16 @@ foreach(entry IN LISTS test_links)
   if(module_tests)
     add_executable(test_${module} ${module_tests} ${CMAKE_CURRENT_SOURCE_DIR}/support/float_mode_init.cpp)
     hernav_enable_warnings(test_${module})
+    # Unity batches: GoogleTest's and the fixtures' inline code compiled once per batch of six
+    # files, not per file; so a helper's name must be unique within its test program.
+    set_target_properties(test_${module} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+    # The first test program precompiles GoogleTest with the common headers, the rest reuse it.
+    if(NOT hernav_test_pch)
+      set(hernav_test_pch test_${module})
+      hernav_precompile(test_${module} HEADERS <gtest/gtest.h>)
+    else()
+      hernav_precompile(test_${module} REUSE_FROM ${hernav_test_pch})
+    endif()
     target_link_libraries(test_${module} PRIVATE hernav_${library} GTest::gtest_main)
     target_compile_definitions(test_${module} PRIVATE
       HERNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -63,8 +73,11 @@ if(HERNAV_HAVE_MPI AND HERNAV_MPIRUN)
   file(GLOB mpi_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp")
   add_executable(test_mpi ${mpi_tests} ${CMAKE_CURRENT_SOURCE_DIR}/support/float_mode_init.cpp)
   hernav_enable_warnings(test_mpi)
+  hernav_precompile(test_mpi REUSE_FROM ${hernav_test_pch})
   target_link_libraries(test_mpi PRIVATE hernav_rl GTest::gtest)
-  target_compile_definitions(test_mpi PRIVATE HERNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  # The same definitions as the other test programs, so that it can reuse their precompiled header.
+  target_compile_definitions(test_mpi PRIVATE HERNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                             HERNAV_BINARY="$<TARGET_FILE:hernav>" HERNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Open MPI refuses to start as root without --allow-run-as-root (CI runs as root); two ranks on
   # a 2-core machine, one thread each.
   set(mpirun_args -np 2 --oversubscribe -x OMP_NUM_THREADS=1)

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "hernav/nn/checkpoint.hpp"
+#include "../support/file_text.hpp"
 
 extern char** environ;
 
@@ -26,13 +27,6 @@ namespace hernav {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // `hernav ARGS` with its output in `log`; SIGKILLed after `kill_after_ms` unless it ended first.
 // Returns its exit code, -SIGKILL when it was killed.
@@ -89,7 +83,7 @@ void expect_same_folders(const fs::path& want, const fs::path& got) {
       continue;
     }
     ++compared;
-    if (slurp(entry.path()).starts_with("HERNAVCK")) {  // checkpoints and frame datasets
+    if (test::file_text(entry.path()).starts_with("HERNAVCK")) {  // checkpoints and frame datasets
       const nn::Checkpoint a = nn::Checkpoint::load(entry.path()), b = nn::Checkpoint::load(other);
       for (const auto& e : a.entries()) {
         if (e.name.starts_with("lineage.")) continue;  // which run made it, and from which encoder
@@ -99,9 +93,9 @@ void expect_same_folders(const fs::path& want, const fs::path& got) {
       EXPECT_EQ(a.entries().size(), b.entries().size()) << relative;
     } else if (name == "ae_summary.json") {
       const auto without_id = [](std::string text) { return text.erase(0, text.find(", \"iteration\"")); };
-      EXPECT_EQ(without_id(slurp(entry.path())), without_id(slurp(other))) << relative;
+      EXPECT_EQ(without_id(test::file_text(entry.path())), without_id(test::file_text(other))) << relative;
     } else {
-      EXPECT_TRUE(slurp(entry.path()) == as_first(slurp(other), want, got)) << relative << " differs";
+      EXPECT_TRUE(test::file_text(entry.path()) == as_first(test::file_text(other), want, got)) << relative << " differs";
     }
   }
   EXPECT_GT(compared, 12) << "too few files to mean anything";
@@ -128,7 +122,7 @@ TEST(FaultInjection, KilledAtRandomAndRerunEachStageEndsAsAnUninterruptedRun) {
     ASSERT_EQ(run(std::string(stage) + " " + config + " --run-dir " + (dir / "run-a").string(), dir / "straight.log",
                   600000),
               0)
-        << slurp(dir / "straight.log");
+        << test::file_text(dir / "straight.log");
     straight_ms.push_back(static_cast<int>(
         std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - began).count()));
   }
@@ -151,10 +145,10 @@ TEST(FaultInjection, KilledAtRandomAndRerunEachStageEndsAsAnUninterruptedRun) {
     }
     if (code == -SIGKILL && stage == "collect" && fs::exists(dir / "run-b" / "dataset" / "train.frames")) code = 0;
     if (code == -SIGKILL) code = run(command, dir / "faulty.log", 600000);  // then let it finish
-    ASSERT_EQ(code, 0) << stage << ": " << slurp(dir / "faulty.log");
+    ASSERT_EQ(code, 0) << stage << ": " << test::file_text(dir / "faulty.log");
   }
   int resumes = 0;
-  const std::string said = slurp(dir / "faulty.log");
+  const std::string said = test::file_text(dir / "faulty.log");
   for (std::size_t at = said.find("resuming from"); at != std::string::npos; at = said.find("resuming from", at + 1))
     ++resumes;
   std::printf("%d kills, %d resumes from a checkpoint\n", kills, resumes);

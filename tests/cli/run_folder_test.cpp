@@ -20,6 +20,7 @@
 
 #include "../support/hernav_command.hpp"
 #include "hernav/nn/checkpoint.hpp"
+#include "../support/file_text.hpp"
 
 extern char** environ;
 
@@ -29,13 +30,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::CommandRun;
 using test::hernav;
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // `hernav ARGS`, started in the background with its output in `log`; returns its process id.
 pid_t start(const std::string& args, const fs::path& log) {
@@ -49,7 +43,7 @@ pid_t start(const std::string& args, const fs::path& log) {
 // Waits until `log` holds `text` (true) or 60 s have passed (false).
 bool wait_for(const fs::path& log, const std::string& text) {
   for (int i = 0; i < 1200; ++i) {
-    if (slurp(log).find(text) != std::string::npos) return true;
+    if (test::file_text(log).find(text) != std::string::npos) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return false;
@@ -91,7 +85,7 @@ TEST_F(RunFolderTest, OneWriterAtATimeAndASignalSavesAndSaysHowToResume) {
                               " --set ae.train.eval_every=1000000";
   const pid_t ae = start("train-ae " + args_ + long_ae, log);
   ASSERT_GT(ae, 0);
-  ASSERT_TRUE(wait_for(log, "train-ae: 1000000 iterations")) << slurp(log);
+  ASSERT_TRUE(wait_for(log, "train-ae: 1000000 iterations")) << test::file_text(log);
 
   // Every other writer of the folder stops at once, naming the holder; the dataset is untouched.
   const std::string holder = "in use by hernav train-ae (process " + std::to_string(ae) + ")";
@@ -103,8 +97,8 @@ TEST_F(RunFolderTest, OneWriterAtATimeAndASignalSavesAndSaysHowToResume) {
   EXPECT_TRUE(fs::exists(dir_ / "run" / "dataset" / "train.frames"));
 
   ::kill(ae, SIGINT);
-  EXPECT_EQ(finish(ae), 128 + SIGINT) << slurp(log);
-  const std::string stopped = slurp(log);
+  EXPECT_EQ(finish(ae), 128 + SIGINT) << test::file_text(log);
+  const std::string stopped = test::file_text(log);
   std::smatch at;
   ASSERT_TRUE(std::regex_search(stopped, at, std::regex("stopped at iteration ([0-9]+) of 1000000"))) << stopped;
   EXPECT_NE(stopped.find("resume with: " + std::string(HERNAV_BINARY) + " train-ae"), std::string::npos) << stopped;
@@ -122,10 +116,10 @@ TEST_F(RunFolderTest, OneWriterAtATimeAndASignalSavesAndSaysHowToResume) {
                             " --set rl.train.checkpoint_every=1000000 --set rl.train.eval_every=1000000",
                             train_log);
   ASSERT_GT(train, 0);
-  ASSERT_TRUE(wait_for(train_log, "train: 1000000 episodes")) << slurp(train_log);
+  ASSERT_TRUE(wait_for(train_log, "train: 1000000 episodes")) << test::file_text(train_log);
   ::kill(train, SIGTERM);
-  EXPECT_EQ(finish(train), 128 + SIGTERM) << slurp(train_log);
-  const std::string train_out = slurp(train_log);
+  EXPECT_EQ(finish(train), 128 + SIGTERM) << test::file_text(train_log);
+  const std::string train_out = test::file_text(train_log);
   EXPECT_NE(train_out.find("stopped at episode "), std::string::npos) << train_out;
   const std::size_t resume = train_out.find("resume with: ");
   ASSERT_NE(resume, std::string::npos) << train_out;
@@ -147,10 +141,10 @@ TEST_F(RunFolderTest, ARestartKilledBeforeItsFirstCheckpointLeavesNoMixedFolder)
   const pid_t restart = start("train-ae " + args_ + " --restart --set ae.train.iterations=1000000"
                               " --set ae.train.checkpoint_every=1000000 --set ae.train.eval_every=1000000", log);
   ASSERT_GT(restart, 0);
-  ASSERT_TRUE(wait_for(log, "train-ae: 1000000 iterations")) << slurp(log);
+  ASSERT_TRUE(wait_for(log, "train-ae: 1000000 iterations")) << test::file_text(log);
   ::kill(restart, SIGKILL);
   EXPECT_EQ(finish(restart), -SIGKILL);
-  const std::string said = slurp(log);
+  const std::string said = test::file_text(log);
   EXPECT_NE(said.find("the previous run's files"), std::string::npos) << said;
   EXPECT_FALSE(fs::exists(dir_ / "run" / "ae_latest.ckpt")) << "the replaced run's checkpoint is still in place";
 
@@ -175,7 +169,7 @@ TEST_F(RunFolderTest, AFailedWriteIsOneLineNamingTheFileAndKeepsThePreviousCheck
   const CommandRun first = hernav("train-ae " + args_);  // 20 iterations, a checkpoint every 10
   ASSERT_EQ(first.exit_code, 0) << first.out;
   const fs::path latest = dir_ / "run" / "ae_latest.ckpt";
-  const std::string before = slurp(latest);
+  const std::string before = test::file_text(latest);
   ASSERT_GT(before.size(), 150000u) << "the limit below must fall between the small files and this checkpoint";
 
   const fs::path log = dir_ / "limited.log";
@@ -191,11 +185,11 @@ TEST_F(RunFolderTest, AFailedWriteIsOneLineNamingTheFileAndKeepsThePreviousCheck
     ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
     _exit(98);
   }
-  EXPECT_EQ(finish(child), 1) << slurp(log);
-  const std::string said = slurp(log);
+  EXPECT_EQ(finish(child), 1) << test::file_text(log);
+  const std::string said = test::file_text(log);
   EXPECT_NE(said.find("hernav: error: " + latest.string() + ": cannot write: File too large"), std::string::npos) << said;
   EXPECT_EQ(said.find("hernav: error"), said.rfind("hernav: error")) << "more than one error line: " << said;
-  EXPECT_EQ(slurp(latest), before) << "the previous checkpoint changed";
+  EXPECT_EQ(test::file_text(latest), before) << "the previous checkpoint changed";
   for (const auto& entry : fs::directory_iterator(dir_ / "run"))
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << entry.path();
   const CommandRun loads = hernav("train-ae " + args_);

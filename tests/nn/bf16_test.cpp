@@ -28,7 +28,7 @@ namespace {
 constexpr double kProducts = 1.0 / 128, kOutput = 1.0 / 256;  // 2^-7, 2^-8
 constexpr float kSlope = 0.01f;
 
-struct Case {
+struct Bf16Case {
   int in, out, stride, batch, height, width;
 };
 enum class Fused { none, leaky, skip };
@@ -53,7 +53,7 @@ struct Result {
 };
 
 template <template <class> class Layer>
-Result run_fp32(const Case& c, std::span<const float> weights, const Tensor<float>& x, const Tensor<float>& dz,
+Result run_fp32(const Bf16Case& c, std::span<const float> weights, const Tensor<float>& x, const Tensor<float>& dz,
                 Fused fused, const Tensor<float>& skip) {
   Params<float> params;
   Layer<float> layer(params, "c", c.in, c.out, c.stride);
@@ -71,7 +71,7 @@ Result run_fp32(const Case& c, std::span<const float> weights, const Tensor<floa
 }
 
 template <template <class> class Layer>
-Result run_bf16(const Case& c, std::span<const float> weights, const Tensor<float>& x, const Tensor<float>& dz,
+Result run_bf16(const Bf16Case& c, std::span<const float> weights, const Tensor<float>& x, const Tensor<float>& dz,
                 Fused fused, const Tensor<float>& skip) {
   Params<float> params;
   Layer<float> layer(params, "c", c.in, c.out, c.stride);
@@ -110,7 +110,7 @@ void expect_within(const char* what, const float* got, const float* want, const 
 }
 
 template <template <class> class Layer>
-void check(const Case& c, Fused fused) {
+void check(const Bf16Case& c, Fused fused) {
   if (!cpu_has_bf16()) GTEST_SKIP() << "this CPU (" << cpu_isa() << ") has no bf16 instructions";
   Rng rng(7);
   Params<float> shape_only;
@@ -142,8 +142,8 @@ void check(const Case& c, Fused fused) {
 const char* name(Fused f) { return f == Fused::none ? "" : f == Fused::leaky ? ", LeakyReLU" : ", + skip"; }
 
 TEST(Bf16, ConvolutionsMatchFp32WithinTheirRounding) {
-  for (const Case c : {Case{3, 16, 2, 4, 32, 32}, Case{16, 16, 1, 4, 16, 16}, Case{64, 32, 1, 2, 8, 8},
-                       Case{8, 32, 2, 3, 12, 10}, Case{8, 16, 2, 2, 7, 7}})
+  for (const Bf16Case c : {Bf16Case{3, 16, 2, 4, 32, 32}, Bf16Case{16, 16, 1, 4, 16, 16}, Bf16Case{64, 32, 1, 2, 8, 8},
+                       Bf16Case{8, 32, 2, 3, 12, 10}, Bf16Case{8, 16, 2, 2, 7, 7}})
     for (const Fused fused : {Fused::none, Fused::leaky, Fused::skip}) {
       SCOPED_TRACE(testing::Message() << "conv " << c.in << "->" << c.out << " stride " << c.stride << " at "
                                       << c.height << "x" << c.width << name(fused));
@@ -152,8 +152,8 @@ TEST(Bf16, ConvolutionsMatchFp32WithinTheirRounding) {
 }
 
 TEST(Bf16, TransposedConvolutionsMatchFp32WithinTheirRounding) {
-  for (const Case c : {Case{16, 16, 2, 4, 8, 8}, Case{16, 3, 1, 4, 32, 32}, Case{64, 32, 2, 2, 4, 4},
-                       Case{8, 16, 2, 3, 6, 5}})
+  for (const Bf16Case c : {Bf16Case{16, 16, 2, 4, 8, 8}, Bf16Case{16, 3, 1, 4, 32, 32}, Bf16Case{64, 32, 2, 2, 4, 4},
+                       Bf16Case{8, 16, 2, 3, 6, 5}})
     for (const Fused fused : {Fused::none, Fused::leaky, Fused::skip}) {
       SCOPED_TRACE(testing::Message() << "deconv " << c.in << "->" << c.out << " stride " << c.stride << " at "
                                       << c.height << "x" << c.width << name(fused));

@@ -13,7 +13,7 @@
 namespace hernav::nn {
 namespace {
 
-struct Case {
+struct GemmCase {
   long m, n, k;
 };
 
@@ -22,7 +22,7 @@ float at(const std::vector<float>& x, bool transposed, long ld, long i, long p) 
   return transposed ? x[static_cast<std::size_t>(i * ld + p)] : x[static_cast<std::size_t>(p * ld + i)];
 }
 
-void expect_matches_triple_loop(const Case& c, bool ta, bool tb, int threads) {
+void expect_matches_triple_loop(const GemmCase& c, bool ta, bool tb, int threads) {
   std::mt19937 rng(static_cast<unsigned>(c.m * 131 + c.n * 7 + c.k + (ta ? 1 : 0) + (tb ? 2 : 0)));
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   const long pad = 3;
@@ -59,7 +59,7 @@ void expect_matches_triple_loop(const Case& c, bool ta, bool tb, int threads) {
 TEST(Gemm, ThreadedBlocksMatchATripleLoopWithEveryTranspose) {
   // Large enough to be split (m n k >= 2e5): taller than wide (split by rows), wider than tall
   // (by columns), and lengths that leave a short last block.
-  for (const Case c : {Case{101, 37, 70}, Case{21, 150, 90}, Case{64, 64, 64}})
+  for (const GemmCase c : {GemmCase{101, 37, 70}, GemmCase{21, 150, 90}, GemmCase{64, 64, 64}})
     for (const bool ta : {false, true})
       for (const bool tb : {false, true})
         for (const int threads : {1, 2, 3}) expect_matches_triple_loop(c, ta, tb, threads);

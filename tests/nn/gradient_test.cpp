@@ -205,7 +205,7 @@ std::function<Probe()> autoencoder_case(bool linear_path = false) {
   };
 }
 
-struct Case {
+struct GradientCase {
   const char* name;
   std::function<Probe()> make;
   // 0: the default; small values force the convolutions' multi-tile paths, which conv.cpp takes
@@ -225,10 +225,10 @@ double relative_error(const std::vector<double>& a, const std::vector<double>& b
   return std::sqrt(diff) / scale;
 }
 
-class GradientCheck : public ::testing::TestWithParam<Case> {};
+class GradientCheck : public ::testing::TestWithParam<GradientCase> {};
 
 TEST_P(GradientCheck, MatchesCentralDifferences) {
-  const Case& c = GetParam();
+  const GradientCase& c = GetParam();
   const test::ScopedConvTileBytes tiles(c.tile_bytes);
   Probe p = c.make();
   Params<D>* params = p.params.get();
@@ -310,32 +310,32 @@ Probe tied_linear_probe() {
 INSTANTIATE_TEST_SUITE_P(
     Layers, GradientCheck,
     ::testing::Values(
-        Case{"conv2d_stride1", layer_case<Conv2d>({2, 3, 5, 6}, 3, 4, 1)},
-        Case{"conv2d_stride2_odd", layer_case<Conv2d>({2, 3, 7, 6}, 3, 4, 2)},
+        GradientCase{"conv2d_stride1", layer_case<Conv2d>({2, 3, 5, 6}, 3, 4, 1)},
+        GradientCase{"conv2d_stride2_odd", layer_case<Conv2d>({2, 3, 7, 6}, 3, 4, 2)},
         // 17x16 outputs (272 pixels) in tiles of 2 rows, the last of 1: 5000 / (18 taps x 16 x 8 bytes)
-        Case{"conv2d_stride2_tiled", layer_case<Conv2d>({2, 2, 34, 32}, 2, 3, 2), 5000},
-        Case{"conv2d_grouped_images", layer_case<Conv2d>({7, 3, 4, 4}, 3, 2, 1)},
-        Case{"conv_transpose2d_grouped_images", layer_case<ConvTranspose2d>({7, 2, 3, 3}, 2, 3, 2)},
-        Case{"conv_transpose2d_stride1", layer_case<ConvTranspose2d>({2, 3, 5, 4}, 3, 2, 1)},
-        Case{"conv_transpose2d_stride2", layer_case<ConvTranspose2d>({2, 3, 4, 3}, 3, 2, 2)},
+        GradientCase{"conv2d_stride2_tiled", layer_case<Conv2d>({2, 2, 34, 32}, 2, 3, 2), 5000},
+        GradientCase{"conv2d_grouped_images", layer_case<Conv2d>({7, 3, 4, 4}, 3, 2, 1)},
+        GradientCase{"conv_transpose2d_grouped_images", layer_case<ConvTranspose2d>({7, 2, 3, 3}, 2, 3, 2)},
+        GradientCase{"conv_transpose2d_stride1", layer_case<ConvTranspose2d>({2, 3, 5, 4}, 3, 2, 1)},
+        GradientCase{"conv_transpose2d_stride2", layer_case<ConvTranspose2d>({2, 3, 4, 3}, 3, 2, 2)},
         // 17x16 inputs (the small side) in tiles of 2 rows, the last of 1: 7000 / (27 taps x 16 x 8)
-        Case{"conv_transpose2d_stride2_tiled", layer_case<ConvTranspose2d>({2, 2, 17, 16}, 2, 3, 2), 7000},
-        Case{"dense", [] { return dense_probe({3, 7}); }},
-        Case{"dense_sequence", [] { return dense_probe({2, 3, 7}); }},
-        Case{"tied_linear", tied_linear_probe},
-        Case{"leaky_relu", activation_case<LeakyRelu<D>>()},
-        Case{"relu", activation_case<Relu<D>>()},
-        Case{"reshape", [] { return single_input<Reshape<D>>({2, 12}, Shape{3, 2, 2}); }},
-        Case{"encoder_block", layer_case<EncoderBlock>({2, 3, 8, 8}, 3, 4, 2)},
-        Case{"decoder_block", layer_case<DecoderBlock>({2, 4, 4, 4}, 4, 3, 2)},
-        Case{"encoder_block_stride1", layer_case<EncoderBlock>({2, 3, 4, 4}, 3, 3, 1)},
-        Case{"lstm_6_steps", lstm_case(6, 6)},
-        Case{"lstm_bptt_4_of_6", lstm_case(6, 4)},
-        Case{"mse_loss_masked", loss_case(LossKind::mse)},
-        Case{"huber_loss_masked", loss_case(LossKind::huber)},
-        Case{"autoencoder_32px", autoencoder_case(), 0, 8},
-        Case{"autoencoder_32px_linear_path", autoencoder_case(true), 0, 8}),
-    [](const ::testing::TestParamInfo<Case>& param_info) { return std::string(param_info.param.name); });
+        GradientCase{"conv_transpose2d_stride2_tiled", layer_case<ConvTranspose2d>({2, 2, 17, 16}, 2, 3, 2), 7000},
+        GradientCase{"dense", [] { return dense_probe({3, 7}); }},
+        GradientCase{"dense_sequence", [] { return dense_probe({2, 3, 7}); }},
+        GradientCase{"tied_linear", tied_linear_probe},
+        GradientCase{"leaky_relu", activation_case<LeakyRelu<D>>()},
+        GradientCase{"relu", activation_case<Relu<D>>()},
+        GradientCase{"reshape", [] { return single_input<Reshape<D>>({2, 12}, Shape{3, 2, 2}); }},
+        GradientCase{"encoder_block", layer_case<EncoderBlock>({2, 3, 8, 8}, 3, 4, 2)},
+        GradientCase{"decoder_block", layer_case<DecoderBlock>({2, 4, 4, 4}, 4, 3, 2)},
+        GradientCase{"encoder_block_stride1", layer_case<EncoderBlock>({2, 3, 4, 4}, 3, 3, 1)},
+        GradientCase{"lstm_6_steps", lstm_case(6, 6)},
+        GradientCase{"lstm_bptt_4_of_6", lstm_case(6, 4)},
+        GradientCase{"mse_loss_masked", loss_case(LossKind::mse)},
+        GradientCase{"huber_loss_masked", loss_case(LossKind::huber)},
+        GradientCase{"autoencoder_32px", autoencoder_case(), 0, 8},
+        GradientCase{"autoencoder_32px_linear_path", autoencoder_case(true), 0, 8}),
+    [](const ::testing::TestParamInfo<GradientCase>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace
 }  // namespace hernav::nn

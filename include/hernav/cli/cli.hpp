@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hernav/cli/run_cli.hpp"
 #include "hernav/pipeline/config.hpp"
 
 namespace hernav::cli {
@@ -41,9 +42,5 @@ void add_bench_command(CLI::App& app);
 void add_bench_sim(CLI::App& bench);
 void add_bench_nn(CLI::App& bench);
 void add_bench_drqn(CLI::App& bench);
-
-// Parses the arguments and runs the command. Returns the exit code: 0 success, 1 a failed run
-// (the error is printed as one line), 2 a command-line mistake.
-int run_cli(int argc, const char* const* argv);
 
 }  // namespace hernav::cli
