@@ -37,6 +37,8 @@ void put_history(nn::Checkpoint& c, const LossHistory& h) {
   c.put_array<double>("history.train", h.train, {n});
   c.put_array<double>("history.validation", h.validation, {n});
   c.put_array<double>("history.test", h.test, {n});
+  c.put_array<double>("history.validation_psnr", h.validation_psnr, {n});
+  c.put_array<double>("history.test_psnr", h.test_psnr, {n});
 }
 
 LossHistory get_history(const nn::Checkpoint& c) {
@@ -46,6 +48,8 @@ LossHistory get_history(const nn::Checkpoint& c) {
   h.train.resize(n);
   h.validation.assign(n, NAN);
   h.test.assign(n, NAN);
+  h.validation_psnr.assign(n, NAN);
+  h.test_psnr.assign(n, NAN);
   c.read_array<std::int64_t>("history.iteration", h.iteration);
   c.read_array<double>("history.train", h.train);
   if (c.has("history.validation")) {
@@ -53,6 +57,10 @@ LossHistory get_history(const nn::Checkpoint& c) {
     c.read_array<double>("history.test", h.test);
   } else {
     c.read_array<double>("history.val", h.test);  // before held-out frames, "val" was the test rooms
+  }
+  if (c.has("history.test_psnr")) {  // a checkpoint from before them has none
+    c.read_array<double>("history.validation_psnr", h.validation_psnr);
+    c.read_array<double>("history.test_psnr", h.test_psnr);
   }
   return h;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "hernav/core/error.hpp"
 #include "hernav/nn/loss.hpp"
 
 namespace hernav::ae {
@@ -38,6 +39,30 @@ Autoencoder<T>::Autoencoder(const ModelConfig& config, std::uint64_t seed)
   for (auto& b : decoder_) b->init(rng);
   // The linear path starts at zero, so training starts from table A.3's model (a random one
   // swamped the reconstruction: experiments/autoencoder-probes/).
+}
+
+template <class T>
+void Autoencoder<T>::start_linear_path(const Eigen::MatrixXf& basis, const Eigen::VectorXf& mean) {
+  const long inputs = static_cast<long>(config_.channels) * config_.resolution * config_.resolution;
+  if (!linear_) fail("ae.train.linear_start: pca needs ae.model.linear_path: true");
+  if (basis.rows() != inputs || basis.cols() != config_.latent || mean.size() != inputs)
+    fail("autoencoder: a linear start of ", basis.rows(), " x ", basis.cols(), " for a model of ", inputs,
+         " inputs and a code of ", config_.latent);
+  const auto tensor = [&](const std::string& name) {
+    for (const auto& t : params_.tensors())
+      if (t.name == name) return std::span<T>(params_.values().data() + t.offset, t.size);
+    fail("autoencoder: no parameter ", name);
+  };
+  // The tied weight is latent x inputs, column-major: basis^T.
+  Eigen::Map<Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>>(tensor("linear.weight").data(), config_.latent, inputs) =
+      basis.transpose().cast<T>();
+  const Eigen::VectorXf code_bias = -(basis.transpose() * mean);
+  std::copy_n(code_bias.data(), code_bias.size(), tensor("linear.code_bias").data());
+  std::copy_n(mean.data(), mean.size(), tensor("linear.input_bias").data());
+  for (const std::string& name : {std::string("fc1.weight"), cat("dec.", decoder_.size() - 1, ".c1.weight")}) {
+    const std::span<T> w = tensor(name);
+    std::fill(w.begin(), w.end(), T(0));
+  }
 }
 
 template <class T>

@@ -9,6 +9,7 @@
 #include "hernav/ae/ae_checkpoint.hpp"
 #include "hernav/ae/augment.hpp"
 #include "hernav/ae/frame_dataset.hpp"
+#include "hernav/ae/linear_start.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/json_writer.hpp"
@@ -104,8 +105,11 @@ void save_reconstructions(Autoencoder<float>& model, const Normalizer& normalize
   plot::write_png(png, grid);
 }
 
+// A figure for a CSV cell: empty where none was measured.
+std::string number(double v) { return std::isfinite(v) ? cat(v) : std::string(); }
+
 void write_loss_files(const LossHistory& h, const std::filesystem::path& run_dir) {
-  std::string csv = "iteration,train_loss,validation_loss,test_loss\n";
+  std::string csv = "iteration,train_loss,validation_loss,test_loss,validation_psnr_db,test_psnr_db\n";
   plot::Series train{"training loss", {}, {}, plot::palette(0)};
   plot::Series validation{"validation loss (held-out frames of the training rooms)", {}, {}, plot::palette(1)};
   plot::Series test{"test loss (rooms never trained on)", {}, {}, plot::palette(2)};
@@ -117,7 +121,8 @@ void write_loss_files(const LossHistory& h, const std::filesystem::path& run_dir
   };
   for (std::size_t i = 0; i < h.iteration.size(); ++i) {
     csv += cat(h.iteration[i], ",", h.train[i], ",", add(validation, h.validation[i], h.iteration[i]), ",",
-               add(test, h.test[i], h.iteration[i]), "\n");
+               add(test, h.test[i], h.iteration[i]), ",", number(h.validation_psnr[i]), ",", number(h.test_psnr[i]),
+               "\n");
     train.x.push_back(double(h.iteration[i]));
     train.y.push_back(h.train[i]);
   }
@@ -138,6 +143,19 @@ void write_loss_files(const LossHistory& h, const std::filesystem::path& run_dir
   plot.log_y = true;
   plot.series = {smooth, validation, test};
   plot.save(RunFiles(run_dir).ae_loss_png());
+}
+
+// ae.train.linear_start: pca. The linear path at the principal components of the training
+// frames (not the held-out ones), the convolutions' parts at zero.
+void start_from_pca(Autoencoder<float>& model, const Normalizer& normalizer, const FrameDataset& train,
+                    const FrameSplit& frames, std::uint64_t seed) {
+  const auto began = std::chrono::steady_clock::now();
+  const ModelConfig& m = model.config();
+  const LinearCode code = principal_code(train, frames.train, normalizer, m.resolution, m.latent, seed ^ 0x9ca);
+  model.start_linear_path(code.basis, code.mean);
+  log::info("train-ae: the linear path starts at the ", m.latent, " principal components of ", frames.train.size(),
+            " training frames (a randomised SVD, ",
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(), " s)");
 }
 
 }  // namespace
@@ -184,6 +202,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   }
 
   if (run_id.empty()) run_id = new_run_id();
+  if (!summary.resumed && tc.linear_start == LinearStart::pca) start_from_pca(model, normalizer, train, frames, seed);
   const auto save_latest = [&](std::int64_t iteration) {
     nn::Checkpoint c;
     c.put_text("lineage.run", run_id);
@@ -226,10 +245,16 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
       return 1.0;
     });
     if (!std::isfinite(loss)) fail("train-ae: the loss became ", loss, " at iteration ", it + 1, " (try a smaller ae.train.learning_rate)");
-    double validation_loss = NAN, test_loss = NAN;
+    double validation_loss = NAN, test_loss = NAN, validation_psnr = NAN, test_psnr = NAN;
     if ((it + 1) % tc.eval_every == 0 || it + 1 == tc.iterations) {
-      if (held_out) validation_loss = last_validation = evaluate(model, normalizer, train, validation_subset, tc.eval_batch_size).loss;
-      test_loss = last_test = evaluate(model, normalizer, test, test_subset, tc.eval_batch_size).loss;
+      if (held_out) {
+        const SubsetScore score = evaluate(model, normalizer, train, validation_subset, tc.eval_batch_size);
+        validation_loss = last_validation = score.loss;
+        validation_psnr = score.psnr_db;
+      }
+      const SubsetScore score = evaluate(model, normalizer, test, test_subset, tc.eval_batch_size);
+      test_loss = last_test = score.loss;
+      test_psnr = score.psnr_db;
       // The best checkpoint is chosen on the training rooms' held-out frames, never on the test
       // rooms, unless ae.train.validation_frames is 0 (the thesis's choice, which reports test rooms it chose on).
       const double selection = held_out ? validation_loss : test_loss;
@@ -246,6 +271,8 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     history.train.push_back(loss);
     history.validation.push_back(validation_loss);
     history.test.push_back(test_loss);
+    history.validation_psnr.push_back(validation_psnr);
+    history.test_psnr.push_back(test_psnr);
     const bool saved = (it + 1) % tc.checkpoint_every == 0 || it + 1 == tc.iterations;
     if (saved) save_latest(it + 1);
     progress.update(it + 1, {{"loss", loss}, {held_out ? "val" : "test", held_out ? last_validation : last_test}});

@@ -16,6 +16,7 @@ struct LossHistory {
   std::vector<double> train;
   std::vector<double> validation;  // held-out frames of the training rooms; NaN where not evaluated
   std::vector<double> test;        // the test rooms (the dataset's val split); NaN where not evaluated
+  std::vector<double> validation_psnr, test_psnr;  // the same evaluations' PSNR in dB; NaN where none
 };
 
 void put_model(nn::Checkpoint& c, const Autoencoder<float>& model, const Normalizer& normalizer);

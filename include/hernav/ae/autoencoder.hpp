@@ -49,6 +49,13 @@ class Autoencoder {
   void set_precision(nn::Precision precision);
   nn::Precision precision() const { return precision_; }
 
+  // Starts the linear path at a linear code (`basis`: inputs x latent, orthonormal columns;
+  // `mean`: inputs), z = basis^T (x - mean) and the reconstruction mean + basis z, and the
+  // convolutions' parts of both at zero (fc1's weights and the first layer of the last decoder
+  // block, whose input and output are then zero), so that the model reconstructs as the code
+  // does and the convolutions learn what it misses (ae.train.linear_start: pca).
+  void start_linear_path(const Eigen::MatrixXf& basis, const Eigen::VectorXf& mean);
+
   // The encoder alone: (N, latent) codes.
   nn::Tensor<T>& encode(const nn::Tensor<T>& x);
 

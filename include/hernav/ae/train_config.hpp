@@ -11,6 +11,15 @@ enum class LrSchedule { constant, cosine };
 constexpr auto enum_names(LrSchedule) {
   return config::names<LrSchedule>({{LrSchedule::constant, "constant"}, {LrSchedule::cosine, "cosine"}});
 }
+// How the linear path's weights start (with ae.model.linear_path): at zero, learnt by Adam from
+// there, or at the principal components of the training frames (ae/linear_start.hpp), with the
+// convolutions' contributions to the code and the reconstruction starting at zero, so that
+// training starts from PCA's reconstruction and the convolutions learn what it misses.
+enum class LinearStart { zero, pca };
+constexpr auto enum_names(LinearStart) {
+  return config::names<LinearStart>({{LinearStart::zero, "zero"}, {LinearStart::pca, "pca"}});
+}
+
 // The step size at iteration `it` (0-based) of `iterations`.
 double learning_rate_at(LrSchedule schedule, double learning_rate, long it, long iterations);
 
@@ -26,6 +35,7 @@ struct TrainConfig {
   LrSchedule lr_schedule = LrSchedule::constant;
   double clip_value = 1.0;  // gradients clipped to [-1, 1] (thesis)
   bool resume = true;
+  LinearStart linear_start = LinearStart::zero;
   AugmentConfig augment;  // off by default, as in the thesis
 
   template <class V>
@@ -46,6 +56,9 @@ struct TrainConfig {
             "iteration");
     v.field("clip_value", clip_value, "clip gradients to [-v, v] (thesis: 1; 0: off)", config::Range{0.0, 1e6});
     v.field("resume", resume, "continue from the run folder's ae_latest.ckpt when there is one");
+    v.field("linear_start", linear_start,
+            "how the linear path (ae.model.linear_path) starts: zero, or pca (the training frames' principal "
+            "components by a randomised SVD, the convolutions' part of the code and the picture at zero)");
     v.section("augment", augment);
   }
 };
