@@ -16,7 +16,8 @@ namespace hernav::python {
 Encoder::Encoder(const std::filesystem::path& run_dir) : Encoder(run_config(run_dir), run_dir) {}
 
 Encoder::Encoder(const pipeline::Config& config, const std::filesystem::path& run_dir)
-    : encoder_(std::make_unique<ae::FrozenEncoder>(run_encoder(config, run_dir))) {}
+    : encoder_(std::make_unique<ae::FrozenEncoder>(run_encoder(config, run_dir),
+                                                   nn::inference_precision(config.precision))) {}
 
 void Encoder::encode(const std::uint8_t* frames, int count, int width, int height, float* out) {
   const std::size_t bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
@@ -41,7 +42,7 @@ Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_
   if (!is_file(file)) fail(file.string(), ": agent checkpoint not found (run `hernav train` first)");
   network_ = std::make_unique<rl::DrqnNetwork>(network, 1);
   rl::load_agent_network(nn::Checkpoint::load(file), file.string(), *network_, latent_transform_);
-  network_->set_precision(nn::resolve_precision(config.precision));
+  network_->set_precision(nn::inference_precision(config.precision));
   layout_ = rl::layout_for(network);
   x_.resize({1, 1, layout_.size()});
   h_.resize({1, network.lstm_units});

@@ -40,7 +40,7 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
     }
   if (latents_from.empty()) return;
   const pipeline::Config run = run_config(latents_from);
-  ae::FrozenEncoder encoder(run_encoder(run, latents_from));
+  ae::FrozenEncoder encoder(run_encoder(run, latents_from), nn::inference_precision(run.precision));
   latents_ = std::make_unique<task::LatentTable>(encoder.latent_size());
   rl::encode_all_poses(*frames_, encoder, *latents_);
   if (standardize) *latents_ = rl::LatentTransform::fit(*latents_, latents_->scenes(), true, 0).apply(*latents_);

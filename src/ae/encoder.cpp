@@ -7,12 +7,13 @@
 
 namespace hernav::ae {
 
-FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint) : file_(checkpoint) {
+FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint, nn::Precision precision) : file_(checkpoint) {
   if (!std::filesystem::exists(checkpoint))
     fail(checkpoint.string(), ": autoencoder checkpoint not found (run `hernav train-ae` first)");
   const nn::Checkpoint c = nn::Checkpoint::load(checkpoint);
   model_ = std::make_unique<Autoencoder<float>>(get_architecture(c, checkpoint.string()));
   normalizer_ = get_model(c, checkpoint.string(), *model_);
+  model_->set_precision(precision);
   run_id_ = nn::run_id_of(c);
 }
 

@@ -33,11 +33,15 @@ bool cpu_has_amx() { return isa_includes(dnnl::cpu_isa::avx512_core_amx); }
 
 Precision resolve_precision(Precision requested) {
   if (requested == Precision::fp32) return Precision::fp32;
-  if (requested == Precision::automatic) return cpu_has_amx() ? Precision::bf16 : Precision::fp32;
+  if (requested == Precision::automatic) return cpu_has_bf16() ? Precision::bf16 : Precision::fp32;
   if (!cpu_has_bf16())
     fail("precision: bf16 needs a CPU with AVX512-BF16 or AMX; this one runs ", cpu_isa(),
          " (use precision: fp32, or auto to choose)");
   return Precision::bf16;
+}
+
+Precision inference_precision(Precision recorded) {
+  return recorded == Precision::fp32 || !cpu_has_bf16() ? Precision::fp32 : Precision::bf16;
 }
 
 }  // namespace hernav::nn

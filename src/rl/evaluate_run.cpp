@@ -15,7 +15,7 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const task::TaskConfig
                         const std::filesystem::path& run_dir, const EvalRequest& request) {
   const sim::SimConfig config = evaluation_scenes(sim_config, rl, request.scenes);
   task::NavTask task(config, evaluation_rules(task_config));
-  ae::FrozenEncoder encoder(encoder_checkpoint(rl, run_dir));
+  ae::FrozenEncoder encoder(encoder_checkpoint(rl, run_dir), request.precision);
   const NetworkConfig network = network_for(rl, encoder.latent_size(), task.action_count());
   DrqnNetwork online(network, 1);
   LatentTransform latent_transform;

@@ -120,7 +120,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
       envs_(rl.train.envs),
       decay_inside_(rl.train.envs == 1 && mpi::size() == 1),
       task_(sim_config, task_config),
-      encoder_(encoder_checkpoint(rl, run_dir)),
+      encoder_(encoder_checkpoint(rl, run_dir), precision),
       network_(network_for(rl, encoder_.latent_size(), task_.action_count())),
       layout_(layout_for(network_)),
       learner_(network_, rl.update, seed),

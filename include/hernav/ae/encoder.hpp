@@ -7,14 +7,16 @@
 
 #include "hernav/ae/autoencoder.hpp"
 #include "hernav/ae/normalizer.hpp"
+#include "hernav/nn/precision.hpp"
 
 namespace hernav::ae {
 
 class FrozenEncoder {
  public:
   // Loads `checkpoint` with the architecture it was made for (whatever a config's ae.model says:
-  // that is what train-ae trains).
-  explicit FrozenEncoder(const std::filesystem::path& checkpoint);
+  // that is what train-ae trains). Its products run in `precision` (resolved): every place that
+  // encodes a run's frames for its agent (training, evaluation, Python) passes the same.
+  explicit FrozenEncoder(const std::filesystem::path& checkpoint, nn::Precision precision = nn::Precision::fp32);
 
   int latent_size() const { return model_->config().latent; }
   // The autoencoder run that wrote the checkpoint (nn::run_id_of); may be empty.

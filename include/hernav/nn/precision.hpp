@@ -2,9 +2,9 @@
 // reference the tests compare against). bf16: the products' operands (and the autoencoder's
 // activations between layers, nn/bf16.hpp) in bfloat16 with fp32 accumulation, through oneDNN
 // on AMX or AVX512-BF16; master weights, weight gradients, Adam and the losses stay fp32.
-// `auto` picks bf16 where the CPU has AMX tiles and fp32 elsewhere: with AVX512-BF16 alone
-// oneDNN's bf16 convolutions ran slower than its fp32 ones on AVX-512 (docs/nn.md). The top-level
-// config key `precision` chooses.
+// `auto` picks bf16 wherever the CPU has bf16 products and fp32 elsewhere, per instruction-set
+// class as measured (experiments/bf16/, "auto per CPU class"): AMX and AVX512-BF16 bf16, AVX-512
+// and AVX2 (no bf16 products) fp32. The top-level config key `precision` chooses.
 #pragma once
 #include <string>
 #include <type_traits>
@@ -28,10 +28,13 @@ std::string cpu_isa();
 bool cpu_has_bf16();
 bool cpu_has_amx();
 
-// The precision a run uses: `automatic` becomes bf16 with AMX, else fp32; bf16 on a CPU without
-// bf16 instructions is an Error (one line naming the instruction set), never an illegal
-// instruction.
+// The precision a run uses: `automatic` becomes bf16 where the CPU has bf16 products (AMX or
+// AVX512-BF16), else fp32; bf16 on a CPU without them is an Error (one line naming the
+// instruction set), never an illegal instruction.
 Precision resolve_precision(Precision requested);
+// The precision to run a trained run's networks in here: the one it recorded where this CPU can
+// (bf16 where it has bf16 products), else fp32, the same numbers rounded less.
+Precision inference_precision(Precision recorded);
 
 // For a layer's set_precision: whether it runs bf16, failing on an unresolved precision or on
 // bf16 for a layer that is not float.
