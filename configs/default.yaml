@@ -1,14 +1,14 @@
 # hernav's default preset: small and fast, for a laptop's CPU. The whole pipeline
-# (collect -> train-ae -> train -> eval) takes about 6 minutes on 2 cores with AMX, where
-# `precision: auto` runs the networks in bf16; elsewhere auto means fp32 and the autoencoder's
-# steps take about 3x as long (experiments/bf16/).
+# (collect -> train-ae -> train -> eval) takes a few minutes on 2 cores; the same model and
+# iteration counts on every CPU, where `precision: auto` picks the arithmetic
+# (experiments/default-preset/ has the times per CPU class).
 # Paths are relative to this file; run_dir is relative to the folder you run hernav from.
 # `hernav config show` lists every key with its default and meaning.
 run_dir: runs/default
 seed: 1
 threads: 2
 adapt_threads: true  # drop to one thread while that is faster (a busy machine); results are the same
-precision: auto  # bf16 where the CPU has AMX, else fp32
+precision: auto  # bf16 where the CPU has bf16 products (AMX, AVX512-BF16), else fp32
 sim:
   scenes: [../scenes/living_room/scene.yaml]  # thesis scale: about 781 reachable cells
   grid_size: 0.18
@@ -37,19 +37,26 @@ ae:
     decoder_widths: [64, 64, 32, 16, 8, 3]
     decoder_strides: [2, 2, 2, 2, 1, 1]
   train:
-    iterations: 3000
+    # The linear path starts at the training frames' 512 principal components (a randomised SVD,
+    # seconds) and the convolutions learn what PCA misses: 400 iterations reach the PSNR that 3,000
+    # from a zero start did (experiments/default-preset/).
+    linear_start: pca
+    iterations: 400
     lr_schedule: cosine
-    eval_every: 500
-    checkpoint_every: 500
+    eval_every: 100
+    checkpoint_every: 100
     # Mirrored and colour-jittered training images: validation/training loss 1.13 instead of ~1.3.
     augment: {flip: true, brightness: 0.2, contrast: 0.2}
 rl:
   inputs: images_and_positions
-  network: {lstm_units: 128, fc_units: 256}
+  # The code's 64 leading principal components into an LSTM of 64: the same success as the whole
+  # code into 128, in a fifth of the time per episode (experiments/default-preset/).
+  network: {lstm_units: 64, fc_units: 128}
   her: {enabled: true, strategy: future, k: 4}
   epsilon: {n: 150, decay_per: episode}
   replay: {capacity: 200000, sequence_length: 8, batch_size: 32}
   train:
+    latent_components: 64
     episodes: 1500
     updates_per_episode: 20
     warmup_transitions: 2000
