@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The default pipeline on the bundled default scene: collect -> train-ae -> train -> eval,
-# all in one run folder, then where to look. About 6 minutes on 2 cores with AMX (bf16), longer
-# where `precision: auto` falls back to fp32 (docs/nn.md).
+# all in one run folder, then where to look. First it says how long each stage took on this
+# CPU's class (scripts/demo_plan.py, from experiments/default-preset/).
 set -euo pipefail
 hernav=${1:-build/bin/hernav}
 run=${2:-runs/demo}
 config=configs/default.yaml
 started=$(date +%s)
+if command -v python3 > /dev/null; then python3 "$(dirname "$0")/demo_plan.py" || true; fi
 step() { echo; echo "== hernav $* (run folder $run)"; }
 
 step map; "$hernav" map scenes/living_room/scene.yaml -o "$run.map.png" >/dev/null 2>&1 || true

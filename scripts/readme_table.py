@@ -35,13 +35,36 @@ def pct(x):
     return f"{100 * x:.1f} %"
 
 
+def current_preset():
+    """configs/default.yaml's digest, as experiments/default-preset/summarise.py takes it."""
+    path = os.path.join(ROOT, "experiments", "default-preset", "summarise.py")
+    spec = importlib.util.spec_from_file_location("summarise", path)
+    summarise = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(summarise)
+    return summarise.preset_digest()
+
+
+def span(values, fmt):
+    low, high = min(values), max(values)
+    return fmt.format(low) if fmt.format(low) == fmt.format(high) else fmt.format(low) + "–" + fmt.format(high)
+
+
 def default_preset_rows():
-    """The default pipeline's quality per CPU it ran on (experiments/default-preset/results.json)."""
+    """The current default pipeline per CPU class, over its seeds (experiments/default-preset)."""
+    runs = [r for r in load("default-preset", "results.json")["runs"] if r.get("preset") == current_preset()]
     rows = []
-    for run in load("default-preset", "results.json")["runs"]:
-        rows.append((f"`make demo`, {run['cpu']} ({run['precision']}), seed {run['seed']}",
-                     f"{run['test_psnr_db']:.1f} dB on unseen rooms; {pct(run['success_rate'])} greedy success, "
-                     f"SPL {run['spl']:.2f}", "thesis: 72 %", link("default-preset")))
+    for isa in ("AMX", "AVX512-BF16", "AVX-512", "AVX2"):
+        mine = [r for r in runs if r["cpu"] == isa]
+        if not mine:
+            continue
+        seeds = sorted(r["seed"] for r in mine)
+        timed = [r["pipeline_s"] for r in mine if r.get("pipeline_s")]
+        took = f"; {span(timed, '{:.0f}')} s" if timed else ""
+        where = f"{mine[0]['cpu_model']}, {mine[0]['precision']}, {max(r['date'] for r in mine)}"
+        rows.append((f"`make demo`, {isa} ({where}), seeds {', '.join(map(str, seeds))}",
+                     f"{span([r['test_psnr_db'] for r in mine], '{:.1f}')} dB unseen rooms; "
+                     f"{span([100 * r['success_rate'] for r in mine], '{:.1f}')} % success{took}",
+                     "thesis: 72 %", link("default-preset")))
     return rows
 
 

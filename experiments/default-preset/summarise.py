@@ -10,6 +10,8 @@ Without the stages' seconds (a run on a busy machine) the row gives no time. The
 source tree's (git HEAD) unless --revision names the one the binary was built from.
 """
 import argparse
+import datetime
+import hashlib
 import json
 import os
 import re
@@ -17,6 +19,19 @@ import subprocess
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "results.json")
+PRESET = os.path.join(HERE, "..", "..", "configs", "default.yaml")
+
+
+def preset_digest(path=PRESET):
+    """A digest of the preset's keys and values, its comments left out: a row measured with
+    another preset has another digest (scripts/demo_plan.py and the README's table use only the
+    current preset's rows)."""
+    lines = []
+    for line in open(path):
+        line = re.sub(r"(^|\s)#.*$", "", line).rstrip()
+        if line:
+            lines.append(line)
+    return hashlib.sha256("\n".join(lines).encode()).hexdigest()[:12]
 
 
 def cpu():
@@ -35,6 +50,8 @@ def main():
     parser.add_argument("run")
     parser.add_argument("seconds", nargs="*", help="STAGE=SECONDS of each stage")
     parser.add_argument("--revision")
+    parser.add_argument("--preset", help="the preset's digest (default: configs/default.yaml's now)")
+    parser.add_argument("--date", help="the day it ran (default: today)")
     args = parser.parse_args()
     run = args.run
     seconds = {k: round(float(v), 1) for k, v in (a.split("=", 1) for a in args.seconds)}
@@ -47,13 +64,14 @@ def main():
     model, isa = cpu()
     seed = int(re.search(r"^seed: (\d+)", resolved, re.M).group(1))
     row = {"cpu": isa, "cpu_model": model, "precision": precision, "seed": seed, "revision": revision,
+           "preset": args.preset or preset_digest(), "date": args.date or datetime.date.today().isoformat(),
            "train_psnr_db": summary["train_psnr_db"], "validation_psnr_db": summary["validation_psnr_db"],
            "test_psnr_db": summary["test_psnr_db"], "episodes": evaluation["episodes"],
            "success_rate": evaluation["success_rate"], "success_ci95": evaluation["success_rate_ci95"],
            "spl": evaluation["spl"], "collision_rate": evaluation["collision_rate"], "seconds": seconds,
            "pipeline_s": round(sum(seconds.values()), 1) if seconds else None}
     results = json.load(open(RESULTS)) if os.path.exists(RESULTS) else {"runs": []}
-    key = ("cpu", "precision", "seed", "revision")
+    key = ("cpu", "precision", "seed", "revision", "preset")
     results["runs"] = [r for r in results["runs"] if tuple(r[k] for k in key) != tuple(row[k] for k in key)] + [row]
     with open(RESULTS, "w") as f:
         json.dump(results, f, indent=1)
