@@ -45,24 +45,21 @@ endforeach()
 # The generator's parts are private to scenegen; its tests look at them.
 target_include_directories(test_scenegen PRIVATE "${PROJECT_SOURCE_DIR}/src/scenegen")
 
-# The module boundaries hold: a source of sim that includes a header of rl does not compile with
-# sim's include view, while one that includes core's does (so the failure is the boundary's). The
-# probes include only headers that need no third-party include path.
-set(probe_flags -std=c++20 -fsyntax-only -I "${CMAKE_BINARY_DIR}/include-views/sim")
-add_test(NAME architecture.sim_sees_core
-         COMMAND ${CMAKE_CXX_COMPILER} ${probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/sim_includes_core.cpp")
-add_test(NAME architecture.sim_cannot_include_rl
-         COMMAND ${CMAKE_CXX_COMPILER} ${probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/sim_includes_rl.cpp")
-set_tests_properties(architecture.sim_sees_core PROPERTIES LABELS architecture)
-set_tests_properties(architecture.sim_cannot_include_rl PROPERTIES LABELS architecture PASS_REGULAR_EXPRESSION "hernav/rl/agent.hpp: No such file or directory")
-# The same for the task module, between sim and rl.
-set(task_probe_flags -std=c++20 -fsyntax-only -I "${CMAKE_BINARY_DIR}/include-views/task")
-add_test(NAME architecture.task_sees_core
-         COMMAND ${CMAKE_CXX_COMPILER} ${task_probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/task_includes_core.cpp")
-add_test(NAME architecture.task_cannot_include_rl
-         COMMAND ${CMAKE_CXX_COMPILER} ${task_probe_flags} "${CMAKE_CURRENT_SOURCE_DIR}/architecture/task_includes_rl.cpp")
-set_tests_properties(architecture.task_sees_core PROPERTIES LABELS architecture)
-set_tests_properties(architecture.task_cannot_include_rl PROPERTIES LABELS architecture PASS_REGULAR_EXPRESSION "hernav/rl/replay.hpp: No such file or directory")
+# The module boundaries hold: a source of a module that includes a header of rl does not compile
+# with the module's include view, while one that includes core's does (so the failure is the
+# boundary's). architecture/<module>_includes_{core,rl}.cpp are the probes; they include only
+# headers that need no third-party include path, and the rl one names the header it includes.
+function(hernav_boundary_probes module rl_header)
+  set(flags -std=c++20 -fsyntax-only -I "${CMAKE_BINARY_DIR}/include-views/${module}")
+  set(probes "${CMAKE_CURRENT_SOURCE_DIR}/architecture/${module}_includes")
+  add_test(NAME architecture.${module}_sees_core COMMAND ${CMAKE_CXX_COMPILER} ${flags} "${probes}_core.cpp")
+  add_test(NAME architecture.${module}_cannot_include_rl COMMAND ${CMAKE_CXX_COMPILER} ${flags} "${probes}_rl.cpp")
+  set_tests_properties(architecture.${module}_sees_core PROPERTIES LABELS architecture)
+  set_tests_properties(architecture.${module}_cannot_include_rl PROPERTIES LABELS architecture
+                       PASS_REGULAR_EXPRESSION "${rl_header}: No such file or directory")
+endfunction()
+hernav_boundary_probes(sim hernav/rl/agent.hpp)
+hernav_boundary_probes(task hernav/rl/replay.hpp)  # task lies between sim and rl
 
 # Data-parallel training under `mpirun -np 2` on this machine (label mpi; the learning run also
 # carries `learning`). Added only to an MPI build with an mpirun; otherwise skipped with a note.

@@ -28,7 +28,7 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   std::ifstream csv(s.dir / "ae_loss.csv");
   std::string header, row;
   std::getline(csv, header);
-  EXPECT_EQ(header, "iteration,train_loss,validation_loss,test_loss");
+  EXPECT_EQ(header, "iteration,train_loss,validation_loss,test_loss,validation_psnr_db,test_psnr_db");
   double first_loss = 0;  // mean of the first 10 iterations
   double lowest_validation = INFINITY;
   std::int64_t lowest_at = 0;
@@ -38,8 +38,14 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
       to = std::min(row.find(',', from), row.size());
       cells.push_back(row.substr(from, to - from));
     }
-    ASSERT_EQ(cells.size(), 4u) << row;
+    ASSERT_EQ(cells.size(), 6u) << row;
     if (k < 10) first_loss += std::stod(cells[1]) / 10;
+    // An evaluation row carries its PSNR, bounded below by its loss as the summary's is (below).
+    ASSERT_EQ(cells[2].empty(), cells[4].empty()) << row;
+    if (!cells[2].empty()) {
+      EXPECT_GE(std::stod(cells[4]), -10 * std::log10(0.25 * std::stod(cells[2])) - 1e-4) << row;
+      EXPECT_GE(std::stod(cells[5]), -10 * std::log10(0.25 * std::stod(cells[3])) - 1e-4) << row;
+    }
     if (!cells[2].empty() && std::stod(cells[2]) < lowest_validation) {
       lowest_validation = std::stod(cells[2]);
       lowest_at = std::stoll(cells[0]);
