@@ -73,8 +73,8 @@ void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose
   }
   if (start_pose >= 0 || goal_cell >= 0) {
     if (start_pose < 0 || goal_cell < 0) fail("reset: give both start_pose and goal_cell, or neither");
-    const task::EpisodeSpec episode = episodes_.episode(scene < 0 ? 0 : scene, start_pose, goal_cell);
-    episodes_.begin(episode, static_cast<int>(rng_.below(static_cast<std::uint64_t>(episodes_.action_count()))));
+    const int previous_action = static_cast<int>(rng_.below(static_cast<std::uint64_t>(episodes_.action_count())));
+    episodes_.begin(episodes_.episode(scene < 0 ? 0 : scene, start_pose, goal_cell, previous_action));
   } else {
     episodes_.reset(rng_, *goal_set);
   }

@@ -63,6 +63,7 @@ int run_cli(int argc, const char* const* argv) {
   add_train_ae_command(app);
   add_train_command(app);
   add_eval_command(app);
+  add_episodes_command(app);
   add_experiment_command(app);
   add_bench_command(app);
 

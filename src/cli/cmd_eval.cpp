@@ -1,4 +1,5 @@
-// `hernav eval [config.yaml] [--checkpoint C] [--scene S] [--goals G ...] [--episodes N] [--json]`.
+// `hernav eval [config.yaml] [--checkpoint C] [--scene S | --episodes-file F] [--goals G ...]
+// [--episodes N] [--json]`.
 #include <iostream>
 #include <optional>
 
@@ -18,6 +19,7 @@ void add_eval_command(CLI::App& app) {
     std::vector<std::string> scenes;
     std::vector<std::string> goals;
     int episodes = 0;
+    std::string episodes_file;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -31,7 +33,15 @@ void add_eval_command(CLI::App& app) {
                       "goals to evaluate on: train, validation (held-out goal blocks, task.goal_split) or any; "
                       "repeatable, each into <run-dir>/eval-<goals> (default: rl.eval.goals, into <run-dir>/eval)")
       ->check(CLI::IsMember({"train", "validation", "any"}));
-  command->add_option("--episodes", options->episodes, "greedy episodes (default: rl.eval.episodes)")->check(CLI::Range(1, 10000000));
+  auto* count =
+      command->add_option("--episodes", options->episodes, "greedy episodes (default: rl.eval.episodes)")->check(CLI::Range(1, 10000000));
+  command
+      ->add_option("--episodes-file", options->episodes_file,
+                   "the episodes of a file `hernav episodes` wrote, in its rooms (instead of --scene, --goals, --episodes)")
+      ->check(CLI::ExistingFile)
+      ->excludes("--scene")
+      ->excludes("--goals")
+      ->excludes(count);
   command->add_flag("--json", options->json, "print the metrics as one JSON object");
   command->callback([options] {
     const Config config = options->config.load();
@@ -45,10 +55,12 @@ void add_eval_command(CLI::App& app) {
       for (const auto& s : options->scenes) request.scenes.emplace_back(s);
       request.episodes = options->episodes;
       request.goals = goals;
+      request.episodes_file = options->episodes_file;
       if (sets.size() > 1) request.output = pipeline::run_folder(config) / ("eval-" + std::string(config::name_of(*goals)));
       const auto result = pipeline::eval(config, request);
       const auto& m = result.metrics;
-      const std::string name(config::name_of(result.goals));
+      const std::string name = options->episodes_file.empty() ? std::string(config::name_of(result.goals))
+                                                              : "episodes-file";
       if (options->json && sets.size() > 1) {
         all.add_raw(name, task::metrics_json(m));
       } else if (options->json) {
@@ -60,10 +72,14 @@ void add_eval_command(CLI::App& app) {
                   << ", collision " << rate(m.collision_rate, m.collision_ci95) << ", time-out "
                   << rate(m.timeout_rate, m.timeout_ci95) << ", SPL " << m.spl << ", F1 " << m.f1
                   << ", mean steps of successes " << m.mean_steps_success << "\n";
+        const auto& n = result.metrics_collisions_not_fatal;
+        std::cout << "  with collisions not ending the episode: success " << rate(n.success_rate, n.success_ci95)
+                  << ", time-out " << rate(n.timeout_rate, n.timeout_ci95) << ", SPL " << n.spl << "\n";
       }
       const auto run = [](const std::string& id) { return id.empty() ? std::string() : " (run " + id + ")"; };
       log::info("eval: ", name, " goals: ", result.agent.string(), run(result.agent_run), " on the encoder ",
-                result.encoder.string(), run(result.encoder_run), "; figures and eval.json in ", result.output.string());
+                result.encoder.string(), run(result.encoder_run), "; figures, eval.json and episodes.csv in ",
+                result.output.string());
     }
     if (options->json && sets.size() > 1) std::cout << all.str() << "\n";  // one object keyed by set
   });

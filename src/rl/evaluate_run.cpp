@@ -1,5 +1,7 @@
 #include "hernav/rl/evaluate_run.hpp"
 
+#include <optional>
+
 #include "hernav/ae/encoder.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
@@ -8,13 +10,21 @@
 #include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/figures.hpp"
 #include "hernav/rl/training_log.hpp"
+#include "hernav/task/episode_file.hpp"
+#include "hernav/task/episode_table.hpp"
 
 namespace hernav::rl {
 
 EvalResult evaluate_run(const sim::SimConfig& sim_config, const task::TaskConfig& task_config, const RlConfig& rl,
                         const std::filesystem::path& run_dir, const EvalRequest& request) {
-  const sim::SimConfig config = evaluation_scenes(sim_config, rl, request.scenes);
-  task::NavTask task(config, evaluation_rules(task_config));
+  std::optional<task::EpisodeFile> episodes_file;
+  if (!request.episodes_file.empty()) {
+    if (!request.scenes.empty() || request.episodes > 0 || request.goals)
+      fail("eval: an episodes file names its scenes, episodes and goals; give it without scenes, a count or goals");
+    episodes_file = task::read_episode_file(request.episodes_file);
+  }
+  const sim::SimConfig config = evaluation_scenes(sim_config, rl, episodes_file ? episodes_file->scenes : request.scenes);
+  task::NavTask task(config, collisions_not_fatal(task_config));
   ae::FrozenEncoder encoder(encoder_checkpoint(rl, run_dir), request.precision);
   const NetworkConfig network = network_for(rl, encoder.latent_size(), task.action_count());
   DrqnNetwork online(network, 1);
@@ -25,6 +35,11 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const task::TaskConfig
   const nn::Checkpoint checkpoint = nn::Checkpoint::load(file);
   load_agent_network(checkpoint, file.string(), online, latent_transform);
   online.set_precision(request.precision);
+  // Checked before the slow encoding of every pose.
+  const std::vector<task::EpisodeSpec> episodes =
+      episodes_file ? task::episodes_on(task, *episodes_file)
+                    : draw_evaluation_episodes(task, request.episodes > 0 ? request.episodes : rl.eval.episodes,
+                                               static_cast<std::uint64_t>(rl.eval.seed), request.goals.value_or(rl.eval.goals));
 
   const task::LatentTable latents = encode_scenes(task.sim(), encoder, latent_transform);
   Agent agent(online, layout_for(network), latents);
@@ -33,10 +48,12 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const task::TaskConfig
   result.agent_run = nn::run_id_of(checkpoint);
   result.encoder = std::filesystem::absolute(encoder.file());
   result.encoder_run = encoder.run_id();
-  const int episodes = request.episodes > 0 ? request.episodes : rl.eval.episodes;
   result.goals = request.goals.value_or(rl.eval.goals);
-  result.outcomes = evaluate_greedy(task, agent, episodes, static_cast<std::uint64_t>(rl.eval.seed), result.goals);
+  GreedyOutcomes played = evaluate_episodes(task, agent, episodes);
+  result.outcomes = std::move(played.thesis);
+  result.outcomes_collisions_not_fatal = std::move(played.collisions_not_fatal);
   result.metrics = task::summarize(result.outcomes, task.action_count());
+  result.metrics_collisions_not_fatal = task::summarize(result.outcomes_collisions_not_fatal, task.action_count());
   result.output = request.output.empty() ? files.eval_dir() : request.output;
   make_directories(result.output);
   const JsonObject used = JsonObject()
@@ -44,8 +61,21 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const task::TaskConfig
                               .add("agent_run", result.agent_run)
                               .add("encoder", result.encoder.string())
                               .add("encoder_run", result.encoder_run);
-  write_file_atomic(RunFiles::metrics(result.output),
-                    metrics_object(result.metrics).add("goals", config::name_of(result.goals)).add("used", used).str() + "\n");
+  JsonObject json = metrics_object(result.metrics);
+  if (episodes_file) {
+    result.episodes_file_crc32 = episodes_file->crc32;
+    json.add("episodes_file", JsonObject()
+                                  .add("path", std::filesystem::absolute(request.episodes_file).string())
+                                  .add("crc32", episodes_file->crc32));
+  } else {
+    json.add("goals", config::name_of(result.goals));
+  }
+  json.add("collisions_not_fatal", metrics_object(result.metrics_collisions_not_fatal)).add("used", used);
+  write_file_atomic(RunFiles::metrics(result.output), json.str() + "\n");
+  std::vector<std::filesystem::path> rooms;
+  for (const auto& world : task.sim().worlds()) rooms.push_back(world->scene.file);
+  write_file_atomic(RunFiles::episode_table(result.output),
+                    task::episode_table_csv(result.outcomes, result.outcomes_collisions_not_fatal, rooms, config.grid_size));
   plot_evaluation(result.outcomes, result.metrics, task.sim().worlds(), config.agent_height, result.output);
   if (checkpoint.has("log.episode")) {
     TrainingLog log;

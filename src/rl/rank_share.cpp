@@ -37,15 +37,15 @@ task::EvalMetrics evaluate_split(task::NavTask& task, Agent& actor, int episodes
   const int actions = task.action_count();
   const auto mine = evaluate_greedy(task, actor, episodes, seed, goals, mpi::rank(), mpi::size());
   if (!mpi::active()) return task::summarize(mine, actions);
-  // Per episode: its index, success, collision, time-out, steps, metres, shortest metres and the
-  // count of each action (the metrics count actions; their order is not needed).
-  const std::size_t fields = 7 + static_cast<std::size_t>(actions);
+  // Per episode: its index, success, collision, time-out, steps, metres, shortest and geodesic
+  // metres and the count of each action (the metrics count actions; their order is not needed).
+  const std::size_t fields = 8 + static_cast<std::size_t>(actions);
   std::vector<double> packed;
   for (std::size_t j = 0; j < mine.size(); ++j) {
     const auto& o = mine[j];
     packed.insert(packed.end(), {double(mpi::rank() + static_cast<int>(j) * mpi::size()), double(o.success),
                                  double(o.collision), double(o.timeout), double(o.steps), o.path_m,
-                                 o.episode.shortest_path_m});
+                                 o.episode.shortest_path_m, o.episode.geodesic_m});
     for (int a = 0; a < actions; ++a) packed.push_back(double(std::count(o.actions.begin(), o.actions.end(), a)));
   }
   const std::vector<double> all = mpi::allgather(packed);
@@ -60,7 +60,8 @@ task::EvalMetrics evaluate_split(task::NavTask& task, Agent& actor, int episodes
     o.steps = static_cast<int>(p[4]);
     o.path_m = p[5];
     o.episode.shortest_path_m = p[6];
-    for (int a = 0; a < actions; ++a) o.actions.insert(o.actions.end(), static_cast<std::size_t>(p[7 + a]), a);
+    o.episode.geodesic_m = p[7];
+    for (int a = 0; a < actions; ++a) o.actions.insert(o.actions.end(), static_cast<std::size_t>(p[8 + a]), a);
   }
   return task::summarize(outcomes, actions);
 }

@@ -47,8 +47,19 @@ GoalCells split_goal_cells(const sim::NavGrid& grid, const GoalSplitConfig& conf
   for (int b = 0; b < held; ++b)
     for (const int c : *order[static_cast<std::size_t>(b)]) cells.is_validation[static_cast<std::size_t>(c)] = 1;
   for (int c = 0; c < n; ++c) {
-    (cells.is_validation[static_cast<std::size_t>(c)] ? cells.validation : cells.train).push_back(c);
+    if (cells.is_validation[static_cast<std::size_t>(c)]) cells.validation.push_back(c);
     cells.all.push_back(c);
+  }
+  const auto guarded = [&](int c) {  // a training cell too near a held-out one
+    if (config.guard_m <= 0) return false;
+    for (const int v : cells.validation)
+      if ((grid.position(c) - grid.position(v)).norm() <= config.guard_m + 1e-9) return true;
+    return false;
+  };
+  for (int c = 0; c < n; ++c) {
+    if (cells.is_validation[static_cast<std::size_t>(c)]) continue;
+    if (guarded(c)) ++cells.guarded;
+    else cells.train.push_back(c);
   }
   return cells;
 }

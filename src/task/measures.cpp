@@ -4,7 +4,26 @@
 #include <cmath>
 #include <numeric>
 
+#include "hernav/sim/nav_grid.hpp"
+
 namespace hernav::task {
+
+EpisodeRecord under_thesis_rule(const EpisodeRecord& played, double grid_size) {
+  if (played.first_collision_step <= 0) return played;
+  EpisodeRecord cut = played;
+  const auto steps = static_cast<std::size_t>(played.first_collision_step);
+  cut.actions.resize(steps);
+  cut.poses.resize(steps + 1);
+  cut.success = false;
+  cut.timeout = false;
+  cut.collision = true;
+  cut.steps = played.first_collision_step;
+  cut.path_m = 0;
+  for (std::size_t t = 1; t < cut.poses.size(); ++t)
+    if (sim::NavGrid::pose_cell(cut.poses[t]) != sim::NavGrid::pose_cell(cut.poses[t - 1])) cut.path_m += grid_size;
+  cut.episode_return = NAN;  // the rewards of a cut episode are not kept
+  return cut;
+}
 
 EvalMetrics summarize(const std::vector<EpisodeRecord>& records, int actions) {
   EvalMetrics m;
@@ -13,7 +32,7 @@ EvalMetrics summarize(const std::vector<EpisodeRecord>& records, int actions) {
   if (records.empty()) return m;
   int successes = 0, collisions = 0, timeouts = 0;
   std::vector<int> steps;
-  double spl = 0;
+  double spl = 0, spl_goal_point = 0;
   for (const auto& o : records) {
     for (const int a : o.actions) ++m.action_counts[static_cast<std::size_t>(a)];
     if (o.success) {
@@ -21,6 +40,8 @@ EvalMetrics summarize(const std::vector<EpisodeRecord>& records, int actions) {
       steps.push_back(o.steps);
       const double l = o.episode.shortest_path_m;
       if (std::isfinite(l)) spl += l <= 0 ? 1.0 : l / std::max(l, o.path_m);
+      const double g = o.episode.geodesic_m;
+      if (std::isfinite(g)) spl_goal_point += g <= 0 ? 1.0 : g / std::max(g, o.path_m);
     } else if (o.collision) {
       ++collisions;
     } else if (o.timeout) {
@@ -42,6 +63,7 @@ EvalMetrics summarize(const std::vector<EpisodeRecord>& records, int actions) {
                                          : (steps.size() % 2 ? steps[steps.size() / 2]
                                                              : 0.5 * (steps[steps.size() / 2 - 1] + steps[steps.size() / 2]));
   m.spl = spl / n;
+  m.spl_goal_point = spl_goal_point / n;
   // F1 of "reaching the goal": precision = successes / (successes + collisions), recall = success rate.
   const double precision = successes + collisions > 0 ? double(successes) / (successes + collisions) : 0.0;
   const double recall = m.success_rate;

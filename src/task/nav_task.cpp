@@ -34,11 +34,13 @@ EpisodeSpec NavTask::draw(Rng& rng, GoalSet goals) const {
   fail(file.string(), ": no start and goal farther apart than task.success_distance");
 }
 
-EpisodeSpec NavTask::episode(int scene, int start_pose, int goal_cell) const {
+EpisodeSpec NavTask::episode(int scene, int start_pose, int goal_cell, int previous_action) const {
   if (scene < 0 || scene >= env_.scene_count()) fail("reset: no scene ", scene);
   const sim::NavGrid& grid = *env_.world(scene).grid;
   if (start_pose < 0 || start_pose >= grid.pose_count() || goal_cell < 0 || goal_cell >= grid.cell_count())
     fail("reset: pose ", start_pose, " or goal cell ", goal_cell, " is not on the grid");
+  if (previous_action < 0 || previous_action >= action_count())
+    fail("reset: previous action ", previous_action, " is not one of the ", action_count(), " actions");
   EpisodeSpec e;
   e.scene = scene;
   e.start_pose = start_pose;
@@ -47,10 +49,12 @@ EpisodeSpec NavTask::episode(int scene, int start_pose, int goal_cell) const {
   const int start_cell = sim::NavGrid::pose_cell(start_pose);
   e.euclidean_m = rules_.distance(scene, grid.position(start_cell), e.goal);
   e.shortest_path_m = shortest_path_m(grid, scene, start_cell, e.goal, rules_);
+  e.geodesic_m = geodesic_distance_m(grid, start_cell, goal_cell);
+  e.previous_action = previous_action;
   return e;
 }
 
-void NavTask::begin(const EpisodeSpec& episode, int previous_action) {
+void NavTask::begin(const EpisodeSpec& episode) {
   state_ = TaskState();
   state_.agent = env_.place(episode.scene, episode.start_pose);
   if (episode.goal_cell < 0 || episode.goal_cell >= env_.world(episode.scene).grid->cell_count())
@@ -59,7 +63,7 @@ void NavTask::begin(const EpisodeSpec& episode, int previous_action) {
   state_.goal = episode.goal;
   state_.distance = rules_.distance(episode.scene, state_.agent.position, state_.goal);
   state_.previous_position = state_.agent.position;
-  state_.previous_action = previous_action;
+  state_.previous_action = episode.previous_action;
   record_ = EpisodeRecord();
   record_.episode = episode;
   record_.poses.push_back(state_.agent.pose);
@@ -68,8 +72,9 @@ void NavTask::begin(const EpisodeSpec& episode, int previous_action) {
 }
 
 void NavTask::reset(Rng& rng, GoalSet goals) {
-  const EpisodeSpec e = draw(rng, goals);
-  begin(e, static_cast<int>(rng.below(static_cast<std::uint64_t>(action_count()))));
+  EpisodeSpec e = draw(rng, goals);
+  e.previous_action = static_cast<int>(rng.below(static_cast<std::uint64_t>(action_count())));
+  begin(e);
 }
 
 TaskStep NavTask::step(int action) {

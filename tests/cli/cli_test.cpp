@@ -137,6 +137,28 @@ TEST(Cli, RenderAndMapWritePngs) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, EpisodesWritesAFileThatEvalRefusesToMixWithScenes) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hernav_cli_episodes_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string scene = std::string(HERNAV_TEST_DATA) + "/small_room/scene.yaml";
+  const auto file = (dir / "episodes.json").string();
+  const CommandRun drawn = hernav("episodes --scene " + scene + " --per-room 6 --bins 0.5,1,1.5 --out " + file);
+  EXPECT_EQ(drawn.exit_code, 0) << drawn.out;
+  EXPECT_NE(drawn.out.find("6 episodes in 1 rooms, CRC-32 "), std::string::npos) << drawn.out;
+  const CommandRun none = hernav("episodes --out " + (dir / "none.json").string());
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.out.find("give the rooms with --scene or --scene-list"), std::string::npos) << none.out;
+  EXPECT_EQ(count_lines(none.out), 1) << none.out;
+  const CommandRun far = hernav("episodes --scene " + scene + " --bins 40 --out " + (dir / "far.json").string());
+  EXPECT_EQ(far.exit_code, 1);
+  EXPECT_NE(far.out.find("at least 40 m apart"), std::string::npos) << far.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "far.json"));
+  const CommandRun mixed = hernav("eval --episodes-file " + file + " --scene " + scene);
+  EXPECT_EQ(mixed.exit_code, 2) << mixed.out;  // CLI11's usage error
+  EXPECT_NE(mixed.out.find("excludes"), std::string::npos) << mixed.out;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {

@@ -2,6 +2,7 @@
 // goals by blocks, and resets that draw only from the set they are asked for.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -57,6 +58,32 @@ TEST(GoalSplit, HoldsOutWholeBlocksOfTheShareAskedFor) {
   none.validation = 0;
   EXPECT_TRUE(task::split_goal_cells(grid, none).validation.empty());
   EXPECT_EQ(task::split_goal_cells(grid, none).train.size(), cells.all.size());
+}
+
+TEST(GoalSplit, AGuardBandKeepsEveryHeldOutGoalBeyondReachOfATrainingGoal) {
+  const sim::Env env(living_room_config());
+  const auto& grid = *env.world(0).grid;
+  GoalSplitConfig config;
+  const double reach = task::TaskConfig{}.success_distance + grid.grid_size();  // 0.54 m
+  // Without the band most held-out goals lie within reach of a training goal (the issue's
+  // "interpolation over two cells"); with it none does, and only training cells were dropped.
+  const auto nearest_training = [&](const GoalCells& cells, int v) {
+    double best = INFINITY;
+    for (const int t : cells.train) best = std::min(best, (grid.position(t) - grid.position(v)).norm());
+    return best;
+  };
+  const GoalCells open = task::split_goal_cells(grid, config);
+  int within = 0;
+  for (const int v : open.validation) within += nearest_training(open, v) <= reach + 1e-9;
+  EXPECT_GT(within, int(open.validation.size()) / 2);
+  config.guard_m = reach;
+  const GoalCells guarded = task::split_goal_cells(grid, config);
+  EXPECT_EQ(guarded.validation, open.validation);
+  for (const int v : guarded.validation) EXPECT_GT(nearest_training(guarded, v), reach) << v;
+  EXPECT_GT(guarded.guarded, 0);
+  EXPECT_EQ(guarded.train.size() + guarded.validation.size() + std::size_t(guarded.guarded), guarded.all.size());
+  std::set<int> open_train(open.train.begin(), open.train.end());
+  for (const int t : guarded.train) EXPECT_TRUE(open_train.count(t)) << t;
 }
 
 TEST(GoalSplit, ResetsDrawGoalsOnlyFromTheirSet) {

@@ -61,5 +61,45 @@ TEST(Measures, TheJsonNamesEveryMetricAndItsInterval) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
 }
 
+
+TEST(Measures, SplToTheGoalPointIsHabitatsAndReadsHigherUnderTheOracleStop) {
+  // A straight walk of 0.54 m that stops on entering the radius of a goal 0.9 m away: the
+  // shortest way to the radius is 0.54 m (SPL 1), to the point 0.9 m (Habitat's SPL caps at 1).
+  // A detour of 1.08 m: 0.54 / 1.08 and 0.9 / 1.08.
+  std::vector<EpisodeRecord> records = {ended(true, false, false, 3, 0.54, 0.54), ended(true, false, false, 6, 1.08, 0.54)};
+  for (auto& r : records) r.episode.geodesic_m = 0.9;
+  const EvalMetrics m = summarize(records, 3);
+  EXPECT_NEAR(m.spl, (1.0 + 0.5) / 2, 1e-12);
+  EXPECT_NEAR(m.spl_goal_point, (1.0 + 0.9 / 1.08) / 2, 1e-12);
+}
+
+TEST(Measures, TheThesisRuleCutsAPlayedEpisodeAtItsFirstCollision) {
+  // Played with collisions not fatal: a move (cell 0 -> 1), a blocked move at step 2, a turn, a
+  // move (1 -> 2) and success at step 4.
+  EpisodeRecord played;
+  played.poses = {0 * 4 + 0, 1 * 4 + 0, 1 * 4 + 0, 1 * 4 + 1, 2 * 4 + 1};
+  played.actions = {0, 0, 2, 0};
+  played.success = true;
+  played.collision = true;
+  played.first_collision_step = 2;
+  played.steps = 4;
+  played.path_m = 0.36;
+  const EpisodeRecord cut = under_thesis_rule(played, 0.18);
+  EXPECT_FALSE(cut.success);
+  EXPECT_TRUE(cut.collision);
+  EXPECT_FALSE(cut.timeout);
+  EXPECT_EQ(cut.steps, 2);
+  EXPECT_EQ(cut.actions, (std::vector<int>{0, 0}));
+  EXPECT_EQ(cut.poses, (std::vector<int>{0, 4, 4}));
+  EXPECT_DOUBLE_EQ(cut.path_m, 0.18);
+  // Without a collision nothing changes.
+  played.first_collision_step = 0;
+  played.collision = false;
+  const EpisodeRecord same = under_thesis_rule(played, 0.18);
+  EXPECT_TRUE(same.success);
+  EXPECT_EQ(same.steps, 4);
+  EXPECT_DOUBLE_EQ(same.path_m, 0.36);
+}
+
 }  // namespace
 }  // namespace hernav::task

@@ -47,10 +47,11 @@ TEST(NavTask, ReachingTwoCellsFromTheGoalSucceeds) {
   // Goal three cells along +z: one move ahead leaves 0.36 m, the success distance.
   const int goal = grid.cell_at(0, 3);
   ASSERT_GE(goal, 0);
-  const task::EpisodeSpec e = episodes.episode(0, NavGrid::pose_index(start, 0), goal);
+  const task::EpisodeSpec e = episodes.episode(0, NavGrid::pose_index(start, 0), goal, 2);
   EXPECT_NEAR(e.euclidean_m, 0.54, 1e-9);
   EXPECT_NEAR(e.shortest_path_m, 0.18, 1e-9);
-  episodes.begin(e, 2);
+  EXPECT_NEAR(e.geodesic_m, 0.54, 1e-9);  // to the goal cell itself: three cells
+  episodes.begin(e);
   EXPECT_NEAR(episodes.state().distance, 0.54, 1e-9);
   const auto r = episodes.step(act(Action::MoveAhead));
   EXPECT_NEAR(episodes.state().distance, 0.36, 1e-9);

@@ -35,6 +35,7 @@ void add_collect_command(CLI::App& app);
 void add_train_ae_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_episodes_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 

@@ -42,6 +42,8 @@ class RunFiles {
   std::filesystem::path eval_dir() const { return dir_ / "eval"; }
   // The metrics file of an evaluation folder.
   static std::filesystem::path metrics(const std::filesystem::path& eval_dir) { return eval_dir / "eval.json"; }
+  // Its table of episodes, a row each.
+  static std::filesystem::path episode_table(const std::filesystem::path& eval_dir) { return eval_dir / "episodes.csv"; }
 
   // The name the autoencoder's best checkpoint has in every run folder (ae_summary.json names it).
   static constexpr const char* kAeBest = "ae_best.ckpt";

@@ -14,7 +14,9 @@ struct EpisodeSpec {
   int goal_cell = 0;
   Eigen::Vector2d goal{0, 0};  // the goal cell's (x, z)
   double shortest_path_m = 0;  // the shortest collision-free way to within the success distance
+  double geodesic_m = 0;       // the shortest collision-free way to the goal cell itself (Habitat's)
   double euclidean_m = 0;      // the straight line from the start to the goal
+  int previous_action = 0;     // what the agent's first input says it did (thesis algorithm 5: random)
 };
 
 // What one episode did: its poses and actions, how it ended and the measures taken on the way.

@@ -1,6 +1,8 @@
 // The measures of a set of episodes: success, collision and time-out rates with their Wilson
-// intervals, the success/failure ratio, steps of successful episodes, SPL (Anderson et al. 2018,
-// on the episodes' shortest paths) and F1 (docs/agent.md defines it).
+// intervals, the success/failure ratio, steps of successful episodes, SPL (Anderson et al. 2018)
+// twice: on the shortest path to within the success distance (what an oracle stop needs) and, as
+// Habitat computes it, on the geodesic distance to the goal point (which an agent stopped at the
+// radius can beat, so it reads higher); and F1 (docs/agent.md defines it).
 #pragma once
 #include <optional>
 #include <string>
@@ -21,7 +23,8 @@ struct EvalMetrics {
   std::optional<double> success_failure_ratio;  // none when nothing failed
   double mean_steps_success = 0;                // NaN when nothing succeeded
   double median_steps_success = 0;
-  double spl = 0;
+  double spl = 0;             // on the shortest path to within the success distance (the oracle stop's)
+  double spl_goal_point = 0;  // Habitat's: on the geodesic distance to the goal point itself
   double f1 = 0;
   std::vector<int> action_counts;
 };
@@ -47,6 +50,7 @@ void for_each_metric(const EvalMetrics& m, F&& f) {
   f(EvalMetricInfo{"mean_steps_success", 6}, m.mean_steps_success);
   f(EvalMetricInfo{"median_steps_success", 0}, m.median_steps_success);
   f(EvalMetricInfo{"spl", 4}, m.spl);
+  f(EvalMetricInfo{"spl_goal_point", 0}, m.spl_goal_point);
   f(EvalMetricInfo{"f1", 5}, m.f1);
 }
 
@@ -61,6 +65,12 @@ void for_each_rate(const EvalMetrics& m, F&& f) {
 
 // The names of the metrics the experiment report summarises over seeds, by summary_rank.
 std::vector<std::string> summarised_metrics();
+
+// The record the thesis's rule (a collision fails the episode) would have left of an episode
+// played with collisions not ending it: the same episode up to its first collision, when it ends
+// as a collision. An agent that acts greedily acts the same until then, so one greedy run gives
+// both rules' outcomes.
+EpisodeRecord under_thesis_rule(const EpisodeRecord& played, double grid_size);
 
 // The measures of `records`, whose actions come from a set of `actions`.
 EvalMetrics summarize(const std::vector<EpisodeRecord>& records, int actions);

@@ -49,9 +49,9 @@ class NavTask {
   // success distance, and a start heading.
   EpisodeSpec draw(Rng& rng, GoalSet goals) const;
   // The episode of room `scene` from `start_pose` towards `goal_cell`.
-  EpisodeSpec episode(int scene, int start_pose, int goal_cell) const;
-  // Starts `episode`; the agent's first input carries `previous_action`.
-  void begin(const EpisodeSpec& episode, int previous_action = 0);
+  EpisodeSpec episode(int scene, int start_pose, int goal_cell, int previous_action = 0) const;
+  // Starts `episode`; the agent's first input carries its previous_action.
+  void begin(const EpisodeSpec& episode);
   // draw(rng, goals), then the random previous action of the thesis's algorithm 5 from rng.
   void reset(Rng& rng, GoalSet goals = GoalSet::train);
   // One action of the action set (an Error for any other, or when no episode is running).
