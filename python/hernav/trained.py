@@ -45,19 +45,29 @@ class Agent:
         """Starts an episode: the next act() begins from a zero LSTM state."""
         self._fresh = True
 
-    def act(self, observation):
-        """The greedy action for `observation` (a hernav.Env observation dict)."""
+    @property
+    def sees_heading(self):
+        """Whether the agent takes the goal in its own frame (rl.goal_frame: agent): act() then
+        needs the heading, info["pose"][2] of hernav.Env."""
+        return self._policy.sees_heading
+
+    def act(self, observation, heading=None):
+        """The greedy action for `observation` (a hernav.Env observation dict); `heading` (0..3,
+        info["pose"][2]) for an agent that sees_heading."""
         if not isinstance(observation, dict) or "position" not in observation or "goal" not in observation:
             raise _hernav.HernavError("act: expected a hernav.Env observation (a dict with position and goal)")
+        if heading is None and self.sees_heading:
+            raise _hernav.HernavError("act: this agent takes the goal in its own frame; pass heading=info['pose'][2]")
+        heading = int(heading) if heading is not None else 0
         if self._fresh:
             self._policy.begin_episode(int(observation["previous_action"]))
             self._fresh = False
         position = tuple(float(v) for v in observation["position"])
         goal = tuple(float(v) for v in observation["goal"])
         if "rgb" in observation:
-            return self._policy.act_frame(np.ascontiguousarray(observation["rgb"], dtype=np.uint8), position, goal)
+            return self._policy.act_frame(np.ascontiguousarray(observation["rgb"], dtype=np.uint8), position, goal, heading)
         if "latent" in observation:
-            return self._policy.act(np.ascontiguousarray(observation["latent"], dtype=np.float32), position, goal)
+            return self._policy.act(np.ascontiguousarray(observation["latent"], dtype=np.float32), position, goal, heading)
         raise _hernav.HernavError("act: the observation has neither rgb nor latent")
 
     @property

@@ -240,19 +240,23 @@ void bind_trained(nb::module_& m) {
       .def_prop_ro("action_count", &Policy::action_count)
       .def_prop_ro("latent_size", &Policy::latent_size)
       .def_prop_ro("sees_position", &Policy::sees_position)
+      .def_prop_ro("sees_heading", &Policy::sees_heading)
       .def("begin_episode", &Policy::begin_episode, "previous_action"_a)
       .def("act",
-           [](Policy& p, Array<const float> latent, std::pair<double, double> position, std::pair<double, double> goal) {
+           [](Policy& p, Array<const float> latent, std::pair<double, double> position, std::pair<double, double> goal,
+              int heading) {
              checked(latent, static_cast<std::size_t>(p.latent_size()), "latent");
-             return p.act(latent.data(), {float(position.first), float(position.second)},
+             return p.act(latent.data(), {float(position.first), float(position.second)}, heading,
                           {float(goal.first), float(goal.second)});
-           }, "latent"_a, "position"_a, "goal"_a)
+           }, "latent"_a, "position"_a, "goal"_a, "heading"_a = 0)
       .def("act_frame",
-           [](Policy& p, Array<const std::uint8_t> rgb, std::pair<double, double> position, std::pair<double, double> goal) {
+           [](Policy& p, Array<const std::uint8_t> rgb, std::pair<double, double> position, std::pair<double, double> goal,
+              int heading) {
              if (rgb.ndim() != 3 || rgb.shape(2) != 3) fail("act: expected an rgb frame of shape (H, W, 3), uint8");
              return p.act_frame(rgb.data(), static_cast<int>(rgb.shape(1)), static_cast<int>(rgb.shape(0)),
-                                {float(position.first), float(position.second)}, {float(goal.first), float(goal.second)});
-           }, "rgb"_a, "position"_a, "goal"_a)
+                                {float(position.first), float(position.second)}, heading,
+                                {float(goal.first), float(goal.second)});
+           }, "rgb"_a, "position"_a, "goal"_a, "heading"_a = 0)
       .def_prop_ro("q_values", [](const Policy& p) { return p.q_values(); });
 }
 

@@ -61,9 +61,9 @@ void Policy::begin_episode(int previous_action) {
   previous_action_ = previous_action;
 }
 
-int Policy::act(const float* latent, const Eigen::Vector2f& position, const Eigen::Vector2f& goal) {
+int Policy::act(const float* latent, const Eigen::Vector2f& position, int heading, const Eigen::Vector2f& goal) {
   latent_transform_.apply(latent, encoder_.latent_size(), code_.data());
-  task::write_observation(layout_, code_.data(), position, goal, previous_action_, x_.data());
+  task::write_observation(layout_, code_.data(), position, heading, goal, previous_action_, x_.data());
   const nn::Tensor<float>& q = network_->forward(x_, &h_, &c_);
   std::copy_n(network_->lstm().final_h().data(), h_.size(), h_.data());
   std::copy_n(network_->lstm().final_c().data(), c_.size(), c_.data());
@@ -72,10 +72,10 @@ int Policy::act(const float* latent, const Eigen::Vector2f& position, const Eige
   return previous_action_;
 }
 
-int Policy::act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position,
+int Policy::act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position, int heading,
                       const Eigen::Vector2f& goal) {
   encoder_.encode(rgb, 1, width, height, frame_code_.data());
-  return act(frame_code_.data(), position, goal);
+  return act(frame_code_.data(), position, heading, goal);
 }
 
 }  // namespace hernav::python

@@ -44,12 +44,15 @@ class Policy {
   // The encoder's code size: what act() takes (the network may see fewer, rl.train.latent_components).
   int latent_size() const { return encoder_.latent_size(); }
   bool sees_position() const { return layout_.position; }
+  // Whether it takes the goal in its own frame (rl.goal_frame: agent), which needs the heading.
+  bool sees_heading() const { return layout_.goal_frame == task::GoalFrame::agent; }
   // Zeroes the LSTM state; `previous_action` is the episode's first previous action.
   void begin_episode(int previous_action);
   // One greedy step from a raw (unstandardised) code: returns the action, keeps the Q-values.
-  int act(const float* latent, const Eigen::Vector2f& position, const Eigen::Vector2f& goal);
+  // `heading` is the grid's (0..3); only an agent that sees_heading() reads it.
+  int act(const float* latent, const Eigen::Vector2f& position, int heading, const Eigen::Vector2f& goal);
   // The same from an RGB8 frame, encoded first.
-  int act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position,
+  int act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position, int heading,
                 const Eigen::Vector2f& goal);
   const std::vector<float>& q_values() const { return q_; }
 

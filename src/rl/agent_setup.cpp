@@ -8,13 +8,16 @@ NetworkConfig network_for(const RlConfig& rl, int latent, int actions) {
   NetworkConfig n = rl.network;
   n.latent = rl.train.latent_components > 0 ? rl.train.latent_components : latent;
   n.position = rl.positions() ? 2 : 0;
-  n.goal = 2;
+  n.goal = task::goal_input_size(rl.goal_frame);
   n.actions = actions;
   return n;
 }
 
 task::ObservationLayout layout_for(const NetworkConfig& network) {
-  return task::ObservationLayout{network.latent, network.position > 0, network.actions};
+  // The goal's input size says its frame (network_for sets it from rl.goal_frame).
+  const auto frame = network.goal == task::goal_input_size(task::GoalFrame::agent) ? task::GoalFrame::agent
+                                                                                    : task::GoalFrame::world;
+  return task::ObservationLayout{network.latent, network.position > 0, network.actions, frame};
 }
 
 std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesystem::path& run_dir) {

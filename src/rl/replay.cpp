@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "hernav/core/error.hpp"
+#include "hernav/sim/nav_grid.hpp"
 
 namespace hernav::rl {
 
@@ -102,10 +103,12 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const task
       float* out = batch.inputs.data() + (static_cast<std::size_t>(i) * static_cast<std::size_t>(b_count) + static_cast<std::size_t>(b)) * static_cast<std::size_t>(width);
       if (t < e.length()) {
         const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
-        task::write_observation(layout, latents.code(e.scene, step.pose), step.position, s.goal, e.previous_action(t), out);
+        task::write_observation(layout, latents.code(e.scene, step.pose), step.position,
+                                sim::NavGrid::pose_heading(step.pose), s.goal, e.previous_action(t), out);
       } else {
         const EpisodeStep& last = e.steps.back();
-        task::write_observation(layout, latents.code(e.scene, last.next_pose), last.next_position, s.goal, last.action, out);
+        task::write_observation(layout, latents.code(e.scene, last.next_pose), last.next_position,
+                                sim::NavGrid::pose_heading(last.next_pose), s.goal, last.action, out);
       }
     }
   }

@@ -125,7 +125,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
       layout_(layout_for(network_)),
       learner_(network_, rl.update, seed),
       replay_(rl.replay, rl.her, task_.rules()),
-      epsilon_(rl.epsilon),
+      epsilon_(epsilon_for_run(rl.epsilon, rl.train.episodes)),
       rng_(episode_stream_seed(seed, mpi::rank())),
       latents_(encode_scenes(task_.sim(), encoder_)),
       checkpoint_file_(RunFiles(run_dir).agent_rank(mpi::rank())),

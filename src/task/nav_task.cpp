@@ -118,7 +118,7 @@ TaskStep NavTask::step(int action) {
 
 void NavTask::observe(const ObservationLayout& layout, const LatentTable& latents, float* out) const {
   const sim::AgentState& a = state_.agent;
-  write_observation(layout, latents.code(a.scene, a.pose), a.position.cast<float>(), state_.goal.cast<float>(),
+  write_observation(layout, latents.code(a.scene, a.pose), a.position.cast<float>(), a.heading, state_.goal.cast<float>(),
                     state_.previous_action, out);
 }
 

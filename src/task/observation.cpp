@@ -1,6 +1,7 @@
 #include "hernav/task/observation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hernav::task {
 
@@ -10,14 +11,29 @@ int LatentTable::add_scene(int poses) {
 }
 
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
-                       const Eigen::Vector2f& goal, int previous_action, float* out) {
+                       int heading, const Eigen::Vector2f& goal, int previous_action, float* out) {
   out = std::copy(latent, latent + layout.latent, out);
   if (layout.position) {
     *out++ = position.x();
     *out++ = position.y();
   }
-  *out++ = goal.x();
-  *out++ = goal.y();
+  if (layout.goal_frame == GoalFrame::world) {
+    *out++ = goal.x();
+    *out++ = goal.y();
+  } else {
+    // Heading h looks along (-sin yaw, cos yaw) in (x, z), yaw = h quarter turns; its right hand
+    // is the next heading's direction, (-cos yaw, -sin yaw) (sim/nav_grid.cpp's steps).
+    const float yaw = static_cast<float>(heading & 3) * 1.57079632679f;
+    const float s = std::sin(yaw), c = std::cos(yaw);
+    const Eigen::Vector2f to_goal = goal - position;
+    const float ahead = -s * to_goal.x() + c * to_goal.y(), right = -c * to_goal.x() - s * to_goal.y();
+    const float distance = to_goal.norm();
+    *out++ = distance;
+    *out++ = distance > 0 ? right / distance : 0.0f;  // sine of the bearing, positive to the right
+    *out++ = distance > 0 ? ahead / distance : 1.0f;  // cosine: 1 straight ahead
+    *out++ = s;
+    *out++ = c;
+  }
   std::fill(out, out + layout.actions, 0.0f);
   if (previous_action >= 0 && previous_action < layout.actions) out[previous_action] = 1.0f;
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "hernav/core/error.hpp"
 #include "hernav/rl/epsilon.hpp"
 
 namespace hernav::rl {
@@ -30,6 +31,27 @@ TEST(Epsilon, FollowsEquation41AndStopsAtTheFloor) {
   EXPECT_EQ(per_step.value(), 1.0);
   for (int k = 0; k < 5; ++k) per_step.after_step();
   EXPECT_NEAR(per_step.value(), std::pow(0.9, 5), 1e-12);
+}
+
+TEST(Epsilon, FloorAtReachesTheFloorAtThatShareOfTheRunWhateverItsLength) {
+  EpsilonConfig config;
+  config.floor_at = 0.5;
+  for (const int episodes : {600, 24000}) {
+    EpsilonSchedule schedule(epsilon_for_run(config, episodes));
+    int reached = -1;
+    for (int e = 1; e <= episodes && reached < 0; ++e) {
+      schedule.after_episode();
+      if (schedule.value() <= config.floor * (1 + 1e-9)) reached = e;
+    }
+    EXPECT_NEAR(reached, episodes / 2, 1) << episodes << " episodes";
+  }
+  // Off, it is the config's n; per step it is refused.
+  config.floor_at = 0;
+  config.n = 150;
+  EXPECT_EQ(epsilon_for_run(config, 24000).n, 150);
+  config.floor_at = 0.3;
+  config.decay_per = EpsilonDecay::step;
+  EXPECT_THROW(epsilon_for_run(config, 24000), Error);
 }
 
 }  // namespace

@@ -68,7 +68,8 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
         EXPECT_GT(norm, 0.0) << "episode " << e << ", step " << t;
       }
       const rl::EpisodeStep& step = episode.steps[static_cast<std::size_t>(t)];
-      task::write_observation(layout, latents.code(episode.scene, step.pose), step.position, episode.goal,
+      task::write_observation(layout, latents.code(episode.scene, step.pose), step.position,
+                              sim::NavGrid::pose_heading(step.pose), episode.goal,
                               episode.previous_action(t), x.data());
       online.forward(x, &h, &c);
       std::copy_n(online.lstm().final_h().data(), h.size(), h.data());

@@ -196,5 +196,42 @@ TEST(NavTask, ObserveWritesTheCodeThePositionTheGoalAndThePreviousAction) {
   EXPECT_EQ(std::vector<float>(x.begin() + 7, x.end()), (std::vector<float>{0, 0, 1}));  // RotateRight
 }
 
+TEST(NavTask, TheGoalInTheAgentsFrameIsItsDistanceBearingAndTheHeading) {
+  // The agent at the origin, the goal 1 m along +x. Heading 0 looks along +z, so the goal lies
+  // a quarter turn to the left (bearing -90°); heading 3 looks along +x, straight at it; heading
+  // 1 along -x, behind it; heading 2 along -z, to the right.
+  const task::ObservationLayout layout{1, false, 3, task::GoalFrame::agent};
+  ASSERT_EQ(layout.size(), 1 + 5 + 3);
+  const float code = 7.0f;
+  struct Case {
+    int heading;
+    float sine, cosine;
+  };
+  for (const Case c : {Case{0, -1, 0}, Case{3, 0, 1}, Case{1, 0, -1}, Case{2, 1, 0}}) {
+    std::vector<float> x(static_cast<std::size_t>(layout.size()), -9.0f);
+    task::write_observation(layout, &code, {0, 0}, c.heading, {1, 0}, 1, x.data());
+    EXPECT_EQ(x[0], 7.0f);
+    EXPECT_NEAR(x[1], 1.0f, 1e-6) << "distance, heading " << c.heading;
+    EXPECT_NEAR(x[2], c.sine, 1e-6) << "heading " << c.heading;
+    EXPECT_NEAR(x[3], c.cosine, 1e-6) << "heading " << c.heading;
+    const float yaw = float(c.heading) * 1.5707964f;
+    EXPECT_NEAR(x[4], std::sin(yaw), 1e-6);
+    EXPECT_NEAR(x[5], std::cos(yaw), 1e-6);
+    EXPECT_EQ(std::vector<float>(x.begin() + 6, x.end()), (std::vector<float>{0, 1, 0}));
+  }
+  // And agreeing with the grid: a MoveAhead from a pose whose goal is straight ahead brings it nearer.
+  task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
+  const auto& grid = *episodes.sim().world(0).grid;
+  const int start = grid.start_cell(), goal = grid.cell_at(0, 3);
+  for (int heading = 0; heading < 4; ++heading) {
+    episodes.begin(episodes.episode(0, NavGrid::pose_index(start, heading), goal));
+    task::LatentTable latents(1);
+    latents.add_scene(grid.pose_count());
+    std::vector<float> x(static_cast<std::size_t>(layout.size()));
+    episodes.observe(layout, latents, x.data());
+    EXPECT_NEAR(x[3], heading == 0 ? 1.0f : heading == 2 ? -1.0f : 0.0f, 1e-6) << heading;  // the goal is along +z
+  }
+}
+
 }  // namespace
 }  // namespace hernav

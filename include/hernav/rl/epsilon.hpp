@@ -5,6 +5,11 @@
 
 namespace hernav::rl {
 
+// The schedule of a run of `episodes`: with floor_at > 0, n such that start (1 - 1/n)^(floor_at x
+// episodes) = floor; otherwise the config as it is. An Error for floor_at with decay_per: step
+// (a run's steps are not known ahead).
+EpsilonConfig epsilon_for_run(const EpsilonConfig& config, int episodes);
+
 class EpsilonSchedule {
  public:
   explicit EpsilonSchedule(const EpsilonConfig& config) : config_(config), epsilon_(config.start) {}

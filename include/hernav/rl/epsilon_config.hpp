@@ -15,6 +15,10 @@ struct EpsilonConfig {
   double floor = 0.01;
   double n = 1000.0;                                 // eq. 4.1's n: ε ← ε (1 − 1/n)
   EpsilonDecay decay_per = EpsilonDecay::episode;    // step | episode
+  // > 0: n is chosen so that ε reaches the floor after this share of rl.train.episodes (eq. 4.1's
+  // n = 150 reaches 0.01 at episode ~690 whatever the run's length: 97 % of a 24,000-episode run
+  // is then near-greedy).
+  double floor_at = 0;
 
   template <class V>
   void visit(V& v) {
@@ -22,6 +26,9 @@ struct EpsilonConfig {
     v.field("floor", floor, "smallest ε", config::Range{0.0, 1.0});
     v.field("n", n, "eq. 4.1: ε is multiplied by (1 - 1/n) at each decay", config::Range{1.0, 1e12});
     v.field("decay_per", decay_per, "decay after every step or every episode");
+    v.field("floor_at", floor_at,
+            "reach the floor after this share of rl.train.episodes (0: use n); needs decay_per: episode",
+            config::Range{0.0, 1.0});
   }
 };
 

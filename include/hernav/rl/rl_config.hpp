@@ -7,6 +7,7 @@
 #include "hernav/rl/network_config.hpp"
 #include "hernav/rl/replay_config.hpp"
 #include "hernav/rl/train_config.hpp"
+#include "hernav/task/observation.hpp"
 
 namespace hernav::rl {
 
@@ -19,6 +20,7 @@ constexpr auto enum_names(AgentInputs) {
 
 struct RlConfig {
   AgentInputs inputs = AgentInputs::images_and_positions;  // table A.2: latent + position, or latent only
+  task::GoalFrame goal_frame = task::GoalFrame::world;     // the thesis's absolute goal, or PointNav's compass
   NetworkConfig network;
   UpdateConfig update;
   ReplayConfig replay;
@@ -33,6 +35,9 @@ struct RlConfig {
   void visit(V& v) {
     v.field("inputs", inputs,
             "what the LSTM sees besides goal and previous action: images_and_positions or images_only");
+    v.field("goal_frame", goal_frame,
+            "the goal as world (x, z) (thesis) or in the agent's frame: distance, sin/cos of its bearing and of the "
+            "heading (PointNav's GPS + compass)");
     v.section("network", network);
     v.section("update", update);
     v.section("replay", replay);

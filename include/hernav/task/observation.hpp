@@ -7,13 +7,25 @@
 
 #include <vector>
 
+#include "hernav/core/config_schema.hpp"
+
 namespace hernav::task {
+
+// How the goal enters (rl.goal_frame): world, the thesis's absolute (x, z) of the goal; agent,
+// PointNav's "GPS + compass": the goal's distance and the sine and cosine of its bearing from the
+// agent's heading, then the sine and cosine of the heading itself.
+enum class GoalFrame { world, agent };
+constexpr auto enum_names(GoalFrame) {
+  return config::names<GoalFrame>({{GoalFrame::world, "world"}, {GoalFrame::agent, "agent"}});
+}
+constexpr int goal_input_size(GoalFrame frame) { return frame == GoalFrame::agent ? 5 : 2; }
 
 struct ObservationLayout {
   int latent = 512;
   bool position = true;  // false: images only
   int actions = 3;
-  int size() const { return latent + (position ? 2 : 0) + 2 + actions; }
+  GoalFrame goal_frame = GoalFrame::world;
+  int size() const { return latent + (position ? 2 : 0) + goal_input_size(goal_frame) + actions; }
 };
 
 // Latent codes by (scene, pose): each reachable pose is encoded once per training run.
@@ -35,8 +47,9 @@ class LatentTable {
   std::vector<std::vector<float>> codes_;
 };
 
-// Writes one observation (layout.size() floats) into `out`.
+// Writes one observation (layout.size() floats) into `out`; `heading` is the grid's (0..3, a
+// quarter turn each, sim/nav_grid.hpp), used by the agent frame only.
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
-                       const Eigen::Vector2f& goal, int previous_action, float* out);
+                       int heading, const Eigen::Vector2f& goal, int previous_action, float* out);
 
 }  // namespace hernav::task
