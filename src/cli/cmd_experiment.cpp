@@ -23,6 +23,7 @@ void add_experiment_command(CLI::App& app) {
     std::string shard;
     bool report_only = false;
     bool shared_only = false;
+    bool open_test_set = false;
     bool list = false;
   };
   auto options = std::make_shared<Options>();
@@ -36,6 +37,8 @@ void add_experiment_command(CLI::App& app) {
                       "run the I-th of N disjoint parts of the runs (I/N, e.g. 2/4); the last to finish merges the "
                       "report. Under mpirun each rank runs its own shard");
   command->add_flag("--report-only", options->report_only, "rebuild the report from the finished runs, run nothing");
+  command->add_flag("--open-test-set", options->open_test_set,
+                    "evaluate the sealed test set (test-rooms): once, for the final claim, after every choice is made");
   command->add_flag("--shared-only", options->shared_only,
                     "prepare the shared dataset and autoencoder only (before a job array of shards)");
   command->add_flag("--list", options->list, "print the planned runs and whether each is finished, run nothing");
@@ -70,6 +73,7 @@ void add_experiment_command(CLI::App& app) {
     run_options.report_only = options->report_only;
     run_options.shard = shard;
     run_options.shared_only = options->shared_only;
+    run_options.open_test_set = options->open_test_set;
     run_options.revision = source_revision();
     run_options.command_line = "hernav experiment " + options->file;
     for (const auto& s : options->overrides) run_options.command_line += " --set " + s;

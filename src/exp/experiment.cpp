@@ -22,6 +22,8 @@
 #include "hernav/exp/training_rooms.hpp"
 #include "hernav/pipeline/run_dir.hpp"
 #include "hernav/pipeline/stages.hpp"
+#include "hernav/task/episode_draw.hpp"
+#include "hernav/task/episode_file.hpp"
 
 namespace hernav::exp {
 namespace {
@@ -52,6 +54,58 @@ std::vector<config::Path> as_paths(const std::vector<std::string>& files) {
   return paths;
 }
 
+// The four hand-made rooms of scenes/, one per category: the generator never made them.
+std::vector<std::filesystem::path> bundled_scenes() {
+  std::vector<std::filesystem::path> scenes;
+  for (const char* room : {"kitchen", "living_room", "bedroom", "bathroom"})
+    scenes.push_back(pipeline::data_dir() / "scenes" / room / "scene.yaml");
+  return scenes;
+}
+
+std::filesystem::path episodes_file(const std::filesystem::path& root, const std::string& set) {
+  return root / "shared" / ("episodes-" + set + ".json");
+}
+
+// The rooms of an episodes-file set: validation-rooms, test-rooms or bundled-rooms.
+std::vector<std::filesystem::path> room_set_scenes(const ExperimentConfig& e, const std::filesystem::path& root,
+                                                   const std::string& set) {
+  if (set == "bundled-rooms") return bundled_scenes();
+  const std::string name = set.substr(0, set.find('-'));  // validation, test
+  const RoomSetConfig& r = name == "validation" ? e.room_sets.validation : e.room_sets.test;
+  GeneratedRoomsConfig rooms;
+  rooms.seed = r.seed;
+  rooms.categories = e.generated_rooms.categories;
+  prepare_rooms(rooms, room_set_dir(root, name), r.rooms, (name + " rooms").c_str());
+  return listed_rooms(room_set_dir(root, name), r.rooms);
+}
+
+// Every episodes-file set that a configuration evaluates gets its rooms and its episodes drawn
+// once, under the shared config's grid and task rules; a file already there is kept (its rooms'
+// CRC-32s are checked when it is played).
+void prepare_episode_files(const ExperimentConfig& e, const pipeline::Config& shared, const std::filesystem::path& root) {
+  std::vector<std::string> sets;
+  for (const auto& entry : e.configs)
+    for (const auto& s : entry.evaluate)
+      if (episodes_file_set(s) && std::find(sets.begin(), sets.end(), s) == sets.end()) sets.push_back(s);
+  for (const auto& set : sets) {
+    const auto file = episodes_file(root, set);
+    const auto scenes = room_set_scenes(e, root, set);
+    if (is_file(file)) continue;
+    sim::SimConfig sim = shared.sim;
+    sim.scenes.clear();
+    for (const auto& s : scenes) sim.scenes.push_back({s.string()});
+    sim.pose_cache = false;
+    const task::NavTask task(sim, shared.task);
+    task::EpisodeDrawConfig draw;
+    draw.per_room = e.room_sets.episodes.per_room;
+    draw.bin_edges_m = e.room_sets.episodes.bin_edges_m;
+    draw.seed = static_cast<std::uint64_t>(e.room_sets.episodes.seed);
+    task::write_episode_file(file, task, task::draw_episode_set(task, draw), draw);
+    log::info("experiment: ", set, ": ", task.scene_count() * draw.per_room, " episodes in ", file.string(), " (CRC-32 ",
+              task::crc32_hex(file), ")");
+  }
+}
+
 // Collects the dataset unless it is there, then trains (or resumes, or finds finished) the
 // autoencoder. Shards started together take turns: the first prepares, the others wait for it.
 void prepare_shared(const ExperimentConfig& e, const std::filesystem::path& root) {
@@ -68,25 +122,30 @@ void prepare_shared(const ExperimentConfig& e, const std::filesystem::path& root
   int rooms = 0;
   for (const auto& entry : e.configs) rooms = std::max(rooms, entry.train_rooms);
   prepare_training_rooms(e.generated_rooms, root, rooms);
+  prepare_episode_files(e, c, root);
 }
 
 // The agents' generated rooms must be neither the autoencoder's nor the test rooms, which the
-// dataset's generator seed makes.
-void check_room_seeds(const ExperimentConfig& e, const pipeline::Config& shared) {
+// dataset's generator seed makes; nor may the room sets' rooms be the autoencoder's. The test
+// set is evaluated only when the call opens it.
+void check_room_seeds(const ExperimentConfig& e, const pipeline::Config& shared, const ExperimentOptions& options) {
   const auto& dataset = shared.dataset.generated;
   const bool generates = std::any_of(e.configs.begin(), e.configs.end(),
                                      [](const ExperimentEntry& c) { return c.train_scenes == TrainScenes::generated; });
-  if (generates && dataset.train_per_category + dataset.test_per_category > 0 && e.generated_rooms.seed == dataset.seed)
+  const bool dataset_generates = dataset.train_per_category + dataset.test_per_category > 0;
+  if (generates && dataset_generates && e.generated_rooms.seed == dataset.seed)
     fail("experiment: generated_rooms.seed is ", e.generated_rooms.seed,
          ", the dataset's generator seed too: the agents would train on the test rooms; choose another seed");
-}
-
-// The four hand-made rooms of scenes/, one per category: the generator never made them.
-std::vector<std::filesystem::path> bundled_scenes() {
-  std::vector<std::filesystem::path> scenes;
-  for (const char* room : {"kitchen", "living_room", "bedroom", "bathroom"})
-    scenes.push_back(pipeline::data_dir() / "scenes" / room / "scene.yaml");
-  return scenes;
+  for (const auto& [name, set] : {std::pair{"validation", e.room_sets.validation}, std::pair{"test", e.room_sets.test}})
+    if (dataset_generates && set.rooms > 0 && set.seed == dataset.seed)
+      fail("experiment: room_sets.", name, ".seed is ", set.seed,
+           ", the dataset's generator seed too: the autoencoder would have seen these rooms; choose another seed");
+  if (!options.open_test_set)
+    for (const auto& entry : e.configs)
+      for (const auto& set : entry.evaluate)
+        if (sealed_set(set) && !options.report_only)
+          fail("experiment: ", entry.name, " evaluates ", set,
+               ", the sealed test set: it is opened once, for the final claim (--open-test-set)");
 }
 
 // Environment steps of the run's training episodes (train.csv's steps column): the frames its
@@ -141,7 +200,11 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
   for (const auto& set : entry.evaluate) {
     rl::EvalRequest request;
     pipeline::Config eval_config = c;
-    if (set == "test" || set == "bundled") {  // rooms never seen: every goal is new
+    if (episodes_file_set(set)) {  // rooms never trained on, the same episodes for every run
+      request.episodes_file = episodes_file(experiment_root(e), set);
+      eval_config.sim.pose_cache = false;
+      eval_config.sim.randomize = sim::RandomizeConfig{};
+    } else if (set == "test" || set == "bundled") {  // rooms never seen: every goal is new
       if (set == "test")
         for (const auto& s : scenes.get("test")) request.scenes.emplace_back(s);
       else
@@ -155,7 +218,8 @@ void execute_run(const ExperimentConfig& e, const PlannedRun& run, pipeline::Con
     }
     request.output = folder / ("eval-" + set);
     const auto evaluated = pipeline::eval(eval_config, request);
-    evals.add_raw(set, task::metrics_json(evaluated.metrics));
+    evals.add(set, task::metrics_object(evaluated.metrics)
+                       .add("collisions_not_fatal", task::metrics_object(evaluated.metrics_collisions_not_fatal)));
     log::info("experiment: ", entry.name, " (", run.rules, ", seed ", run.seed, ") on ", set, ": success ",
               evaluated.metrics.success_rate, ", SPL ", evaluated.metrics.spl);
   }
@@ -304,7 +368,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& e, const ExperimentOpti
   // kept: editing the preset while the experiment runs does not change this call's runs.
   std::vector<pipeline::Config> configs;
   for (const auto& run : runs) configs.push_back(run_config(e, run, root));
-  check_room_seeds(e, shared_config(e, root));
+  check_room_seeds(e, shared_config(e, root), options);
 
   ExperimentSummary summary;
   summary.runs = static_cast<int>(runs.size());

@@ -20,6 +20,11 @@ bool usable_as_folder(const std::string& name) {
 
 }  // namespace
 
+bool episodes_file_set(const std::string& set) {
+  return set == "validation-rooms" || set == "test-rooms" || set == "bundled-rooms";
+}
+bool sealed_set(const std::string& set) { return set == "test-rooms"; }
+
 ExperimentConfig load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const auto document = config::Document::load(file, overrides);
   ExperimentConfig e;
@@ -41,8 +46,11 @@ ExperimentConfig load_experiment(const std::filesystem::path& file, const std::v
     if (c.evaluate.empty()) fail(key, ".evaluate: name at least one evaluation set (validation, train, test, bundled)");
     for (const auto& s : c.evaluate) {
       if (s == "held-out") fail(key, ".evaluate: 'held-out' is now called 'test' (rooms never seen)");
-      if (s != "train" && s != "validation" && s != "test" && s != "bundled")
-        fail(key, ".evaluate: '", s, "' is not one of validation, train, test, bundled");
+      if (s != "train" && s != "validation" && s != "test" && s != "bundled" && !episodes_file_set(s))
+        fail(key, ".evaluate: '", s,
+             "' is not one of validation, train, test, bundled, validation-rooms, test-rooms, bundled-rooms");
+      if ((s == "validation-rooms" && e.room_sets.validation.rooms < 1) || (s == "test-rooms" && e.room_sets.test.rooms < 1))
+        fail(key, ".evaluate: ", s, " needs room_sets.", s.substr(0, s.find('-')), ".rooms");
     }
     const bool generated = c.train_scenes == TrainScenes::generated;
     if (generated && c.train_rooms < 1)
@@ -59,6 +67,16 @@ ExperimentConfig load_experiment(const std::filesystem::path& file, const std::v
         scenegen::generator_categories().end())
       fail(where, ": generated_rooms.categories: unknown category '", category,
            "' (expected kitchen, living_room, bedroom or bathroom)");
+  // Every set of rooms from a generator seed of its own: a shared seed would share rooms.
+  const auto& r = e.room_sets;
+  std::vector<std::pair<std::string, int>> seeds{{"generated_rooms.seed", e.generated_rooms.seed}};
+  if (r.validation.rooms > 0) seeds.emplace_back("room_sets.validation.seed", r.validation.seed);
+  if (r.test.rooms > 0) seeds.emplace_back("room_sets.test.seed", r.test.seed);
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    for (std::size_t j = i + 1; j < seeds.size(); ++j)
+      if (seeds[i].second == seeds[j].second)
+        fail(where, ": ", seeds[j].first, " is ", seeds[j].second, ", as ", seeds[i].first,
+             " is: the two sets would share rooms; give each set its own seed");
   // Shards of one experiment must plan the same runs: the digest says whether two calls read the same.
   std::string text = read_file(file) + '\0' + read_file(e.base.path());
   for (const auto& o : overrides) text += '\0' + o;

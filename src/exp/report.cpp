@@ -17,6 +17,7 @@
 #include "hernav/core/run_files.hpp"
 #include "hernav/core/statistics.hpp"
 #include "hernav/plot/plot.hpp"
+#include "hernav/exp/episode_report.hpp"
 #include "hernav/task/measures.hpp"
 
 namespace hernav::exp {
@@ -621,9 +622,14 @@ fs::path write_report(const ExperimentConfig& e, const std::vector<PlannedRun>& 
       .add("runs_time_s", runs_seconds(cells))
       .add("run_revisions", run_revisions(cells))
       .add("configs", configs);
+  const EpisodeSetReport episode_sets = episode_set_report(e, runs);
+  if (!episode_sets.markdown.empty()) results.add("episode_sets", episode_sets.cells);
   write_file_atomic(report / "results.json", results.str() + "\n");
-  write_file_atomic(report / "report.md",
-                    markdown(e, cells, root, report, options, time, finished, static_cast<int>(runs.size())));
+  std::string md = markdown(e, cells, root, report, options, time, finished, static_cast<int>(runs.size()));
+  // The sets played from episodes files come before the figures.
+  const auto figures = md.find("## Figures");
+  md.insert(figures == std::string::npos ? md.size() : figures, episode_sets.markdown);
+  write_file_atomic(report / "report.md", md);
   return report;
 }
 

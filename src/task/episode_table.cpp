@@ -1,5 +1,6 @@
 #include "hernav/task/episode_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hernav/core/error.hpp"
@@ -19,6 +20,13 @@ std::string csv_field(const std::string& s) {
 
 long cells(double metres, double grid_size) { return std::lround(metres / grid_size); }
 
+// The episode's share of SPL (measures.cpp's rule): l / max(l, p) when it succeeded, else 0.
+double spl_of(const EpisodeRecord& r) {
+  const double l = r.episode.shortest_path_m;
+  if (!r.success || !std::isfinite(l)) return 0;
+  return l <= 0 ? 1.0 : l / std::max(l, r.path_m);
+}
+
 }  // namespace
 
 const char* outcome_name(const EpisodeRecord& r) { return r.success ? "success" : r.collision ? "collision" : "timeout"; }
@@ -31,7 +39,7 @@ std::string episode_table_csv(const std::vector<EpisodeRecord>& thesis, const st
   std::string out =
       "episode,scene,room,start_cell,start_heading,goal_cell,goal_x,goal_z,previous_action,geodesic_m,euclidean_m,"
       "shortest_path_m,outcome,steps,cells_moved,first_collision_step,outcome_collisions_not_fatal,"
-      "steps_collisions_not_fatal,cells_moved_collisions_not_fatal\n";
+      "steps_collisions_not_fatal,cells_moved_collisions_not_fatal,spl,spl_collisions_not_fatal\n";
   for (std::size_t i = 0; i < thesis.size(); ++i) {
     const EpisodeRecord &t = thesis[i], &n = collisions_not_fatal[i];
     const EpisodeSpec& e = t.episode;
@@ -40,7 +48,8 @@ std::string episode_table_csv(const std::vector<EpisodeRecord>& thesis, const st
                ",", json_number(e.goal.x()), ",", json_number(e.goal.y()), ",", e.previous_action, ",",
                json_number(e.geodesic_m), ",", json_number(e.euclidean_m), ",", json_number(e.shortest_path_m), ",",
                outcome_name(t), ",", t.steps, ",", cells(t.path_m, grid_size), ",", n.first_collision_step, ",",
-               outcome_name(n), ",", n.steps, ",", cells(n.path_m, grid_size), "\n");
+               outcome_name(n), ",", n.steps, ",", cells(n.path_m, grid_size), ",", json_number(spl_of(t)), ",",
+               json_number(spl_of(n)), "\n");
   }
   return out;
 }

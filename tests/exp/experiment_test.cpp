@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hernav/core/folder_lock.hpp"
+#include "hernav/task/episode_file.hpp"
 
 #include "../support/hernav_command.hpp"
 
@@ -463,6 +464,71 @@ TEST_F(ExperimentTest, GeneratedTrainingRoomsAreNestedAndReported) {
   EXPECT_NE(report.find("- Rules: **hernav** ="), std::string::npos) << report;
   EXPECT_NE(report.find("![Success against training rooms](generalisation.png)"), std::string::npos) << report;
   EXPECT_TRUE(fs::exists(root / "report" / "generalisation.png"));
+}
+
+// Room sets no agent trains on, each from its own seed, with episodes drawn once into a file that
+// every run plays; the report's bootstrap table and paired differences; the sealed test set.
+TEST_F(ExperimentTest, RoomSetsArePlayedFromOneEpisodesFileAndReportedWithIntervals) {
+  std::ofstream(dir_ / "sets.yaml") << "base: tiny.yaml\n"
+                                       "run_dir: " << (dir_ / "sets").string() << "\n"
+                                       "seeds: 2\n"
+                                       "generated_rooms: {seed: 7, categories: [bathroom]}\n"
+                                       "room_sets:\n"
+                                       "  validation: {seed: 5, rooms: 2}\n"
+                                       "  test: {seed: 6, rooms: 2}\n"
+                                       "  episodes: {per_room: 3, bin_edges_m: [0.5, 1.0]}\n"
+                                       "configs:\n"
+                                       "  - {name: base, rules: [hernav], evaluate: [validation-rooms], set: [sim.pose_cache=false]}\n"
+                                       "  - {name: compass, rules: [hernav], evaluate: [validation-rooms],\n"
+                                       "     set: [sim.pose_cache=false, rl.goal_frame=agent]}\n";
+  const CommandRun run = hernav("experiment " + (dir_ / "sets.yaml").string());
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const fs::path root = dir_ / "sets";
+  const fs::path file = root / "shared" / "episodes-validation-rooms.json";
+  ASSERT_TRUE(fs::exists(file));
+  const YAML::Node episodes = YAML::LoadFile(file.string());
+  EXPECT_EQ(episodes["episodes"].size(), 6u);
+  EXPECT_EQ(slurp(root / "shared" / "rooms-validation" / "rooms.txt").rfind("seed=5 categories=bathroom", 0), 0u);
+  // Every run played that file: the same episodes, one row each.
+  const std::string crc = hernav::task::crc32_hex(file);
+  for (const char* name : {"base", "compass"})
+    for (int seed = 1; seed <= 2; ++seed) {
+      const fs::path eval = root / "runs" / name / "hernav" / ("seed-" + std::to_string(seed)) / "eval-validation-rooms";
+      const YAML::Node json = YAML::LoadFile((eval / "eval.json").string());
+      EXPECT_EQ(json["episodes_file"]["crc32"].as<std::string>(), crc) << name << seed;
+      EXPECT_EQ(json["episodes"].as<int>(), 6);
+      EXPECT_TRUE(json["collisions_not_fatal"]["success_rate"]) << name << seed;
+      EXPECT_TRUE(fs::exists(eval / "episodes.csv"));
+    }
+  const YAML::Node results = YAML::LoadFile((root / "report" / "results.json").string());
+  ASSERT_EQ(results["episode_sets"].size(), 2u);
+  const YAML::Node compass = results["episode_sets"][1];
+  EXPECT_EQ(compass["name"].as<std::string>(), "compass");
+  EXPECT_EQ(compass["episodes"].as<int>(), 12);
+  EXPECT_FALSE(compass["final"].as<bool>());
+  const double low = compass["success_ci95"][0].as<double>(), high = compass["success_ci95"][1].as<double>();
+  EXPECT_LE(low, compass["success"].as<double>());
+  EXPECT_GE(high, compass["success"].as<double>());
+  const double difference = compass["success_difference"].as<double>();
+  EXPECT_NEAR(difference, compass["success"].as<double>() - results["episode_sets"][0]["success"].as<double>(), 1e-5);
+  const std::string report = slurp(root / "report" / "report.md");
+  EXPECT_NE(report.find("## validation-rooms: rates over rooms and seeds"), std::string::npos) << report;
+
+  // The test set stays sealed unless the call opens it; a set may not share another's seed.
+  std::ofstream(dir_ / "sealed.yaml") << "base: tiny.yaml\nrun_dir: " << (dir_ / "sealed").string()
+                                      << "\nroom_sets: {test: {seed: 6, rooms: 1}}\n"
+                                         "configs:\n  - {name: a, rules: [hernav], evaluate: [test-rooms]}\n";
+  const CommandRun sealed = hernav("experiment " + (dir_ / "sealed.yaml").string());
+  EXPECT_EQ(sealed.exit_code, 1);
+  EXPECT_NE(sealed.out.find("the sealed test set: it is opened once, for the final claim (--open-test-set)"),
+            std::string::npos) << sealed.out;
+  EXPECT_FALSE(fs::exists(dir_ / "sealed" / "shared"));
+  std::ofstream(dir_ / "same.yaml") << "base: tiny.yaml\nrun_dir: " << (dir_ / "same").string()
+                                    << "\ngenerated_rooms: {seed: 6}\nroom_sets: {test: {seed: 6, rooms: 1}}\n"
+                                       "configs:\n  - {name: a, rules: [hernav]}\n";
+  const CommandRun same = hernav("experiment " + (dir_ / "same.yaml").string() + " --list");
+  EXPECT_EQ(same.exit_code, 1);
+  EXPECT_NE(same.out.find("the two sets would share rooms"), std::string::npos) << same.out;
 }
 
 TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {

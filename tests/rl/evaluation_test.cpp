@@ -92,7 +92,7 @@ TEST(GreedyEvaluation, EvalWritesARowPerEpisodeAndPlaysAnEpisodesFile) {
       to = std::min(line.find(',', from), line.size());
       cells.push_back(line.substr(from, to - from));
     }
-    ASSERT_EQ(cells.size(), 19u) << line;
+    ASSERT_EQ(cells.size(), 21u) << line;
     ++rows;
     successes += cells[12] == "success";           // outcome
     lenient_successes += cells[16] == "success";   // outcome_collisions_not_fatal

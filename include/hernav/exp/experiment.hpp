@@ -56,6 +56,7 @@ struct ExperimentOptions {
   std::vector<std::string> only;  // run just these configurations (empty: all)
   bool report_only = false;       // write the report from the finished runs, run nothing
   bool shared_only = false;       // prepare the shared dataset and autoencoder, run nothing else
+  bool open_test_set = false;     // let configurations evaluate the sealed test set (test-rooms)
   Shard shard;                    // run only this part of the runs (inactive: all)
   std::string command_line;       // recorded in results.json
   std::string revision;           // the source revision, recorded in results.json

@@ -53,6 +53,50 @@ struct GeneratedRoomsConfig {
   }
 };
 
+// room_sets: generated rooms no agent trains on, each set from a generator seed of its own
+// (neither the autoencoder's dataset.generated.seed nor generated_rooms.seed), with its
+// evaluation episodes drawn once into shared/episodes-<set>-rooms.json, which every run plays.
+// The test set is sealed: an experiment evaluates it only when asked with --open-test-set.
+struct RoomSetConfig {
+  int seed = 0;
+  int rooms = 0;  // 0: no such set
+
+  template <class V>
+  void visit(V& v) {
+    v.field("seed", seed, "generator seed of the set's rooms (its own: no other set's, not the autoencoder's)",
+            config::Range{0, 2147483647});
+    v.field("rooms", rooms, "rooms in the set (0: none), the categories in turn", config::Range{0, 40000});
+  }
+};
+
+// How the evaluation episodes of every room set (and of the hand-made rooms) are drawn
+// (task/episode_draw.hpp); the task rules are the base preset's.
+struct EpisodeSetConfig {
+  int per_room = 5;
+  std::vector<double> bin_edges_m{1.0, 2.0, 3.0};
+  int seed = 1;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("per_room", per_room, "evaluation episodes per room", config::Range{1, 100000});
+    v.field("bin_edges_m", bin_edges_m, "geodesic distance bins' edges in metres; the first is the minimum");
+    v.field("seed", seed, "seed of the draw", config::Range{0, 2147483647});
+  }
+};
+
+struct RoomSetsConfig {
+  RoomSetConfig validation{3, 0};
+  RoomSetConfig test{4, 0};
+  EpisodeSetConfig episodes;
+
+  template <class V>
+  void visit(V& v) {
+    v.section("validation", validation);
+    v.section("test", test);
+    v.section("episodes", episodes);
+  }
+};
+
 struct ExperimentEntry {
   std::string name;
   ReportGroup group = ReportGroup::table;  // table | her-ablation | generalisation: the report section
@@ -66,7 +110,8 @@ struct ExperimentEntry {
   std::string curve;               // entries with the same curve form one line of the scaling plot
   // validation: held-out goals in the rooms it trained on (task.goal_split); train: its training
   // goals there; test: the dataset's test rooms, never seen by the agent or the autoencoder;
-  // bundled: the four hand-made rooms of scenes/, which the generator never made.
+  // bundled: the four hand-made rooms of scenes/, which the generator never made. From episodes
+  // files: validation-rooms and test-rooms (room_sets), bundled-rooms (the four hand-made rooms).
   std::vector<std::string> evaluate{"validation", "train"};
   double thesis_success = -1;      // the thesis's validation success, -1 when it has none
   double target = -1;              // hernav's target for the first evaluation, -1 when none
@@ -84,7 +129,9 @@ struct ExperimentEntry {
             "config (sim.scenes), dataset (the dataset's training scenes) or generated (train_rooms of generated_rooms)");
     v.field("train_rooms", train_rooms, "generated training rooms (train_scenes: generated)", config::Range{0, 40000});
     v.field("curve", curve, "name of the scaling plot's line this entry is a point of (x: train_rooms)");
-    v.field("evaluate", evaluate, "evaluation sets, the first is the headline: validation, train, test, bundled");
+    v.field("evaluate", evaluate,
+            "evaluation sets, the first is the headline: validation, train, test, bundled, validation-rooms, "
+            "test-rooms (sealed), bundled-rooms");
     v.field("thesis_success", thesis_success, "the thesis's validation success in [0, 1] (-1: none)",
             config::Range{-1.0, 1.0});
     v.field("target", target, "hernav's target for the first evaluation in [0, 1] (-1: none)", config::Range{-1.0, 1.0});
@@ -98,6 +145,7 @@ struct ExperimentConfig {
   std::vector<std::string> shared; // keys for every run and for the shared dataset and autoencoder
   RulesConfig rules;
   GeneratedRoomsConfig generated_rooms;
+  RoomSetsConfig room_sets;
   std::vector<ExperimentEntry> configs;
   std::string notes;               // a paragraph for the top of the report (the budget, the preset)
   std::string digest;              // CRC-32 of the file, its base preset and the overrides (not a key)
@@ -111,9 +159,14 @@ struct ExperimentConfig {
     v.field("shared", shared, "config keys for every run, the dataset and the autoencoder (--set syntax)");
     v.section("rules", rules);
     v.section("generated_rooms", generated_rooms);
+    v.section("room_sets", room_sets);
     v.list("configs", configs, "the configurations to run");
   }
 };
+
+// The evaluation sets played from an episodes file, and whether a set is the sealed test set.
+bool episodes_file_set(const std::string& set);
+bool sealed_set(const std::string& set);
 
 // Reads and checks an experiment file: names unique and usable as folders, rules known,
 // evaluation sets known. Errors name the file and key.
