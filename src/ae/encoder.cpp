@@ -7,7 +7,7 @@
 
 namespace hernav::ae {
 
-FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint, nn::Precision precision) : file_(checkpoint) {
+FrozenEncoder::FrozenEncoder(const std::filesystem::path& checkpoint, nn::Precision precision) : file_(checkpoint), precision_(precision) {
   if (!std::filesystem::exists(checkpoint))
     fail(checkpoint.string(), ": autoencoder checkpoint not found (run `hernav train-ae` first)");
   const nn::Checkpoint c = nn::Checkpoint::load(checkpoint);

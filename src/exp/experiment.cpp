@@ -351,6 +351,8 @@ pipeline::Config run_config(const ExperimentConfig& e, const PlannedRun& run, co
   c.run_dir = run.folder.string();
   c.dataset.path = shared.dataset.path;
   c.rl.train.encoder = config::Path{RunFiles(shared.run_dir).ae_best().string()};
+  // Every run encodes the same rooms with the same encoder: each room's codes once, for all.
+  if (c.rl.train.latent_cache.empty()) c.rl.train.latent_cache = config::Path{(root / "shared" / "latent-cache").string()};
   return c;
 }
 

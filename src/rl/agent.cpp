@@ -22,6 +22,7 @@ Agent::Agent(DrqnNetwork& network, const task::ObservationLayout& layout, const 
   c_.zero();
   q_.resize({1, count, layout.actions});
   q_.zero();
+  blocked_.assign(static_cast<std::size_t>(count) * static_cast<std::size_t>(layout.actions), 0);
 }
 
 void Agent::begin_episode(int row) {
@@ -31,6 +32,12 @@ void Agent::begin_episode(int row) {
 
 void Agent::observe(int row, const task::NavTask& task) {
   task.observe(layout_, latents_, x_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(layout_.size()));
+  if (!oracle_) return;
+  const task::TaskState& s = task.state();
+  const sim::NavGrid& grid = *task.sim().world(s.agent.scene).grid;
+  for (int a = 0; a < layout_.actions; ++a)
+    blocked_[static_cast<std::size_t>(row * layout_.actions + a)] =
+        grid.apply(s.agent.pose, static_cast<sim::Action>(a)).collided;
 }
 
 void Agent::forward() {
@@ -42,6 +49,17 @@ void Agent::forward() {
 
 int Agent::choose(int row, double epsilon, Rng& rng) const {
   const float* q = q_values(row);
+  if (oracle_) {  // the same rule over the open actions (turns never collide, so there is one)
+    const char* blocked = blocked_.data() + static_cast<std::size_t>(row * layout_.actions);
+    std::vector<int> open;
+    for (int a = 0; a < layout_.actions; ++a)
+      if (!blocked[a]) open.push_back(a);
+    int action = open.front();
+    for (const int a : open)
+      if (q[a] > q[action]) action = a;
+    if (epsilon > 0 && rng.chance(epsilon)) action = open[rng.below(open.size())];
+    return action;
+  }
   int action = static_cast<int>(std::max_element(q, q + layout_.actions) - q);
   if (epsilon > 0 && rng.chance(epsilon)) action = static_cast<int>(rng.below(static_cast<std::uint64_t>(layout_.actions)));
   return action;

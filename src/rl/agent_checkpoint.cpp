@@ -5,8 +5,8 @@
 namespace hernav::rl {
 
 std::string network_description(const NetworkConfig& n) {
-  return cat("latent ", n.latent, ", position ", n.position, ", goal ", n.goal, ", actions ", n.actions, ", lstm ",
-             n.lstm_units, ", fc ", n.fc_units);
+  return cat("latent ", n.latent, n.image ? "" : " (blind)", ", position ", n.position, ", goal ", n.goal, ", actions ",
+             n.actions, ", lstm ", n.lstm_units, ", fc ", n.fc_units);
 }
 
 namespace {

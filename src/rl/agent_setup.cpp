@@ -9,6 +9,7 @@ NetworkConfig network_for(const RlConfig& rl, int latent, int actions) {
   n.latent = rl.train.latent_components > 0 ? rl.train.latent_components : latent;
   n.position = rl.positions() ? 2 : 0;
   n.goal = task::goal_input_size(rl.goal_frame);
+  n.image = rl.images();
   n.actions = actions;
   return n;
 }
@@ -17,7 +18,7 @@ task::ObservationLayout layout_for(const NetworkConfig& network) {
   // The goal's input size says its frame (network_for sets it from rl.goal_frame).
   const auto frame = network.goal == task::goal_input_size(task::GoalFrame::agent) ? task::GoalFrame::agent
                                                                                     : task::GoalFrame::world;
-  return task::ObservationLayout{network.latent, network.position > 0, network.actions, frame};
+  return task::ObservationLayout{network.latent, network.position > 0, network.actions, frame, network.image};
 }
 
 std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesystem::path& run_dir) {
@@ -36,9 +37,10 @@ sim::SimConfig evaluation_scenes(const sim::SimConfig& sim, const RlConfig& rl,
   return config;
 }
 
-task::LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform) {
+task::LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform,
+                                const std::filesystem::path& cache) {
   task::LatentTable table(encoder.latent_size());
-  encode_all_poses(env, encoder, table);
+  encode_all_poses(env, encoder, table, cache);
   return transform.empty() ? table : transform.apply(table);
 }
 

@@ -1,18 +1,82 @@
 #include "hernav/rl/latent_cache.hpp"
 
+#include <cstdio>
+#include <cstring>
+
+#include "hernav/core/error.hpp"
+#include "hernav/core/files.hpp"
+#include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
 
 namespace hernav::rl {
+namespace {
 
-void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTable& table) {
+constexpr char kMagic[8] = {'H', 'N', 'C', 'O', 'D', 'E', 'S', '1'};
+
+std::uint32_t crc_of_text(const std::string& s, std::uint32_t seed) { return crc32_of(s.data(), s.size(), seed); }
+
+// The cache file of scene `s`: everything its codes depend on, as one CRC-32.
+std::filesystem::path cache_file(const std::filesystem::path& cache, std::uint32_t encoder_key, const sim::Env& env,
+                                 int s) {
+  sim::SimConfig config = env.config();
+  config.scenes.clear();
+  std::uint32_t key = crc_of_text(config::to_yaml(config), encoder_key);
+  key = crc_of_text(read_file(env.world(s).scene.file), key);
+  key = crc_of_text(std::to_string(env.world(s).grid->pose_count()), key);
+  char name[32];
+  std::snprintf(name, sizeof name, "%08x.codes", key);
+  return cache / name;
+}
+
+// The file's codes when it holds `poses` x `dim` of them after the magic; false otherwise.
+bool read_codes(const std::filesystem::path& file, int poses, int dim, float* out) {
+  if (!is_file(file)) return false;
+  const std::string bytes = read_file(file);
+  const std::size_t floats = static_cast<std::size_t>(poses) * static_cast<std::size_t>(dim);
+  std::int32_t shape[2];
+  if (bytes.size() != sizeof kMagic + sizeof shape + floats * sizeof(float) ||
+      std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    return false;
+  std::memcpy(shape, bytes.data() + sizeof kMagic, sizeof shape);
+  if (shape[0] != poses || shape[1] != dim) return false;
+  std::memcpy(out, bytes.data() + sizeof kMagic + sizeof shape, floats * sizeof(float));
+  return true;
+}
+
+void write_codes(const std::filesystem::path& file, int poses, int dim, const float* codes) {
+  const std::int32_t shape[2] = {poses, dim};
+  std::string bytes(kMagic, sizeof kMagic);
+  bytes.append(reinterpret_cast<const char*>(shape), sizeof shape);
+  bytes.append(reinterpret_cast<const char*>(codes), static_cast<std::size_t>(poses) * static_cast<std::size_t>(dim) * sizeof(float));
+  write_file_atomic(file, bytes);
+}
+
+}  // namespace
+
+void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTable& table,
+                      const std::filesystem::path& cache) {
   constexpr int kBatch = 64;
+  std::uint32_t encoder_key = 0;
+  if (!cache.empty()) {
+    make_directories(cache);
+    const std::string weights = read_file(encoder.file());
+    encoder_key = crc_of_text(std::string(config::name_of(encoder.precision())), crc32_of(weights.data(), weights.size()));
+  }
   std::int64_t total = 0;
   for (int s = 0; s < env.scene_count(); ++s) total += env.world(s).grid->pose_count();
   Progress progress("encode poses", total);
   std::int64_t done = 0;
+  int cached = 0;
   for (int s = 0; s < env.scene_count(); ++s) {
     const int poses = env.world(s).grid->pose_count();
     const int index = table.add_scene(poses);
+    const std::filesystem::path file = cache.empty() ? std::filesystem::path() : cache_file(cache, encoder_key, env, s);
+    if (!file.empty() && read_codes(file, poses, table.dim(), table.code(index, 0))) {
+      ++cached;
+      done += poses;
+      progress.update(done);
+      continue;
+    }
     sim::FrameSource& frames = env.frames(s);
     std::vector<int> asked;
     std::vector<const std::uint8_t*> batch;
@@ -27,8 +91,10 @@ void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTab
       done += end - begin;
       progress.update(done);
     }
+    if (!file.empty()) write_codes(file, poses, table.dim(), table.code(index, 0));
   }
   progress.finish();
+  if (!cache.empty()) log::info("encode poses: ", cached, " of ", env.scene_count(), " rooms from ", cache.string());
 }
 
 }  // namespace hernav::rl

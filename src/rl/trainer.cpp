@@ -127,7 +127,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
       replay_(rl.replay, rl.her, task_.rules()),
       epsilon_(epsilon_for_run(rl.epsilon, rl.train.episodes)),
       rng_(episode_stream_seed(seed, mpi::rank())),
-      latents_(encode_scenes(task_.sim(), encoder_)),
+      latents_(encode_scenes(task_.sim(), encoder_, {}, rl.train.latent_cache.path())),
       checkpoint_file_(RunFiles(run_dir).agent_rank(mpi::rank())),
       eval_latents_(network_.latent) {
   if (envs_ < 1) fail("rl.train.envs: expected at least 1, got ", envs_);
@@ -158,9 +158,12 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
   const bool separate_eval = !rl.eval.scenes.empty();
   eval_task_ = separate_eval ? std::make_unique<task::NavTask>(eval_scenes, eval_rules)
                              : std::make_unique<task::NavTask>(eval_scenes, eval_rules, task_.sim().worlds());
-  if (separate_eval) eval_latents_ = encode_scenes(eval_task_->sim(), encoder_, latent_transform_);
+  if (separate_eval)
+    eval_latents_ = encode_scenes(eval_task_->sim(), encoder_, latent_transform_, rl.train.latent_cache.path());
   actor_ = std::make_unique<Agent>(learner_.online(), layout_, latents_, envs_);
   eval_actor_ = std::make_unique<Agent>(learner_.online(), layout_, separate_eval ? eval_latents_ : latents_);
+  actor_->set_oracle(rl.oracle);
+  eval_actor_->set_oracle(rl.oracle);
   if (envs_ > 1)
     for (int i = 0; i < envs_; ++i)
       pool_.push_back(std::make_unique<task::NavTask>(sim_config, task_config, task_.sim().worlds()));

@@ -12,7 +12,7 @@ int LatentTable::add_scene(int poses) {
 
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
                        int heading, const Eigen::Vector2f& goal, int previous_action, float* out) {
-  out = std::copy(latent, latent + layout.latent, out);
+  out = layout.image ? std::copy(latent, latent + layout.latent, out) : std::fill_n(out, layout.latent, 0.0f);
   if (layout.position) {
     *out++ = position.x();
     *out++ = position.y();

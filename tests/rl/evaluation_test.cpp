@@ -9,6 +9,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/rl/agent.hpp"
+#include "hernav/rl/agent_checkpoint.hpp"
 #include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/evaluation.hpp"
 #include "hernav/task/episode_file.hpp"
@@ -56,6 +57,45 @@ TEST(GreedyEvaluation, OneRunUnderTheLenientRuleGivesTheThesisRulesEpisodes) {
   // Each task is refused by the function made for the other rule.
   EXPECT_THROW(rl::evaluate_episodes(thesis, agent, drawn), Error);
   EXPECT_THROW(rl::evaluate_greedy(lenient, agent, 1, 77, task::GoalSet::any), Error);
+}
+
+TEST(GreedyEvaluation, TheOracleNeverCollidesAndTheBlindAgentSeesNoImage) {
+  test::TinyAgentSetup s("eval_oracle");
+  task::NavTask lenient(s.sim, rl::collisions_not_fatal(s.task));
+  const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, lenient.action_count());
+  rl::DrqnNetwork net(network, 6);  // untrained, as above: it collides without the mask
+  ae::FrozenEncoder encoder(RunFiles(s.run_dir).ae_best());
+  task::LatentTable latents(network.latent);
+  rl::encode_all_poses(lenient.sim(), encoder, latents);
+  rl::Agent agent(net, rl::layout_for(network), latents);
+  const auto episodes = rl::draw_evaluation_episodes(lenient, 40, 77, task::GoalSet::any);
+  int collisions = 0;
+  for (const auto& r : rl::evaluate_episodes(lenient, agent, episodes).thesis) collisions += r.collision;
+  EXPECT_GT(collisions, 0);
+  agent.set_oracle(true);
+  Rng rng(3);
+  for (const auto& r : rl::evaluate_episodes(lenient, agent, episodes).collisions_not_fatal) {
+    EXPECT_EQ(r.first_collision_step, 0);
+    EXPECT_FALSE(r.collision);
+  }
+  // ε-random choices of the oracle avoid blocked moves too.
+  lenient.begin(episodes.front());
+  for (int t = 0; t < 200 && !lenient.over(); ++t) {
+    agent.observe(0, lenient);
+    agent.forward();
+    EXPECT_FALSE(lenient.step(agent.choose(0, 1.0, rng)).collided) << t;
+  }
+  // Blind: the code's inputs are zeros, and its network is another network by name.
+  auto blind_rl = s.rl;
+  blind_rl.inputs = rl::AgentInputs::blind;
+  const rl::NetworkConfig blind = rl::network_for(blind_rl, s.ae_model.latent, lenient.action_count());
+  const task::ObservationLayout layout = rl::layout_for(blind);
+  EXPECT_FALSE(layout.image);
+  EXPECT_TRUE(layout.position);
+  std::vector<float> x(static_cast<std::size_t>(layout.size()), -1.0f);
+  lenient.observe(layout, latents, x.data());
+  for (int k = 0; k < layout.latent; ++k) EXPECT_EQ(x[static_cast<std::size_t>(k)], 0.0f) << k;
+  EXPECT_NE(rl::network_description(blind), rl::network_description(network));
 }
 
 TEST(GreedyEvaluation, EvalWritesARowPerEpisodeAndPlaysAnEpisodesFile) {

@@ -22,6 +22,7 @@ class FrozenEncoder {
   // The autoencoder run that wrote the checkpoint (nn::run_id_of); may be empty.
   const std::string& run_id() const { return run_id_; }
   const std::filesystem::path& file() const { return file_; }
+  nn::Precision precision() const { return precision_; }
   // Encodes frames (RGB8, width x height, resized as needed) into `out`: frames.size() x latent.
   void encode(const std::vector<const std::uint8_t*>& frames, int width, int height, float* out);
 
@@ -31,6 +32,7 @@ class FrozenEncoder {
   nn::Tensor<float> input_;
   std::string run_id_;
   std::filesystem::path file_;
+  nn::Precision precision_;
 };
 
 }  // namespace hernav::ae

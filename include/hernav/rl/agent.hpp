@@ -26,8 +26,11 @@ class Agent {
   // Q-values of every row from its input and state; the state moves on (always, so it follows
   // the episode whatever is chosen).
   void forward();
-  // ε-greedy over row's Q-values (thread-safe per row).
+  // ε-greedy over row's Q-values (thread-safe per row); with the oracle, over the actions that
+  // would not collide from the pose observe() last saw.
   int choose(int row, double epsilon, Rng& rng) const;
+  // rl.oracle: mask the moves that would collide (a reference for perfect obstacle perception).
+  void set_oracle(bool on) { oracle_ = on; }
   const float* q_values(int row) const { return q_.data() + static_cast<std::size_t>(row) * layout_.actions; }
   // Row's LSTM state, which the next forward() starts from.
   const float* h(int row) const { return h_.data() + static_cast<std::size_t>(row) * hidden_; }
@@ -40,6 +43,8 @@ class Agent {
   const task::LatentTable& latents_;
   int count_, hidden_;
   nn::Tensor<float> x_, h_, c_, q_;
+  bool oracle_ = false;
+  std::vector<char> blocked_;  // per row and action, from the last observe() (the oracle's)
 };
 
 // How an episode is acted and recorded.

@@ -28,7 +28,9 @@ std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesyst
 sim::SimConfig evaluation_scenes(const sim::SimConfig& sim, const RlConfig& rl,
                                  const std::vector<std::filesystem::path>& scenes = {});
 
-// The latent code of every reachable pose of env's scenes, through `transform` unless it is empty.
-task::LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform = {});
+// The latent code of every reachable pose of env's scenes, through `transform` unless it is empty;
+// `cache` (rl.train.latent_cache) keeps each room's codes on disk (latent_cache.hpp).
+task::LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform = {},
+                                const std::filesystem::path& cache = {});
 
 }  // namespace hernav::rl

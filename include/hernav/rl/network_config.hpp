@@ -11,6 +11,7 @@ struct NetworkConfig {
   int position = 2;    // agent x, z (0 for the images-only agents)
   int goal = 2;        // goal x, z
   int actions = 3;     // |A|; the previous action enters as a one-hot of this size
+  bool image = true;   // false: the code's inputs are zeros (rl.inputs: blind)
   int lstm_units = 256;
   int fc_units = 512;
 

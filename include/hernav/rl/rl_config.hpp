@@ -11,16 +11,19 @@
 
 namespace hernav::rl {
 
-// rl.inputs (table A.2): the latent code and the agent's position, or the latent code only.
-enum class AgentInputs { images_and_positions, images_only };
+// rl.inputs (table A.2): the latent code and the agent's position, or the latent code only; or,
+// as a reference of what vision adds, the position without the image (the code's inputs are zeros).
+enum class AgentInputs { images_and_positions, images_only, blind };
 constexpr auto enum_names(AgentInputs) {
-  return config::names<AgentInputs>(
-      {{AgentInputs::images_and_positions, "images_and_positions"}, {AgentInputs::images_only, "images_only"}});
+  return config::names<AgentInputs>({{AgentInputs::images_and_positions, "images_and_positions"},
+                                     {AgentInputs::images_only, "images_only"},
+                                     {AgentInputs::blind, "blind"}});
 }
 
 struct RlConfig {
   AgentInputs inputs = AgentInputs::images_and_positions;  // table A.2: latent + position, or latent only
   task::GoalFrame goal_frame = task::GoalFrame::world;     // the thesis's absolute goal, or PointNav's compass
+  bool oracle = false;                                     // blocked moves masked out of every choice
   NetworkConfig network;
   UpdateConfig update;
   ReplayConfig replay;
@@ -29,12 +32,16 @@ struct RlConfig {
   TrainLoopConfig train;
   EvalConfig eval;
 
-  bool positions() const { return inputs == AgentInputs::images_and_positions; }
+  bool positions() const { return inputs != AgentInputs::images_only; }
+  bool images() const { return inputs != AgentInputs::blind; }
 
   template <class V>
   void visit(V& v) {
     v.field("inputs", inputs,
-            "what the LSTM sees besides goal and previous action: images_and_positions or images_only");
+            "what the LSTM sees besides goal and previous action: images_and_positions, images_only or blind (the "
+            "position without the image: a reference)");
+    v.field("oracle", oracle,
+            "mask the moves that would collide, in training and evaluation (a reference: perfect obstacle perception)");
     v.field("goal_frame", goal_frame,
             "the goal as world (x, z) (thesis) or in the agent's frame: distance, sin/cos of its bearing and of the "
             "heading (PointNav's GPS + compass)");

@@ -23,6 +23,7 @@ struct TrainLoopConfig {
   int eval_episodes = 100;
   int checkpoint_every = 100;     // episodes between checkpoints (and train.csv flushes)
   config::Path encoder;           // empty: the run folder's ae_best.ckpt
+  config::Path latent_cache;      // empty: off; else a folder of every room's codes, per encoder
   bool normalize_latents = true;  // standardise each latent dimension over the training poses
   int latent_components = 0;      // > 0: the network sees the code's leading principal components
   bool resume = true;
@@ -51,6 +52,9 @@ struct TrainLoopConfig {
     v.field("checkpoint_every", checkpoint_every, "episodes between checkpoints", config::Range{1, 1e9});
     v.field("encoder", encoder,
             "autoencoder checkpoint (empty: <run_dir>/ae_best.ckpt); its own architecture, whatever ae.model says");
+    v.field("latent_cache", latent_cache,
+            "folder that keeps every room's pose codes per encoder, camera and room, so that runs on the same rooms "
+            "encode each pose once (empty: off; experiments use shared/latent-cache)");
     v.field("normalize_latents", normalize_latents, "standardise latent codes per dimension (over training poses)");
     v.field("latent_components", latent_components,
             "0: the network sees the encoder's whole code; N: only its N leading principal components over "

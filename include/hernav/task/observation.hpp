@@ -25,6 +25,7 @@ struct ObservationLayout {
   bool position = true;  // false: images only
   int actions = 3;
   GoalFrame goal_frame = GoalFrame::world;
+  bool image = true;  // false: the code's place holds zeros (a blind reference agent)
   int size() const { return latent + (position ? 2 : 0) + goal_input_size(goal_frame) + actions; }
 };
 
