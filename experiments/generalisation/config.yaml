@@ -53,22 +53,14 @@ configs:
     train_rooms: 100
     evaluate: [validation-rooms, bundled-rooms]
     set: [rl.goal_frame=agent]
-  - name: epsilon-half
+  - name: geodesic
     group: generalisation
-    description: epsilon reaches its floor at half of the run (not at episode ~690)
+    description: the shaped reward measures closer and farther along the floor (geodesic)
     rules: [hernav]
     train_scenes: generated
     train_rooms: 100
     evaluate: [validation-rooms, bundled-rooms]
-    set: [rl.epsilon.floor_at=0.5]
-  - name: collision-ends-1
-    group: generalisation
-    description: trained under the evaluation's rule, a collision ends the episode at -1
-    rules: [hernav]
-    train_scenes: generated
-    train_rooms: 100
-    evaluate: [validation-rooms, bundled-rooms]
-    set: [task.collision_ends_episode=true, task.reward.collision=-1]
+    set: [task.reward.distance=geodesic]
   - name: collision-ends-5
     group: generalisation
     description: a collision ends the episode at -5
@@ -77,22 +69,14 @@ configs:
     train_rooms: 100
     evaluate: [validation-rooms, bundled-rooms]
     set: [task.collision_ends_episode=true, task.reward.collision=-5]
-  - name: collision-ends-10
+  - name: epsilon-half
     group: generalisation
-    description: a collision ends the episode at -10
+    description: epsilon reaches its floor at half of the run (not at episode ~690)
     rules: [hernav]
     train_scenes: generated
     train_rooms: 100
     evaluate: [validation-rooms, bundled-rooms]
-    set: [task.collision_ends_episode=true, task.reward.collision=-10]
-  - name: collision-costs-5
-    group: generalisation
-    description: a collision costs -5 and the episode goes on
-    rules: [hernav]
-    train_scenes: generated
-    train_rooms: 100
-    evaluate: [validation-rooms, bundled-rooms]
-    set: [task.reward.collision=-5]
+    set: [rl.epsilon.floor_at=0.5]
   # Reference rows: what vision adds, and an upper bound for perfect obstacle perception.
   - name: blind
     group: generalisation
@@ -110,3 +94,27 @@ configs:
     train_rooms: 100
     evaluate: [validation-rooms, bundled-rooms]
     set: [rl.oracle=true]
+  - name: collision-ends-1
+    group: generalisation
+    description: trained under the evaluation's rule, a collision ends the episode at -1
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [task.collision_ends_episode=true, task.reward.collision=-1]
+  - name: collision-ends-10
+    group: generalisation
+    description: a collision ends the episode at -10
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [task.collision_ends_episode=true, task.reward.collision=-10]
+  - name: collision-costs-5
+    group: generalisation
+    description: a collision costs -5 and the episode goes on
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [task.reward.collision=-5]

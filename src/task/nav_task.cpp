@@ -5,14 +5,18 @@
 
 namespace hernav::task {
 
-NavTask::NavTask(const sim::SimConfig& sim, const TaskConfig& config) : env_(sim), rules_(config) {
-  for (const auto& world : env_.worlds()) goal_cells_.push_back(split_goal_cells(*world->grid, config.goal_split));
-}
+NavTask::NavTask(const sim::SimConfig& sim, const TaskConfig& config) : env_(sim), rules_(config) { set_up(); }
 
 NavTask::NavTask(const sim::SimConfig& sim, const TaskConfig& config,
                  std::vector<std::shared_ptr<const sim::SceneWorld>> worlds)
     : env_(sim, std::move(worlds)), rules_(config) {
-  for (const auto& world : env_.worlds()) goal_cells_.push_back(split_goal_cells(*world->grid, config.goal_split));
+  set_up();
+}
+
+void NavTask::set_up() {
+  for (const auto& world : env_.worlds()) goal_cells_.push_back(split_goal_cells(*world->grid, config().goal_split));
+  if (config().reward.distance == ShapingDistance::geodesic)
+    rules_.set_geodesic_fields(std::make_shared<const GeodesicFields>(env_.worlds()));
 }
 
 EpisodeSpec NavTask::draw(Rng& rng, GoalSet goals) const {
@@ -85,7 +89,6 @@ TaskStep NavTask::step(int action) {
          " action set has actions 0..", action_count() - 1);
   const int scene = state_.agent.scene;
   const sim::AgentState before = state_.agent;
-  const double d_t = state_.distance;
   const sim::Move move = env_.step(static_cast<sim::Action>(action));
   state_.previous_position = before.position;
   state_.agent = env_.state();
@@ -97,7 +100,7 @@ TaskStep NavTask::step(int action) {
   out.collided = move.collided;
   out.moved = move.moved;
   out.reached = rules_.reached(state_.distance);
-  out.reward = rules_.reward(d_t, state_.distance, move.collided);
+  out.reward = rules_.reward(scene, before.position, state_.agent.position, state_.goal, move.collided);
   out.terminated = rules_.terminal(out.reached, move.collided);
   out.truncated = !out.terminated && state_.steps >= config().max_steps;
   over_ = out.over();

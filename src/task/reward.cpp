@@ -23,4 +23,13 @@ double reward(const RewardConfig& config, double d_t, double d_next, bool collid
              : shaped_reward(d_t, d_next, collided, success_distance, config.collision);
 }
 
+double reward_given_success(const RewardConfig& config, double d_t, double d_next, bool collided, bool reached) {
+  if (collided) return config.collision;
+  if (reached) return 0.0;
+  if (config.kind == RewardKind::sparse) return -1.0;
+  if (d_next < d_t - kDistanceTolerance) return -0.1;
+  if (std::abs(d_next - d_t) <= kDistanceTolerance) return -0.5;
+  return -1.0 + (d_next - d_t);
+}
+
 }  // namespace hernav::task

@@ -553,7 +553,7 @@ TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {
 // READMEs describe.
 TEST(BundledExperiments, LoadAndPlan) {
   for (const auto& [file, runs] : {std::pair{"table-a4/config.yaml", 44}, std::pair{"room-scaling/config.yaml", 18},
-                                    std::pair{"generalisation/config.yaml", 27}}) {
+                                    std::pair{"generalisation/config.yaml", 30}}) {
     const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/experiments/" + file + " --list");
     ASSERT_EQ(run.exit_code, 0) << file << ": " << run.out;
     EXPECT_EQ(listed_folders(run.out).size(), std::size_t(runs)) << file;

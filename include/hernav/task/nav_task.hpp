@@ -74,6 +74,7 @@ class NavTask {
   int scene_count() const { return env_.scene_count(); }
 
  private:
+  void set_up();  // goal split, and the geodesic fields when the reward asks for them
   sim::Env env_;
   TaskRules rules_;
   std::vector<GoalCells> goal_cells_;  // per scene

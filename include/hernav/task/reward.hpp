@@ -15,6 +15,8 @@ constexpr double kDistanceTolerance = 1e-6;
 double shaped_reward(double d_t, double d_next, bool collided, double success_distance, double collision_reward = -1.0);
 double sparse_reward(double d_t, double d_next, bool collided, double success_distance, double collision_reward = -1.0);
 double reward(const RewardConfig& config, double d_t, double d_next, bool collided, double success_distance);
+// The same with success given (judged on another distance than d_t and d_next measure).
+double reward_given_success(const RewardConfig& config, double d_t, double d_next, bool collided, bool reached);
 
 inline bool within(double distance, double success_distance) {
   return distance <= success_distance + kDistanceTolerance;

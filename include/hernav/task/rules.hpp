@@ -6,6 +6,9 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <memory>
+
+#include "hernav/task/geodesic_field.hpp"
 #include "hernav/task/reward.hpp"
 #include "hernav/task/task_config.hpp"
 
@@ -29,9 +32,13 @@ class TaskRules {
   // A true end: success, or a collision under the thesis's rule.
   bool terminal(bool reached, bool collided) const { return reached || (collided && config_.collision_ends_episode); }
 
-  // The reward of a step from distance d_t to d_next (task.reward).
+  // The reward of a step from distance d_t to d_next (task.reward), both straight lines.
   double reward(double d_t, double d_next, bool collided) const;
-  // A goal-conditioned step's reward (HER's compute_reward): from `from` to `to` towards `goal`.
+  // task.reward.distance: geodesic measures the shaped reward's closer / farther along the floor
+  // (NavTask sets the rooms' fields; copies of the rules, as the replay's, share them).
+  void set_geodesic_fields(std::shared_ptr<const GeodesicFields> fields) { geodesic_ = std::move(fields); }
+  // A goal-conditioned step's reward (lived, HER's and compute_reward): from `from` to `to`
+  // towards `goal`, success judged on the straight line, closer / farther on task.reward.distance.
   double reward(int scene, const Eigen::Vector2f& from, const Eigen::Vector2f& to, const Eigen::Vector2f& goal,
                 bool collided) const;
   double reward(int scene, const Eigen::Vector2d& from, const Eigen::Vector2d& to, const Eigen::Vector2d& goal,
@@ -39,6 +46,7 @@ class TaskRules {
 
  private:
   TaskConfig config_;
+  std::shared_ptr<const GeodesicFields> geodesic_;
 };
 
 }  // namespace hernav::task
