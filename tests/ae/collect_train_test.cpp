@@ -14,21 +14,13 @@
 #include "hernav/ae/trainer.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "../support/error_message.hpp"
 #include "ae_test_support.hpp"
 
 namespace hernav {
 namespace {
 
 using test::AeRun;
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(Collect, IsDeterministicAndSplitsByScene) {
   AeRun a("collect_a"), b("collect_b");
@@ -56,7 +48,7 @@ TEST(Collect, IsDeterministicAndSplitsByScene) {
 TEST(Collect, RefusesToReplaceADatasetSilently) {
   AeRun s("collect_twice");
   ae::collect(s.dataset, s.sim, s.task, s.dir, 1);
-  const std::string e = error_of([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 2); });
+  const std::string e = test::error_message([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 2); });
   EXPECT_NE(e.find("a dataset is already there"), std::string::npos) << e;
   s.dataset.overwrite = true;
   EXPECT_NO_THROW(ae::collect(s.dataset, s.sim, s.task, s.dir, 2));
@@ -65,16 +57,16 @@ TEST(Collect, RefusesToReplaceADatasetSilently) {
 TEST(Collect, NeedsTestScenesThatDifferFromTraining) {
   AeRun s("collect_split");
   s.dataset.test_scenes = s.sim.scenes;
-  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 1); }).find("in both the training and the test split"),
+  EXPECT_NE(test::error_message([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 1); }).find("in both the training and the test split"),
             std::string::npos);
   s.dataset.test_scenes.clear();
-  EXPECT_NE(error_of([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 1); }).find("no test scenes"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { ae::collect(s.dataset, s.sim, s.task, s.dir, 1); }).find("no test scenes"), std::string::npos);
 }
 
 TEST(TrainAe, BadInputsGiveClearErrors) {
   AeRun s("bad");
   // No dataset yet.
-  EXPECT_NE(error_of([&] { ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 1); }).find("dataset not found"),
+  EXPECT_NE(test::error_message([&] { ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 1); }).find("dataset not found"),
             std::string::npos);
   ae::collect(s.dataset, s.sim, s.task, s.dir, 1);
   // A damaged frame file.
@@ -82,10 +74,10 @@ TEST(TrainAe, BadInputsGiveClearErrors) {
   std::string bytes = read_file(train_file);
   bytes[bytes.size() / 2] ^= 0x5a;
   write_file_atomic(train_file, bytes);
-  EXPECT_NE(error_of([&] { ae::FrameDataset::load(train_file); }).find("checksum"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { ae::FrameDataset::load(train_file); }).find("checksum"), std::string::npos);
   // A truncated one.
   write_file_atomic(train_file, bytes.substr(0, bytes.size() / 3));
-  EXPECT_NE(error_of([&] { ae::FrameDataset::load(train_file); }), "");
+  EXPECT_NE(test::error_message([&] { ae::FrameDataset::load(train_file); }), "");
   // A checkpoint from another architecture.
   ae::Autoencoder<float> other_model(s.ae.model, 1);
   nn::Checkpoint c;
@@ -93,7 +85,7 @@ TEST(TrainAe, BadInputsGiveClearErrors) {
   ae::ModelConfig changed = s.ae.model;
   changed.latent = 24;
   ae::Autoencoder<float> model(changed, 1);
-  const std::string e = error_of([&] { ae::get_model(c, "old.ckpt", model); });
+  const std::string e = test::error_message([&] { ae::get_model(c, "old.ckpt", model); });
   EXPECT_NE(e.find("old.ckpt: made for a different autoencoder architecture"), std::string::npos) << e;
   EXPECT_NE(e.find("latent: 16, 24"), std::string::npos) << e;
   // A checkpoint whose architecture text an older writer made ("[4.0, 8.0, ...]") still loads.
@@ -113,7 +105,7 @@ TEST(TrainAe, BadInputsGiveClearErrors) {
   ae::ModelConfig linear = s.ae.model;
   linear.linear_path = true;
   ae::Autoencoder<float> with_path(linear, 1);
-  EXPECT_NE(error_of([&] { ae::get_model(older, "older.ckpt", with_path); }).find("linear_path: false, true"),
+  EXPECT_NE(test::error_message([&] { ae::get_model(older, "older.ckpt", with_path); }).find("linear_path: false, true"),
             std::string::npos);
 }
 

@@ -12,6 +12,7 @@
 #include "hernav/task/episode_draw.hpp"
 #include "hernav/task/episode_file.hpp"
 #include "hernav/task/shortest_path.hpp"
+#include "../support/error_message.hpp"
 #include "../sim/sim_test_support.hpp"
 
 namespace hernav {
@@ -23,15 +24,6 @@ task::EpisodeDrawConfig small_room_draw() {
   d.bin_edges_m = {0.5, 1.0, 1.5};  // the small room is 2.4 m a side
   d.seed = 3;
   return d;
-}
-
-std::string thrown_by(const auto& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(EpisodeDraw, EveryEpisodeIsFarEnoughAlongTheFloorAndTheBinsAreFilledInTurn) {
@@ -86,9 +78,9 @@ TEST(EpisodeDraw, ARoomWithoutSuchDistancesIsNamed) {
   const task::NavTask task(test::small_room_config(), task::TaskConfig{});
   auto far = small_room_draw();
   far.bin_edges_m = {30.0};
-  EXPECT_NE(thrown_by([&] { task::draw_episode_set(task, far); }).find("small_room"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { task::draw_episode_set(task, far); }).find("small_room"), std::string::npos);
   far.bin_edges_m = {1.0, 0.5};
-  EXPECT_NE(thrown_by([&] { task::draw_episode_set(task, far); }).find("increasing"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { task::draw_episode_set(task, far); }).find("increasing"), std::string::npos);
 }
 
 TEST(EpisodeFile, RoundTripsAndPlaysTheSameEpisodes) {
@@ -149,23 +141,23 @@ TEST(EpisodeFile, RefusesAChangedRoomOtherRulesAndMalformedFiles) {
   task::TaskConfig wider;
   wider.success_distance = 0.5;
   const task::NavTask other_rules(sim, wider);
-  EXPECT_NE(thrown_by([&] { task::episodes_on(other_rules, read); }).find("task.success_distance 0.36"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { task::episodes_on(other_rules, read); }).find("task.success_distance 0.36"), std::string::npos);
   auto coarse = sim;
   coarse.grid_size = 0.25;
   const task::NavTask other_grid(coarse, task::TaskConfig{});
-  EXPECT_NE(thrown_by([&] { task::episodes_on(other_grid, read); }).find("sim.grid_size"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { task::episodes_on(other_grid, read); }).find("sim.grid_size"), std::string::npos);
 
   std::ofstream(room / "scene.yaml", std::ios::app) << "# edited\n";
   const task::NavTask edited(sim, task::TaskConfig{});
-  EXPECT_NE(thrown_by([&] { task::episodes_on(edited, read); }).find("changed since its episodes were drawn"),
+  EXPECT_NE(test::error_message([&] { task::episodes_on(edited, read); }).find("changed since its episodes were drawn"),
             std::string::npos);
 
   const auto bad = dir.write("bad.json", "{\"format\": \"something-else\"}");
-  EXPECT_NE(thrown_by([&] { task::read_episode_file(bad); }).find("not an episodes file"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { task::read_episode_file(bad); }).find("not an episodes file"), std::string::npos);
   std::string text = read_file(file);
   text.replace(text.find("\"start_pose\""), 12, "\"begin_pose\"");
   const auto missing = dir.write("missing.json", text);
-  EXPECT_NE(thrown_by([&] { task::read_episode_file(missing); }).find("episode 0 has no 'start_pose'"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { task::read_episode_file(missing); }).find("episode 0 has no 'start_pose'"), std::string::npos);
 }
 
 }  // namespace

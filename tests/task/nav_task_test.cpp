@@ -8,6 +8,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/task/nav_task.hpp"
 #include "hernav/task/reward.hpp"
+#include "../support/error_message.hpp"
 #include "../sim/sim_test_support.hpp"
 
 namespace hernav {
@@ -17,15 +18,6 @@ using sim::Action;
 using sim::NavGrid;
 
 int act(Action a) { return static_cast<int>(a); }
-
-std::string error_of(const auto& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(NavTask, DrawsAGoalFartherThanTheSuccessDistance) {
   task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
@@ -61,7 +53,7 @@ TEST(NavTask, ReachingTwoCellsFromTheGoalSucceeds) {
   EXPECT_EQ(r.reward, 0.0);  // the shaped reward's success
   EXPECT_TRUE(episodes.over());
   EXPECT_TRUE(episodes.record().success);
-  EXPECT_NE(error_of([&] { episodes.step(act(Action::MoveAhead)); }).find("the episode is over"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { episodes.step(act(Action::MoveAhead)); }).find("the episode is over"), std::string::npos);
 }
 
 TEST(NavTask, CollisionEndsTheEpisodeUnderTheThesisRule) {
@@ -128,12 +120,12 @@ TEST(NavTask, SameSeedGivesTheSameEpisodes) {
 
 TEST(NavTask, MisuseIsAClearError) {
   task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
-  EXPECT_NE(error_of([&] { episodes.step(0); }).find("call reset before the first step"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { episodes.step(0); }).find("call reset before the first step"), std::string::npos);
   Rng rng(2);
   episodes.reset(rng);
-  EXPECT_NE(error_of([&] { episodes.step(3); }).find("action 3 is out of range"), std::string::npos);
-  EXPECT_NE(error_of([&] { episodes.episode(0, 1 << 20, 0); }).find("is not on the grid"), std::string::npos);
-  EXPECT_NE(error_of([&] { episodes.episode(4, 0, 0); }).find("no scene 4"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { episodes.step(3); }).find("action 3 is out of range"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { episodes.episode(0, 1 << 20, 0); }).find("is not on the grid"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { episodes.episode(4, 0, 0); }).find("no scene 4"), std::string::npos);
 }
 
 // The record is the sum of its steps, and the rules score a step of any goal (HER's relabelling)
