@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""hernav's networks beside PyTorch in the same minutes: rounds that alternate `hernav bench nn`
+and torch_reference.py (PyTorch fp32 and its bf16 autocast) on the same networks, 2 threads each,
+then the ratio of hernav's time to the faster of PyTorch's two, per network, over the rounds'
+medians. The networks: table A.3's autoencoder at 64², 128² and 256² and the default preset's at
+64² (its linear path included); the DRQN update of the thesis's head and of the default preset's.
+
+    compare.py --python build/venv-sb3/bin/python [--hernav build/bin/hernav] [--rounds 3]
+               [--precision auto] [--json experiments/nn-speed/results/NAME.json]
+"""
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.join(HERE, "..", "..")
+REFERENCE = os.path.join(HERE, "torch_reference.py")
+
+
+def cpu():
+    info = open("/proc/cpuinfo").read()
+    return re.search(r"^model name\s*:\s*(.+)$", info, re.M).group(1).strip()
+
+
+def hernav_bench(hernav, precision, default):
+    """{network: seconds} from one `hernav bench nn --json`."""
+    args = [hernav, "-q", "bench", "nn", "--threads", "2", "--precision", precision, "--json"]
+    if default:
+        args.insert(4, os.path.join(ROOT, "configs", "default.yaml"))
+    out = json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout.strip().splitlines()[-1])
+    prefix = "default" if default else "thesis"
+    times = {f"{prefix} ae {res}": s for res, s in out["ae_train_step_s"].items()}
+    times[f"{prefix} drqn"] = out["drqn_update_ms"] / 1e3
+    return times, out["precision"]
+
+
+def torch_bench(python, what, bf16, extra):
+    args = [python, REFERENCE, what, "--threads", "2"] + extra + (["--bf16"] if bf16 else [])
+    text = subprocess.run(args, capture_output=True, text=True, check=True).stdout
+    if what == "ae":
+        return float(re.search(r"train step ([0-9.]+) s", text).group(1))
+    return float(re.search(r"([0-9.]+) ms/update", text).group(1)) / 1e3
+
+
+def one_round(args):
+    times = {}
+    for default in (False, True):
+        ours, precision = hernav_bench(args.hernav, args.precision, default)
+        times.update({f"hernav {k}": v for k, v in ours.items()})
+    for bf16 in (False, True):
+        kind = "bf16" if bf16 else "fp32"
+        for res in (64, 128, 256):
+            times[f"torch {kind} thesis ae {res}"] = torch_bench(args.python, "ae", bf16, ["--res", str(res)])
+        times[f"torch {kind} default ae 64"] = torch_bench(args.python, "ae", bf16, ["--preset", "default", "--res", "64"])
+        times[f"torch {kind} thesis drqn"] = torch_bench(args.python, "drqn", bf16, [])
+        times[f"torch {kind} default drqn"] = torch_bench(
+            args.python, "drqn", bf16, ["--preset", "default", "--components", "64", "--lstm", "64", "--fc", "128"])
+    return times, precision
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--python", required=True, help="a Python with PyTorch")
+    parser.add_argument("--hernav", default=os.path.join(ROOT, "build", "bin", "hernav"))
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--precision", default="auto")
+    parser.add_argument("--json")
+    args = parser.parse_args()
+    rounds, precision = [], None
+    for r in range(args.rounds):
+        times, precision = one_round(args)
+        rounds.append(times)
+        print(f"round {r + 1}: " + ", ".join(f"{k} {v:.4f}" for k, v in times.items()), file=sys.stderr)
+    median = {k: statistics.median(t[k] for t in rounds) for k in rounds[0]}
+    networks = [k[len("hernav "):] for k in median if k.startswith("hernav ")]
+    ratios = {}
+    for net in networks:
+        best = min(median[f"torch fp32 {net}"], median[f"torch bf16 {net}"])
+        ratios[net] = median[f"hernav {net}"] / best
+        print(f"{net}: hernav {median['hernav ' + net]:.4f} s, PyTorch fp32 {median['torch fp32 ' + net]:.4f} s, "
+              f"bf16 {median['torch bf16 ' + net]:.4f} s: {ratios[net]:.2f}x the faster")
+    result = {"cpu": cpu(), "threads": 2, "precision": precision, "rounds": rounds, "median_s": median,
+              "ratio_to_faster_pytorch": ratios}
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(result, f, indent=1)
+            f.write("\n")
+
+
+if __name__ == "__main__":
+    main()
