@@ -51,6 +51,12 @@ class Agent:
         needs the heading, info["pose"][2] of hernav.Env."""
         return self._policy.sees_heading
 
+    @property
+    def sees_depth(self):
+        """Whether the agent sees a depth strip (rl.depth_strip): act() then needs the
+        observation's "depth" (hernav.Env(depth=True))."""
+        return self._policy.sees_depth
+
     def act(self, observation, heading=None):
         """The greedy action for `observation` (a hernav.Env observation dict); `heading` (0..3,
         info["pose"][2]) for an agent that sees_heading."""
@@ -64,10 +70,17 @@ class Agent:
             self._fresh = False
         position = tuple(float(v) for v in observation["position"])
         goal = tuple(float(v) for v in observation["goal"])
+        depth = None
+        if self.sees_depth:
+            if "depth" not in observation:
+                raise _hernav.HernavError("act: this agent sees a depth strip; make the env with depth=True")
+            depth = np.ascontiguousarray(observation["depth"], dtype=np.float32)
         if "rgb" in observation:
-            return self._policy.act_frame(np.ascontiguousarray(observation["rgb"], dtype=np.uint8), position, goal, heading)
+            rgb = np.ascontiguousarray(observation["rgb"], dtype=np.uint8)
+            return self._policy.act_frame(rgb, position, goal, heading, depth)
         if "latent" in observation:
-            return self._policy.act(np.ascontiguousarray(observation["latent"], dtype=np.float32), position, goal, heading)
+            latent = np.ascontiguousarray(observation["latent"], dtype=np.float32)
+            return self._policy.act(latent, position, goal, heading, depth)
         raise _hernav.HernavError("act: the observation has neither rgb nor latent")
 
     @property

@@ -242,21 +242,26 @@ void bind_trained(nb::module_& m) {
       .def_prop_ro("sees_position", &Policy::sees_position)
       .def_prop_ro("sees_heading", &Policy::sees_heading)
       .def("begin_episode", &Policy::begin_episode, "previous_action"_a)
+      .def_prop_ro("sees_depth", &Policy::sees_depth)
       .def("act",
            [](Policy& p, Array<const float> latent, std::pair<double, double> position, std::pair<double, double> goal,
-              int heading) {
+              int heading, std::optional<Array<const float>> depth) {
              checked(latent, static_cast<std::size_t>(p.latent_size()), "latent");
+             if (depth && depth->ndim() != 2) fail("act: expected a depth image of shape (H, W), float32");
              return p.act(latent.data(), {float(position.first), float(position.second)}, heading,
-                          {float(goal.first), float(goal.second)});
-           }, "latent"_a, "position"_a, "goal"_a, "heading"_a = 0)
+                          {float(goal.first), float(goal.second)}, depth ? depth->data() : nullptr,
+                          depth ? static_cast<int>(depth->shape(1)) : 0, depth ? static_cast<int>(depth->shape(0)) : 0);
+           }, "latent"_a, "position"_a, "goal"_a, "heading"_a = 0, "depth"_a = nb::none())
       .def("act_frame",
            [](Policy& p, Array<const std::uint8_t> rgb, std::pair<double, double> position, std::pair<double, double> goal,
-              int heading) {
+              int heading, std::optional<Array<const float>> depth) {
              if (rgb.ndim() != 3 || rgb.shape(2) != 3) fail("act: expected an rgb frame of shape (H, W, 3), uint8");
+             if (depth && (depth->ndim() != 2 || depth->shape(0) != rgb.shape(0) || depth->shape(1) != rgb.shape(1)))
+               fail("act: expected a depth image of the frame's shape (H, W), float32");
              return p.act_frame(rgb.data(), static_cast<int>(rgb.shape(1)), static_cast<int>(rgb.shape(0)),
                                 {float(position.first), float(position.second)}, heading,
-                                {float(goal.first), float(goal.second)});
-           }, "rgb"_a, "position"_a, "goal"_a, "heading"_a = 0)
+                                {float(goal.first), float(goal.second)}, depth ? depth->data() : nullptr);
+           }, "rgb"_a, "position"_a, "goal"_a, "heading"_a = 0, "depth"_a = nb::none())
       .def_prop_ro("q_values", [](const Policy& p) { return p.q_values(); });
 }
 

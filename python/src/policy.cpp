@@ -47,7 +47,8 @@ Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_
   x_.resize({1, 1, layout_.size()});
   h_.resize({1, network.lstm_units});
   c_.resize({1, network.lstm_units});
-  code_.resize(static_cast<std::size_t>(layout_.latent));
+  depth_strip_ = config.rl.depth_strip;
+  code_.resize(static_cast<std::size_t>(layout_.latent + layout_.depth));
   frame_code_.resize(static_cast<std::size_t>(encoder_.latent_size()));
   q_.resize(static_cast<std::size_t>(layout_.actions));
   begin_episode(0);
@@ -61,8 +62,11 @@ void Policy::begin_episode(int previous_action) {
   previous_action_ = previous_action;
 }
 
-int Policy::act(const float* latent, const Eigen::Vector2f& position, int heading, const Eigen::Vector2f& goal) {
+int Policy::act(const float* latent, const Eigen::Vector2f& position, int heading, const Eigen::Vector2f& goal,
+                const float* depth, int width, int height) {
+  if (sees_depth() && !depth) fail("act: this agent sees a depth strip; make the env with depth=True");
   latent_transform_.apply(latent, encoder_.latent_size(), code_.data());
+  if (sees_depth()) task::pool_depth_strip(depth, width, height, depth_strip_, code_.data() + layout_.latent);
   task::write_observation(layout_, code_.data(), position, heading, goal, previous_action_, x_.data());
   const nn::Tensor<float>& q = network_->forward(x_, &h_, &c_);
   std::copy_n(network_->lstm().final_h().data(), h_.size(), h_.data());
@@ -73,9 +77,9 @@ int Policy::act(const float* latent, const Eigen::Vector2f& position, int headin
 }
 
 int Policy::act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position, int heading,
-                      const Eigen::Vector2f& goal) {
+                      const Eigen::Vector2f& goal, const float* depth) {
   encoder_.encode(rgb, 1, width, height, frame_code_.data());
-  return act(frame_code_.data(), position, heading, goal);
+  return act(frame_code_.data(), position, heading, goal, depth, width, height);
 }
 
 }  // namespace hernav::python

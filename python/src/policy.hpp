@@ -13,6 +13,7 @@
 #include "hernav/pipeline/config.hpp"
 #include "hernav/rl/drqn_network.hpp"
 #include "hernav/rl/latent_transform.hpp"
+#include "hernav/task/depth_strip.hpp"
 #include "hernav/task/observation.hpp"
 
 namespace hernav::python {
@@ -48,21 +49,26 @@ class Policy {
   bool sees_heading() const { return layout_.goal_frame == task::GoalFrame::agent; }
   // Zeroes the LSTM state; `previous_action` is the episode's first previous action.
   void begin_episode(int previous_action);
+  // Whether it sees a depth strip (rl.depth_strip), which needs the depth image.
+  bool sees_depth() const { return layout_.depth > 0; }
   // One greedy step from a raw (unstandardised) code: returns the action, keeps the Q-values.
-  // `heading` is the grid's (0..3); only an agent that sees_heading() reads it.
-  int act(const float* latent, const Eigen::Vector2f& position, int heading, const Eigen::Vector2f& goal);
-  // The same from an RGB8 frame, encoded first.
+  // `heading` is the grid's (0..3); only an agent that sees_heading() reads it. `depth` (width x
+  // height metres) is read by an agent that sees_depth() only, and it needs one.
+  int act(const float* latent, const Eigen::Vector2f& position, int heading, const Eigen::Vector2f& goal,
+          const float* depth = nullptr, int width = 0, int height = 0);
+  // The same from an RGB8 frame, encoded first; `depth` has the frame's size.
   int act_frame(const std::uint8_t* rgb, int width, int height, const Eigen::Vector2f& position, int heading,
-                const Eigen::Vector2f& goal);
+                const Eigen::Vector2f& goal, const float* depth = nullptr);
   const std::vector<float>& q_values() const { return q_; }
 
  private:
   std::unique_ptr<rl::DrqnNetwork> network_;
   task::ObservationLayout layout_;
+  task::DepthStripConfig depth_strip_;
   rl::LatentTransform latent_transform_;
   Encoder encoder_;
   nn::Tensor<float> x_, h_, c_;
-  std::vector<float> code_, frame_code_, q_;  // the transformed input code; a frame's raw code
+  std::vector<float> code_, frame_code_, q_;  // the transformed input code and depth strip; a frame's raw code
   int previous_action_ = 0;
 };
 

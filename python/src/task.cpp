@@ -43,6 +43,10 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
   ae::FrozenEncoder encoder(run_encoder(run, latents_from), nn::inference_precision(run.precision));
   latents_ = std::make_unique<task::LatentTable>(encoder.latent_size());
   rl::encode_all_poses(*frames_, encoder, *latents_);
+  // The agent's depth strip after each code, so that a peer sees what the run's agent saw.
+  if (run.rl.depth_strip.on() && !config_.sim.camera.depth)
+    fail("latents_from: ", latents_from.string(), "'s agent sees a depth strip; make the env with depth=True");
+  *latents_ = rl::with_depth_strips(*frames_, std::move(*latents_), run.rl.depth_strip);
   if (standardize) *latents_ = rl::LatentTransform::fit(*latents_, latents_->scenes(), true, 0).apply(*latents_);
   const auto dim = static_cast<std::size_t>(latents_->dim());
   latent_low_.assign(dim, std::numeric_limits<float>::infinity());

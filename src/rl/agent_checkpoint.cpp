@@ -5,7 +5,9 @@
 namespace hernav::rl {
 
 std::string network_description(const NetworkConfig& n) {
-  return cat("latent ", n.latent, n.image ? "" : " (blind)", ", position ", n.position, ", goal ", n.goal, ", actions ",
+  // The depth strip is named only when there is one, so older checkpoints keep their description.
+  return cat("latent ", n.latent, n.image ? "" : " (blind)", n.depth > 0 ? cat(", depth strip ", n.depth) : std::string(),
+             ", position ", n.position, ", goal ", n.goal, ", actions ",
              n.actions, ", lstm ", n.lstm_units, ", fc ", n.fc_units);
 }
 

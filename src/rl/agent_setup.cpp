@@ -7,6 +7,7 @@ namespace hernav::rl {
 NetworkConfig network_for(const RlConfig& rl, int latent, int actions) {
   NetworkConfig n = rl.network;
   n.latent = rl.train.latent_components > 0 ? rl.train.latent_components : latent;
+  n.depth = rl.depth_strip.size();
   n.position = rl.positions() ? 2 : 0;
   n.goal = task::goal_input_size(rl.goal_frame);
   n.image = rl.images();
@@ -18,7 +19,8 @@ task::ObservationLayout layout_for(const NetworkConfig& network) {
   // The goal's input size says its frame (network_for sets it from rl.goal_frame).
   const auto frame = network.goal == task::goal_input_size(task::GoalFrame::agent) ? task::GoalFrame::agent
                                                                                     : task::GoalFrame::world;
-  return task::ObservationLayout{network.latent, network.position > 0, network.actions, frame, network.image};
+  return task::ObservationLayout{network.latent, network.position > 0, network.actions, frame, network.image,
+                                 network.depth};
 }
 
 std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesystem::path& run_dir) {
@@ -38,10 +40,18 @@ sim::SimConfig evaluation_scenes(const sim::SimConfig& sim, const RlConfig& rl,
 }
 
 task::LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform,
-                                const std::filesystem::path& cache) {
+                                const std::filesystem::path& cache, const task::DepthStripConfig& strip) {
   task::LatentTable table(encoder.latent_size());
   encode_all_poses(env, encoder, table, cache);
-  return transform.empty() ? table : transform.apply(table);
+  return with_depth_strips(env, transform.empty() ? std::move(table) : transform.apply(table), strip, cache);
+}
+
+task::LatentTable with_depth_strips(sim::Env& env, task::LatentTable codes, const task::DepthStripConfig& strip,
+                                    const std::filesystem::path& cache) {
+  if (!strip.on()) return codes;
+  task::LatentTable strips(strip.size());
+  strip_all_poses(env, strip, strips, cache);
+  return task::join_columns(codes, strips);
 }
 
 }  // namespace hernav::rl

@@ -7,6 +7,7 @@
 #include "hernav/core/files.hpp"
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
+#include "hernav/task/depth_strip.hpp"
 
 namespace hernav::rl {
 namespace {
@@ -15,16 +16,19 @@ constexpr char kMagic[8] = {'H', 'N', 'C', 'O', 'D', 'E', 'S', '1'};
 
 std::uint32_t crc_of_text(const std::string& s, std::uint32_t seed) { return crc32_of(s.data(), s.size(), seed); }
 
-// The cache file of scene `s`: everything its codes depend on, as one CRC-32.
-std::filesystem::path cache_file(const std::filesystem::path& cache, std::uint32_t encoder_key, const sim::Env& env,
-                                 int s) {
+// The cache file of scene `s`: everything its table depends on, as one CRC-32 seeded with
+// `what_key` (the encoder, or the depth strip's shape). Whether depth is read back changes no
+// colour, so the image codes' key leaves camera.depth out.
+std::filesystem::path cache_file(const std::filesystem::path& cache, std::uint32_t what_key, const sim::Env& env,
+                                 int s, const char* extension, bool depth_matters) {
   sim::SimConfig config = env.config();
   config.scenes.clear();
-  std::uint32_t key = crc_of_text(config::to_yaml(config), encoder_key);
+  if (!depth_matters) config.camera.depth = false;
+  std::uint32_t key = crc_of_text(config::to_yaml(config), what_key);
   key = crc_of_text(read_file(env.world(s).scene.file), key);
   key = crc_of_text(std::to_string(env.world(s).grid->pose_count()), key);
   char name[32];
-  std::snprintf(name, sizeof name, "%08x.codes", key);
+  std::snprintf(name, sizeof name, "%08x.%s", key, extension);
   return cache / name;
 }
 
@@ -70,7 +74,7 @@ void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTab
   for (int s = 0; s < env.scene_count(); ++s) {
     const int poses = env.world(s).grid->pose_count();
     const int index = table.add_scene(poses);
-    const std::filesystem::path file = cache.empty() ? std::filesystem::path() : cache_file(cache, encoder_key, env, s);
+    const std::filesystem::path file = cache.empty() ? std::filesystem::path() : cache_file(cache, encoder_key, env, s, "codes", false);
     if (!file.empty() && read_codes(file, poses, table.dim(), table.code(index, 0))) {
       ++cached;
       done += poses;
@@ -95,6 +99,48 @@ void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTab
   }
   progress.finish();
   if (!cache.empty()) log::info("encode poses: ", cached, " of ", env.scene_count(), " rooms from ", cache.string());
+}
+
+void strip_all_poses(sim::Env& env, const task::DepthStripConfig& strip, task::LatentTable& table,
+                     const std::filesystem::path& cache) {
+  constexpr int kBatch = 64;
+  if (table.dim() != strip.size()) fail("depth strips: a table of ", table.dim(), " numbers for ", strip.size());
+  if (!env.config().camera.depth)
+    fail("rl.depth_strip: the camera renders no depth; set sim.camera.depth=true (configs load it so)");
+  std::uint32_t strip_key = 0;
+  if (!cache.empty()) {
+    make_directories(cache);
+    strip_key = crc_of_text(config::to_yaml(strip), 0);
+  }
+  std::int64_t total = 0;
+  for (int s = 0; s < env.scene_count(); ++s) total += env.world(s).grid->pose_count();
+  Progress progress("depth strips", total);
+  std::int64_t done = 0;
+  for (int s = 0; s < env.scene_count(); ++s) {
+    const int poses = env.world(s).grid->pose_count();
+    const int index = table.add_scene(poses);
+    const std::filesystem::path file =
+        cache.empty() ? std::filesystem::path() : cache_file(cache, strip_key, env, s, "strips", true);
+    if (!file.empty() && read_codes(file, poses, table.dim(), table.code(index, 0))) {
+      done += poses;
+      progress.update(done);
+      continue;
+    }
+    sim::FrameSource& frames = env.frames(s);
+    std::vector<int> asked;
+    for (int begin = 0; begin < poses; begin += kBatch) {
+      const int end = std::min(poses, begin + kBatch);
+      asked.clear();
+      for (int p = begin; p < end; ++p) asked.push_back(p);
+      int p = begin;
+      for (const sim::FrameView& f : frames.frames(asked))
+        task::pool_depth_strip(f.depth, f.width, f.height, strip, table.code(index, p++));
+      done += end - begin;
+      progress.update(done);
+    }
+    if (!file.empty()) write_codes(file, poses, table.dim(), table.code(index, 0));
+  }
+  progress.finish();
 }
 
 }  // namespace hernav::rl

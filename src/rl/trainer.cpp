@@ -152,6 +152,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
   if (run_id_.empty()) run_id_ = new_run_id();
   check_ranks_agree();
   if (!latent_transform_.empty()) latents_ = latent_transform_.apply(latents_);
+  latents_ = with_depth_strips(task_.sim(), std::move(latents_), rl.depth_strip, rl.train.latent_cache.path());
 
   const sim::SimConfig eval_scenes = evaluation_scenes(sim_config, rl);
   const task::TaskConfig eval_rules = evaluation_rules(task_config);
@@ -159,7 +160,8 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
   eval_task_ = separate_eval ? std::make_unique<task::NavTask>(eval_scenes, eval_rules)
                              : std::make_unique<task::NavTask>(eval_scenes, eval_rules, task_.sim().worlds());
   if (separate_eval)
-    eval_latents_ = encode_scenes(eval_task_->sim(), encoder_, latent_transform_, rl.train.latent_cache.path());
+    eval_latents_ = encode_scenes(eval_task_->sim(), encoder_, latent_transform_, rl.train.latent_cache.path(),
+                                  rl.depth_strip);
   actor_ = std::make_unique<Agent>(learner_.online(), layout_, latents_, envs_);
   eval_actor_ = std::make_unique<Agent>(learner_.online(), layout_, separate_eval ? eval_latents_ : latents_);
   actor_->set_oracle(rl.oracle);

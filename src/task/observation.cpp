@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hernav/core/error.hpp"
+
 namespace hernav::task {
 
 int LatentTable::add_scene(int poses) {
@@ -10,9 +12,24 @@ int LatentTable::add_scene(int poses) {
   return static_cast<int>(codes_.size()) - 1;
 }
 
+LatentTable join_columns(const LatentTable& a, const LatentTable& b) {
+  if (a.scenes() != b.scenes()) fail("latent tables: ", a.scenes(), " scenes against ", b.scenes());
+  LatentTable joined(a.dim() + b.dim());
+  for (int s = 0; s < a.scenes(); ++s) {
+    if (a.poses(s) != b.poses(s)) fail("latent tables: scene ", s, " has ", a.poses(s), " poses against ", b.poses(s));
+    const int index = joined.add_scene(a.poses(s));
+    for (int p = 0; p < a.poses(s); ++p) {
+      float* out = std::copy_n(a.code(s, p), a.dim(), joined.code(index, p));
+      std::copy_n(b.code(s, p), b.dim(), out);
+    }
+  }
+  return joined;
+}
+
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
                        int heading, const Eigen::Vector2f& goal, int previous_action, float* out) {
   out = layout.image ? std::copy(latent, latent + layout.latent, out) : std::fill_n(out, layout.latent, 0.0f);
+  out = std::copy(latent + layout.latent, latent + layout.latent + layout.depth, out);  // blind keeps its depth
   if (layout.position) {
     *out++ = position.x();
     *out++ = position.y();

@@ -64,5 +64,44 @@ TEST(LatentCache, ASecondEncodingReadsTheSameCodesAndADamagedFileIsEncodedAgain)
   EXPECT_EQ(cache_files(cache).size(), 3u);
 }
 
+TEST(LatentCache, DepthStripsMatchTheRenderedDepthAndAreReadBackFromTheirOwnFile) {
+  test::TinyAgentSetup s("strip_cache");
+  const auto cache = s.run_dir / "cache";
+  auto sim = s.sim;
+  sim.camera.depth = true;
+  sim::Env env(sim);
+  task::DepthStripConfig strip;
+  strip.columns = 4;
+  strip.rows = 2;
+  task::LatentTable first(strip.size()), second(strip.size());
+  rl::strip_all_poses(env, strip, first, cache);
+  ASSERT_EQ(cache_files(cache).size(), 1u);
+  rl::strip_all_poses(env, strip, second, cache);
+  EXPECT_EQ(all_codes(second), all_codes(first));
+  // Pose by pose, the strip is the pooled depth image of that pose's frame.
+  std::vector<float> expected(static_cast<std::size_t>(strip.size()));
+  float nearest = 1.0f, farthest = 0.0f;
+  for (int pose = 0; pose < first.poses(0); pose += 7) {
+    const sim::FrameView f = env.frames(0).frame(pose);
+    task::pool_depth_strip(f.depth, f.width, f.height, strip, expected.data());
+    EXPECT_EQ(std::vector<float>(first.code(0, pose), first.code(0, pose) + strip.size()), expected) << pose;
+    for (float v : expected) {
+      nearest = std::min(nearest, v);
+      farthest = std::max(farthest, v);
+    }
+  }
+  EXPECT_LT(nearest, farthest) << "some poses face nearer surfaces than others";
+  // A camera without depth is refused; the image codes' key ignores camera.depth.
+  sim::Env flat(s.sim);
+  task::LatentTable third(strip.size());
+  EXPECT_THROW(rl::strip_all_poses(flat, strip, third, cache), Error);
+  ae::FrozenEncoder encoder(RunFiles(s.run_dir).ae_best());
+  task::LatentTable codes_with(encoder.latent_size()), codes_without(encoder.latent_size());
+  rl::encode_all_poses(env, encoder, codes_with, cache);
+  rl::encode_all_poses(flat, encoder, codes_without, cache);
+  EXPECT_EQ(cache_files(cache).size(), 2u) << "one strips file, one codes file";
+  EXPECT_EQ(all_codes(codes_with), all_codes(codes_without));
+}
+
 }  // namespace
 }  // namespace hernav

@@ -16,8 +16,8 @@
 namespace hernav::rl {
 
 // The network sizes the config implies: the encoder's code of `latent` numbers (or as many of its
-// principal components as rl.train.latent_components asks for), the position when rl.inputs
-// says so, the goal, and one-hot actions of the action set.
+// principal components as rl.train.latent_components asks for) and the depth strip, the
+// position when rl.inputs says so, the goal, and one-hot actions of the action set.
 NetworkConfig network_for(const RlConfig& rl, int latent, int actions);
 task::ObservationLayout layout_for(const NetworkConfig& network);
 
@@ -28,9 +28,14 @@ std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesyst
 sim::SimConfig evaluation_scenes(const sim::SimConfig& sim, const RlConfig& rl,
                                  const std::vector<std::filesystem::path>& scenes = {});
 
-// The latent code of every reachable pose of env's scenes, through `transform` unless it is empty;
-// `cache` (rl.train.latent_cache) keeps each room's codes on disk (latent_cache.hpp).
+// The latent code of every reachable pose of env's scenes, through `transform` unless it is empty,
+// then its depth strip when `strip` is on; `cache` (rl.train.latent_cache) keeps each room's
+// codes and strips on disk (latent_cache.hpp).
 task::LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform = {},
-                                const std::filesystem::path& cache = {});
+                                const std::filesystem::path& cache = {}, const task::DepthStripConfig& strip = {});
+
+// `codes` with every pose's depth strip after its code; `codes` itself when the strip is off.
+task::LatentTable with_depth_strips(sim::Env& env, task::LatentTable codes, const task::DepthStripConfig& strip,
+                                    const std::filesystem::path& cache = {});
 
 }  // namespace hernav::rl

@@ -7,6 +7,7 @@
 
 #include "hernav/ae/encoder.hpp"
 #include "hernav/sim/env.hpp"
+#include "hernav/task/depth_strip.hpp"
 #include "hernav/task/observation.hpp"
 
 namespace hernav::rl {
@@ -17,5 +18,11 @@ namespace hernav::rl {
 // (camera, grid, randomisation; not the scene list) and the scene.yaml's bytes.
 void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTable& table,
                       const std::filesystem::path& cache = {});
+
+// The same for the depth strip of every pose (`table` of strip.size() numbers; env's camera must
+// render depth), cached as cache/<key>.strips, keyed by the strip's shape, the sim config and
+// the scene.
+void strip_all_poses(sim::Env& env, const task::DepthStripConfig& strip, task::LatentTable& table,
+                     const std::filesystem::path& cache = {});
 
 }  // namespace hernav::rl

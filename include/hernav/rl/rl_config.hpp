@@ -7,6 +7,7 @@
 #include "hernav/rl/network_config.hpp"
 #include "hernav/rl/replay_config.hpp"
 #include "hernav/rl/train_config.hpp"
+#include "hernav/task/depth_strip.hpp"
 #include "hernav/task/observation.hpp"
 
 namespace hernav::rl {
@@ -24,6 +25,7 @@ struct RlConfig {
   AgentInputs inputs = AgentInputs::images_and_positions;  // table A.2: latent + position, or latent only
   task::GoalFrame goal_frame = task::GoalFrame::world;     // the thesis's absolute goal, or PointNav's compass
   bool oracle = false;                                     // blocked moves masked out of every choice
+  task::DepthStripConfig depth_strip;                      // pooled depth after the image code (off: 0 columns)
   NetworkConfig network;
   UpdateConfig update;
   ReplayConfig replay;
@@ -45,6 +47,7 @@ struct RlConfig {
     v.field("goal_frame", goal_frame,
             "the goal as world (x, z) (thesis) or in the agent's frame: distance, sin/cos of its bearing and of the "
             "heading (PointNav's GPS + compass)");
+    v.section("depth_strip", depth_strip);
     v.section("network", network);
     v.section("update", update);
     v.section("replay", replay);

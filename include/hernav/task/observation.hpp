@@ -1,5 +1,5 @@
 // The task's sensors: what the agent sees at each step (thesis §3.2.2) — the frozen encoder's
-// latent code of the frame, the agent's position (for `images_and_positions`), the episode's goal,
+// latent code of the frame (and the depth strip, depth_strip.hpp), the agent's position (for `images_and_positions`), the episode's goal,
 // and the previous action as a one-hot. NavTask::observe (acting) and the replay build it with
 // the same function, so a new input is one change here.
 #pragma once
@@ -26,7 +26,8 @@ struct ObservationLayout {
   int actions = 3;
   GoalFrame goal_frame = GoalFrame::world;
   bool image = true;  // false: the code's place holds zeros (a blind reference agent)
-  int size() const { return latent + (position ? 2 : 0) + goal_input_size(goal_frame) + actions; }
+  int depth = 0;      // the depth strip's numbers, after the code in the same table row
+  int size() const { return latent + depth + (position ? 2 : 0) + goal_input_size(goal_frame) + actions; }
 };
 
 // Latent codes by (scene, pose): each reachable pose is encoded once per training run.
@@ -48,7 +49,12 @@ class LatentTable {
   std::vector<std::vector<float>> codes_;
 };
 
-// Writes one observation (layout.size() floats) into `out`; `heading` is the grid's (0..3, a
+// Each pose's entry of `a` followed by its entry of `b` (an Error unless both hold the same
+// scenes and poses): the image code, then the depth strip.
+LatentTable join_columns(const LatentTable& a, const LatentTable& b);
+
+// Writes one observation (layout.size() floats) into `out`: `latent` holds the pose's code and
+// then its depth strip (layout.latent + layout.depth floats); `heading` is the grid's (0..3, a
 // quarter turn each, sim/nav_grid.hpp), used by the agent frame only.
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
                        int heading, const Eigen::Vector2f& goal, int previous_action, float* out);
