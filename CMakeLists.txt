@@ -94,3 +94,13 @@ endif()
 if(HERNAV_PYTHON)
   add_subdirectory(python)
 endif()
+
+# `package:` paths in scenes (docs/scenes.md) ask the Python the build was configured with for a
+# package's folder, unless $HERNAV_PYTHON names another. Defined on the one source that reads it
+# (it skips the precompiled header, built without the definition), so a new Python rebuilds one file.
+set(python_package_source "${CMAKE_CURRENT_SOURCE_DIR}/src/core/python_package.cpp")
+set_source_files_properties("${python_package_source}" PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+if(Python_EXECUTABLE)
+  set_property(SOURCE "${python_package_source}" APPEND PROPERTY COMPILE_DEFINITIONS
+               "HERNAV_BUILD_PYTHON=\"${Python_EXECUTABLE}\"")
+endif()

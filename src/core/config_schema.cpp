@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "hernav/core/files.hpp"
+#include "hernav/core/python_package.hpp"
 
 namespace hernav::config {
 
@@ -116,6 +117,15 @@ void Reader::read_value(const YAML::Node& node, const std::string& key, Path& va
   if (!node.IsScalar() || !parse_scalar(node, text)) error(node, key, "expected a path, got ", describe(node));
   if (text.empty()) {
     value.value.clear();
+    return;
+  }
+  // package:NAME/PATH names a file of an installed Python package (core/python_package.hpp).
+  if (is_package_path(text)) {
+    try {
+      value.value = resolve_package_path(text).string();
+    } catch (const Error& e) {
+      error(node, key, e.what());
+    }
     return;
   }
   std::filesystem::path p(text);
