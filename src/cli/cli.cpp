@@ -4,6 +4,7 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/core/stop_request.hpp"
 
 namespace hernav::cli {
@@ -11,6 +12,15 @@ namespace hernav::cli {
 Config ConfigOptions::load() const {
   Config config = pipeline::load_config(file, overrides);
   if (!run_dir.empty()) config.run_dir = run_dir;
+  return config;
+}
+
+Config ConfigOptions::load_for_run() const {
+  const std::filesystem::path own = RunFiles(run_dir).config();
+  if (!file.empty() || run_dir.empty() || !std::filesystem::is_regular_file(own)) return load();
+  log::info("the run folder's own config: ", own.string());
+  Config config = pipeline::load_config(own.string(), overrides);
+  config.run_dir = run_dir;
   return config;
 }
 

@@ -1,5 +1,6 @@
-// `hernav eval [config.yaml] [--checkpoint C] [--scene S | --episodes-file F] [--goals G ...]
-// [--episodes N] [--json]`.
+// `hernav eval [config.yaml] [--run-dir D] [--checkpoint C] [--scene S | --episodes-file F]
+// [--goals G ...] [--episodes N] [--output O] [--json]`.
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -7,6 +8,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/json_writer.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/run_files.hpp"
 #include "hernav/pipeline/run_dir.hpp"
 #include "hernav/pipeline/stages.hpp"
 
@@ -20,6 +22,7 @@ void add_eval_command(CLI::App& app) {
     std::vector<std::string> goals;
     int episodes = 0;
     std::string episodes_file;
+    std::string output;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -42,9 +45,20 @@ void add_eval_command(CLI::App& app) {
       ->excludes("--scene")
       ->excludes("--goals")
       ->excludes(count);
+  command->add_option("--output", options->output,
+                      "folder for eval.json, episodes.csv and the figures (default: <run-dir>/eval, or "
+                      "runs/eval-<folder> for a shipped agent such as models/general)");
   command->add_flag("--json", options->json, "print the metrics as one JSON object");
   command->callback([options] {
-    const Config config = options->config.load();
+    const Config config = options->config.load_for_run();
+    std::filesystem::path output = options->output;
+    const std::filesystem::path run_dir = pipeline::run_folder(config);
+    // A shipped agent's folder stays as committed.
+    if (output.empty() && std::filesystem::is_regular_file(RunFiles(run_dir).shipped())) {
+      std::filesystem::path folder = std::filesystem::absolute(run_dir).lexically_normal();
+      if (folder.filename().empty()) folder = folder.parent_path();  // "models/general/"
+      output = std::filesystem::path("runs") / ("eval-" + folder.filename().string());
+    }
     std::vector<std::optional<task::GoalSet>> sets;
     for (const auto& g : options->goals) sets.push_back(config::from_name<task::GoalSet>(g));  // checked by IsMember
     if (sets.empty()) sets.emplace_back();  // rl.eval.goals
@@ -56,7 +70,9 @@ void add_eval_command(CLI::App& app) {
       request.episodes = options->episodes;
       request.goals = goals;
       request.episodes_file = options->episodes_file;
-      if (sets.size() > 1) request.output = pipeline::run_folder(config) / ("eval-" + std::string(config::name_of(*goals)));
+      request.output = output;
+      if (sets.size() > 1)
+        request.output = (output.empty() ? run_dir : output) / ("eval-" + std::string(config::name_of(*goals)));
       const auto result = pipeline::eval(config, request);
       const auto& m = result.metrics;
       const std::string name = options->episodes_file.empty() ? std::string(config::name_of(result.goals))

@@ -30,6 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::CommandRun;
 using test::hernav;
+using test::run_command;
 
 // `hernav ARGS`, started in the background with its output in `log`; returns its process id.
 pid_t start(const std::string& args, const fs::path& log) {
@@ -243,6 +244,25 @@ TEST_F(RunFolderTest, RunIdsTieEachFileToItsRunAndTrainRefusesAForeignEncoder) {
   EXPECT_EQ(YAML::LoadFile((run / "eval-validation" / "eval.json").string())["goals"].as<std::string>(), "validation");
   EXPECT_EQ(YAML::LoadFile((run / "eval-train" / "eval.json").string())["goals"].as<std::string>(), "train");
   EXPECT_NE(sets.out.find("{\"validation\":"), std::string::npos) << sets.out;
+  // A finished run evaluated with its folder alone: its own config (the bundled default would
+  // describe another network and fail), then a shipped copy of it: the report goes elsewhere,
+  // and the shipped folder is left as it was.
+  const CommandRun own = hernav("eval --run-dir " + run.string() + " --episodes 3");
+  ASSERT_EQ(own.exit_code, 0) << own.out;
+  EXPECT_NE(own.out.find("the run folder's own config"), std::string::npos) << own.out;
+  const fs::path shipped = dir_ / "shipped";
+  fs::create_directories(shipped);
+  for (const char* f : {"agent_latest.ckpt", "ae_best.ckpt", "config.resolved.yaml"}) fs::copy_file(run / f, shipped / f);
+  std::ofstream(shipped / "shipped.json") << "{}\n";
+  const CommandRun from_shipped = run_command("cd '" + dir_.string() + "' && " + std::string(HERNAV_BINARY) +
+                                              " eval --run-dir shipped --episodes 3");
+  ASSERT_EQ(from_shipped.exit_code, 0) << from_shipped.out;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "runs" / "eval-shipped" / "eval.json")) << from_shipped.out;
+  EXPECT_FALSE(fs::exists(shipped / "eval")) << "the shipped folder stays as committed";
+  const CommandRun elsewhere = hernav("eval --run-dir " + shipped.string() + " --episodes 3 --output " + (dir_ / "mine").string());
+  ASSERT_EQ(elsewhere.exit_code, 0) << elsewhere.out;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "mine" / "eval.json")) << elsewhere.out;
+
   const CommandRun unknown = hernav("eval " + args_ + " --goals held-out");
   EXPECT_NE(unknown.exit_code, 0);
   EXPECT_NE(unknown.out.find("--goals"), std::string::npos) << unknown.out;

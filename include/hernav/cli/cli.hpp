@@ -22,6 +22,9 @@ struct ConfigOptions {
 
   // Loads the config these options name, with --run-dir applied.
   Config load() const;
+  // The same, but with no config file given and a --run-dir that holds a run, that run's own
+  // config (config.resolved.yaml), then --set: what a finished run is evaluated with.
+  Config load_for_run() const;
 };
 
 // Adds the positional config and --set (and --run-dir when `with_run_dir`) to a command.

@@ -38,6 +38,10 @@ class RunFiles {
   std::filesystem::path train_log() const { return dir_ / "train.csv"; }
   std::filesystem::path eval_log() const { return dir_ / "eval.csv"; }
 
+  // A shipped agent's folder (models/general/) says so here, with where it came from; eval then
+  // writes its report elsewhere, so that the shipped files stay as committed.
+  std::filesystem::path shipped() const { return dir_ / "shipped.json"; }
+
   // eval: its folder (metrics and figures; `hernav eval --output` may name another).
   std::filesystem::path eval_dir() const { return dir_ / "eval"; }
   // The metrics file of an evaluation folder.
