@@ -118,3 +118,73 @@ configs:
     train_rooms: 100
     evaluate: [validation-rooms, bundled-rooms]
     set: [task.reward.collision=-5]
+  # The levers that helped alone, together, and the whole minus each of them.
+  - name: full
+    group: generalisation
+    description: compass, trained under the evaluation's rule at -5, epsilon to half the run, geodesic shaping
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [rl.goal_frame=agent, task.collision_ends_episode=true, task.reward.collision=-5, rl.epsilon.floor_at=0.5,
+          task.reward.distance=geodesic]
+  - name: full-minus-compass
+    group: generalisation
+    description: the full agent with the goal in world coordinates
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [task.collision_ends_episode=true, task.reward.collision=-5, rl.epsilon.floor_at=0.5,
+          task.reward.distance=geodesic]
+  - name: full-minus-collision-rule
+    group: generalisation
+    description: the full agent trained with collisions not ending the episode (-1)
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [rl.goal_frame=agent, rl.epsilon.floor_at=0.5, task.reward.distance=geodesic]
+  - name: full-minus-epsilon
+    group: generalisation
+    description: the full agent with the preset's epsilon schedule
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [rl.goal_frame=agent, task.collision_ends_episode=true, task.reward.collision=-5,
+          task.reward.distance=geodesic]
+  - name: full-minus-geodesic
+    group: generalisation
+    description: the full agent with straight-line shaping
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [rl.goal_frame=agent, task.collision_ends_episode=true, task.reward.collision=-5, rl.epsilon.floor_at=0.5]
+  # Depth to the agent: the camera's depth pooled into 8 x 4 blocks (nearest surface per block).
+  - name: depth
+    group: generalisation
+    description: a depth strip after the image code (8 x 4 blocks, clipped at 2 m)
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [rl.depth_strip.columns=8, rl.depth_strip.rows=4]
+  - name: compass-depth
+    group: generalisation
+    description: the goal in the agent's frame and the depth strip
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [rl.goal_frame=agent, rl.depth_strip.columns=8, rl.depth_strip.rows=4]
+  - name: full-depth
+    group: generalisation
+    description: the full agent and the depth strip
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [rl.goal_frame=agent, task.collision_ends_episode=true, task.reward.collision=-5, rl.epsilon.floor_at=0.5,
+          task.reward.distance=geodesic, rl.depth_strip.columns=8, rl.depth_strip.rows=4]

@@ -38,9 +38,11 @@ void add_experiment_command(CLI::App& app) {
                       "report. Under mpirun each rank runs its own shard");
   command->add_flag("--report-only", options->report_only, "rebuild the report from the finished runs, run nothing");
   command->add_flag("--open-test-set", options->open_test_set,
-                    "evaluate the sealed test set (test-rooms): once, for the final claim, after every choice is made");
+                    "evaluate the sealed test sets (test-rooms, hand-made-rooms): once, for the final claim, after every choice is "
+                    "made");
   command->add_flag("--shared-only", options->shared_only,
-                    "prepare the shared dataset and autoencoder only (before a job array of shards)");
+                    "prepare the shared dataset, autoencoder, rooms and episodes files only (before a job array of shards; "
+                    "it draws a sealed set's episodes, so that their file's hash is committed before the set is opened)");
   command->add_flag("--list", options->list, "print the planned runs and whether each is finished, run nothing");
   command->callback([options] {
     const StopOnSignal graceful_stop;  // Ctrl-C or SIGTERM: checkpoint, then say how to resume

@@ -171,7 +171,8 @@ EpisodeSetReport episode_set_report(const ExperimentConfig& e, const std::vector
       const auto collisions = estimate([](const EpisodeRow& r) { return r.collision ? 1.0 : 0.0; });
       const auto timeouts = estimate([](const EpisodeRow& r) { return r.timeout ? 1.0 : 0.0; });
       JsonObject cell;
-      cell.add("set", set)
+      cell.add("set", claim_set_name(set))
+          .add("episodes_file", "shared/episodes-" + set + ".json")
           .add("final", sealed_set(set))
           .add("name", arm.entry->name)
           .add("rules", arm.rules)

@@ -66,10 +66,15 @@ std::filesystem::path episodes_file(const std::filesystem::path& root, const std
   return root / "shared" / ("episodes-" + set + ".json");
 }
 
-// The rooms of an episodes-file set: validation-rooms, test-rooms or bundled-rooms.
+// The rooms of an episodes-file set: validation-rooms, test-rooms, bundled-rooms or hand-made-rooms.
 std::vector<std::filesystem::path> room_set_scenes(const ExperimentConfig& e, const std::filesystem::path& root,
                                                    const std::string& set) {
   if (set == "bundled-rooms") return bundled_scenes();
+  if (set == "hand-made-rooms") {
+    std::vector<std::filesystem::path> scenes;
+    for (const auto& s : e.room_sets.hand_made) scenes.push_back(s.path());
+    return scenes;
+  }
   const std::string name = set.substr(0, set.find('-'));  // validation, test
   const RoomSetConfig& r = name == "validation" ? e.room_sets.validation : e.room_sets.test;
   GeneratedRoomsConfig rooms;
@@ -143,7 +148,7 @@ void check_room_seeds(const ExperimentConfig& e, const pipeline::Config& shared,
   if (!options.open_test_set)
     for (const auto& entry : e.configs)
       for (const auto& set : entry.evaluate)
-        if (sealed_set(set) && !options.report_only)
+        if (sealed_set(set) && !options.report_only && !options.shared_only)  // drawing its episodes opens nothing
           fail("experiment: ", entry.name, " evaluates ", set,
                ", the sealed test set: it is opened once, for the final claim (--open-test-set)");
 }

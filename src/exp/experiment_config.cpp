@@ -21,9 +21,15 @@ bool usable_as_folder(const std::string& name) {
 }  // namespace
 
 bool episodes_file_set(const std::string& set) {
-  return set == "validation-rooms" || set == "test-rooms" || set == "bundled-rooms";
+  return set == "validation-rooms" || set == "test-rooms" || set == "bundled-rooms" || set == "hand-made-rooms";
 }
-bool sealed_set(const std::string& set) { return set == "test-rooms"; }
+bool sealed_set(const std::string& set) { return set == "test-rooms" || set == "hand-made-rooms"; }
+
+std::string claim_set_name(const std::string& set) {
+  if (set == "test-rooms") return "test";
+  if (set == "hand-made-rooms") return "hand-made";
+  return set;
+}
 
 ExperimentConfig load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const auto document = config::Document::load(file, overrides);
@@ -48,7 +54,10 @@ ExperimentConfig load_experiment(const std::filesystem::path& file, const std::v
       if (s == "held-out") fail(key, ".evaluate: 'held-out' is now called 'test' (rooms never seen)");
       if (s != "train" && s != "validation" && s != "test" && s != "bundled" && !episodes_file_set(s))
         fail(key, ".evaluate: '", s,
-             "' is not one of validation, train, test, bundled, validation-rooms, test-rooms, bundled-rooms");
+             "' is not one of validation, train, test, bundled, validation-rooms, test-rooms, bundled-rooms, "
+             "hand-made-rooms");
+      if (s == "hand-made-rooms" && e.room_sets.hand_made.empty())
+        fail(key, ".evaluate: hand-made-rooms needs room_sets.hand_made (the rooms' scene.yaml files)");
       if ((s == "validation-rooms" && e.room_sets.validation.rooms < 1) || (s == "test-rooms" && e.room_sets.test.rooms < 1))
         fail(key, ".evaluate: ", s, " needs room_sets.", s.substr(0, s.find('-')), ".rooms");
     }

@@ -523,6 +523,14 @@ TEST_F(ExperimentTest, RoomSetsArePlayedFromOneEpisodesFileAndReportedWithInterv
   EXPECT_NE(sealed.out.find("the sealed test set: it is opened once, for the final claim (--open-test-set)"),
             std::string::npos) << sealed.out;
   EXPECT_FALSE(fs::exists(dir_ / "sealed" / "shared"));
+  // The hand-made test rooms are sealed as well.
+  std::ofstream(dir_ / "hand.yaml") << "base: tiny.yaml\nrun_dir: " << (dir_ / "hand").string()
+                                    << "\nroom_sets: {hand_made: [" << HERNAV_SOURCE_DIR
+                                    << "/scenes/kitchen/scene.yaml]}\n"
+                                       "configs:\n  - {name: a, rules: [hernav], evaluate: [hand-made-rooms]}\n";
+  const CommandRun hand = hernav("experiment " + (dir_ / "hand.yaml").string());
+  EXPECT_EQ(hand.exit_code, 1);
+  EXPECT_NE(hand.out.find("evaluates hand-made-rooms, the sealed test set"), std::string::npos) << hand.out;
   std::ofstream(dir_ / "same.yaml") << "base: tiny.yaml\nrun_dir: " << (dir_ / "same").string()
                                     << "\ngenerated_rooms: {seed: 6}\nroom_sets: {test: {seed: 6, rooms: 1}}\n"
                                        "configs:\n  - {name: a, rules: [hernav]}\n";
@@ -542,6 +550,7 @@ TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {
   refused("configs:\n  - {name: a, train_rooms: 10}\n", "only with train_scenes: generated");
   refused("configs:\n  - {name: a, curve: rooms}\n", "need train_scenes: generated");
   refused("configs:\n  - {name: a, evaluate: [unseen]}\n", "is not one of validation, train, test, bundled");
+  refused("configs:\n  - {name: a, evaluate: [hand-made-rooms]}\n", "hand-made-rooms needs room_sets.hand_made");
   refused("generated_rooms: {categories: [garage]}\nconfigs:\n  - {name: a}\n", "unknown category 'garage'");
   // The tiny preset's dataset generates its test room with seed 3; refused before any work.
   refused("generated_rooms: {seed: 3}\nconfigs:\n  - {name: a, train_scenes: generated, train_rooms: 2}\n",

@@ -87,12 +87,15 @@ struct EpisodeSetConfig {
 struct RoomSetsConfig {
   RoomSetConfig validation{3, 0};
   RoomSetConfig test{4, 0};
+  std::vector<config::Path> hand_made;  // rooms written by hand for the sealed test (set hand-made-rooms)
   EpisodeSetConfig episodes;
 
   template <class V>
   void visit(V& v) {
     v.section("validation", validation);
     v.section("test", test);
+    v.field("hand_made", hand_made,
+            "scene.yaml files of rooms written by hand for the test: set hand-made-rooms, sealed as test-rooms is");
     v.section("episodes", episodes);
   }
 };
@@ -111,7 +114,8 @@ struct ExperimentEntry {
   // validation: held-out goals in the rooms it trained on (task.goal_split); train: its training
   // goals there; test: the dataset's test rooms, never seen by the agent or the autoencoder;
   // bundled: the four hand-made rooms of scenes/, which the generator never made. From episodes
-  // files: validation-rooms and test-rooms (room_sets), bundled-rooms (the four hand-made rooms).
+  // files: validation-rooms and test-rooms (room_sets), bundled-rooms (the four hand-made rooms of
+  // scenes/, development rooms), hand-made-rooms (room_sets.hand_made, sealed).
   std::vector<std::string> evaluate{"validation", "train"};
   double thesis_success = -1;      // the thesis's validation success, -1 when it has none
   double target = -1;              // hernav's target for the first evaluation, -1 when none
@@ -131,7 +135,7 @@ struct ExperimentEntry {
     v.field("curve", curve, "name of the scaling plot's line this entry is a point of (x: train_rooms)");
     v.field("evaluate", evaluate,
             "evaluation sets, the first is the headline: validation, train, test, bundled, validation-rooms, "
-            "test-rooms (sealed), bundled-rooms");
+            "test-rooms (sealed), bundled-rooms, hand-made-rooms (sealed)");
     v.field("thesis_success", thesis_success, "the thesis's validation success in [0, 1] (-1: none)",
             config::Range{-1.0, 1.0});
     v.field("target", target, "hernav's target for the first evaluation in [0, 1] (-1: none)", config::Range{-1.0, 1.0});
@@ -164,9 +168,12 @@ struct ExperimentConfig {
   }
 };
 
-// The evaluation sets played from an episodes file, and whether a set is the sealed test set.
+// The evaluation sets played from an episodes file, and whether a set is sealed (the test rooms,
+// generated or hand-made).
 bool episodes_file_set(const std::string& set);
 bool sealed_set(const std::string& set);
+// The name a set has in the final record (results.json): test, hand-made, else the set's own.
+std::string claim_set_name(const std::string& set);
 
 // Reads and checks an experiment file: names unique and usable as folders, rules known,
 // evaluation sets known. Errors name the file and key.
