@@ -561,9 +561,11 @@ TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {
 // The studies' experiment files (experiments/<study>/) stay readable and plan the runs their
 // READMEs describe.
 TEST(BundledExperiments, LoadAndPlan) {
-  for (const auto& [file, runs] : {std::pair{"table-a4/config.yaml", 44}, std::pair{"room-scaling/config.yaml", 18},
-                                    std::pair{"generalisation/config.yaml", 30}}) {
-    const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/experiments/" + file + " --list");
+  for (const auto& [file, runs] :
+       {std::pair{"experiments/table-a4/config.yaml", 44}, std::pair{"experiments/room-scaling/config.yaml", 18},
+        std::pair{"experiments/generalisation/config.yaml", 54}, std::pair{"experiments/generalisation/final.yaml", 4},
+        std::pair{"configs/general.yaml", 1}}) {
+    const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/" + file + " --list");
     ASSERT_EQ(run.exit_code, 0) << file << ": " << run.out;
     EXPECT_EQ(listed_folders(run.out).size(), std::size_t(runs)) << file;
   }
