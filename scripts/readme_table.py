@@ -84,10 +84,25 @@ def table_a4_rows():
 def unseen_rooms_row():
     """The best agent of the room-scaling study on rooms it never saw (experiments/room-scaling/budget)."""
     c = next(c for c in load("room-scaling", "budget/results.json")["configs"] if c["name"] == "rooms-300-long")
-    return [("rooms never seen (trained on 300 generated rooms)",
+    return [("rooms never seen, earlier protocol (300 rooms)",
              f"{pct(c['mean']['test']['success_rate'])} on 100 test rooms, "
              f"{pct(c['mean']['bundled']['success_rate'])} on the 4 bundled",
              "thesis: 1 of 50", link("room-scaling"))]
+
+
+def sealed_test_row():
+    """The final agent of the generalisation study on its sealed test (experiments/generalisation/final)."""
+    path = os.path.join(ROOT, "experiments", "generalisation", "final", "results.json")
+    if not os.path.isfile(path):
+        return []
+    sealed = {c["set"]: c for c in load("generalisation", "final/results.json")["episode_sets"]
+              if c["final"] and c["name"] == "final"}
+    test, hand = sealed["test"], sealed["hand-made"]
+    low, high = test["success_ci95"]
+    return [("rooms never seen, sealed test (300 rooms, compass + depth)",
+             f"{pct(test['success'])} [{100 * low:.1f}, {100 * high:.1f}] on 200 test rooms; "
+             f"{pct(hand['success'])} on 9 hand-made",
+             "thesis: 1 of 50", link("generalisation"))]
 
 
 def sb3_row():
@@ -120,7 +135,8 @@ def throughput_row():
 
 
 def table():
-    rows = default_preset_rows() + table_a4_rows() + unseen_rooms_row() + sb3_row() + throughput_row()
+    rows = (default_preset_rows() + table_a4_rows() + unseen_rooms_row() + sealed_test_row() + sb3_row() +
+            throughput_row())
     lines = ["| result | hernav | thesis or peer | study |", "|---|---|---|---|"]
     lines += [f"| {what} | {ours} | {theirs} | {study} |" for what, ours, theirs, study in rows]
     return "\n".join(lines)
