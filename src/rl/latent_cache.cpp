@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <cstring>
+#include <functional>
+#include <vector>
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
@@ -55,26 +57,25 @@ void write_codes(const std::filesystem::path& file, int poses, int dim, const fl
   write_file_atomic(file, bytes);
 }
 
-}  // namespace
-
-void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTable& table,
-                      const std::filesystem::path& cache) {
+// One table entry per scene of `env`, filled from cache/<key>.<extension> when the file is there
+// and whole, else batch by batch from the frames drawn together (FrameSource::frames; the views
+// stay valid until the next call) and then written there. `fill` writes the rows of `views`,
+// which are the poses from `first` on. Returns how many rooms came from the cache.
+int fill_all_poses(sim::Env& env, task::LatentTable& table, const std::filesystem::path& cache, std::uint32_t key,
+                   const char* extension, bool depth_matters, const char* what,
+                   const std::function<void(const std::vector<sim::FrameView>& views, float* rows)>& fill) {
   constexpr int kBatch = 64;
-  std::uint32_t encoder_key = 0;
-  if (!cache.empty()) {
-    make_directories(cache);
-    const std::string weights = read_file(encoder.file());
-    encoder_key = crc_of_text(std::string(config::name_of(encoder.precision())), crc32_of(weights.data(), weights.size()));
-  }
+  if (!cache.empty()) make_directories(cache);
   std::int64_t total = 0;
   for (int s = 0; s < env.scene_count(); ++s) total += env.world(s).grid->pose_count();
-  Progress progress("encode poses", total);
+  Progress progress(what, total);
   std::int64_t done = 0;
   int cached = 0;
   for (int s = 0; s < env.scene_count(); ++s) {
     const int poses = env.world(s).grid->pose_count();
     const int index = table.add_scene(poses);
-    const std::filesystem::path file = cache.empty() ? std::filesystem::path() : cache_file(cache, encoder_key, env, s, "codes", false);
+    const std::filesystem::path file =
+        cache.empty() ? std::filesystem::path() : cache_file(cache, key, env, s, extension, depth_matters);
     if (!file.empty() && read_codes(file, poses, table.dim(), table.code(index, 0))) {
       ++cached;
       done += poses;
@@ -83,64 +84,52 @@ void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTab
     }
     sim::FrameSource& frames = env.frames(s);
     std::vector<int> asked;
-    std::vector<const std::uint8_t*> batch;
     for (int begin = 0; begin < poses; begin += kBatch) {
       const int end = std::min(poses, begin + kBatch);
       asked.clear();
-      batch.clear();
       for (int p = begin; p < end; ++p) asked.push_back(p);
-      // Drawn together (FrameSource::frames); the views stay valid until the next call.
-      for (const sim::FrameView& f : frames.frames(asked)) batch.push_back(f.rgb);
-      encoder.encode(batch, frames.width(), frames.height(), table.code(index, begin));
+      fill(frames.frames(asked), table.code(index, begin));
       done += end - begin;
       progress.update(done);
     }
     if (!file.empty()) write_codes(file, poses, table.dim(), table.code(index, 0));
   }
   progress.finish();
+  return cached;
+}
+
+}  // namespace
+
+void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTable& table,
+                      const std::filesystem::path& cache) {
+  std::uint32_t encoder_key = 0;
+  if (!cache.empty()) {
+    const std::string weights = read_file(encoder.file());
+    encoder_key = crc_of_text(std::string(config::name_of(encoder.precision())), crc32_of(weights.data(), weights.size()));
+  }
+  std::vector<const std::uint8_t*> batch;
+  const int cached = fill_all_poses(env, table, cache, encoder_key, "codes", false, "encode poses",
+                                    [&](const std::vector<sim::FrameView>& views, float* rows) {
+                                      batch.clear();
+                                      for (const sim::FrameView& f : views) batch.push_back(f.rgb);
+                                      encoder.encode(batch, views.front().width, views.front().height, rows);
+                                    });
   if (!cache.empty()) log::info("encode poses: ", cached, " of ", env.scene_count(), " rooms from ", cache.string());
 }
 
 void strip_all_poses(sim::Env& env, const task::DepthStripConfig& strip, task::LatentTable& table,
                      const std::filesystem::path& cache) {
-  constexpr int kBatch = 64;
   if (table.dim() != strip.size()) fail("depth strips: a table of ", table.dim(), " numbers for ", strip.size());
   if (!env.config().camera.depth)
     fail("rl.depth_strip: the camera renders no depth; set sim.camera.depth=true (configs load it so)");
-  std::uint32_t strip_key = 0;
-  if (!cache.empty()) {
-    make_directories(cache);
-    strip_key = crc_of_text(config::to_yaml(strip), 0);
-  }
-  std::int64_t total = 0;
-  for (int s = 0; s < env.scene_count(); ++s) total += env.world(s).grid->pose_count();
-  Progress progress("depth strips", total);
-  std::int64_t done = 0;
-  for (int s = 0; s < env.scene_count(); ++s) {
-    const int poses = env.world(s).grid->pose_count();
-    const int index = table.add_scene(poses);
-    const std::filesystem::path file =
-        cache.empty() ? std::filesystem::path() : cache_file(cache, strip_key, env, s, "strips", true);
-    if (!file.empty() && read_codes(file, poses, table.dim(), table.code(index, 0))) {
-      done += poses;
-      progress.update(done);
-      continue;
-    }
-    sim::FrameSource& frames = env.frames(s);
-    std::vector<int> asked;
-    for (int begin = 0; begin < poses; begin += kBatch) {
-      const int end = std::min(poses, begin + kBatch);
-      asked.clear();
-      for (int p = begin; p < end; ++p) asked.push_back(p);
-      int p = begin;
-      for (const sim::FrameView& f : frames.frames(asked))
-        task::pool_depth_strip(f.depth, f.width, f.height, strip, table.code(index, p++));
-      done += end - begin;
-      progress.update(done);
-    }
-    if (!file.empty()) write_codes(file, poses, table.dim(), table.code(index, 0));
-  }
-  progress.finish();
+  const std::uint32_t strip_key = crc_of_text(config::to_yaml(strip), 0);
+  fill_all_poses(env, table, cache, strip_key, "strips", true, "depth strips",
+                 [&](const std::vector<sim::FrameView>& views, float* rows) {
+                   for (const sim::FrameView& f : views) {
+                     task::pool_depth_strip(f.depth, f.width, f.height, strip, rows);
+                     rows += strip.size();
+                   }
+                 });
 }
 
 }  // namespace hernav::rl

@@ -3,33 +3,35 @@
 #include <cmath>
 
 namespace hernav::task {
+namespace {
 
-double shaped_reward(double d_t, double d_next, bool collided, double success_distance, double collision_reward) {
+// Eq. 3.2 (shaped) and 3.3 (sparse) in the thesis's order: a collision, success, then closer /
+// the same distance / farther. Every reward below is this one with success judged its way.
+double thesis_reward(RewardKind kind, double collision_reward, double d_t, double d_next, bool collided, bool reached) {
   if (collided) return collision_reward;
-  if (within(d_next, success_distance)) return 0.0;
+  if (reached) return 0.0;
+  if (kind == RewardKind::sparse) return -1.0;
   if (d_next < d_t - kDistanceTolerance) return -0.1;
   if (std::abs(d_next - d_t) <= kDistanceTolerance) return -0.5;
   return -1.0 + (d_next - d_t);
 }
 
-double sparse_reward(double /*d_t*/, double d_next, bool collided, double success_distance, double collision_reward) {
-  if (collided) return collision_reward;
-  return within(d_next, success_distance) ? 0.0 : -1.0;
+}  // namespace
+
+double shaped_reward(double d_t, double d_next, bool collided, double success_distance, double collision_reward) {
+  return thesis_reward(RewardKind::shaped, collision_reward, d_t, d_next, collided, within(d_next, success_distance));
+}
+
+double sparse_reward(double d_t, double d_next, bool collided, double success_distance, double collision_reward) {
+  return thesis_reward(RewardKind::sparse, collision_reward, d_t, d_next, collided, within(d_next, success_distance));
 }
 
 double reward(const RewardConfig& config, double d_t, double d_next, bool collided, double success_distance) {
-  return config.kind == RewardKind::sparse
-             ? sparse_reward(d_t, d_next, collided, success_distance, config.collision)
-             : shaped_reward(d_t, d_next, collided, success_distance, config.collision);
+  return reward_given_success(config, d_t, d_next, collided, within(d_next, success_distance));
 }
 
 double reward_given_success(const RewardConfig& config, double d_t, double d_next, bool collided, bool reached) {
-  if (collided) return config.collision;
-  if (reached) return 0.0;
-  if (config.kind == RewardKind::sparse) return -1.0;
-  if (d_next < d_t - kDistanceTolerance) return -0.1;
-  if (std::abs(d_next - d_t) <= kDistanceTolerance) return -0.5;
-  return -1.0 + (d_next - d_t);
+  return thesis_reward(config.kind, config.collision, d_t, d_next, collided, reached);
 }
 
 }  // namespace hernav::task
