@@ -22,8 +22,12 @@ class Env(gym.Env):
         task__max_steps=100). Rewards and ends follow the config's task section, actions sim.actions.
     depth: also observe a depth image (metres).
     latents_from: a run folder; observations then carry its frozen encoder's code of the frame
-        ("latent") instead of the pixels ("rgb"). standardize_latents scales each dimension to
-        zero mean and unit variance over the room's poses (what `hernav train` feeds its agent).
+        ("latent") instead of the pixels ("rgb"), then the depth strip of the run's agent when it
+        sees one (rl.depth_strip; make the env with depth=True). standardize_latents scales each
+        dimension to zero mean and unit variance over the env's poses. agent_codes=True instead
+        gives the codes as the run's trained agent sees them: its checkpoint's own transform
+        (standardised over its training poses, rl.train.latent_components), in any rooms, so that
+        a peer learns from the agent's own inputs.
 
     Observations are a Dict of "rgb" (H x W x 3 uint8; with zero_copy=True a read-only view into
     the pose cache instead of a copy, when sim.pose_cache is on) or "latent", optionally "depth",
@@ -37,13 +41,26 @@ class Env(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(self, scene=None, config=None, overrides=None, *, depth=False, latents_from=None,
-                 standardize_latents=False, zero_copy=False, render_mode=None, **settings):
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise _hernav.HernavError(f"render_mode: expected 'rgb_array' or None, got {render_mode!r}")
+                 standardize_latents=False, agent_codes=False, zero_copy=False, render_mode=None, **settings):
         if depth:
             settings["sim__camera__depth"] = True
         sets = override_list(overrides, settings, resolve_scene(scene))
-        self._task = make_task(config, sets, latents_from, standardize_latents)
+        self._task = make_task(config, sets, latents_from, standardize_latents, agent_codes)
+        self._start(render_mode, zero_copy)
+
+    @classmethod
+    def sharing(cls, other, *, render_mode=None):
+        """Another env of `other`'s task (its rooms, renderer, pose cache and codes, nothing loaded
+        or encoded again) with its own stream of episodes: many envs for one price (SB3's
+        DummyVecEnv), each seeded on its own."""
+        env = cls.__new__(cls)
+        env._task = other._task
+        env._start(render_mode, other._zero_copy)
+        return env
+
+    def _start(self, render_mode, zero_copy):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise _hernav.HernavError(f"render_mode: expected 'rgb_array' or None, got {render_mode!r}")
         self._env = _hernav.TaskEnv(self._task)
         self.render_mode = render_mode
         self._zero_copy = bool(zero_copy)
@@ -98,13 +115,15 @@ class Env(gym.Env):
         options = dict(options or {})
         start, goal = options.pop("start_pose", -1), options.pop("goal_cell", -1)
         scene = options.pop("scene", -1)
+        # An episodes file's episode names its previous action too (its "hernav" fields).
+        previous_action = options.pop("previous_action", -1)
         # Which goals a drawn episode asks for: "train", "validation" (the held-out goal blocks,
         # task.goal_split) or "any".
         goals = options.pop("goals", "train")
         if options:
             raise _hernav.HernavError(f"reset: unknown option(s) {', '.join(map(str, options))} "
-                                      "(known: start_pose, goal_cell, scene, goals)")
-        self._env.reset(seed, scene, start, goal, goals)
+                                      "(known: start_pose, goal_cell, scene, previous_action, goals)")
+        self._env.reset(seed, scene, start, goal, goals, previous_action)
         return self._observation(), self._info()
 
     def step(self, action):
@@ -136,10 +155,15 @@ class Env(gym.Env):
         return self._task.resolved_config
 
 
-def make_task(config, sets, latents_from, standardize_latents):
+def make_task(config, sets, latents_from, standardize_latents, agent_codes=False):
     """The C++ task of an env (or of all of a vector env's envs)."""
-    return _hernav.Task(config_path(config), sets, os.fspath(latents_from) if latents_from is not None else "",
-                        bool(standardize_latents))
+    if agent_codes and standardize_latents:
+        raise _hernav.HernavError("give standardize_latents or agent_codes, not both (the agent's codes are "
+                                  "standardised its own way)")
+    if agent_codes and latents_from is None:
+        raise _hernav.HernavError("agent_codes: needs latents_from, a trained run folder")
+    codes = "agent" if agent_codes else "standardized" if standardize_latents else "raw"
+    return _hernav.Task(config_path(config), sets, os.fspath(latents_from) if latents_from is not None else "", codes)
 
 
 def place_space(task):

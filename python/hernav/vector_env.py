@@ -21,11 +21,11 @@ class VectorEnv(_GymVectorEnv):
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
 
     def __init__(self, num_envs, scene=None, config=None, overrides=None, *, depth=False, latents_from=None,
-                 standardize_latents=False, copy=True, **settings):
+                 standardize_latents=False, agent_codes=False, copy=True, **settings):
         if depth:
             settings["sim__camera__depth"] = True
         sets = override_list(overrides, settings, resolve_scene(scene))
-        self._task = make_task(config, sets, latents_from, standardize_latents)
+        self._task = make_task(config, sets, latents_from, standardize_latents, agent_codes)
         self._batch = _hernav.BatchEnv(self._task, int(num_envs))
         self.num_envs = int(num_envs)
         self._copy = copy

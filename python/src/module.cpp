@@ -49,8 +49,17 @@ nb::tuple xz(const Eigen::Vector2d& v) { return nb::make_tuple(v.x(), v.y()); }
 
 void bind_task(nb::module_& m) {
   nb::class_<Task>(m, "Task")
-      .def(nb::init<const std::string&, const std::vector<std::string>&, const std::string&, bool>(), "config"_a,
-           "overrides"_a, "latents_from"_a = "", "standardize"_a = true, nb::call_guard<nb::gil_scoped_release>())
+      .def("__init__",
+           [](Task* t, const std::string& config, const std::vector<std::string>& overrides,
+              const std::string& latents_from, const std::string& codes) {
+             Task::Codes how = Task::Codes::standardized;
+             if (codes == "raw") how = Task::Codes::raw;
+             else if (codes == "agent") how = Task::Codes::agent;
+             else if (codes != "standardized") fail("codes: expected raw, standardized or agent, got '", codes, "'");
+             nb::gil_scoped_release released;
+             new (t) Task(config, overrides, latents_from, how);
+           },
+           "config"_a, "overrides"_a, "latents_from"_a = "", "codes"_a = "standardized")
       .def_prop_ro("action_count", &Task::action_count)
       .def_prop_ro("latent_size", &Task::latent_size)
       .def_prop_ro("has_latents", &Task::has_latents)
@@ -78,6 +87,9 @@ void bind_task(nb::module_& m) {
           [](const Task& t, Array<const std::int64_t> scene, Array<const double> from, Array<const double> to,
              Array<const double> goal, Array<const bool> collided) {
             const std::size_t n = collided.size();
+            if (t.config().task.stop_action)
+              fail("compute_reward: with task.stop_action a step's reward depends on its action, which "
+                   "compute_reward is not given");
             if (scene.size() != n || from.size() != 2 * n || to.size() != 2 * n || goal.size() != 2 * n)
               fail("compute_reward: achieved_goal, desired_goal and the infos must describe the same transitions");
             std::vector<double> r(n);
@@ -104,7 +116,7 @@ void bind_task_env(nb::module_& m) {
   nb::class_<TaskEnv>(m, "TaskEnv")
       .def(nb::init<std::shared_ptr<Task>>(), "task"_a)
       .def("reset", &TaskEnv::reset, "seed"_a = nb::none(), "scene"_a = -1, "start_pose"_a = -1, "goal_cell"_a = -1,
-           "goals"_a = "train")
+           "goals"_a = "train", "previous_action"_a = -1)
       .def("step", &TaskEnv::step, "action"_a)
       .def_prop_ro("position", [](const TaskEnv& e) { return xz(e.state().agent.position); })
       .def_prop_ro("previous_position", [](const TaskEnv& e) { return xz(e.state().previous_position); })

@@ -8,6 +8,8 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/run_files.hpp"
+#include "hernav/nn/checkpoint.hpp"
+#include "hernav/rl/agent_checkpoint.hpp"
 #include "hernav/rl/agent_setup.hpp"
 #include "hernav/rl/latent_transform.hpp"
 
@@ -27,10 +29,11 @@ std::filesystem::path run_encoder(const pipeline::Config& config, const std::fil
 }
 
 Task::Task(const std::string& config_file, const std::vector<std::string>& overrides,
-           const std::filesystem::path& latents_from, bool standardize)
+           const std::filesystem::path& latents_from, Codes codes)
     : config_(pipeline::load_config(config_file, overrides)),
       frames_(std::make_unique<sim::Env>(config_.sim)),
       rules_(config_.task) {
+  rules_.set_stop_index(frames_->action_count());
   low_.setConstant(std::numeric_limits<double>::infinity());
   high_ = -low_;
   for (const auto& world : frames_->worlds())
@@ -40,14 +43,20 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
     }
   if (latents_from.empty()) return;
   const pipeline::Config run = run_config(latents_from);
-  ae::FrozenEncoder encoder(run_encoder(run, latents_from), nn::inference_precision(run.precision));
-  latents_ = std::make_unique<task::LatentTable>(encoder.latent_size());
-  rl::encode_all_poses(*frames_, encoder, *latents_);
   // The agent's depth strip after each code, so that a peer sees what the run's agent saw.
   if (run.rl.depth_strip.on() && !config_.sim.camera.depth)
     fail("latents_from: ", latents_from.string(), "'s agent sees a depth strip; make the env with depth=True");
-  *latents_ = rl::with_depth_strips(*frames_, std::move(*latents_), run.rl.depth_strip);
-  if (standardize) *latents_ = rl::LatentTransform::fit(*latents_, latents_->scenes(), true, 0).apply(*latents_);
+  rl::LatentTransform transform;
+  if (codes == Codes::agent) {
+    const std::filesystem::path file = RunFiles(latents_from).agent_latest();
+    if (!is_file(file)) fail(file.string(), ": agent checkpoint not found (agent_codes needs a trained run)");
+    transform = rl::read_latent_transform(nn::Checkpoint::load(file), file.string());
+  }
+  ae::FrozenEncoder encoder(run_encoder(run, latents_from), nn::inference_precision(run.precision));
+  latents_ = std::make_unique<task::LatentTable>(
+      rl::encode_scenes(*frames_, encoder, transform, run.rl.train.latent_cache.path(), run.rl.depth_strip));
+  if (codes == Codes::standardized)
+    *latents_ = rl::LatentTransform::fit(*latents_, latents_->scenes(), true, 0).apply(*latents_);
   const auto dim = static_cast<std::size_t>(latents_->dim());
   latent_low_.assign(dim, std::numeric_limits<float>::infinity());
   latent_high_.assign(dim, -std::numeric_limits<float>::infinity());
@@ -67,7 +76,7 @@ TaskEnv::TaskEnv(std::shared_ptr<Task> task)
     : task_(std::move(task)), episodes_(task_->config().sim, task_->config().task, task_->worlds()) {}
 
 void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose, int goal_cell,
-                    const std::string& goals) {
+                    const std::string& goals, int previous_action) {
   const auto goal_set = config::from_name<task::GoalSet>(goals);
   if (!goal_set) fail("reset: goals: expected train, validation or any, got '", goals, "'");
   if (seed) {
@@ -77,8 +86,11 @@ void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose
   }
   if (start_pose >= 0 || goal_cell >= 0) {
     if (start_pose < 0 || goal_cell < 0) fail("reset: give both start_pose and goal_cell, or neither");
-    const int previous_action = static_cast<int>(rng_.below(static_cast<std::uint64_t>(episodes_.action_count())));
-    episodes_.begin(episodes_.episode(scene < 0 ? 0 : scene, start_pose, goal_cell, previous_action));
+    const int actions = episodes_.action_count();
+    if (previous_action >= actions) fail("reset: previous_action: expected 0..", actions - 1, ", got ", previous_action);
+    const int drawn = static_cast<int>(rng_.below(static_cast<std::uint64_t>(actions)));
+    episodes_.begin(episodes_.episode(scene < 0 ? 0 : scene, start_pose, goal_cell,
+                                      previous_action >= 0 ? previous_action : drawn));
   } else {
     episodes_.reset(rng_, *goal_set);
   }

@@ -27,11 +27,15 @@ class Task {
  public:
   Task(const Task&) = delete;
   Task& operator=(const Task&) = delete;
+  // How the codes of latents_from reach the observations: as the encoder gives them, standardised
+  // over this task's poses, or as the run's trained agent sees them (its checkpoint's transform,
+  // fitted over its training poses, so a peer gets the agent's own inputs in any rooms).
+  enum class Codes { raw, standardized, agent };
   // `config_file` empty: the bundled default. `latents_from`, a run folder: observations carry its
-  // frozen encoder's code of each pose (standardised over the task's poses when `standardize`),
-  // encoded once here, instead of pixels.
+  // frozen encoder's code of each pose (then the run agent's depth strip, when it has one),
+  // encoded once here (or read from the run's rl.train.latent_cache), instead of pixels.
   Task(const std::string& config_file, const std::vector<std::string>& overrides,
-       const std::filesystem::path& latents_from = {}, bool standardize = true);
+       const std::filesystem::path& latents_from = {}, Codes codes = Codes::standardized);
 
   const pipeline::Config& config() const { return config_; }
   sim::Env& frames() { return *frames_; }
@@ -44,7 +48,8 @@ class Task {
   // Per dimension, the smallest and largest code of any pose (every observation lies within).
   const std::vector<float>& latent_low() const { return latent_low_; }
   const std::vector<float>& latent_high() const { return latent_high_; }
-  int action_count() const { return frames_->action_count(); }
+  // The simulator's actions, then STOP with task.stop_action (as task::NavTask counts them).
+  int action_count() const { return frames_->action_count() + (config_.task.stop_action ? 1 : 0); }
   // The smallest and largest x and z of any reachable cell of any scene (observation bounds).
   Eigen::Vector2d low() const { return low_; }
   Eigen::Vector2d high() const { return high_; }
@@ -67,9 +72,10 @@ class TaskEnv {
 
   // A new episode: the stream reseeded when `seed` is given; at `start_pose` towards `goal_cell`
   // of `scene` when those are given (>= 0), else drawn, the goal from `goals` (train, validation
-  // or any: task.goal_split). The previous action is drawn at random, as in the thesis's algorithm 5.
+  // or any: task.goal_split). The previous action is `previous_action` when given with them, else
+  // drawn at random, as in the thesis's algorithm 5.
   void reset(std::optional<std::uint64_t> seed, int scene = -1, int start_pose = -1, int goal_cell = -1,
-             const std::string& goals = "train");
+             const std::string& goals = "train", int previous_action = -1);
   task::TaskStep step(int action) { return episodes_.step(action); }
 
   const task::NavTask& episodes() const { return episodes_; }

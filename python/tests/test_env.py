@@ -75,6 +75,48 @@ def test_reaching_the_goal_terminates_with_success_and_reward_zero():
     assert terminated and info["success"] and reward == 0.0 and info["distance"] == 0.0
 
 
+def test_with_a_stop_action_only_stopping_at_the_goal_succeeds():
+    env = hernav.Env(SMALL_ROOM, TINY, task__stop_action=True)
+    stop = env.action_space.n - 1
+    assert stop == 3  # the three thesis actions, then STOP
+    env.reset(seed=4)
+    here, pose = env.unwrapped._env.cell, env.unwrapped._env.pose
+    env.reset(options={"start_pose": pose, "goal_cell": here})
+    obs, reward, terminated, truncated, info = env.step(LEFT)
+    assert not terminated and not info["success"], "within the distance, but it did not stop"
+    turned = info["pose"].copy()
+    obs, reward, terminated, truncated, info = env.step(stop)
+    assert terminated and info["success"] and reward == 0.0
+    assert np.array_equal(info["pose"], turned), "STOP leaves the pose as it is"
+    obs, info = env.reset(seed=5)  # a drawn goal lies beyond the success distance
+    assert info["distance"] > env.unwrapped._task.success_distance
+    obs, reward, terminated, truncated, info = env.step(stop)
+    assert terminated and not info["success"] and reward == -5.0
+    with pytest.raises(hernav.HernavError, match="stop_action"):
+        goal_env = hernav.GoalEnv(SMALL_ROOM, TINY, task__stop_action=True)
+        obs, _ = goal_env.reset(seed=1)
+        _, _, _, _, info = goal_env.step(AHEAD)
+        goal_env.compute_reward(obs["achieved_goal"], obs["desired_goal"], info)
+
+
+def test_an_episode_can_name_its_previous_action_and_envs_can_share_a_task():
+    env = hernav.Env(SMALL_ROOM, TINY)
+    env.reset(seed=2)
+    pose, cell = env.unwrapped._env.pose, env.unwrapped._env.cell
+    for previous in (0, 1, 2):
+        obs, _ = env.reset(options={"start_pose": pose, "goal_cell": cell, "previous_action": previous})
+        assert obs["previous_action"] == previous
+    with pytest.raises(hernav.HernavError, match="previous_action"):
+        env.reset(options={"start_pose": pose, "goal_cell": cell, "previous_action": 3})
+    other = hernav.Env.sharing(env)
+    assert other._task is env._task and other.observation_space == env.observation_space
+    a, _ = env.reset(seed=9)
+    b, _ = other.reset(seed=9)
+    assert all(np.array_equal(a[k], b[k]) for k in a)
+    other.step(AHEAD)  # its own episode: env's stays where it was
+    assert np.array_equal(env.unwrapped._env.position, a["position"])
+
+
 def test_shortest_path_is_a_lower_bound_on_any_successful_walk():
     env = hernav.Env(SMALL_ROOM, TINY, task__max_steps=400, task__collision_ends_episode=False)
     rng = np.random.default_rng(1)

@@ -35,9 +35,9 @@ void Agent::observe(int row, const task::NavTask& task) {
   if (!oracle_) return;
   const task::TaskState& s = task.state();
   const sim::NavGrid& grid = *task.sim().world(s.agent.scene).grid;
-  for (int a = 0; a < layout_.actions; ++a)
+  for (int a = 0; a < layout_.actions; ++a)  // STOP (task.stop_action) never collides
     blocked_[static_cast<std::size_t>(row * layout_.actions + a)] =
-        grid.apply(s.agent.pose, static_cast<sim::Action>(a)).collided;
+        !task.rules().is_stop(a) && grid.apply(s.agent.pose, static_cast<sim::Action>(a)).collided;
 }
 
 void Agent::forward() {

@@ -30,7 +30,8 @@ void put_transform(nn::Checkpoint& c, const LatentTransform& t) {
 }
 
 // Checkpoints from before rl.train.latent_components have no components: no projection.
-void get_transform(const nn::Checkpoint& c, const std::string& file, int network_latent, LatentTransform& t) {
+LatentTransform read_transform(const nn::Checkpoint& c, const std::string& file) {
+  LatentTransform t;
   const auto n = static_cast<std::size_t>(c.get("latents.mean").shape.at(0));
   t.mean.resize(n);
   t.stddev.resize(n);
@@ -45,8 +46,14 @@ void get_transform(const nn::Checkpoint& c, const std::string& file, int network
     c.read_array<float>("latents.components", std::span<float>(rows.data(), static_cast<std::size_t>(rows.size())));
     t.components = rows;
   }
-  if (!t.empty() && t.out_dim(static_cast<int>(n)) != network_latent)
-    fail(file, ": its latent transform gives ", t.out_dim(static_cast<int>(n)), " numbers, the network takes ",
+  return t;
+}
+
+void get_transform(const nn::Checkpoint& c, const std::string& file, int network_latent, LatentTransform& t) {
+  t = read_transform(c, file);
+  const int n = static_cast<int>(t.mean.size());
+  if (!t.empty() && t.out_dim(n) != network_latent)
+    fail(file, ": its latent transform gives ", t.out_dim(n), " numbers, the network takes ",
          network_latent, " (rl.train.latent_components)");
 }
 
@@ -90,6 +97,11 @@ void load_agent_network(const nn::Checkpoint& c, const std::string& file, DrqnNe
   check_network(c, file, online.config());
   nn::get_params(c, "online.", online.params());
   get_transform(c, file, online.config().latent, latent_transform);
+}
+
+LatentTransform read_latent_transform(const nn::Checkpoint& c, const std::string& file) {
+  if (!c.has("agent.network")) fail(file, ": not an agent checkpoint");
+  return read_transform(c, file);
 }
 
 }  // namespace hernav::rl

@@ -11,7 +11,11 @@
 namespace hernav::rl {
 namespace {
 
-const cv::Scalar kSuccess(60, 160, 60), kCollision(50, 50, 210), kTimeout(40, 160, 230);
+const cv::Scalar kSuccess(60, 160, 60), kCollision(50, 50, 210), kTimeout(40, 160, 230), kStopped(170, 70, 150);
+
+cv::Scalar outcome_color(const task::EpisodeRecord& o) {
+  return o.success ? kSuccess : o.collision ? kCollision : o.stopped_away ? kStopped : kTimeout;
+}
 
 constexpr std::size_t kTrajectoryScenes = 4;  // maps drawn side by side in trajectories.png
 
@@ -23,7 +27,7 @@ cv::Mat draw_trajectories(const sim::SceneWorld& world, int scene, const std::ve
   int drawn = 0;
   for (const auto& o : outcomes) {
     if (o.episode.scene != scene || drawn >= count || o.poses.empty()) continue;
-    const cv::Scalar color = o.success ? kSuccess : o.collision ? kCollision : kTimeout;
+    const cv::Scalar color = outcome_color(o);
     std::vector<cv::Point> line;
     for (const int pose : o.poses) {
       const cv::Point2f p = map.projection.to_pixel(world.grid->position(sim::NavGrid::pose_cell(pose)));
@@ -57,7 +61,8 @@ cv::Mat side_by_side_with_legend(const std::vector<cv::Mat>& tiles) {
   }
   cv::Mat image;
   cv::hconcat(row, image);
-  const char* lines[] = {"start: blue dot, goal: star", "path: green success, red collision, orange time-out"};
+  const char* lines[] = {"start: blue dot, goal: star",
+                         "path: green success, red collision, orange time-out, violet stopped away"};
   constexpr double kScale = 0.42;
   int legend_width = 0;
   for (const char* line : lines) {
@@ -136,22 +141,24 @@ void plot_training(const TrainingLog& log, const std::filesystem::path& folder) 
 
 void plot_evaluation(const std::vector<task::EpisodeRecord>& outcomes, const task::EvalMetrics& metrics,
                      const std::vector<std::shared_ptr<const sim::SceneWorld>>& worlds, double agent_height,
-                     const std::filesystem::path& folder, int trajectories) {
+                     const std::filesystem::path& folder, int stop_action, int trajectories) {
   plot::BarPlot steps;
   steps.title = "steps per evaluation episode";
   steps.x_label = "episode";
   steps.y_label = "steps";
   steps.legend = {{"success", kSuccess}, {"collision", kCollision}, {"time-out", kTimeout}};
-  for (const auto& o : outcomes)
-    steps.bars.push_back({"", double(o.steps), o.success ? kSuccess : o.collision ? kCollision : kTimeout});
+  if (stop_action >= 0) steps.legend.push_back({"stopped away", kStopped});
+  for (const auto& o : outcomes) steps.bars.push_back({"", double(o.steps), outcome_color(o)});
   steps.save(folder / "steps.png");
 
   static const char* names[] = {"ahead", "left", "right", "back", "step left", "step right"};
   plot::BarPlot actions;
   actions.title = "actions taken in evaluation";
   actions.y_label = "times";
-  for (std::size_t a = 0; a < metrics.action_counts.size(); ++a)
-    actions.bars.push_back({a < 6 ? names[a] : std::to_string(a), double(metrics.action_counts[a]), plot::palette(int(a))});
+  for (std::size_t a = 0; a < metrics.action_counts.size(); ++a) {
+    const std::string name = int(a) == stop_action ? "stop" : a < 6 ? names[a] : std::to_string(a);
+    actions.bars.push_back({name, double(metrics.action_counts[a]), plot::palette(int(a))});
+  }
   actions.save(folder / "actions.png");
 
   // Trajectories on the maps of the first scenes the evaluation visited, side by side.

@@ -54,7 +54,8 @@ std::vector<Episode> thesis_copies(const Episode& episode, int k, const task::Ta
         copy.c.insert(copy.c.end(), episode.c.begin() + static_cast<std::ptrdiff_t>(t * hidden),
                       episode.c.begin() + static_cast<std::ptrdiff_t>((t + 1) * hidden));
       }
-      if (rules.reached(episode.scene, step.next_position, copy.goal)) break;
+      if (rules.terminal(rules.reached(episode.scene, step.next_position, copy.goal), false, rules.is_stop(step.action)))
+        break;
     }
     copies.push_back(std::move(copy));
   }

@@ -59,8 +59,10 @@ void SequenceReplay::targets(const SequenceSample& sample, float* rewards, float
     rewards[i] = dones[i] = mask[i] = 0.0f;
     if (ended || t >= e.length()) continue;
     const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
-    rewards[i] = static_cast<float>(rules_.reward(e.scene, step.position, step.next_position, sample.goal, step.collided));
-    const bool done = rules_.terminal(rules_.reached(e.scene, step.next_position, sample.goal), step.collided);
+    const bool stopped = rules_.is_stop(step.action);
+    rewards[i] = static_cast<float>(
+        rules_.reward(e.scene, step.position, step.next_position, sample.goal, step.collided, stopped));
+    const bool done = rules_.terminal(rules_.reached(e.scene, step.next_position, sample.goal), step.collided, stopped);
     dones[i] = done ? 1.0f : 0.0f;
     // Burn-in steps (before the sequence's start) warm the LSTM up but carry no loss.
     const bool in_loss = t >= sample.start && t < sample.start + config_.sequence_length;

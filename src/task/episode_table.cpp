@@ -29,7 +29,9 @@ double spl_of(const EpisodeRecord& r) {
 
 }  // namespace
 
-const char* outcome_name(const EpisodeRecord& r) { return r.success ? "success" : r.collision ? "collision" : "timeout"; }
+const char* outcome_name(const EpisodeRecord& r) {
+  return r.success ? "success" : r.collision ? "collision" : r.stopped_away ? "stopped" : "timeout";
+}
 
 std::string episode_table_csv(const std::vector<EpisodeRecord>& thesis, const std::vector<EpisodeRecord>& collisions_not_fatal,
                               const std::vector<std::filesystem::path>& rooms, double grid_size) {

@@ -16,6 +16,7 @@ EpisodeRecord under_thesis_rule(const EpisodeRecord& played, double grid_size) {
   cut.poses.resize(steps + 1);
   cut.success = false;
   cut.timeout = false;
+  cut.stopped_away = false;
   cut.collision = true;
   cut.steps = played.first_collision_step;
   cut.path_m = 0;

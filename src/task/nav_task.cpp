@@ -14,6 +14,7 @@ NavTask::NavTask(const sim::SimConfig& sim, const TaskConfig& config,
 }
 
 void NavTask::set_up() {
+  rules_.set_stop_index(env_.action_count());
   for (const auto& world : env_.worlds()) goal_cells_.push_back(split_goal_cells(*world->grid, config().goal_split));
   if (config().reward.distance == ShapingDistance::geodesic)
     rules_.set_geodesic_fields(std::make_shared<const GeodesicFields>(env_.worlds()));
@@ -89,7 +90,8 @@ TaskStep NavTask::step(int action) {
          " action set has actions 0..", action_count() - 1);
   const int scene = state_.agent.scene;
   const sim::AgentState before = state_.agent;
-  const sim::Move move = env_.step(static_cast<sim::Action>(action));
+  const bool stopped = rules_.is_stop(action);  // STOP leaves the pose as it is
+  const sim::Move move = stopped ? sim::Move{} : env_.step(static_cast<sim::Action>(action));
   state_.previous_position = before.position;
   state_.agent = env_.state();
   state_.distance = rules_.distance(scene, state_.agent.position, state_.goal);
@@ -99,9 +101,9 @@ TaskStep NavTask::step(int action) {
   TaskStep out;
   out.collided = move.collided;
   out.moved = move.moved;
-  out.reached = rules_.reached(state_.distance);
-  out.reward = rules_.reward(scene, before.position, state_.agent.position, state_.goal, move.collided);
-  out.terminated = rules_.terminal(out.reached, move.collided);
+  out.reached = rules_.success(rules_.reached(state_.distance), stopped);
+  out.reward = rules_.reward(scene, before.position, state_.agent.position, state_.goal, move.collided, stopped);
+  out.terminated = rules_.terminal(rules_.reached(state_.distance), move.collided, stopped);
   out.truncated = !out.terminated && state_.steps >= config().max_steps;
   over_ = out.over();
 
@@ -114,6 +116,7 @@ TaskStep NavTask::step(int action) {
   if (over_) {
     record_.success = out.reached;
     record_.timeout = out.truncated;
+    record_.stopped_away = stopped && !out.reached;
     record_.steps = state_.steps;
   }
   return out;

@@ -15,29 +15,35 @@ double TaskRules::distance(int /*scene*/, const Eigen::Vector2f& from, const Eig
 }
 
 double TaskRules::reward(double d_t, double d_next, bool collided) const {
-  return task::reward(config_.reward, d_t, d_next, collided, config_.success_distance);
+  return judged_reward(d_t, d_next, collided, reached(d_next), false);
+}
+
+double TaskRules::judged_reward(double d_t, double d_next, bool collided, bool arrived, bool stopped) const {
+  if (config_.stop_action && stopped) return arrived ? reward_given_success(config_.reward, d_t, d_next, false, true)
+                                                     : config_.reward.wrong_stop;
+  return reward_given_success(config_.reward, d_t, d_next, collided, arrived && !config_.stop_action);
 }
 
 double TaskRules::reward(int scene, const Eigen::Vector2f& from, const Eigen::Vector2f& to,
-                         const Eigen::Vector2f& goal, bool collided) const {
+                         const Eigen::Vector2f& goal, bool collided, bool stopped) const {
   if (geodesic_) {
     const Eigen::Vector2d f = from.cast<double>(), t = to.cast<double>(), g = goal.cast<double>();
-    return reward(scene, f, t, g, collided);
+    return reward(scene, f, t, g, collided, stopped);
   }
-  return reward(distance(scene, from, goal), distance(scene, to, goal), collided);
+  const double d_next = distance(scene, to, goal);
+  return judged_reward(distance(scene, from, goal), d_next, collided, reached(d_next), stopped);
 }
 
 double TaskRules::reward(int scene, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                         const Eigen::Vector2d& goal, bool collided) const {
+                         const Eigen::Vector2d& goal, bool collided, bool stopped) const {
+  const double line_t = distance(scene, from, goal), line_next = distance(scene, to, goal);
+  const bool arrived = reached(line_next);
   if (geodesic_) {
     const double d_t = geodesic_->distance(scene, from, goal), d_next = geodesic_->distance(scene, to, goal);
-    const bool arrived = reached(distance(scene, to, goal));
     // Off the grid or cut off from the goal (neither happens on a room's own cells): the line.
-    if (std::isfinite(d_t) && std::isfinite(d_next))
-      return reward_given_success(config_.reward, d_t, d_next, collided, arrived);
-    return reward_given_success(config_.reward, distance(scene, from, goal), distance(scene, to, goal), collided, arrived);
+    if (std::isfinite(d_t) && std::isfinite(d_next)) return judged_reward(d_t, d_next, collided, arrived, stopped);
   }
-  return reward(distance(scene, from, goal), distance(scene, to, goal), collided);
+  return judged_reward(line_t, line_next, collided, arrived, stopped);
 }
 
 }  // namespace hernav::task

@@ -135,6 +135,38 @@ TEST(Replay, RewardsAndEndsAreRecomputedWithTheRewardFunction) {
   EXPECT_EQ(mask[3], 0.0f);  // after the true end nothing counts
 }
 
+TEST(Replay, WithAStopActionOnlyAStopWithinTheDistanceOfTheRelabelledGoalEndsIt) {
+  Fixture f;
+  task::TaskConfig stop_rules;  // shaped, so that moves within the distance earn "closer"
+  stop_rules.stop_action = true;
+  task::TaskRules rules(stop_rules);
+  rules.set_stop_index(3);  // three moves, then STOP
+  SequenceReplay replay(f.config, f.her, rules);
+  Rng rng(4);
+  Episode e = walk(1, 8);
+  e.steps[4].action = 3;  // STOP at x = 0.72 (its next position stays where it is)
+  e.steps[4].next_position = e.steps[4].position;
+  e.steps[6].action = 3;  // STOP at x = 1.08
+  e.steps[6].next_position = e.steps[6].position;
+  replay.add(e, rng);
+  float rewards[8], dones[8], mask[8];
+  // Goal at x = 0.90: steps 2 and 3 move within 0.36 m without stopping, step 4 stops 0.18 m away.
+  SequenceSample s;
+  s.goal = {0.90f, 0.0f};
+  s.relabelled = true;
+  replay.targets(s, rewards, dones, mask);
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(dones[t], 0.0f) << "step " << t;
+  EXPECT_FLOAT_EQ(rewards[2], -0.1f);  // closer, although within the distance
+  EXPECT_EQ(dones[4], 1.0f);
+  EXPECT_EQ(rewards[4], 0.0f);  // the success's reward
+  EXPECT_EQ(mask[5], 0.0f);
+  // Goal at x = 1.80: the first STOP is 1.08 m away, a wrong stop that ends the goal's episode too.
+  s.goal = {1.80f, 0.0f};
+  replay.targets(s, rewards, dones, mask);
+  EXPECT_EQ(dones[4], 1.0f);
+  EXPECT_FLOAT_EQ(rewards[4], float(stop_rules.reward.wrong_stop));
+}
+
 TEST(Replay, BurnInStepsWarmUpWithoutLoss) {
   Fixture f;
   f.config.burn_in = 3;

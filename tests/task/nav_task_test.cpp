@@ -56,6 +56,47 @@ TEST(NavTask, ReachingTwoCellsFromTheGoalSucceeds) {
   EXPECT_NE(test::error_message([&] { episodes.step(act(Action::MoveAhead)); }).find("the episode is over"), std::string::npos);
 }
 
+TEST(NavTask, WithAStopActionOnlyStoppingWithinTheDistanceSucceeds) {
+  task::TaskConfig rules;
+  rules.stop_action = true;
+  task::NavTask episodes(test::small_room_config(), rules);
+  const int stop = episodes.sim().action_count();
+  EXPECT_EQ(episodes.action_count(), stop + 1);
+  EXPECT_TRUE(episodes.rules().is_stop(stop));
+  const auto& grid = *episodes.sim().world(0).grid;
+  const int start = grid.start_cell();
+  const int goal = grid.cell_at(0, 3);  // one move ahead leaves 0.36 m
+  episodes.begin(episodes.episode(0, NavGrid::pose_index(start, 0), goal, 2));
+  const auto entered = episodes.step(act(Action::MoveAhead));
+  EXPECT_FALSE(entered.reached);
+  EXPECT_FALSE(entered.terminated);
+  EXPECT_DOUBLE_EQ(entered.reward, -0.1);  // closer: entering the distance is no success
+  const int pose = episodes.state().agent.pose;
+  const auto stopped = episodes.step(stop);
+  EXPECT_EQ(episodes.state().agent.pose, pose);
+  EXPECT_TRUE(stopped.reached);
+  EXPECT_TRUE(stopped.terminated);
+  EXPECT_EQ(stopped.reward, 0.0);
+  EXPECT_TRUE(episodes.record().success);
+  EXPECT_FALSE(episodes.record().stopped_away);
+
+  // STOP away from the goal ends the episode as a failure that costs task.reward.wrong_stop.
+  episodes.begin(episodes.episode(0, NavGrid::pose_index(start, 0), grid.cell_at(3, 3), 2));
+  const auto away = episodes.step(stop);
+  EXPECT_FALSE(away.reached);
+  EXPECT_TRUE(away.terminated);
+  EXPECT_FALSE(away.collided);
+  EXPECT_EQ(away.reward, rules.reward.wrong_stop);
+  EXPECT_FALSE(episodes.record().success);
+  EXPECT_FALSE(episodes.record().timeout);
+  EXPECT_TRUE(episodes.record().stopped_away);
+
+  // Without the key there is no fourth action.
+  task::NavTask oracle_stop(test::small_room_config(), task::TaskConfig{});
+  EXPECT_EQ(oracle_stop.action_count(), stop);
+  EXPECT_FALSE(oracle_stop.rules().is_stop(stop));
+}
+
 TEST(NavTask, CollisionEndsTheEpisodeUnderTheThesisRule) {
   task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
   const auto& grid = *episodes.sim().world(0).grid;

@@ -33,6 +33,10 @@ int load_agent_state(const nn::Checkpoint& c, const std::string& file, const Net
 void load_agent_network(const nn::Checkpoint& c, const std::string& file, DrqnNetwork& online,
                         LatentTransform& latent_transform);
 
+// The latent transform alone (what the agent does to a code before its network sees it), for a
+// peer given the agent's own inputs (python: agent_codes).
+LatentTransform read_latent_transform(const nn::Checkpoint& c, const std::string& file);
+
 std::string network_description(const NetworkConfig& network);
 
 }  // namespace hernav::rl

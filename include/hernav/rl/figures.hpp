@@ -18,8 +18,9 @@ void plot_training(const TrainingLog& log, const std::filesystem::path& folder);
 // steps.png (bars coloured by outcome), actions.png (how often each action was taken) and
 // trajectories.png (the first episodes drawn on the maps of up to four of the scenes evaluated,
 // side by side, start and goal marked; about `trajectories` episodes in all, at least 3 per scene).
+// `stop_action`: STOP's index (task.stop_action), or -1.
 void plot_evaluation(const std::vector<task::EpisodeRecord>& outcomes, const task::EvalMetrics& metrics,
                      const std::vector<std::shared_ptr<const sim::SceneWorld>>& worlds, double agent_height,
-                     const std::filesystem::path& folder, int trajectories = 12);
+                     const std::filesystem::path& folder, int stop_action = -1, int trajectories = 12);
 
 }  // namespace hernav::rl

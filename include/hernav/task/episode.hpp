@@ -27,6 +27,7 @@ struct EpisodeRecord {
   bool success = false;
   bool collision = false;  // the episode ended in (or, when collisions do not end it, saw) a collision
   bool timeout = false;
+  bool stopped_away = false;  // ended by STOP outside the success distance (task.stop_action)
   int steps = 0;
   int first_collision_step = 0;  // 1-based step of the first blocked move; 0: none
   double episode_return = 0;     // sum of rewards under the episode's own goal

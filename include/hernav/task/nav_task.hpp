@@ -34,7 +34,7 @@ struct TaskStep {
   bool terminated = false;  // a true end: success, or a collision under the thesis's rule
   bool truncated = false;   // task.max_steps reached without a true end (bootstraps)
   bool collided = false;    // the move was blocked
-  bool reached = false;     // within the success distance of the goal
+  bool reached = false;     // a success: within the success distance (with task.stop_action, by STOP)
   bool moved = false;       // the pose changed
   bool over() const { return terminated || truncated; }
 };
@@ -70,7 +70,8 @@ class NavTask {
   const TaskRules& rules() const { return rules_; }
   const TaskConfig& config() const { return rules_.config(); }
   const GoalCells& goal_cells(int scene) const { return goal_cells_[static_cast<std::size_t>(scene)]; }
-  int action_count() const { return env_.action_count(); }
+  // The simulator's actions, then STOP with task.stop_action (rules().is_stop says which).
+  int action_count() const { return env_.action_count() + (config().stop_action ? 1 : 0); }
   int scene_count() const { return env_.scene_count(); }
 
  private:

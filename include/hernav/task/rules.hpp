@@ -29,8 +29,17 @@ class TaskRules {
   bool reached(int scene, const Eigen::Vector2f& position, const Eigen::Vector2f& goal) const {
     return reached(distance(scene, position, goal));
   }
-  // A true end: success, or a collision under the thesis's rule.
-  bool terminal(bool reached, bool collided) const { return reached || (collided && config_.collision_ends_episode); }
+
+  // task.stop_action: the index of STOP, one past the simulator's actions (NavTask sets it; copies
+  // of the rules carry it). `stopped` below is whether a step's action was STOP.
+  void set_stop_index(int index) { stop_index_ = config_.stop_action ? index : -1; }
+  bool is_stop(int action) const { return stop_index_ >= 0 && action == stop_index_; }
+  // Success: within the success distance on entering it (oracle stop), or by STOP within it.
+  bool success(bool reached, bool stopped) const { return reached && (!config_.stop_action || stopped); }
+  // A true end: success (or any STOP), or a collision under the thesis's rule.
+  bool terminal(bool reached, bool collided, bool stopped = false) const {
+    return (config_.stop_action ? stopped : reached) || (collided && config_.collision_ends_episode);
+  }
 
   // The reward of a step from distance d_t to d_next (task.reward), both straight lines.
   double reward(double d_t, double d_next, bool collided) const;
@@ -39,13 +48,18 @@ class TaskRules {
   void set_geodesic_fields(std::shared_ptr<const GeodesicFields> fields) { geodesic_ = std::move(fields); }
   // A goal-conditioned step's reward (lived, HER's and compute_reward): from `from` to `to`
   // towards `goal`, success judged on the straight line, closer / farther on task.reward.distance.
+  // With task.stop_action, entering the success distance is no success: STOP there earns the
+  // success's reward, STOP elsewhere task.reward.wrong_stop, a move its shaped (or sparse) reward.
   double reward(int scene, const Eigen::Vector2f& from, const Eigen::Vector2f& to, const Eigen::Vector2f& goal,
-                bool collided) const;
+                bool collided, bool stopped = false) const;
   double reward(int scene, const Eigen::Vector2d& from, const Eigen::Vector2d& to, const Eigen::Vector2d& goal,
-                bool collided) const;
+                bool collided, bool stopped = false) const;
 
  private:
+  // Eq. 3.2 / 3.3 from distances d_t to d_next, `arrived` within the success distance after the step.
+  double judged_reward(double d_t, double d_next, bool collided, bool arrived, bool stopped) const;
   TaskConfig config_;
+  int stop_index_ = -1;
   std::shared_ptr<const GeodesicFields> geodesic_;
 };
 

@@ -12,6 +12,7 @@ struct TaskConfig {
   double success_distance = 0.36;      // an episode succeeds within this distance of its goal
   int max_steps = 200;                 // a time-out after this many steps (not a true end)
   bool collision_ends_episode = true;  // the thesis's rule; false: AI2-THOR's (the move fails)
+  bool stop_action = false;            // the thesis's oracle stop; true: Habitat's STOP action
   GoalSplitConfig goal_split;          // held-out validation goals in every room
   RewardConfig reward;
 
@@ -22,6 +23,9 @@ struct TaskConfig {
     v.field("max_steps", max_steps, "steps before a time-out", config::Range{1, 1000000});
     v.field("collision_ends_episode", collision_ends_episode,
             "true: a collision fails the episode (thesis); false: the move fails and the episode goes on");
+    v.field("stop_action", stop_action,
+            "false: an episode succeeds on entering the success distance (the thesis's \"oracle stop\"); true: "
+            "the agent has one more action, STOP, and succeeds only by stopping within it (Habitat's PointNav rule)");
     v.section("goal_split", goal_split);
     v.section("reward", reward);
   }
