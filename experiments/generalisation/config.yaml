@@ -179,6 +179,14 @@ configs:
     train_rooms: 100
     evaluate: [validation-rooms, bundled-rooms]
     set: [rl.goal_frame=agent, rl.depth_strip.columns=8, rl.depth_strip.rows=4]
+  - name: compass-depth-stop
+    group: generalisation
+    description: "compass + depth with a STOP action: success only by stopping within the distance (Habitat's rule)"
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, bundled-rooms]
+    set: [rl.goal_frame=agent, rl.depth_strip.columns=8, rl.depth_strip.rows=4, task.stop_action=true]
   - name: full-depth
     group: generalisation
     description: the full agent and the depth strip

@@ -3,8 +3,10 @@
 (results.json, from config.yaml) and the final experiment's (final/results.json, from final.yaml).
 Prints them; with --write, puts them between the README's markers instead.
 Usage: python3 experiments/generalisation/tables.py [--write]"""
+import csv
 import json
 import os
+import random
 import re
 import sys
 
@@ -39,7 +41,168 @@ def cost(results, name):
     return f"{frames / 1e6:.2f} M", f"{hours:.2f}"
 
 
-def validation_table(screen, final):
+PEERS = [("dqn_her-s1", "SB3 DQN + HER (peer)"), ("recurrent_ppo-s1", "SB3 RecurrentPPO (peer)")]
+
+
+def read_episodes(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def by_room(rows, value):
+    rooms = {}
+    for r in rows:
+        rooms.setdefault(r["scene"], []).append(value(r))
+    return [rooms[k] for k in sorted(rooms, key=int)]
+
+
+def room_bootstrap(groups, draws=2000, seed=1):
+    """The mean over episodes and its 95 % interval, resampling rooms (one seed: the two-level
+    bootstrap's first level)."""
+    rng = random.Random(seed)
+    total = sum(sum(g) for g in groups) / sum(len(g) for g in groups)
+    means = []
+    for _ in range(draws):
+        pick = [groups[rng.randrange(len(groups))] for _ in groups]
+        means.append(sum(sum(g) for g in pick) / sum(len(g) for g in pick))
+    means.sort()
+    return total, means[int(0.025 * draws)], means[int(0.975 * draws) - 1]
+
+
+def paired(rows, reference):
+    """The paired difference in success (rows minus reference, episode by episode) and its interval."""
+    ref = {r["episode"]: r["outcome"] == "success" for r in reference}
+    if set(ref) != {r["episode"] for r in rows}:
+        sys.exit("tables.py: the peer and the reference did not play the same episodes")
+    return room_bootstrap(by_room(rows, lambda r: (r["outcome"] == "success") - ref[r["episode"]]))
+
+
+def peer_cells():
+    """Each peer run's validation cell, from its result.json and episodes.csv (peer/)."""
+    out = []
+    for folder, label in PEERS:
+        path = os.path.join(HERE, "peer", folder)
+        if not os.path.isfile(os.path.join(path, "result.json")):
+            continue
+        result, rows = load(os.path.join(path, "result.json")), read_episodes(os.path.join(path, "episodes.csv"))
+        success = lambda key: lambda r: r[key] == "success"  # noqa: E731
+        out.append({"label": label, "result": result, "rows": rows,
+                    "success": room_bootstrap(by_room(rows, success("outcome"))),
+                    "success_not_fatal": room_bootstrap(by_room(rows, success("outcome_collisions_not_fatal"))),
+                    "spl": sum(float(r["spl"]) for r in rows) / len(rows),
+                    "collisions": sum(r["outcome"] == "collision" for r in rows) / len(rows),
+                    "timeouts": sum(r["outcome"] == "timeout" for r in rows) / len(rows)})
+    return out
+
+
+def interval(triple, signed=False):
+    mean, low, high = (100 * x for x in triple)
+    return f"{mean:+.1f} [{low:+.1f}, {high:+.1f}]" if signed else f"{mean:.1f} % [{low:.1f}, {high:.1f}]"
+
+
+def peer_rows():
+    baseline = read_episodes(os.path.join(HERE, "final", "episodes", "baseline-validation-rooms.csv"))
+    out = []
+    for c in peer_cells():
+        r = c["result"]
+        out.append(f"| {c['label']} | 1 | {interval(c['success'])} | {interval(c['success_not_fatal'])} | "
+                   f"{c['spl']:.2f} | {pct(c['collisions'])} | {pct(c['timeouts'])} | – | "
+                   f"{interval(paired(c['rows'], baseline), True)} | {r['train_steps'] / 1e6:.2f} M | "
+                   f"{r['cpu_seconds'] / 3600:.2f} |")
+    return out
+
+
+def two_level_bootstrap(cells, draws=2000, seed=1):
+    """cells: {room: {seed: [values]}}. The mean and its 95 % interval, resampling rooms, then
+    seeds (one draw of seeds for all rooms of a resample), as the experiments' reports do."""
+    rng = random.Random(seed)
+    rooms = sorted(cells)
+    seeds = sorted({k for r in rooms for k in cells[r]})
+    mean = sum(sum(v) for r in rooms for v in cells[r].values()) / sum(len(v) for r in rooms for v in cells[r].values())
+    means = []
+    for _ in range(draws):
+        picked_rooms = [rooms[rng.randrange(len(rooms))] for _ in rooms]
+        picked_seeds = [seeds[rng.randrange(len(seeds))] for _ in seeds]
+        values = [x for r in picked_rooms for k in picked_seeds for x in cells[r].get(k, [])]
+        means.append(sum(values) / len(values))
+    means.sort()
+    return mean, means[int(0.025 * draws)], means[int(0.975 * draws) - 1]
+
+
+def stop_table():
+    """compass-depth with a STOP action against compass-depth (the oracle stop), seed k against
+    seed k, episode by episode (screen-episodes/, copied from the screen's runs)."""
+    folder = os.path.join(HERE, "screen-episodes")
+    cells, outcomes = {}, {}
+    for seed in (1, 2, 3):
+        stop = read_episodes(os.path.join(folder, f"compass-depth-stop-seed-{seed}-validation-rooms.csv"))
+        oracle = {r["episode"]: r for r in read_episodes(os.path.join(folder, f"compass-depth-seed-{seed}-validation-rooms.csv"))}
+        for r in stop:
+            o = oracle[r["episode"]]
+            if (o["scene"], o["start_cell"], o["goal_cell"]) != (r["scene"], r["start_cell"], r["goal_cell"]):
+                sys.exit("tables.py: the STOP and oracle-stop runs did not play the same episodes")
+            diff = (r["outcome"] == "success") - (o["outcome"] == "success")
+            cells.setdefault(r["scene"], {}).setdefault(seed, []).append(diff)
+            outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
+    n = sum(outcomes.values())
+    shares = ", ".join(f"{k} {pct(v / n)}" for k, v in sorted(outcomes.items()))
+    return ("| comparison | seeds | episodes | Δ success (a collision fails) | STOP run's outcomes |\n|---|---|---|---|---|\n"
+            f"| compass-depth-stop − compass-depth | 3 | {n} | {interval(two_level_bootstrap(cells), True)} | {shares} |")
+
+
+def peer_table():
+    """The peers against the final agent on the same 500 validation episodes (paired)."""
+    final = read_episodes(os.path.join(HERE, "final", "episodes", "final-validation-rooms.csv"))
+    out = ["| peer | training steps | CPU-hours | success (a collision fails) | Δ success to the final agent | "
+           "during training: success on the first 100 episodes, at 1/7 … 6/7 of the budget |", "|---|---|---|---|---|---|"]
+    for c in peer_cells():
+        r = c["result"]
+        curve = ", ".join(f"{100 * p['success_100']:.0f} %" for p in r["curve"])
+        out.append(f"| {c['label']} | {r['train_steps']:,} | {r['cpu_seconds'] / 3600:.2f} | {interval(c['success'])} | "
+                   f"{interval(paired(c['rows'], final), True)} | {curve} |")
+    return "\n".join(out)
+
+
+def final_seeds_row(final, confirm):
+    """The final agent over seeds 1-3: seed 1 from final.yaml, seeds 2 and 3 from confirm.yaml,
+    pooled from their episodes files with the two-level bootstrap (hernav experiment's report
+    covers one experiment file's runs)."""
+    def episodes(set_name):
+        files = {1: os.path.join(HERE, "final", "episodes", f"final-{set_name}.csv")}
+        files.update({k: os.path.join(HERE, "confirm", "episodes", f"final-seed-{k}-{set_name}.csv") for k in (2, 3)})
+        return {k: read_episodes(f) for k, f in files.items()}
+
+    def cells(runs, key):
+        out = {}
+        for seed, rows in runs.items():
+            for r in rows:
+                out.setdefault(r["scene"], {}).setdefault(seed, []).append(r[key] == "success")
+        return out
+
+    runs, bundled = episodes("validation-rooms"), episodes("bundled-rooms")
+    # Δ to the baseline, seed k against seed k (the screen's baseline runs, screen-episodes/).
+    delta = {}
+    for seed, rows_k in runs.items():
+        base = {r["episode"]: r["outcome"] == "success" for r in read_episodes(
+            os.path.join(HERE, "screen-episodes", f"baseline-seed-{seed}-validation-rooms.csv"))}
+        for r in rows_k:
+            delta.setdefault(r["scene"], {}).setdefault(seed, []).append((r["outcome"] == "success") - base[r["episode"]])
+    rows = [r for v in runs.values() for r in v]
+    share = lambda what: sum(r["outcome"] == what for r in rows) / len(rows)  # noqa: E731
+    bundled_rows = [r for v in bundled.values() for r in v]
+    trained = [r for c in final["configs"] if c["name"] == "final" for r in c["runs"]] + \
+              [r for c in confirm["configs"] for r in c["runs"]]
+    frames = sum(r["train_steps"] for r in trained) / len(trained) / 1e6
+    hours = sum(r["seconds"] for r in trained) / len(trained) / 3600
+    return (f"| **final** (300 rooms), seeds 1–3 | {len(runs)} | "
+            f"{interval(two_level_bootstrap(cells(runs, 'outcome')))} | "
+            f"{interval(two_level_bootstrap(cells(runs, 'outcome_collisions_not_fatal')))} | "
+            f"{sum(float(r['spl']) for r in rows) / len(rows):.2f} | {pct(share('collision'))} | "
+            f"{pct(share('timeout'))} | {pct(sum(r['outcome'] == 'success' for r in bundled_rows) / len(bundled_rows))} | "
+            f"{interval(two_level_bootstrap(delta), True)} | {frames:.2f} M | {hours:.2f} |")
+
+
+def validation_table(screen, final, confirm=None):
     rows = [("baseline", screen), ("compass", screen), ("depth", screen), ("compass-depth", screen),
             ("collision-ends-5", screen), ("collision-ends-1", screen), ("collision-ends-10", screen),
             ("collision-costs-5", screen), ("epsilon-half", screen), ("geodesic", screen), ("full", screen),
@@ -47,6 +210,7 @@ def validation_table(screen, final):
             ("full-minus-epsilon", screen), ("blind", screen), ("oracle", screen)]
     if final:
         rows.insert(4, ("final", final))
+    rows.insert(4, ("compass-depth-stop", screen))
     out = ["| configuration | seeds | success (a collision fails) | success (collisions not fatal) | SPL | "
            "collisions | time-outs | bundled rooms: success | Δ success to baseline | frames | CPU-hours |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -64,6 +228,10 @@ def validation_table(screen, final):
         out.append(f"| {label} | {len(v['seeds'])} | {pct_ci(v)} | {pct_ci(v, 'success_collisions_not_fatal')} | "
                    f"{v['spl']:.2f} | {pct(v['collision_rate'])} | {pct(v['timeout_rate'])} | "
                    f"{pct(b['success']) if b else '–'} | {delta} | {frames} | {hours} |")
+        if results is final:
+            if confirm:
+                out.append(final_seeds_row(final, confirm))
+            out.extend(peer_rows())
     return "\n".join(out)
 
 
@@ -80,18 +248,28 @@ def test_table(final):
 
 
 def study_hours(*results):
-    """CPU-hours of the runs (one thread each), from each experiment's run times."""
-    return sum(sum(r["seconds"] for c in res["configs"] for r in c["runs"]) for res in results if res) / 3600
+    """CPU-hours of the runs (one thread each), from each experiment's run times, and the peers'."""
+    runs = sum(sum(r["seconds"] for c in res["configs"] for r in c["runs"]) for res in results if res) / 3600
+    return runs + peer_hours()
+
+
+def peer_hours():
+    return sum(c["result"]["cpu_seconds"] for c in peer_cells()) / 3600
 
 
 def main():
     screen = load(os.path.join(HERE, "results.json"))
     final_file = os.path.join(HERE, "final", "results.json")
     final = load(final_file) if os.path.isfile(final_file) else None
-    tables = {"validation": validation_table(screen, final) + f"\n\nCPU-hours of the study's runs: "
-                            f"{study_hours(screen, final):.1f} (one thread per run; the shared stages, the "
+    confirm_file = os.path.join(HERE, "confirm", "results.json")
+    confirm = load(confirm_file) if os.path.isfile(confirm_file) else None
+    tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
+                            f"{study_hours(screen, final, confirm):.1f} (one thread per run, the peers' "
+                            f"{peer_hours():.1f} included; the shared stages, the "
                             "autoencoder and the rooms, come on top).",
-              "test": test_table(final) if final else "(not opened)"}
+              "test": test_table(final) if final else "(not opened)",
+              "peer": peer_table(),
+              "stop": stop_table()}
     if "--write" not in sys.argv[1:]:
         for name, text in tables.items():
             print(f"{name}:\n{text}\n")

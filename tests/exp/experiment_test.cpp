@@ -563,7 +563,8 @@ TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {
 TEST(BundledExperiments, LoadAndPlan) {
   for (const auto& [file, runs] :
        {std::pair{"experiments/table-a4/config.yaml", 44}, std::pair{"experiments/room-scaling/config.yaml", 18},
-        std::pair{"experiments/generalisation/config.yaml", 54}, std::pair{"experiments/generalisation/final.yaml", 4},
+        std::pair{"experiments/generalisation/config.yaml", 57}, std::pair{"experiments/generalisation/final.yaml", 4},
+        std::pair{"experiments/generalisation/confirm.yaml", 3},
         std::pair{"configs/general.yaml", 1}}) {
     const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/" + file + " --list");
     ASSERT_EQ(run.exit_code, 0) << file << ": " << run.out;
