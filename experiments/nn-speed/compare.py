@@ -7,6 +7,7 @@ medians. The networks: table A.3's autoencoder at 64², 128² and 256² and the 
 
     compare.py --python build/venv-sb3/bin/python [--hernav build/bin/hernav] [--rounds 3]
                [--precision auto] [--json experiments/nn-speed/results/NAME.json]
+    compare.py --table experiments/nn-speed/results/NAME.json   (the README's table of one file)
 """
 import argparse
 import json
@@ -51,7 +52,7 @@ def one_round(args):
     for default in (False, True):
         ours, precision = hernav_bench(args.hernav, args.precision, default)
         times.update({f"hernav {k}": v for k, v in ours.items()})
-    for bf16 in (False, True):
+    for bf16 in [kind == "bf16" for kind in args.torch]:
         kind = "bf16" if bf16 else "fp32"
         for res in (64, 128, 256):
             times[f"torch {kind} thesis ae {res}"] = torch_bench(args.python, "ae", bf16, ["--res", str(res)])
@@ -62,14 +63,39 @@ def one_round(args):
     return times, precision
 
 
+def table(path):
+    """A results file as the README's markdown table: medians over the rounds, seconds."""
+    with open(path) as f:
+        r = json.load(f)
+    m = r["median_s"]
+    kinds = r.get("torch_precisions", ["fp32", "bf16"])
+    lines = [f"{r['cpu']}, {r['threads']} threads, hernav precision {r['precision']}, {len(r['rounds'])} rounds "
+             f"(medians, seconds per step):", "",
+             "| network | hernav | " + " | ".join(f"PyTorch {k}" for k in kinds) + " | hernav / the faster |",
+             "|---|---|" + "---|" * len(kinds) + "---|"]
+    for net, ratio in r["ratio_to_faster_pytorch"].items():
+        lines.append(f"| {net} | {m['hernav ' + net]:.4f} | "
+                     + " | ".join(f"{m[f'torch {k} {net}']:.4f}" for k in kinds) + f" | **{ratio:.2f}×** |")
+    return "\n".join(lines)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--python", required=True, help="a Python with PyTorch")
+    parser.add_argument("--table", metavar="JSON", help="print a results file as the README's table, run nothing")
+    parser.add_argument("--python", help="a Python with PyTorch")
     parser.add_argument("--hernav", default=os.path.join(ROOT, "build", "bin", "hernav"))
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--precision", default="auto")
     parser.add_argument("--json")
+    parser.add_argument("--torch", nargs="+", choices=["fp32", "bf16"], default=["fp32", "bf16"],
+                        help="PyTorch's precisions to time (where the CPU has no bf16 instructions, autocast "
+                             "emulates it: minutes per step at 256², so `--torch fp32` leaves it out)")
     args = parser.parse_args()
+    if args.table:
+        print(table(args.table))
+        return
+    if not args.python:
+        parser.error("--python: a Python with PyTorch is needed to run the comparison")
     rounds, precision = [], None
     for r in range(args.rounds):
         times, precision = one_round(args)
@@ -79,12 +105,13 @@ def main():
     networks = [k[len("hernav "):] for k in median if k.startswith("hernav ")]
     ratios = {}
     for net in networks:
-        best = min(median[f"torch fp32 {net}"], median[f"torch bf16 {net}"])
+        best = min(median[f"torch {kind} {net}"] for kind in args.torch)
         ratios[net] = median[f"hernav {net}"] / best
-        print(f"{net}: hernav {median['hernav ' + net]:.4f} s, PyTorch fp32 {median['torch fp32 ' + net]:.4f} s, "
-              f"bf16 {median['torch bf16 ' + net]:.4f} s: {ratios[net]:.2f}x the faster")
-    result = {"cpu": cpu(), "threads": 2, "precision": precision, "rounds": rounds, "median_s": median,
-              "ratio_to_faster_pytorch": ratios}
+        print(f"{net}: hernav {median['hernav ' + net]:.4f} s, "
+              + ", ".join(f"PyTorch {kind} {median[f'torch {kind} {net}']:.4f} s" for kind in args.torch)
+              + f": {ratios[net]:.2f}x the faster", file=sys.stderr)
+    result = {"cpu": cpu(), "threads": 2, "precision": precision, "torch_precisions": args.torch, "rounds": rounds,
+              "median_s": median, "ratio_to_faster_pytorch": ratios}
     if args.json:
         with open(args.json, "w") as f:
             json.dump(result, f, indent=1)
