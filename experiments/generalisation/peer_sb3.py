@@ -130,7 +130,9 @@ def read_episodes(path):
 
 
 def play(env, act, start, episodes, grid_m):
-    """Greedy episodes of the file on `env` (its scenes the file's, in order): one row each."""
+    """Greedy episodes of the file on `env` (its scenes the file's, in order): one row each. An
+    episode that collides without ending (collisions not fatal) and then runs out of steps is a
+    "timeout" here; hernav eval's episodes.csv calls it a collision. Success and SPL agree."""
     rows = []
     for k, e in enumerate(episodes):
         h = e["hernav"]
@@ -223,7 +225,6 @@ def main():
                     replay_buffer_kwargs=dict(n_sampled_goal=p.pop("n_sampled_goal"),
                                               goal_selection_strategy="future", copy_info_dict=True),
                     policy_kwargs=dict(net_arch=p.pop("net_arch"), **extractor), **p)
-        state = {}
 
         def start():
             pass
