@@ -49,7 +49,7 @@ cv::Mat draw_trajectories(const sim::SceneWorld& world, int scene, const std::ve
 
 // The tiles in a row (padded to the tallest) over a two-line legend, the image widened to the
 // legend where one small room's map is narrower.
-cv::Mat side_by_side_with_legend(const std::vector<cv::Mat>& tiles) {
+cv::Mat side_by_side_with_legend(const std::vector<cv::Mat>& tiles, bool stop_action) {
   int height = 0;
   for (const auto& t : tiles) height = std::max(height, t.rows);
   std::vector<cv::Mat> row;
@@ -62,7 +62,8 @@ cv::Mat side_by_side_with_legend(const std::vector<cv::Mat>& tiles) {
   cv::Mat image;
   cv::hconcat(row, image);
   const char* lines[] = {"start: blue dot, goal: star",
-                         "path: green success, red collision, orange time-out, violet stopped away"};
+                         stop_action ? "path: green success, red collision, orange time-out, violet stopped away"
+                                     : "path: green success, red collision, orange time-out"};
   constexpr double kScale = 0.42;
   int legend_width = 0;
   for (const char* line : lines) {
@@ -172,7 +173,7 @@ void plot_evaluation(const std::vector<task::EpisodeRecord>& outcomes, const tas
   std::vector<cv::Mat> tiles;
   for (const int scene : scenes) tiles.push_back(draw_trajectories(*worlds[std::size_t(scene)], scene, outcomes,
                                                                    agent_height, per_scene, scenes.size() > 1));
-  plot::write_png(folder / "trajectories.png", side_by_side_with_legend(tiles));
+  plot::write_png(folder / "trajectories.png", side_by_side_with_legend(tiles, stop_action >= 0));
 }
 
 }  // namespace hernav::rl
