@@ -105,6 +105,21 @@ def sealed_test_row():
              "thesis: 1 of 50", link("generalisation"))]
 
 
+def generalisation_peer_row():
+    """The final agent beside SB3 on its own inputs, validation rooms (experiments/generalisation/peer)."""
+    peers = []
+    for folder, name in (("recurrent_ppo-s1", "RecurrentPPO"), ("dqn_her-s1", "DQN + HER")):
+        path = os.path.join(ROOT, "experiments", "generalisation", "peer", folder, "result.json")
+        if os.path.isfile(path):
+            peers.append(f"{name} {pct(load('generalisation', f'peer/{folder}/result.json')['validation-rooms']['success_rate'])}")
+    if not peers:
+        return []
+    final = next(c for c in load("generalisation", "final/results.json")["episode_sets"]
+                 if c["name"] == "final" and c["set"] == "validation-rooms")
+    return [("rooms never seen, beside SB3 on the same inputs and CPU-hours",
+             f"{pct(final['success'])} on 100 validation rooms", ", ".join(peers), link("generalisation"))]
+
+
 def sb3_row():
     """hernav against SB3 DQN + HER, round 4 (experiments/sb3-comparison)."""
     path = os.path.join(ROOT, "experiments", "sb3-comparison", "compare_report.py")
@@ -135,8 +150,8 @@ def throughput_row():
 
 
 def table():
-    rows = (default_preset_rows() + table_a4_rows() + unseen_rooms_row() + sealed_test_row() + sb3_row() +
-            throughput_row())
+    rows = (default_preset_rows() + table_a4_rows() + unseen_rooms_row() + sealed_test_row() +
+            generalisation_peer_row() + sb3_row() + throughput_row())
     lines = ["| result | hernav | thesis or peer | study |", "|---|---|---|---|"]
     lines += [f"| {what} | {ours} | {theirs} | {study} |" for what, ours, theirs, study in rows]
     return "\n".join(lines)
