@@ -37,8 +37,7 @@ Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_
                const std::filesystem::path& checkpoint)
     : encoder_(config, run_dir) {
   const rl::NetworkConfig network =
-      rl::network_for(config.rl, encoder_.latent_size(),
-                      sim::action_count(config.sim.actions) + (config.task.stop_action ? 1 : 0));  // STOP last
+      rl::network_for(config.rl, encoder_.latent_size(), config.task.action_count(sim::action_count(config.sim.actions)));
   const std::filesystem::path file = checkpoint.empty() ? RunFiles(run_dir).agent_latest() : checkpoint;
   if (!is_file(file)) fail(file.string(), ": agent checkpoint not found (run `hernav train` first)");
   network_ = std::make_unique<rl::DrqnNetwork>(network, 1);

@@ -49,7 +49,7 @@ class Task {
   const std::vector<float>& latent_low() const { return latent_low_; }
   const std::vector<float>& latent_high() const { return latent_high_; }
   // The simulator's actions, then STOP with task.stop_action (as task::NavTask counts them).
-  int action_count() const { return frames_->action_count() + (config_.task.stop_action ? 1 : 0); }
+  int action_count() const { return config_.task.action_count(frames_->action_count()); }
   // The smallest and largest x and z of any reachable cell of any scene (observation bounds).
   Eigen::Vector2d low() const { return low_; }
   Eigen::Vector2d high() const { return high_; }

@@ -78,7 +78,7 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const task::TaskConfig
   write_file_atomic(RunFiles::episode_table(result.output),
                     task::episode_table_csv(result.outcomes, result.outcomes_collisions_not_fatal, rooms, config.grid_size));
   plot_evaluation(result.outcomes, result.metrics, task.sim().worlds(), config.agent_height, result.output,
-                  task.config().stop_action ? task.sim().action_count() : -1);
+                  task.rules().stop_index());
   if (checkpoint.has("log.episode")) {
     TrainingLog log;
     log.load(checkpoint);

@@ -71,7 +71,7 @@ class NavTask {
   const TaskConfig& config() const { return rules_.config(); }
   const GoalCells& goal_cells(int scene) const { return goal_cells_[static_cast<std::size_t>(scene)]; }
   // The simulator's actions, then STOP with task.stop_action (rules().is_stop says which).
-  int action_count() const { return env_.action_count() + (config().stop_action ? 1 : 0); }
+  int action_count() const { return config().action_count(env_.action_count()); }
   int scene_count() const { return env_.scene_count(); }
 
  private:

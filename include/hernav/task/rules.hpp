@@ -34,6 +34,7 @@ class TaskRules {
   // of the rules carry it). `stopped` below is whether a step's action was STOP.
   void set_stop_index(int index) { stop_index_ = config_.stop_action ? index : -1; }
   bool is_stop(int action) const { return stop_index_ >= 0 && action == stop_index_; }
+  int stop_index() const { return stop_index_; }  // -1 without task.stop_action
   // Success: within the success distance on entering it (oracle stop), or by STOP within it.
   bool success(bool reached, bool stopped) const { return reached && (!config_.stop_action || stopped); }
   // A true end: success (or any STOP), or a collision under the thesis's rule.

@@ -16,6 +16,9 @@ struct TaskConfig {
   GoalSplitConfig goal_split;          // held-out validation goals in every room
   RewardConfig reward;
 
+  // The agent's actions: the simulator's, then STOP with stop_action (STOP's index: their count).
+  int action_count(int simulator_actions) const { return simulator_actions + (stop_action ? 1 : 0); }
+
   template <class V>
   void visit(V& v) {
     v.field("success_distance", success_distance, "success within this distance of the goal (m)",
