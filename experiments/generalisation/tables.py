@@ -58,23 +58,31 @@ def by_room(rows, value):
 
 def room_bootstrap(groups, draws=2000, seed=1):
     """The mean over episodes and its 95 % interval, resampling rooms (one seed: the two-level
-    bootstrap's first level)."""
-    rng = random.Random(seed)
-    total = sum(sum(g) for g in groups) / sum(len(g) for g in groups)
-    means = []
-    for _ in range(draws):
-        pick = [groups[rng.randrange(len(groups))] for _ in groups]
-        means.append(sum(sum(g) for g in pick) / sum(len(g) for g in pick))
-    means.sort()
-    return total, means[int(0.025 * draws)], means[int(0.975 * draws) - 1]
+    bootstrap's first level). groups: each room's values."""
+    return two_level_bootstrap({room: {1: values} for room, values in enumerate(groups)}, draws, seed)
+
+
+def paired_cells(runs, references):
+    """{room: {seed: [success minus the reference's]}}, episode by episode: runs and references
+    are {seed: episodes.csv rows}, seed k against seed k."""
+    cells = {}
+    for seed, rows in runs.items():
+        reference = {r["episode"]: r for r in references[seed]}
+        if set(reference) != {r["episode"] for r in rows}:
+            sys.exit("tables.py: the rows and their reference did not play the same episodes")
+        for r in rows:
+            o = reference[r["episode"]]
+            if any(o[k] != r[k] for k in ("scene", "start_cell", "goal_cell") if k in o and k in r):
+                sys.exit("tables.py: the rows and their reference did not play the same episodes")
+            cells.setdefault(r["scene"], {}).setdefault(seed, []).append((r["outcome"] == "success") -
+                                                                        (o["outcome"] == "success"))
+    return cells
 
 
 def paired(rows, reference):
     """The paired difference in success (rows minus reference, episode by episode) and its interval."""
-    ref = {r["episode"]: r["outcome"] == "success" for r in reference}
-    if set(ref) != {r["episode"] for r in rows}:
-        sys.exit("tables.py: the peer and the reference did not play the same episodes")
-    return room_bootstrap(by_room(rows, lambda r: (r["outcome"] == "success") - ref[r["episode"]]))
+    cells = paired_cells({1: rows}, {1: reference})
+    return room_bootstrap([cells[room][1] for room in sorted(cells, key=int)])
 
 
 def peer_cells():
@@ -122,7 +130,7 @@ def two_level_bootstrap(cells, draws=2000, seed=1):
     means = []
     for _ in range(draws):
         picked_rooms = [rooms[rng.randrange(len(rooms))] for _ in rooms]
-        picked_seeds = [seeds[rng.randrange(len(seeds))] for _ in seeds]
+        picked_seeds = [seeds[rng.randrange(len(seeds))] for _ in seeds] if len(seeds) > 1 else seeds
         values = [x for r in picked_rooms for k in picked_seeds for x in cells[r].get(k, [])]
         means.append(sum(values) / len(values))
     means.sort()
@@ -133,17 +141,14 @@ def stop_table():
     """compass-depth with a STOP action against compass-depth (the oracle stop), seed k against
     seed k, episode by episode (screen-episodes/, copied from the screen's runs)."""
     folder = os.path.join(HERE, "screen-episodes")
-    cells, outcomes = {}, {}
-    for seed in (1, 2, 3):
-        stop = read_episodes(os.path.join(folder, f"compass-depth-stop-seed-{seed}-validation-rooms.csv"))
-        oracle = {r["episode"]: r for r in read_episodes(os.path.join(folder, f"compass-depth-seed-{seed}-validation-rooms.csv"))}
-        for r in stop:
-            o = oracle[r["episode"]]
-            if (o["scene"], o["start_cell"], o["goal_cell"]) != (r["scene"], r["start_cell"], r["goal_cell"]):
-                sys.exit("tables.py: the STOP and oracle-stop runs did not play the same episodes")
-            diff = (r["outcome"] == "success") - (o["outcome"] == "success")
-            cells.setdefault(r["scene"], {}).setdefault(seed, []).append(diff)
-            outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
+    def seeds(name):
+        return {k: read_episodes(os.path.join(folder, f"{name}-seed-{k}-validation-rooms.csv")) for k in (1, 2, 3)}
+
+    runs, oracle = seeds("compass-depth-stop"), seeds("compass-depth")
+    cells = paired_cells(runs, oracle)
+    outcomes = {}
+    for r in (r for rows in runs.values() for r in rows):
+        outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
     n = sum(outcomes.values())
     shares = ", ".join(f"{k} {pct(v / n)}" for k, v in sorted(outcomes.items()))
     return ("| comparison | seeds | episodes | Δ success (a collision fails) | STOP run's outcomes |\n|---|---|---|---|---|\n"
@@ -181,12 +186,9 @@ def final_seeds_row(final, confirm):
 
     runs, bundled = episodes("validation-rooms"), episodes("bundled-rooms")
     # Δ to the baseline, seed k against seed k (the screen's baseline runs, screen-episodes/).
-    delta = {}
-    for seed, rows_k in runs.items():
-        base = {r["episode"]: r["outcome"] == "success" for r in read_episodes(
-            os.path.join(HERE, "screen-episodes", f"baseline-seed-{seed}-validation-rooms.csv"))}
-        for r in rows_k:
-            delta.setdefault(r["scene"], {}).setdefault(seed, []).append((r["outcome"] == "success") - base[r["episode"]])
+    baseline = {k: read_episodes(os.path.join(HERE, "screen-episodes", f"baseline-seed-{k}-validation-rooms.csv"))
+                for k in runs}
+    delta = paired_cells(runs, baseline)
     rows = [r for v in runs.values() for r in v]
     share = lambda what: sum(r["outcome"] == what for r in rows) / len(rows)  # noqa: E731
     bundled_rows = [r for v in bundled.values() for r in v]
