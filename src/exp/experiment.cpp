@@ -66,13 +66,15 @@ std::filesystem::path episodes_file(const std::filesystem::path& root, const std
   return root / "shared" / ("episodes-" + set + ".json");
 }
 
-// The rooms of an episodes-file set: validation-rooms, test-rooms, bundled-rooms or hand-made-rooms.
+// The rooms of an episodes-file set: validation-rooms, test-rooms, bundled-rooms, development-rooms
+// or hand-made-rooms.
 std::vector<std::filesystem::path> room_set_scenes(const ExperimentConfig& e, const std::filesystem::path& root,
                                                    const std::string& set) {
   if (set == "bundled-rooms") return bundled_scenes();
-  if (set == "hand-made-rooms") {
+  if (set == "hand-made-rooms" || set == "development-rooms") {
     std::vector<std::filesystem::path> scenes;
-    for (const auto& s : e.room_sets.hand_made) scenes.push_back(s.path());
+    for (const auto& s : set == "hand-made-rooms" ? e.room_sets.hand_made : e.room_sets.development)
+      scenes.push_back(s.path());
     return scenes;
   }
   const std::string name = set.substr(0, set.find('-'));  // validation, test

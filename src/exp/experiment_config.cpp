@@ -21,7 +21,8 @@ bool usable_as_folder(const std::string& name) {
 }  // namespace
 
 bool episodes_file_set(const std::string& set) {
-  return set == "validation-rooms" || set == "test-rooms" || set == "bundled-rooms" || set == "hand-made-rooms";
+  return set == "validation-rooms" || set == "test-rooms" || set == "bundled-rooms" || set == "development-rooms" ||
+         set == "hand-made-rooms";
 }
 bool sealed_set(const std::string& set) { return set == "test-rooms" || set == "hand-made-rooms"; }
 
@@ -55,9 +56,11 @@ ExperimentConfig load_experiment(const std::filesystem::path& file, const std::v
       if (s != "train" && s != "validation" && s != "test" && s != "bundled" && !episodes_file_set(s))
         fail(key, ".evaluate: '", s,
              "' is not one of validation, train, test, bundled, validation-rooms, test-rooms, bundled-rooms, "
-             "hand-made-rooms");
+             "development-rooms, hand-made-rooms");
       if (s == "hand-made-rooms" && e.room_sets.hand_made.empty())
         fail(key, ".evaluate: hand-made-rooms needs room_sets.hand_made (the rooms' scene.yaml files)");
+      if (s == "development-rooms" && e.room_sets.development.empty())
+        fail(key, ".evaluate: development-rooms needs room_sets.development (the rooms' scene.yaml files)");
       if ((s == "validation-rooms" && e.room_sets.validation.rooms < 1) || (s == "test-rooms" && e.room_sets.test.rooms < 1))
         fail(key, ".evaluate: ", s, " needs room_sets.", s.substr(0, s.find('-')), ".rooms");
     }

@@ -477,8 +477,10 @@ TEST_F(ExperimentTest, RoomSetsArePlayedFromOneEpisodesFileAndReportedWithInterv
                                        "  validation: {seed: 5, rooms: 2}\n"
                                        "  test: {seed: 6, rooms: 2}\n"
                                        "  episodes: {per_room: 3, bin_edges_m: [0.5, 1.0]}\n"
+                                       "  development: [" << HERNAV_SOURCE_DIR << "/scenes/bathroom/scene.yaml]\n"
                                        "configs:\n"
-                                       "  - {name: base, rules: [hernav], evaluate: [validation-rooms], set: [sim.pose_cache=false]}\n"
+                                       "  - {name: base, rules: [hernav], evaluate: [validation-rooms, development-rooms],\n"
+                                       "     set: [sim.pose_cache=false]}\n"
                                        "  - {name: compass, rules: [hernav], evaluate: [validation-rooms],\n"
                                        "     set: [sim.pose_cache=false, rl.goal_frame=agent]}\n";
   const CommandRun run = hernav("experiment " + (dir_ / "sets.yaml").string());
@@ -501,7 +503,14 @@ TEST_F(ExperimentTest, RoomSetsArePlayedFromOneEpisodesFileAndReportedWithInterv
       EXPECT_TRUE(fs::exists(eval / "episodes.csv"));
     }
   const YAML::Node results = YAML::LoadFile((root / "report" / "results.json").string());
-  ASSERT_EQ(results["episode_sets"].size(), 2u);
+  // Development rooms (hand-made rooms that choices may use) are played from their own file,
+  // unsealed, and reported as a set of their own.
+  ASSERT_EQ(results["episode_sets"].size(), 3u);
+  const YAML::Node development = results["episode_sets"][2];
+  EXPECT_EQ(development["set"].as<std::string>(), "development-rooms");
+  EXPECT_FALSE(development["final"].as<bool>());
+  EXPECT_EQ(development["episodes"].as<int>(), 6);  // 3 episodes x 2 seeds
+  EXPECT_EQ(YAML::LoadFile((root / "shared" / "episodes-development-rooms.json").string())["episodes"].size(), 3u);
   const YAML::Node compass = results["episode_sets"][1];
   EXPECT_EQ(compass["name"].as<std::string>(), "compass");
   EXPECT_EQ(compass["episodes"].as<int>(), 12);
@@ -551,6 +560,7 @@ TEST_F(ExperimentTest, BadGeneratedRoomsGiveOneClearError) {
   refused("configs:\n  - {name: a, curve: rooms}\n", "need train_scenes: generated");
   refused("configs:\n  - {name: a, evaluate: [unseen]}\n", "is not one of validation, train, test, bundled");
   refused("configs:\n  - {name: a, evaluate: [hand-made-rooms]}\n", "hand-made-rooms needs room_sets.hand_made");
+  refused("configs:\n  - {name: a, evaluate: [development-rooms]}\n", "development-rooms needs room_sets.development");
   refused("generated_rooms: {categories: [garage]}\nconfigs:\n  - {name: a}\n", "unknown category 'garage'");
   // The tiny preset's dataset generates its test room with seed 3; refused before any work.
   refused("generated_rooms: {seed: 3}\nconfigs:\n  - {name: a, train_scenes: generated, train_rooms: 2}\n",

@@ -88,6 +88,9 @@ struct RoomSetsConfig {
   RoomSetConfig validation{3, 0};
   RoomSetConfig test{4, 0};
   std::vector<config::Path> hand_made;  // rooms written by hand for the sealed test (set hand-made-rooms)
+  // Rooms written by hand that choices may be made on (set development-rooms): a test set's rooms
+  // once it has been opened, so that the next lever is judged on them and a new set is sealed.
+  std::vector<config::Path> development;
   EpisodeSetConfig episodes;
 
   template <class V>
@@ -96,6 +99,9 @@ struct RoomSetsConfig {
     v.section("test", test);
     v.field("hand_made", hand_made,
             "scene.yaml files of rooms written by hand for the test: set hand-made-rooms, sealed as test-rooms is");
+    v.field("development", development,
+            "scene.yaml files of rooms written by hand for choices (an opened test's rooms): set development-rooms, not "
+            "sealed");
     v.section("episodes", episodes);
   }
 };
@@ -115,7 +121,8 @@ struct ExperimentEntry {
   // goals there; test: the dataset's test rooms, never seen by the agent or the autoencoder;
   // bundled: the four hand-made rooms of scenes/, which the generator never made. From episodes
   // files: validation-rooms and test-rooms (room_sets), bundled-rooms (the four hand-made rooms of
-  // scenes/, development rooms), hand-made-rooms (room_sets.hand_made, sealed).
+  // scenes/, development rooms), development-rooms (room_sets.development), hand-made-rooms
+  // (room_sets.hand_made, sealed).
   std::vector<std::string> evaluate{"validation", "train"};
   double thesis_success = -1;      // the thesis's validation success, -1 when it has none
   double target = -1;              // hernav's target for the first evaluation, -1 when none
@@ -135,7 +142,7 @@ struct ExperimentEntry {
     v.field("curve", curve, "name of the scaling plot's line this entry is a point of (x: train_rooms)");
     v.field("evaluate", evaluate,
             "evaluation sets, the first is the headline: validation, train, test, bundled, validation-rooms, "
-            "test-rooms (sealed), bundled-rooms, hand-made-rooms (sealed)");
+            "test-rooms (sealed), bundled-rooms, development-rooms, hand-made-rooms (sealed)");
     v.field("thesis_success", thesis_success, "the thesis's validation success in [0, 1] (-1: none)",
             config::Range{-1.0, 1.0});
     v.field("target", target, "hernav's target for the first evaluation in [0, 1] (-1: none)", config::Range{-1.0, 1.0});
