@@ -1,7 +1,8 @@
-// The sealed hand-made test rooms of experiments/generalisation/rooms load with the default agent
-// (0.18 m grid, radius 0.15 m, 1 m tall), from a free start, with the reachable floor their README
-// records. The miniworld rooms need the Python package miniworld (pip install miniworld; `make
-// test` installs it): without it they fail with the loader's one-line error, which says so.
+// The hand-made rooms of experiments/generalisation: rooms/ (the first test's, opened, now
+// development rooms) and rooms-second/ (the second test's, sealed) load with the default agent
+// (0.18 m grid, radius 0.15 m, 1 m tall), from a free start, with the reachable floor their set's
+// README records. The miniworld rooms need the Python package miniworld (pip install miniworld;
+// `make test` installs it): without it they fail with the loader's one-line error, which says so.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +10,10 @@
 #include <memory>
 #include <ostream>
 #include <set>
+#include <span>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "hernav/core/error.hpp"
 #include "hernav/sim/scene_world.hpp"
@@ -21,10 +25,11 @@ namespace {
 struct HandMadeRoom {
   const char* name;
   const char* category;
-  int reachable_cells;  // as recorded in the rooms' README.md
+  int reachable_cells;  // as recorded in its set's README.md
   bool miniworld;       // built from the miniworld package's files
 };
 
+// experiments/generalisation/rooms
 const HandMadeRoom kHandMadeRooms[] = {
     {"kitchen_galley", "kitchen", 311, false},       {"kitchen_island", "kitchen", 544, false},
     {"living_lshape", "living_room", 722, false},    {"living_divided", "living_room", 312, false},
@@ -33,11 +38,45 @@ const HandMadeRoom kHandMadeRooms[] = {
     {"office_miniworld", "other", 517, true},
 };
 
-// GoogleTest names a failing case's parameter with this rather than its bytes.
-void PrintTo(const HandMadeRoom& room, std::ostream* out) { *out << room.name; }
+// experiments/generalisation/rooms-second
+const HandMadeRoom kSecondHandMadeRooms[] = {
+    {"kitchen_ushape", "kitchen", 256, false},       {"kitchen_diner", "kitchen", 306, false},
+    {"living_open", "living_room", 654, false},      {"living_reading", "living_room", 166, false},
+    {"bedroom_twin", "bedroom", 158, false},         {"bedroom_loft", "bedroom", 188, false},
+    {"bathroom_ensuite", "bathroom", 177, false},    {"bathroom_narrow", "bathroom", 236, false},
+    {"lobby_miniworld", "other", 708, true},         {"classroom_miniworld", "other", 282, true},
+};
 
-std::filesystem::path hand_made_rooms_dir() {
-  return std::filesystem::path(HERNAV_SOURCE_DIR) / "experiments" / "generalisation" / "rooms";
+// Each set: its folder under experiments/generalisation and its rooms.
+struct HandMadeRoomSet {
+  const char* dir;
+  std::span<const HandMadeRoom> rooms;
+};
+
+const HandMadeRoomSet kHandMadeRoomSets[] = {{"rooms", kHandMadeRooms}, {"rooms-second", kSecondHandMadeRooms}};
+
+std::filesystem::path hand_made_rooms_dir(const char* set_dir) {
+  return std::filesystem::path(HERNAV_SOURCE_DIR) / "experiments" / "generalisation" / set_dir;
+}
+
+// One test case: a room and the folder of its set.
+struct HandMadeRoomCase {
+  const char* set_dir;
+  HandMadeRoom room;
+  std::filesystem::path scene_yaml() const { return hand_made_rooms_dir(set_dir) / room.name / "scene.yaml"; }
+};
+
+std::vector<HandMadeRoomCase> hand_made_room_cases(const HandMadeRoomSet& set) {
+  std::vector<HandMadeRoomCase> cases;
+  for (const HandMadeRoom& room : set.rooms) cases.push_back({set.dir, room});
+  return cases;
+}
+
+// GoogleTest names a failing case's parameter with this rather than its bytes.
+void PrintTo(const HandMadeRoomCase& c, std::ostream* out) { *out << c.set_dir << "/" << c.room.name; }
+
+std::string hand_made_room_case_name(const ::testing::TestParamInfo<HandMadeRoomCase>& p) {
+  return std::string(p.param.room.name);
 }
 
 std::string hand_made_scene_text(const std::filesystem::path& path) {
@@ -47,14 +86,13 @@ std::string hand_made_scene_text(const std::filesystem::path& path) {
   return text.str();
 }
 
-class HandMadeRooms : public ::testing::TestWithParam<HandMadeRoom> {};
+class HandMadeRooms : public ::testing::TestWithParam<HandMadeRoomCase> {};
 
 TEST_P(HandMadeRooms, LoadsWithTheReachableFloorItsReadmeRecords) {
-  const HandMadeRoom& room = GetParam();
-  const auto scene_yaml = hand_made_rooms_dir() / room.name / "scene.yaml";
+  const HandMadeRoom& room = GetParam().room;
   std::shared_ptr<const sim::SceneWorld> world;
   try {
-    world = sim::load_scene_world(scene_yaml, sim::SimConfig{});
+    world = sim::load_scene_world(GetParam().scene_yaml(), sim::SimConfig{});
   } catch (const Error& e) {
     FAIL() << e.what();
   }
@@ -72,30 +110,39 @@ TEST_P(HandMadeRooms, LoadsWithTheReachableFloorItsReadmeRecords) {
 }
 
 TEST_P(HandMadeRooms, MiniworldRoomsTakeTheirFilesFromThePackage) {
-  const HandMadeRoom& room = GetParam();
-  const std::string text = hand_made_scene_text(hand_made_rooms_dir() / room.name / "scene.yaml");
+  const HandMadeRoom& room = GetParam().room;
+  const std::string text = hand_made_scene_text(GetParam().scene_yaml());
   EXPECT_EQ(text.find("package:miniworld/") != std::string::npos, room.miniworld) << room.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Sealed, HandMadeRooms, ::testing::ValuesIn(kHandMadeRooms),
-                         [](const ::testing::TestParamInfo<HandMadeRoom>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(FirstSet, HandMadeRooms, ::testing::ValuesIn(hand_made_room_cases(kHandMadeRoomSets[0])),
+                         hand_made_room_case_name);
+INSTANTIATE_TEST_SUITE_P(SecondSet, HandMadeRooms,
+                         ::testing::ValuesIn(hand_made_room_cases(kHandMadeRoomSets[1])), hand_made_room_case_name);
 
 TEST(HandMadeRoomSet, EveryRoomFolderIsTestedAndEveryCategoryIsThere) {
-  std::set<std::string> listed, categories;
-  int miniworld = 0;
-  for (const auto& room : kHandMadeRooms) {
-    listed.insert(room.name);
-    categories.insert(room.category);
-    miniworld += room.miniworld;
+  std::set<std::string> all_names;
+  size_t all_rooms = 0;
+  for (const HandMadeRoomSet& set : kHandMadeRoomSets) {
+    std::set<std::string> listed, categories;
+    int miniworld = 0;
+    for (const auto& room : set.rooms) {
+      listed.insert(room.name);
+      categories.insert(room.category);
+      miniworld += room.miniworld;
+    }
+    std::set<std::string> found;
+    for (const auto& entry : std::filesystem::directory_iterator(hand_made_rooms_dir(set.dir)))
+      if (std::filesystem::is_regular_file(entry.path() / "scene.yaml")) found.insert(entry.path().filename().string());
+    EXPECT_EQ(found, listed) << set.dir;
+    EXPECT_GE(listed.size(), 8u) << set.dir;
+    for (const char* category : {"kitchen", "living_room", "bedroom", "bathroom"})
+      EXPECT_TRUE(categories.count(category)) << set.dir << ": " << category;
+    EXPECT_GE(miniworld, 2) << set.dir;
+    all_names.insert(listed.begin(), listed.end());
+    all_rooms += set.rooms.size();
   }
-  std::set<std::string> found;
-  for (const auto& entry : std::filesystem::directory_iterator(hand_made_rooms_dir()))
-    if (std::filesystem::is_regular_file(entry.path() / "scene.yaml")) found.insert(entry.path().filename().string());
-  EXPECT_EQ(found, listed);
-  EXPECT_GE(listed.size(), 8u);
-  for (const char* category : {"kitchen", "living_room", "bedroom", "bathroom"})
-    EXPECT_TRUE(categories.count(category)) << category;
-  EXPECT_GE(miniworld, 2);
+  EXPECT_EQ(all_names.size(), all_rooms) << "the sets share a room name";
 }
 
 }  // namespace
