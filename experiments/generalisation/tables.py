@@ -249,6 +249,46 @@ def test_table(final):
     return "\n".join(out)
 
 
+NEAR_FIELD = [("near-field", "compass-depth"), ("near-field", "down-30"), ("near-field", "down-45"),
+              ("near-field", "down-30-strip-8x8"), ("collision-depth", "ends-5"), ("collision-depth", "costs-5"),
+              ("collision-depth", "down-30-ends-5"), ("collision-depth-45", "down-45-ends-5")]
+
+
+def near_field_table(final):
+    """The screens after the first test (near-field.yaml, collision-depth.yaml,
+    collision-depth-45.yaml): each row on the validation, development (the first test's nine
+    hand-made rooms) and bundled rooms, with its paired difference to compass-depth on the first
+    two, episode by episode (each study's episodes/); the first final agent on the same development
+    episodes (they are the first test's hand-made file) for reference."""
+    out = ["| configuration | seeds | validation: success | Δ to compass-depth | development rooms: success | "
+           "Δ to compass-depth | development: collisions, time-outs | development: SPL | bundled rooms: success | "
+           "CPU-hours |", "|---|---|---|---|---|---|---|---|---|---|"]
+    def episodes(study, name, episode_set):
+        return read_episodes(os.path.join(HERE, study, "episodes", f"{name}-{episode_set}.csv"))
+
+    for study, name in NEAR_FIELD:
+        path = os.path.join(HERE, study, "results.json")
+        if not os.path.isfile(path):
+            continue
+        results = load(path)
+        v, d = cells(results, "validation-rooms").get(name), cells(results, "development-rooms").get(name)
+        if v is None or d is None:
+            continue
+        b = cells(results, "bundled-rooms").get(name)
+        deltas = ["–", "–"]
+        if name != "compass-depth":
+            deltas = [interval(paired(episodes(study, name, s), episodes("near-field", "compass-depth", s)), True)
+                      for s in ("validation-rooms", "development-rooms")]
+        out.append(f"| {name} | {len(v['seeds'])} | {pct_ci(v)} | {deltas[0]} | {pct_ci(d)} | {deltas[1]} | "
+                   f"{pct(d['collision_rate'])}, {pct(d['timeout_rate'])} | {d['spl']:.2f} | "
+                   f"{pct(b['success']) if b else '–'} | {cost(results, name)[1]} |")
+    if final:
+        h = cells(final, "hand-made")["final"]
+        out.append(f"| first final agent (300 rooms, final.yaml) | 1 | – | – | {pct_ci(h)} | – | "
+                   f"{pct(h['collision_rate'])}, {pct(h['timeout_rate'])} | {h['spl']:.2f} | – | – |")
+    return "\n".join(out)
+
+
 def study_hours(*results):
     """CPU-hours of the runs (one thread each), from each experiment's run times, and the peers'."""
     runs = sum(sum(r["seconds"] for c in res["configs"] for r in c["runs"]) for res in results if res) / 3600
@@ -272,6 +312,8 @@ def main():
               "test": test_table(final) if final else "(not opened)",
               "peer": peer_table(),
               "stop": stop_table()}
+    if os.path.isdir(os.path.join(HERE, "near-field")):
+        tables["near-field"] = near_field_table(final)
     if "--write" not in sys.argv[1:]:
         for name, text in tables.items():
             print(f"{name}:\n{text}\n")

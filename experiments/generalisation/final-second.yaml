@@ -1,0 +1,88 @@
+# The second sealed test of the generalisation study (issue: generalisation). The first test
+# (final.yaml) met the generated-room target and missed the hand-made one; its nine hand-made rooms
+# became development rooms, where near-field.yaml chose the next lever (the camera pitched 45 degrees
+# down, so that the depth strip sees the floor beside the agent). This file trains that agent on the final
+# agent's 300 rooms, beside the reference rows on the screen's 100, and plays every row on the
+# validation and development rooms and, once, on two new sealed sets: 200 generated rooms of
+# generator seed 5 and the hand-made rooms of rooms-second/. From the repository root:
+#   hernav experiment experiments/generalisation/final-second.yaml --shared-only   (draws the episodes files)
+#   hernav experiment experiments/generalisation/final-second.yaml --open-test-set
+base: ../../configs/default.yaml
+notes: >-
+  The second final agent (the goal in its own frame, an 8 x 4 depth strip, the camera pitched 45
+  degrees down; 300 training rooms, 12,000 episodes) against the reference rows of the screen (100
+  rooms, 6,000 episodes): the default preset's agent (baseline), blind and oracle. The same frozen
+  autoencoder as the screen (80 rooms of seed 1). Intervals: two-level bootstrap over rooms and
+  seeds; differences are paired, to the first row.
+run_dir: runs/generalisation-final-second
+seeds: 1
+shared:
+  - dataset.generated.seed=1
+  - dataset.generated.train_per_category=20
+  - dataset.generated.test_per_category=2
+  - dataset.include_sim_scenes=false
+  - sim.pose_cache=false
+  - threads=1
+  - rl.train.eval_every=2000
+  - rl.train.checkpoint_every=500
+rules:
+  hernav: [task.collision_ends_episode=false, rl.her.strategy=future]
+generated_rooms: {seed: 2}
+room_sets:
+  validation: {seed: 3, rooms: 100}
+  test: {seed: 5, rooms: 200}
+  development:
+    - rooms/bathroom_family/scene.yaml
+    - rooms/bedroom_master/scene.yaml
+    - rooms/bedroom_small/scene.yaml
+    - rooms/kitchen_galley/scene.yaml
+    - rooms/kitchen_island/scene.yaml
+    - rooms/living_divided/scene.yaml
+    - rooms/living_lshape/scene.yaml
+    - rooms/office_miniworld/scene.yaml
+    - rooms/washroom_miniworld/scene.yaml
+  hand_made:
+    - rooms-second/bathroom_ensuite/scene.yaml
+    - rooms-second/bathroom_narrow/scene.yaml
+    - rooms-second/bedroom_loft/scene.yaml
+    - rooms-second/bedroom_twin/scene.yaml
+    - rooms-second/classroom_miniworld/scene.yaml
+    - rooms-second/kitchen_diner/scene.yaml
+    - rooms-second/kitchen_ushape/scene.yaml
+    - rooms-second/living_open/scene.yaml
+    - rooms-second/living_reading/scene.yaml
+    - rooms-second/lobby_miniworld/scene.yaml
+  episodes: {per_room: 5, bin_edges_m: [1.0, 2.0, 3.0], seed: 1}
+configs:
+  - name: baseline
+    group: generalisation
+    description: "the default preset's agent on 100 rooms (the goal in world coordinates)"
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, development-rooms, test-rooms, hand-made-rooms]
+    set: [rl.train.episodes=6000]
+  - name: final-second
+    group: generalisation
+    description: "the second final agent: the goal in its frame, the depth strip, the camera 45 degrees down; 300 rooms, 12,000 episodes"
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 300
+    evaluate: [validation-rooms, development-rooms, test-rooms, hand-made-rooms]
+    set: [rl.train.episodes=12000, rl.goal_frame=agent, rl.depth_strip.columns=8, rl.depth_strip.rows=4, sim.camera.pitch_deg=-45]
+  - name: blind
+    group: generalisation
+    description: "reference: the position and goal without the image, 100 rooms"
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, development-rooms, test-rooms, hand-made-rooms]
+    set: [rl.train.episodes=6000, rl.inputs=blind]
+  - name: oracle
+    group: generalisation
+    description: "reference: moves that would collide are masked, 100 rooms"
+    rules: [hernav]
+    train_scenes: generated
+    train_rooms: 100
+    evaluate: [validation-rooms, development-rooms, test-rooms, hand-made-rooms]
+    set: [rl.train.episodes=6000, rl.oracle=true]
