@@ -289,6 +289,28 @@ def near_field_table(final):
     return "\n".join(out)
 
 
+def episodes_row(label, set_name, rows):
+    """A test-table row computed from an episodes.csv (an agent evaluated with hernav eval
+    --episodes-file rather than inside the experiment): rooms-bootstrap intervals."""
+    success = lambda key: lambda r: r[key] == "success"  # noqa: E731
+    share = lambda what: sum(r["outcome"] == what for r in rows) / len(rows)  # noqa: E731
+    return (f"| {label} | {set_name} | {len(rows)} | {interval(room_bootstrap(by_room(rows, success('outcome'))))} | "
+            f"{interval(room_bootstrap(by_room(rows, success('outcome_collisions_not_fatal'))))} | "
+            f"{sum(float(r['spl']) for r in rows) / len(rows):.2f} | {pct(share('collision'))} | {pct(share('timeout'))} |")
+
+
+def second_test_table(second):
+    """The second sealed test (final-second.yaml, opened once): every row of the experiment, then
+    the first final agent (models/general) on the same files, from its episodes.csv."""
+    table = test_table(second)
+    folder = os.path.join(HERE, "final-second", "episodes")
+    for set_file, set_name in (("test-rooms", "test"), ("hand-made-rooms", "hand-made")):
+        path = os.path.join(folder, f"first-final-{set_file}.csv")
+        if os.path.isfile(path):
+            table += "\n" + episodes_row("first final agent (models/general)", set_name, read_episodes(path))
+    return table
+
+
 def study_hours(*results):
     """CPU-hours of the runs (one thread each), from each experiment's run times, and the peers'."""
     runs = sum(sum(r["seconds"] for c in res["configs"] for r in c["runs"]) for res in results if res) / 3600
@@ -305,13 +327,20 @@ def main():
     final = load(final_file) if os.path.isfile(final_file) else None
     confirm_file = os.path.join(HERE, "confirm", "results.json")
     confirm = load(confirm_file) if os.path.isfile(confirm_file) else None
+    # Every later experiment's results, for the study's CPU-hours.
+    later = [load(f) for f in (os.path.join(HERE, d, "results.json")
+                               for d in ("near-field", "collision-depth", "collision-depth-45", "final-second"))
+             if os.path.isfile(f)]
     tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
-                            f"{study_hours(screen, final, confirm):.1f} (one thread per run, the peers' "
+                            f"{study_hours(screen, final, confirm, *later):.1f} (one thread per run, the peers' "
                             f"{peer_hours():.1f} included; the shared stages, the "
                             "autoencoder and the rooms, come on top).",
               "test": test_table(final) if final else "(not opened)",
               "peer": peer_table(),
               "stop": stop_table()}
+    second_file = os.path.join(HERE, "final-second", "results.json")
+    if os.path.isfile(second_file):
+        tables["second test"] = second_test_table(load(second_file))
     if os.path.isdir(os.path.join(HERE, "near-field")):
         tables["near-field"] = near_field_table(final)
     if "--write" not in sys.argv[1:]:
