@@ -10,6 +10,7 @@ Needs nothing beyond Python's standard library. Each row names the study it come
 changes in the README only by changing its study's results file and running this script.
 """
 import argparse
+import csv
 import importlib.util
 import json
 import os
@@ -90,19 +91,19 @@ def unseen_rooms_row():
              "thesis: 1 of 50", link("room-scaling"))]
 
 
-def sealed_test_row():
-    """The final agent of the generalisation study on its sealed test (experiments/generalisation/final)."""
-    path = os.path.join(ROOT, "experiments", "generalisation", "final", "results.json")
+def sealed_test_row(folder, name, label):
+    """A final agent of the generalisation study on its sealed test (experiments/generalisation/<folder>)."""
+    path = os.path.join(ROOT, "experiments", "generalisation", folder, "results.json")
     if not os.path.isfile(path):
         return []
-    sealed = {c["set"]: c for c in load("generalisation", "final/results.json")["episode_sets"]
-              if c["final"] and c["name"] == "final"}
+    sealed = {c["set"]: c for c in load("generalisation", f"{folder}/results.json")["episode_sets"]
+              if c["final"] and c["name"] == name}
     test, hand = sealed["test"], sealed["hand-made"]
     low, high = test["success_ci95"]
-    return [("rooms never seen, sealed test (300 rooms, compass + depth)",
-             f"{pct(test['success'])} [{100 * low:.1f}, {100 * high:.1f}] on 200 test rooms; "
-             f"{pct(hand['success'])} on 9 hand-made",
-             "thesis: 1 of 50", link("generalisation"))]
+    with open(os.path.join(ROOT, "experiments", "generalisation", folder, "episodes", f"{name}-hand-made-rooms.csv")) as f:
+        rooms = len({r["scene"] for r in csv.DictReader(f)})
+    return [(label, f"{pct(test['success'])} [{100 * low:.1f}, {100 * high:.1f}] on 200 test rooms; "
+                    f"{pct(hand['success'])} on {rooms} hand-made", "thesis: 1 of 50", link("generalisation"))]
 
 
 def generalisation_peer_row():
@@ -116,7 +117,7 @@ def generalisation_peer_row():
         return []
     final = next(c for c in load("generalisation", "final/results.json")["episode_sets"]
                  if c["name"] == "final" and c["set"] == "validation-rooms")
-    return [("rooms never seen, beside SB3 on the same inputs and CPU-hours",
+    return [("rooms never seen, first final agent beside SB3, same inputs",
              f"{pct(final['success'])} on 100 validation rooms", ", ".join(peers), link("generalisation"))]
 
 
@@ -150,7 +151,10 @@ def throughput_row():
 
 
 def table():
-    rows = (default_preset_rows() + table_a4_rows() + unseen_rooms_row() + sealed_test_row() +
+    rows = (default_preset_rows() + table_a4_rows() + unseen_rooms_row() +
+            sealed_test_row("final", "final", "rooms never seen, first sealed test (compass + depth)") +
+            sealed_test_row("final-second", "final-second",
+                            "rooms never seen, second sealed test (camera 45° down)") +
             generalisation_peer_row() + sb3_row() + throughput_row())
     lines = ["| result | hernav | thesis or peer | study |", "|---|---|---|---|"]
     lines += [f"| {what} | {ours} | {theirs} | {study} |" for what, ours, theirs, study in rows]

@@ -307,8 +307,26 @@ def second_test_table(second):
     for set_file, set_name in (("test-rooms", "test"), ("hand-made-rooms", "hand-made")):
         path = os.path.join(folder, f"first-final-{set_file}.csv")
         if os.path.isfile(path):
-            table += "\n" + episodes_row("first final agent (models/general)", set_name, read_episodes(path))
+            table += "\n" + episodes_row("first final agent (final.yaml)", set_name, read_episodes(path))
     return table
+
+
+def second_against_first():
+    """The second final agent against the first, episode by episode on every set both played (the
+    development file is the first test's hand-made file)."""
+    first = os.path.join(HERE, "final", "episodes")
+    second = os.path.join(HERE, "final-second", "episodes")
+    sets = [("validation rooms", os.path.join(first, "final-validation-rooms.csv"), "validation-rooms"),
+            ("development rooms (the first test's hand-made)", os.path.join(first, "final-hand-made-rooms.csv"),
+             "development-rooms"),
+            ("second test: generated", os.path.join(second, "first-final-test-rooms.csv"), "test-rooms"),
+            ("second test: hand-made", os.path.join(second, "first-final-hand-made-rooms.csv"), "hand-made-rooms")]
+    out = ["| set | episodes | first final agent | second final agent | Δ success (second − first) |", "|---|---|---|---|---|"]
+    for label, first_file, set_file in sets:
+        a, b = read_episodes(first_file), read_episodes(os.path.join(second, f"final-second-{set_file}.csv"))
+        rate = lambda rows: sum(r["outcome"] == "success" for r in rows) / len(rows)  # noqa: E731
+        out.append(f"| {label} | {len(b)} | {pct(rate(a))} | {pct(rate(b))} | {interval(paired(b, a), True)} |")
+    return "\n".join(out)
 
 
 def study_hours(*results):
@@ -341,6 +359,7 @@ def main():
     second_file = os.path.join(HERE, "final-second", "results.json")
     if os.path.isfile(second_file):
         tables["second test"] = second_test_table(load(second_file))
+        tables["second against first"] = second_against_first()
     if os.path.isdir(os.path.join(HERE, "near-field")):
         tables["near-field"] = near_field_table(final)
     if "--write" not in sys.argv[1:]:
