@@ -17,7 +17,7 @@ sim:
     height: 64  # image height in pixels
     fov_deg: 90.0  # vertical field of view in degrees
     height_m: 0.9  # camera height above the floor in metres
-    pitch_deg: 0.0  # camera pitch in degrees (positive looks up)
+    pitch_deg: -45.0  # camera pitch in degrees (positive looks up)
     depth: true  # also render a depth image
   randomize:
     colour: 0.0  # per-room tint of every material: colour x (1 + U(-c, c)) per channel
@@ -31,6 +31,7 @@ task:
   success_distance: 0.36  # success within this distance of the goal (m)
   max_steps: 200  # steps before a time-out
   collision_ends_episode: false  # true: a collision fails the episode (thesis); false: the move fails and the episode goes on
+  stop_action: false  # false: an episode succeeds on entering the success distance (the thesis's "oracle stop"); true: the agent has one more action, STOP, and succeeds only by stopping within it (Habitat's PointNav rule)
   goal_split:
     validation: 0.2  # share of each room's goal blocks held out as validation goals (0: none)
     block_m: 0.72  # side of the square blocks the goals are split by, in metres
@@ -40,6 +41,7 @@ task:
     kind: shaped  # shaped (thesis eq. 3.2) or sparse (eq. 3.3)
     distance: euclidean  # what the shaped reward's closer/farther measures: euclidean (thesis) or geodesic (the grid's shortest way, so a detour round furniture is not punished); success is judged on the straight line either way
     collision: -1.0  # reward of a collision: -1 in the thesis; -1/(1-gamma) (e.g. -50) removes the incentive to crash
+    wrong_stop: -5.0  # with task.stop_action, the reward of STOP away from the goal; -5 is the return of a step closer (-0.1) forever at gamma 0.98, so that giving up is never cheaper than walking on
 dataset:
   path: ""  # dataset folder; empty: <run_dir>/dataset (several runs may share one)
   frames_per_scene: 160  # frames from random-policy rollouts per scene (thesis: 160)
