@@ -263,6 +263,7 @@ def near_field_table(final):
     out = ["| configuration | seeds | validation: success | Δ to compass-depth | development rooms: success | "
            "Δ to compass-depth | development: collisions, time-outs | development: SPL | bundled rooms: success | "
            "CPU-hours |", "|---|---|---|---|---|---|---|---|---|---|"]
+
     def episodes(study, name, episode_set):
         return read_episodes(os.path.join(HERE, study, "episodes", f"{name}-{episode_set}.csv"))
 
@@ -301,7 +302,8 @@ def episodes_row(label, set_name, rows):
 
 def second_test_table(second):
     """The second sealed test (final-second.yaml, opened once): every row of the experiment, then
-    the first final agent (models/general) on the same files, from its episodes.csv."""
+    the first final agent (final.yaml's, evaluated from models/general before the second replaced
+    it) on the same files, from its episodes.csv."""
     table = test_table(second)
     folder = os.path.join(HERE, "final-second", "episodes")
     for set_file, set_name in (("test-rooms", "test"), ("hand-made-rooms", "hand-made")):
@@ -329,6 +331,38 @@ def second_against_first():
     return "\n".join(out)
 
 
+def second_seeds_table():
+    """The second final agent over seeds 1-3 on the validation and development rooms: seed 1 from
+    final-second.yaml, seeds 2 and 3 from confirm-second.yaml, pooled with the two-level bootstrap;
+    on validation, paired seed by seed to the first final agent's seeds 1-3 (final/, confirm/)."""
+    def runs(set_name):
+        files = {1: os.path.join(HERE, "final-second", "episodes", f"final-second-{set_name}.csv")}
+        files.update({k: os.path.join(HERE, "confirm-second", "episodes", f"final-second-seed-{k}-{set_name}.csv")
+                      for k in (2, 3)})
+        return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
+
+    def cells(by_seed):
+        out = {}
+        for seed, rows in by_seed.items():
+            for r in rows:
+                out.setdefault(r["scene"], {}).setdefault(seed, []).append(r["outcome"] == "success")
+        return out
+
+    first = {1: read_episodes(os.path.join(HERE, "final", "episodes", "final-validation-rooms.csv"))}
+    first.update({k: read_episodes(os.path.join(HERE, "confirm", "episodes", f"final-seed-{k}-validation-rooms.csv"))
+                  for k in (2, 3)})
+    out = ["| set | seeds | success by seed | pooled success | Δ to the first final agent, seed k against seed k |",
+           "|---|---|---|---|---|"]
+    for label, set_name in (("validation rooms", "validation-rooms"), ("development rooms", "development-rooms")):
+        by_seed = runs(set_name)
+        rates = ", ".join(pct(sum(r["outcome"] == "success" for r in rows) / len(rows)) for rows in by_seed.values())
+        delta = "–"
+        if set_name == "validation-rooms":
+            delta = interval(two_level_bootstrap(paired_cells(by_seed, first)), True)
+        out.append(f"| {label} | {len(by_seed)} | {rates} | {interval(two_level_bootstrap(cells(by_seed)))} | {delta} |")
+    return "\n".join(out)
+
+
 def study_hours(*results):
     """CPU-hours of the runs (one thread each), from each experiment's run times, and the peers'."""
     runs = sum(sum(r["seconds"] for c in res["configs"] for r in c["runs"]) for res in results if res) / 3600
@@ -347,7 +381,8 @@ def main():
     confirm = load(confirm_file) if os.path.isfile(confirm_file) else None
     # Every later experiment's results, for the study's CPU-hours.
     later = [load(f) for f in (os.path.join(HERE, d, "results.json")
-                               for d in ("near-field", "collision-depth", "collision-depth-45", "final-second"))
+                               for d in ("near-field", "collision-depth", "collision-depth-45", "final-second",
+                                         "confirm-second"))
              if os.path.isfile(f)]
     tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
                             f"{study_hours(screen, final, confirm, *later):.1f} (one thread per run, the peers' "
@@ -360,6 +395,8 @@ def main():
     if os.path.isfile(second_file):
         tables["second test"] = second_test_table(load(second_file))
         tables["second against first"] = second_against_first()
+    if os.path.isdir(os.path.join(HERE, "confirm-second")):
+        tables["second seeds"] = second_seeds_table()
     if os.path.isdir(os.path.join(HERE, "near-field")):
         tables["near-field"] = near_field_table(final)
     if "--write" not in sys.argv[1:]:
