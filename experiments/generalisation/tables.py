@@ -85,6 +85,30 @@ def paired(rows, reference):
     return room_bootstrap([cells[room][1] for room in sorted(cells, key=int)])
 
 
+def share(rows, outcome, key="outcome"):
+    """The share of episodes whose `key` column is `outcome`."""
+    return sum(r[key] == outcome for r in rows) / len(rows)
+
+
+def success_cells(runs, key="outcome"):
+    """{room: {seed: [succeeded]}} of runs ({seed: episodes.csv rows}), for two_level_bootstrap."""
+    out = {}
+    for seed, rows in runs.items():
+        for r in rows:
+            out.setdefault(r["scene"], {}).setdefault(seed, []).append(r[key] == "success")
+    return out
+
+
+def episode_stats(rows):
+    """One run's episodes.csv rows as a table's cells: success under both collision rules (rooms
+    resampled), SPL, collision and time-out shares."""
+    success = lambda key: lambda r: r[key] == "success"  # noqa: E731
+    return {"success": room_bootstrap(by_room(rows, success("outcome"))),
+            "success_not_fatal": room_bootstrap(by_room(rows, success("outcome_collisions_not_fatal"))),
+            "spl": sum(float(r["spl"]) for r in rows) / len(rows),
+            "collisions": share(rows, "collision"), "timeouts": share(rows, "timeout")}
+
+
 def peer_cells():
     """Each peer run's validation cell, from its result.json and episodes.csv (peer/)."""
     out = []
@@ -93,13 +117,7 @@ def peer_cells():
         if not os.path.isfile(os.path.join(path, "result.json")):
             continue
         result, rows = load(os.path.join(path, "result.json")), read_episodes(os.path.join(path, "episodes.csv"))
-        success = lambda key: lambda r: r[key] == "success"  # noqa: E731
-        out.append({"label": label, "result": result, "rows": rows,
-                    "success": room_bootstrap(by_room(rows, success("outcome"))),
-                    "success_not_fatal": room_bootstrap(by_room(rows, success("outcome_collisions_not_fatal"))),
-                    "spl": sum(float(r["spl"]) for r in rows) / len(rows),
-                    "collisions": sum(r["outcome"] == "collision" for r in rows) / len(rows),
-                    "timeouts": sum(r["outcome"] == "timeout" for r in rows) / len(rows)})
+        out.append({"label": label, "result": result, "rows": rows, **episode_stats(rows)})
     return out
 
 
@@ -177,30 +195,22 @@ def final_seeds_row(final, confirm):
         files.update({k: os.path.join(HERE, "confirm", "episodes", f"final-seed-{k}-{set_name}.csv") for k in (2, 3)})
         return {k: read_episodes(f) for k, f in files.items()}
 
-    def cells(runs, key):
-        out = {}
-        for seed, rows in runs.items():
-            for r in rows:
-                out.setdefault(r["scene"], {}).setdefault(seed, []).append(r[key] == "success")
-        return out
-
     runs, bundled = episodes("validation-rooms"), episodes("bundled-rooms")
     # Δ to the baseline, seed k against seed k (the screen's baseline runs, screen-episodes/).
     baseline = {k: read_episodes(os.path.join(HERE, "screen-episodes", f"baseline-seed-{k}-validation-rooms.csv"))
                 for k in runs}
     delta = paired_cells(runs, baseline)
     rows = [r for v in runs.values() for r in v]
-    share = lambda what: sum(r["outcome"] == what for r in rows) / len(rows)  # noqa: E731
     bundled_rows = [r for v in bundled.values() for r in v]
     trained = [r for c in final["configs"] if c["name"] == "final" for r in c["runs"]] + \
               [r for c in confirm["configs"] for r in c["runs"]]
     frames = sum(r["train_steps"] for r in trained) / len(trained) / 1e6
     hours = sum(r["seconds"] for r in trained) / len(trained) / 3600
     return (f"| **final** (300 rooms), seeds 1–3 | {len(runs)} | "
-            f"{interval(two_level_bootstrap(cells(runs, 'outcome')))} | "
-            f"{interval(two_level_bootstrap(cells(runs, 'outcome_collisions_not_fatal')))} | "
-            f"{sum(float(r['spl']) for r in rows) / len(rows):.2f} | {pct(share('collision'))} | "
-            f"{pct(share('timeout'))} | {pct(sum(r['outcome'] == 'success' for r in bundled_rows) / len(bundled_rows))} | "
+            f"{interval(two_level_bootstrap(success_cells(runs)))} | "
+            f"{interval(two_level_bootstrap(success_cells(runs, 'outcome_collisions_not_fatal')))} | "
+            f"{sum(float(r['spl']) for r in rows) / len(rows):.2f} | {pct(share(rows, 'collision'))} | "
+            f"{pct(share(rows, 'timeout'))} | {pct(share(bundled_rows, 'success'))} | "
             f"{interval(two_level_bootstrap(delta), True)} | {frames:.2f} M | {hours:.2f} |")
 
 
@@ -293,11 +303,9 @@ def near_field_table(final):
 def episodes_row(label, set_name, rows):
     """A test-table row computed from an episodes.csv (an agent evaluated with hernav eval
     --episodes-file rather than inside the experiment): rooms-bootstrap intervals."""
-    success = lambda key: lambda r: r[key] == "success"  # noqa: E731
-    share = lambda what: sum(r["outcome"] == what for r in rows) / len(rows)  # noqa: E731
-    return (f"| {label} | {set_name} | {len(rows)} | {interval(room_bootstrap(by_room(rows, success('outcome'))))} | "
-            f"{interval(room_bootstrap(by_room(rows, success('outcome_collisions_not_fatal'))))} | "
-            f"{sum(float(r['spl']) for r in rows) / len(rows):.2f} | {pct(share('collision'))} | {pct(share('timeout'))} |")
+    c = episode_stats(rows)
+    return (f"| {label} | {set_name} | {len(rows)} | {interval(c['success'])} | {interval(c['success_not_fatal'])} | "
+            f"{c['spl']:.2f} | {pct(c['collisions'])} | {pct(c['timeouts'])} |")
 
 
 def second_test_table(second):
@@ -326,8 +334,8 @@ def second_against_first():
     out = ["| set | episodes | first final agent | second final agent | Δ success (second − first) |", "|---|---|---|---|---|"]
     for label, first_file, set_file in sets:
         a, b = read_episodes(first_file), read_episodes(os.path.join(second, f"final-second-{set_file}.csv"))
-        rate = lambda rows: sum(r["outcome"] == "success" for r in rows) / len(rows)  # noqa: E731
-        out.append(f"| {label} | {len(b)} | {pct(rate(a))} | {pct(rate(b))} | {interval(paired(b, a), True)} |")
+        out.append(f"| {label} | {len(b)} | {pct(share(a, 'success'))} | {pct(share(b, 'success'))} | "
+                   f"{interval(paired(b, a), True)} |")
     return "\n".join(out)
 
 
@@ -341,13 +349,6 @@ def second_seeds_table():
                       for k in (2, 3)})
         return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
 
-    def cells(by_seed):
-        out = {}
-        for seed, rows in by_seed.items():
-            for r in rows:
-                out.setdefault(r["scene"], {}).setdefault(seed, []).append(r["outcome"] == "success")
-        return out
-
     first = {1: read_episodes(os.path.join(HERE, "final", "episodes", "final-validation-rooms.csv"))}
     first.update({k: read_episodes(os.path.join(HERE, "confirm", "episodes", f"final-seed-{k}-validation-rooms.csv"))
                   for k in (2, 3)})
@@ -355,11 +356,11 @@ def second_seeds_table():
            "|---|---|---|---|---|"]
     for label, set_name in (("validation rooms", "validation-rooms"), ("development rooms", "development-rooms")):
         by_seed = runs(set_name)
-        rates = ", ".join(pct(sum(r["outcome"] == "success" for r in rows) / len(rows)) for rows in by_seed.values())
+        rates = ", ".join(pct(share(rows, "success")) for rows in by_seed.values())
         delta = "–"
         if set_name == "validation-rooms":
             delta = interval(two_level_bootstrap(paired_cells(by_seed, first)), True)
-        out.append(f"| {label} | {len(by_seed)} | {rates} | {interval(two_level_bootstrap(cells(by_seed)))} | {delta} |")
+        out.append(f"| {label} | {len(by_seed)} | {rates} | {interval(two_level_bootstrap(success_cells(by_seed)))} | {delta} |")
     return "\n".join(out)
 
 
