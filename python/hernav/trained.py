@@ -47,8 +47,8 @@ class Agent:
 
     @property
     def sees_heading(self):
-        """Whether the agent takes the goal in its own frame (rl.goal_frame: agent): act() then
-        needs the heading, info["pose"][2] of hernav.Env."""
+        """Whether the agent takes the goal in its own frame (rl.goal_frame: agent) or has the
+        visit memory (rl.visit_memory): act() then needs the heading, info["pose"][2] of hernav.Env."""
         return self._policy.sees_heading
 
     @property
@@ -63,7 +63,7 @@ class Agent:
         if not isinstance(observation, dict) or "position" not in observation or "goal" not in observation:
             raise _hernav.HernavError("act: expected a hernav.Env observation (a dict with position and goal)")
         if heading is None and self.sees_heading:
-            raise _hernav.HernavError("act: this agent takes the goal in its own frame; pass heading=info['pose'][2]")
+            raise _hernav.HernavError("act: this agent needs its heading; pass heading=info['pose'][2]")
         heading = int(heading) if heading is not None else 0
         if self._fresh:
             self._policy.begin_episode(int(observation["previous_action"]))

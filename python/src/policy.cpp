@@ -43,7 +43,7 @@ Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_
   network_ = std::make_unique<rl::DrqnNetwork>(network, 1);
   rl::load_agent_network(nn::Checkpoint::load(file), file.string(), *network_, latent_transform_);
   network_->set_precision(nn::inference_precision(config.precision));
-  layout_ = rl::layout_for(network);
+  layout_ = rl::layout_for(network, config.sim.grid_size);
   x_.resize({1, 1, layout_.size()});
   h_.resize({1, network.lstm_units});
   c_.resize({1, network.lstm_units});
@@ -59,6 +59,7 @@ void Policy::begin_episode(int previous_action) {
     fail("reset: previous action ", previous_action, " is out of range 0..", layout_.actions - 1);
   h_.zero();
   c_.zero();
+  path_.clear();
   previous_action_ = previous_action;
 }
 
@@ -67,7 +68,13 @@ int Policy::act(const float* latent, const Eigen::Vector2f& position, int headin
   if (sees_depth() && !depth) fail("act: this agent sees a depth strip; make the env with depth=True");
   latent_transform_.apply(latent, encoder_.latent_size(), code_.data());
   if (sees_depth()) task::pool_depth_strip(depth, width, height, depth_strip_, code_.data() + layout_.latent);
-  task::write_observation(layout_, code_.data(), position, heading, goal, previous_action_, x_.data());
+  float visits[task::kVisitInputs];
+  if (layout_.visits > 0) {
+    path_.push_back(position);
+    task::write_visits(path_.data(), static_cast<int>(path_.size()), heading, layout_.cell_m, visits);
+  }
+  task::write_observation(layout_, code_.data(), position, heading, goal, previous_action_, x_.data(),
+                          layout_.visits > 0 ? visits : nullptr);
   const nn::Tensor<float>& q = network_->forward(x_, &h_, &c_);
   std::copy_n(network_->lstm().final_h().data(), h_.size(), h_.data());
   std::copy_n(network_->lstm().final_c().data(), c_.size(), c_.data());

@@ -46,8 +46,8 @@ class Policy {
   int latent_size() const { return encoder_.latent_size(); }
   bool sees_position() const { return layout_.position; }
   // Whether it takes the goal in its own frame (rl.goal_frame: agent), which needs the heading.
-  bool sees_heading() const { return layout_.goal_frame == task::GoalFrame::agent; }
-  // Zeroes the LSTM state; `previous_action` is the episode's first previous action.
+  bool sees_heading() const { return layout_.goal_frame == task::GoalFrame::agent || layout_.visits > 0; }
+  // Zeroes the LSTM state and the visit memory's path; `previous_action` is the episode's first previous action.
   void begin_episode(int previous_action);
   // Whether it sees a depth strip (rl.depth_strip), which needs the depth image.
   bool sees_depth() const { return layout_.depth > 0; }
@@ -69,6 +69,7 @@ class Policy {
   Encoder encoder_;
   nn::Tensor<float> x_, h_, c_;
   std::vector<float> code_, frame_code_, q_;  // the transformed input code and depth strip; a frame's raw code
+  std::vector<Eigen::Vector2f> path_;  // the episode's positions so far (rl.visit_memory)
   int previous_action_ = 0;
 };
 

@@ -8,6 +8,7 @@ NetworkConfig network_for(const RlConfig& rl, int latent, int actions) {
   NetworkConfig n = rl.network;
   n.latent = rl.train.latent_components > 0 ? rl.train.latent_components : latent;
   n.depth = rl.depth_strip.size();
+  n.visits = rl.visit_memory ? task::kVisitInputs : 0;
   n.position = rl.positions() ? 2 : 0;
   n.goal = task::goal_input_size(rl.goal_frame);
   n.image = rl.images();
@@ -15,12 +16,12 @@ NetworkConfig network_for(const RlConfig& rl, int latent, int actions) {
   return n;
 }
 
-task::ObservationLayout layout_for(const NetworkConfig& network) {
+task::ObservationLayout layout_for(const NetworkConfig& network, double cell_m) {
   // The goal's input size says its frame (network_for sets it from rl.goal_frame).
   const auto frame = network.goal == task::goal_input_size(task::GoalFrame::agent) ? task::GoalFrame::agent
                                                                                     : task::GoalFrame::world;
   return task::ObservationLayout{network.latent, network.position > 0, network.actions, frame, network.image,
-                                 network.depth};
+                                 network.depth,  network.visits,       static_cast<float>(cell_m)};
 }
 
 std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesystem::path& run_dir) {

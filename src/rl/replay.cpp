@@ -86,10 +86,17 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const task
   batch.dones.assign(static_cast<std::size_t>(tau * b_count), 0.0f);
   batch.mask.assign(static_cast<std::size_t>(tau * b_count), 0.0f);
   std::vector<float> rewards(static_cast<std::size_t>(tau)), dones(rewards.size()), mask(rewards.size());
+  std::vector<Eigen::Vector2f> path;  // the episode's positions, for the visit memory
+  float visits[task::kVisitInputs];
   for (int b = 0; b < b_count; ++b) {
     const SequenceSample& s = samples[static_cast<std::size_t>(b)];
     const Episode& e = episodes_[static_cast<std::size_t>(s.episode)];
     targets(s, rewards.data(), dones.data(), mask.data());
+    if (layout.visits > 0) {
+      path.clear();
+      for (const EpisodeStep& step : e.steps) path.push_back(step.position);
+      path.push_back(e.steps.back().next_position);
+    }
     for (int i = 0; i < tau; ++i) {
       const std::size_t k = static_cast<std::size_t>(i * b_count + b);
       batch.rewards[k] = rewards[static_cast<std::size_t>(i)];
@@ -103,14 +110,18 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const task
       const int t = s.window_start + i;
       if (t > e.length()) break;
       float* out = batch.inputs.data() + (static_cast<std::size_t>(i) * static_cast<std::size_t>(b_count) + static_cast<std::size_t>(b)) * static_cast<std::size_t>(width);
+      const int pose = t < e.length() ? e.steps[static_cast<std::size_t>(t)].pose : e.steps.back().next_pose;
+      const int heading = sim::NavGrid::pose_heading(pose);
+      if (layout.visits > 0) task::write_visits(path.data(), t + 1, heading, layout.cell_m, visits);
+      const float* visit_memory = layout.visits > 0 ? visits : nullptr;
       if (t < e.length()) {
         const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
-        task::write_observation(layout, latents.code(e.scene, step.pose), step.position,
-                                sim::NavGrid::pose_heading(step.pose), s.goal, e.previous_action(t), out);
+        task::write_observation(layout, latents.code(e.scene, pose), step.position, heading, s.goal,
+                                e.previous_action(t), out, visit_memory);
       } else {
         const EpisodeStep& last = e.steps.back();
-        task::write_observation(layout, latents.code(e.scene, last.next_pose), last.next_position,
-                                sim::NavGrid::pose_heading(last.next_pose), s.goal, last.action, out);
+        task::write_observation(layout, latents.code(e.scene, pose), last.next_position, heading, s.goal, last.action,
+                                out, visit_memory);
       }
     }
   }

@@ -122,7 +122,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
       task_(sim_config, task_config),
       encoder_(encoder_checkpoint(rl, run_dir), precision),
       network_(network_for(rl, encoder_.latent_size(), task_.action_count())),
-      layout_(layout_for(network_)),
+      layout_(layout_for(network_, sim_config.grid_size)),
       learner_(network_, rl.update, seed),
       replay_(rl.replay, rl.her, task_.rules()),
       epsilon_(epsilon_for_run(rl.epsilon, rl.train.episodes)),

@@ -124,8 +124,17 @@ TaskStep NavTask::step(int action) {
 
 void NavTask::observe(const ObservationLayout& layout, const LatentTable& latents, float* out) const {
   const sim::AgentState& a = state_.agent;
+  float visits[kVisitInputs];
+  if (layout.visits > 0) {
+    // The episode's path as the replay keeps it (rl/replay.cpp): the position of every pose so far.
+    const sim::NavGrid& grid = *env_.world(a.scene).grid;
+    std::vector<Eigen::Vector2f> path;
+    path.reserve(record_.poses.size());
+    for (const int pose : record_.poses) path.push_back(grid.position(sim::NavGrid::pose_cell(pose)).cast<float>());
+    write_visits(path.data(), static_cast<int>(path.size()), a.heading, layout.cell_m, visits);
+  }
   write_observation(layout, latents.code(a.scene, a.pose), a.position.cast<float>(), a.heading, state_.goal.cast<float>(),
-                    state_.previous_action, out);
+                    state_.previous_action, out, layout.visits > 0 ? visits : nullptr);
 }
 
 }  // namespace hernav::task

@@ -26,10 +26,47 @@ LatentTable join_columns(const LatentTable& a, const LatentTable& b) {
   return joined;
 }
 
+namespace {
+
+// Heading h looks along (-sin yaw, cos yaw) in (x, z), yaw = h quarter turns; its right hand is
+// the next heading's direction, (-cos yaw, -sin yaw) (sim/nav_grid.cpp's steps).
+Eigen::Vector2f heading_direction(int heading) {
+  const float yaw = static_cast<float>(heading & 3) * 1.57079632679f;
+  return {-std::sin(yaw), std::cos(yaw)};
+}
+
+}  // namespace
+
+void write_visits(const Eigen::Vector2f* path, int count, int heading, float cell_m, float* out) {
+  if (count < 1) fail("visit memory: an empty path");
+  if (!(cell_m > 0)) fail("visit memory: the cell size is ", cell_m, " m");
+  const Eigen::Vector2f here = path[count - 1];
+  const float half = 0.5f * cell_m;
+  // Entries into the cell at `centre`: steps in it whose previous step was elsewhere (turning on
+  // the spot is one visit).
+  const auto entries = [&](const Eigen::Vector2f& centre, int upto) {
+    int n = 0;
+    bool inside = false;
+    for (int t = 0; t < upto; ++t) {
+      const bool now = (path[t] - centre).cwiseAbs().maxCoeff() < half;
+      n += now && !inside;
+      inside = now;
+    }
+    return n;
+  };
+  const auto squash = [](int n) { return static_cast<float>(std::min(n, kVisitCap)) / static_cast<float>(kVisitCap); };
+  *out++ = squash(entries(here, count) - 1);  // the visit now is not a memory
+  for (int turn = 0; turn < 4; ++turn) *out++ = squash(entries(here + cell_m * heading_direction(heading + turn), count));
+}
+
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
-                       int heading, const Eigen::Vector2f& goal, int previous_action, float* out) {
+                       int heading, const Eigen::Vector2f& goal, int previous_action, float* out, const float* visits) {
   out = layout.image ? std::copy(latent, latent + layout.latent, out) : std::fill_n(out, layout.latent, 0.0f);
   out = std::copy(latent + layout.latent, latent + layout.latent + layout.depth, out);  // blind keeps its depth
+  if (layout.visits > 0) {
+    if (!visits) fail("observation: this agent has the visit memory (rl.visit_memory) but no path was given");
+    out = std::copy_n(visits, layout.visits, out);
+  }
   if (layout.position) {
     *out++ = position.x();
     *out++ = position.y();
@@ -38,10 +75,8 @@ void write_observation(const ObservationLayout& layout, const float* latent, con
     *out++ = goal.x();
     *out++ = goal.y();
   } else {
-    // Heading h looks along (-sin yaw, cos yaw) in (x, z), yaw = h quarter turns; its right hand
-    // is the next heading's direction, (-cos yaw, -sin yaw) (sim/nav_grid.cpp's steps).
-    const float yaw = static_cast<float>(heading & 3) * 1.57079632679f;
-    const float s = std::sin(yaw), c = std::cos(yaw);
+    const Eigen::Vector2f look = heading_direction(heading);
+    const float s = -look.x(), c = look.y();
     const Eigen::Vector2f to_goal = goal - position;
     const float ahead = -s * to_goal.x() + c * to_goal.y(), right = -c * to_goal.x() - s * to_goal.y();
     const float distance = to_goal.norm();

@@ -266,5 +266,67 @@ TEST(NavTask, TheGoalInTheAgentsFrameIsItsDistanceBearingAndTheHeading) {
   }
 }
 
+TEST(VisitMemory, CountsReturnsHereAndEntriesAroundInTheAgentsFrame) {
+  // Cell A at the origin, B one cell along +z: the agent went A -> B, turned in B, came back to A
+  // and turned in A. A was entered twice (one return), B once; turning on the spot enters nothing.
+  const float cell = 0.2f;
+  const Eigen::Vector2f a{0, 0}, b{0, 0.2f};
+  const std::vector<Eigen::Vector2f> path{a, b, b + Eigen::Vector2f{0.01f, 0}, a, a};
+  const float third = 1.0f / 3.0f;
+  // [here, ahead, right, behind, left]: heading 0 looks along +z (B ahead), 1 along -x (B to its
+  // left), 2 along -z (B behind), 3 along +x (B to its right).
+  const std::vector<std::vector<float>> expected{
+      {third, third, 0, 0, 0}, {third, 0, 0, 0, third}, {third, 0, 0, third, 0}, {third, 0, third, 0, 0}};
+  for (int heading = 0; heading < 4; ++heading) {
+    std::vector<float> v(task::kVisitInputs, -1.0f);
+    task::write_visits(path.data(), static_cast<int>(path.size()), heading, cell, v.data());
+    for (int k = 0; k < task::kVisitInputs; ++k) EXPECT_NEAR(v[k], expected[heading][k], 1e-6) << heading << ", " << k;
+  }
+  // The first step remembers nothing.
+  std::vector<float> first(task::kVisitInputs, -1.0f);
+  task::write_visits(path.data(), 1, 0, cell, first.data());
+  EXPECT_EQ(first, std::vector<float>(task::kVisitInputs, 0.0f));
+  // Counts stop at the cap: A entered five times, B four.
+  const std::vector<Eigen::Vector2f> bounce{a, b, a, b, a, b, a, b, a};
+  std::vector<float> v(task::kVisitInputs);
+  task::write_visits(bounce.data(), static_cast<int>(bounce.size()), 0, cell, v.data());
+  EXPECT_EQ(v, (std::vector<float>{1, 1, 0, 0, 0}));
+  EXPECT_NE(test::error_message([&] { task::write_visits(path.data(), 0, 0, cell, v.data()); }), "");
+}
+
+TEST(VisitMemory, ComesAfterTheDepthStripAndIsNeededWhenTheLayoutHasIt) {
+  task::ObservationLayout layout{1, true, 3, task::GoalFrame::world, true, 1, task::kVisitInputs, 0.18f};
+  ASSERT_EQ(layout.size(), 1 + 1 + 5 + 2 + 2 + 3);
+  const float code[2] = {7, 8};
+  const float visits[task::kVisitInputs] = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f};
+  std::vector<float> x(static_cast<std::size_t>(layout.size()), -1.0f);
+  task::write_observation(layout, code, {1, 2}, 0, {3, 4}, 2, x.data(), visits);
+  EXPECT_EQ(x, (std::vector<float>{7, 8, 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 1, 2, 3, 4, 0, 0, 1}));
+  EXPECT_NE(test::error_message([&] { task::write_observation(layout, code, {1, 2}, 0, {3, 4}, 2, x.data()); })
+                .find("rl.visit_memory"),
+            std::string::npos);
+  // NavTask's own walk: MoveAhead then MoveBack returns to the start, which it now remembers.
+  task::NavTask episodes(test::small_room_config(), task::TaskConfig{});
+  const auto& grid = *episodes.sim().world(0).grid;
+  const int start = grid.start_cell();
+  ASSERT_GE(grid.neighbour(start, 0), 0) << "the small room has floor along +z of its start";
+  int far = start;  // a goal the walk does not reach
+  for (int c = 0; c < grid.cell_count(); ++c)
+    if ((grid.position(c) - grid.position(start)).norm() > (grid.position(far) - grid.position(start)).norm()) far = c;
+  episodes.begin(episodes.episode(0, NavGrid::pose_index(start, 0), far));
+  task::LatentTable latents(1);
+  latents.add_scene(grid.pose_count());
+  layout.depth = 0;
+  std::vector<float> y(static_cast<std::size_t>(layout.size()));
+  episodes.step(act(Action::MoveAhead));
+  episodes.observe(layout, latents, y.data());
+  EXPECT_EQ(std::vector<float>(y.begin() + 1, y.begin() + 6), (std::vector<float>{0, 0, 0, 1.0f / 3.0f, 0}));  // start behind
+  episodes.step(act(Action::RotateLeft));
+  episodes.step(act(Action::RotateLeft));
+  episodes.step(act(Action::MoveAhead));
+  episodes.observe(layout, latents, y.data());
+  EXPECT_EQ(std::vector<float>(y.begin() + 1, y.begin() + 6), (std::vector<float>{1.0f / 3.0f, 0, 0, 1.0f / 3.0f, 0}));
+}
+
 }  // namespace
 }  // namespace hernav

@@ -19,7 +19,8 @@ namespace hernav::rl {
 // principal components as rl.train.latent_components asks for) and the depth strip, the
 // position when rl.inputs says so, the goal, and one-hot actions of the action set.
 NetworkConfig network_for(const RlConfig& rl, int latent, int actions);
-task::ObservationLayout layout_for(const NetworkConfig& network);
+// The observation's layout for that network; `cell_m` is the grid's cell size (sim.grid_size).
+task::ObservationLayout layout_for(const NetworkConfig& network, double cell_m);
 
 // The encoder the agent sees: rl.train.encoder, else the run folder's.
 std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesystem::path& run_dir);

@@ -26,6 +26,7 @@ struct RlConfig {
   task::GoalFrame goal_frame = task::GoalFrame::world;     // the thesis's absolute goal, or PointNav's compass
   bool oracle = false;                                     // blocked moves masked out of every choice
   task::DepthStripConfig depth_strip;                      // pooled depth after the image code (off: 0 columns)
+  bool visit_memory = false;                               // the episode's visits of the cell and its neighbours
   NetworkConfig network;
   UpdateConfig update;
   ReplayConfig replay;
@@ -48,6 +49,9 @@ struct RlConfig {
             "the goal as world (x, z) (thesis) or in the agent's frame: distance, sin/cos of its bearing and of the "
             "heading (PointNav's GPS + compass)");
     v.section("depth_strip", depth_strip);
+    v.field("visit_memory", visit_memory,
+            "give the agent how often this episode was in its cell before and entered each neighbouring cell (ahead, "
+            "right, behind, left), each capped at 3: a memory of where it has been, to leave loops");
     v.section("network", network);
     v.section("update", update);
     v.section("replay", replay);

@@ -1,6 +1,6 @@
 // The task's sensors: what the agent sees at each step (thesis §3.2.2) — the frozen encoder's
-// latent code of the frame (and the depth strip, depth_strip.hpp), the agent's position (for `images_and_positions`), the episode's goal,
-// and the previous action as a one-hot. NavTask::observe (acting) and the replay build it with
+// latent code of the frame (and the depth strip, depth_strip.hpp), the visit memory (below), the agent's position (for
+// `images_and_positions`), the episode's goal, and the previous action as a one-hot. NavTask::observe (acting) and the replay build it with
 // the same function, so a new input is one change here.
 #pragma once
 #include <Eigen/Core>
@@ -20,6 +20,13 @@ constexpr auto enum_names(GoalFrame) {
 }
 constexpr int goal_input_size(GoalFrame frame) { return frame == GoalFrame::agent ? 5 : 2; }
 
+// The visit memory (rl.visit_memory): how often this episode has been in the agent's cell before, and
+// how often it entered each of the four cells around it (ahead, right, behind, left of its heading),
+// each capped at kVisitCap and divided by it. The LSTM's memory is a few steps; this tells it where
+// it has been, so that it can leave a loop.
+constexpr int kVisitInputs = 5;
+constexpr int kVisitCap = 3;
+
 struct ObservationLayout {
   int latent = 512;
   bool position = true;  // false: images only
@@ -27,7 +34,9 @@ struct ObservationLayout {
   GoalFrame goal_frame = GoalFrame::world;
   bool image = true;  // false: the code's place holds zeros (a blind reference agent)
   int depth = 0;      // the depth strip's numbers, after the code in the same table row
-  int size() const { return latent + depth + (position ? 2 : 0) + goal_input_size(goal_frame) + actions; }
+  int visits = 0;     // kVisitInputs with the visit memory, after the depth strip
+  float cell_m = 0;   // the grid's cell size (sim.grid_size): which positions share a cell
+  int size() const { return latent + depth + visits + (position ? 2 : 0) + goal_input_size(goal_frame) + actions; }
 };
 
 // Latent codes by (scene, pose): each reachable pose is encoded once per training run.
@@ -53,10 +62,16 @@ class LatentTable {
 // scenes and poses): the image code, then the depth strip.
 LatentTable join_columns(const LatentTable& a, const LatentTable& b);
 
+// The visit memory's kVisitInputs numbers into `out`: `path` holds the agent's positions at each step of
+// the episode so far, `count` of them, the last one where it stands now, looking along `heading`.
+void write_visits(const Eigen::Vector2f* path, int count, int heading, float cell_m, float* out);
+
 // Writes one observation (layout.size() floats) into `out`: `latent` holds the pose's code and
 // then its depth strip (layout.latent + layout.depth floats); `heading` is the grid's (0..3, a
-// quarter turn each, sim/nav_grid.hpp), used by the agent frame only.
+// quarter turn each, sim/nav_grid.hpp), used by the agent frame and the visit memory;
+// `visits` the visit memory's numbers (write_visits), needed when the layout has them.
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
-                       int heading, const Eigen::Vector2f& goal, int previous_action, float* out);
+                       int heading, const Eigen::Vector2f& goal, int previous_action, float* out,
+                       const float* visits = nullptr);
 
 }  // namespace hernav::task
