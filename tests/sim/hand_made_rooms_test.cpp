@@ -1,12 +1,14 @@
 // The hand-made rooms of experiments/generalisation: rooms/ (the first test's, opened, now
-// development rooms) and rooms-second/ (the second test's, sealed) load with the default agent
-// (0.18 m grid, radius 0.15 m, 1 m tall), from a free start, with the reachable floor their set's
-// README records. The miniworld rooms need the Python package miniworld (pip install miniworld;
-// `make test` installs it): without it they fail with the loader's one-line error, which says so.
+// development rooms), rooms-second/ (the second test's, opened once) and rooms-third/ (a third
+// test's, sealed) load with the default agent (0.18 m grid, radius 0.15 m, 1 m tall), from a free
+// start, with the reachable floor their set's README records. The miniworld rooms need the Python
+// package miniworld (pip install miniworld; `make test` installs it): without it they fail with the
+// loader's one-line error, which says so.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <ostream>
 #include <set>
@@ -47,13 +49,25 @@ const HandMadeRoom kSecondHandMadeRooms[] = {
     {"lobby_miniworld", "other", 708, true},         {"classroom_miniworld", "other", 282, true},
 };
 
+// experiments/generalisation/rooms-third
+const HandMadeRoom kThirdHandMadeRooms[] = {
+    {"kitchen_cottage", "kitchen", 213, false},      {"kitchen_nook", "kitchen", 304, false},
+    {"living_bay", "living_room", 434, false},       {"living_snug", "living_room", 176, false},
+    {"bedroom_bunk", "bedroom", 138, false},         {"bedroom_dressing", "bedroom", 259, false},
+    {"bathroom_wetroom", "bathroom", 146, false},    {"bathroom_rolltop", "bathroom", 170, false},
+    {"garage_miniworld", "other", 468, true},        {"gallery_miniworld", "other", 688, true},
+};
+
 // Each set: its folder under experiments/generalisation and its rooms.
 struct HandMadeRoomSet {
   const char* dir;
   std::span<const HandMadeRoom> rooms;
 };
 
-const HandMadeRoomSet kHandMadeRoomSets[] = {{"rooms", kHandMadeRooms}, {"rooms-second", kSecondHandMadeRooms}};
+const HandMadeRoomSet kHandMadeRoomSets[] = {
+    {"rooms", kHandMadeRooms}, {"rooms-second", kSecondHandMadeRooms}, {"rooms-third", kThirdHandMadeRooms}};
+// One INSTANTIATE_TEST_SUITE_P below for each set: a set added here needs its own.
+static_assert(std::size(kHandMadeRoomSets) == 3, "instantiate the new set's cases below");
 
 std::filesystem::path hand_made_rooms_dir(const char* set_dir) {
   return std::filesystem::path(HERNAV_SOURCE_DIR) / "experiments" / "generalisation" / set_dir;
@@ -119,6 +133,8 @@ INSTANTIATE_TEST_SUITE_P(FirstSet, HandMadeRooms, ::testing::ValuesIn(hand_made_
                          hand_made_room_case_name);
 INSTANTIATE_TEST_SUITE_P(SecondSet, HandMadeRooms,
                          ::testing::ValuesIn(hand_made_room_cases(kHandMadeRoomSets[1])), hand_made_room_case_name);
+INSTANTIATE_TEST_SUITE_P(ThirdSet, HandMadeRooms,
+                         ::testing::ValuesIn(hand_made_room_cases(kHandMadeRoomSets[2])), hand_made_room_case_name);
 
 TEST(HandMadeRoomSet, EveryRoomFolderIsTestedAndEveryCategoryIsThere) {
   std::set<std::string> all_names;
@@ -143,6 +159,23 @@ TEST(HandMadeRoomSet, EveryRoomFolderIsTestedAndEveryCategoryIsThere) {
     all_rooms += set.rooms.size();
   }
   EXPECT_EQ(all_names.size(), all_rooms) << "the sets share a room name";
+}
+
+// A folder of experiments/generalisation that holds a room (a folder with a scene.yaml) is a set
+// listed above, so a new set's folder cannot go untested.
+TEST(HandMadeRoomSet, EveryFolderOfRoomsIsAListedSet) {
+  std::set<std::string> listed, found;
+  for (const HandMadeRoomSet& set : kHandMadeRoomSets) listed.insert(set.dir);
+  const auto root = std::filesystem::path(HERNAV_SOURCE_DIR) / "experiments" / "generalisation";
+  for (const auto& dir : std::filesystem::directory_iterator(root)) {
+    if (!dir.is_directory()) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+      if (std::filesystem::is_regular_file(entry.path() / "scene.yaml")) {
+        found.insert(dir.path().filename().string());
+        break;
+      }
+  }
+  EXPECT_EQ(found, listed);
 }
 
 }  // namespace
