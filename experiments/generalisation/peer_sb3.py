@@ -17,7 +17,10 @@ relabelled goals get their own bearing), and for RecurrentPPO the previous actio
 rules: the agent run's config (300 generated rooms, shaped reward, a collision costs -1 and does
 not end a training episode). Budget: the final agent's training seconds (one thread, evaluations
 and encoding included there) as CPU seconds of this process on one PyTorch thread, the peer's
-evaluations and set-up left out. Results: <out>/<peer>-s<seed>/{episodes.csv, result.json}.
+evaluations and set-up left out. Results: <out>/<peer>-s<seed>/{episodes.csv, result.json}, and
+the trained policy's weights, policy.pt. `--play NAME=FILE` plays more episodes files after
+training; with `--trained` it loads policy.pt instead of training (a sealed test played once, after
+the peer was trained): episodes-NAME.csv and play-NAME.json beside the others.
 """
 import argparse
 import csv
@@ -130,7 +133,8 @@ def read_episodes(path):
 
 
 def play(env, act, start, episodes, grid_m):
-    """Greedy episodes of the file on `env` (its scenes the file's, in order): one row each. An
+    """Greedy episodes of the file on `env` (its scenes the file's, in order): one row each;
+    act(obs, first, info) chooses each action (info: the env's last, for the pose). An
     episode that collides without ending (collisions not fatal) and then runs out of steps is a
     "timeout" here; hernav eval's episodes.csv calls it a collision. Success and SPL agree."""
     rows = []
@@ -142,7 +146,7 @@ def play(env, act, start, episodes, grid_m):
         first, steps, moved, outcome = True, 0, 0, "timeout"
         last = info["pose"][:2].copy()
         while True:
-            obs, _, terminated, truncated, info = env.step(act(obs, first))
+            obs, _, terminated, truncated, info = env.step(act(obs, first, info))
             first, steps = False, steps + 1
             moved += int(not np.allclose(info["pose"][:2], last))
             last = info["pose"][:2].copy()
@@ -194,8 +198,17 @@ def main():
     parser.add_argument("--final-episodes", type=int, default=0,
                         help="play only the file's first N episodes at the end (0: all; a quick check)")
     parser.add_argument("--out", default="runs/generalisation-peer")
+    parser.add_argument("--play", action="append", default=[], metavar="NAME=FILE",
+                        help="also play this episodes file at the end (repeatable): episodes-NAME.csv, play-NAME.json")
+    parser.add_argument("--trained", action="store_true",
+                        help="load the peer's policy.pt from its folder instead of training, then play --play files")
     args = parser.parse_args()
-    for path in (os.path.join(args.agent_run, "agent_latest.ckpt"), args.episodes_file):
+    plays = [tuple(spec.split("=", 1)) for spec in args.play]
+    if any(len(spec) != 2 or not spec[0] for spec in plays):
+        parser.error("--play: expected NAME=FILE")
+    if args.trained and not plays:
+        parser.error("--trained plays the --play files only; give at least one")
+    for path in [os.path.join(args.agent_run, "agent_latest.ckpt"), args.episodes_file] + [f for _, f in plays]:
         if not os.path.isfile(path):
             parser.error(f"{path}: not found (run experiments/generalisation/final.yaml first)")
     result_file = os.path.join(args.agent_run, "result.json")
@@ -229,7 +242,7 @@ def main():
         def start():
             pass
 
-        def act(obs, first):
+        def act(obs, first, info=None):
             return int(model.predict(obs, deterministic=True)[0])
     else:
         from sb3_contrib import RecurrentPPO
@@ -247,7 +260,7 @@ def main():
         def start():
             state["lstm"] = None
 
-        def act(obs, first):
+        def act(obs, first, info=None):
             action, state["lstm"] = model.predict(obs, state=state["lstm"], episode_start=np.array([first]),
                                                   deterministic=True)
             return int(action)
@@ -270,22 +283,48 @@ def main():
                       f"{self.num_timesteps} steps  success {success:.2f} (100 episodes)", file=sys.stderr)
             return clock.now() < budget
 
+    def play_both(fatal_env, not_fatal_env, episodes, csv_file):
+        """The episodes under both collision rules, one row each, written to csv_file."""
+        rows = play(fatal_env, act, start, episodes, grid_m)
+        rows_not_fatal = play(not_fatal_env, act, start, episodes, grid_m)
+        for r, q in zip(rows, rows_not_fatal):
+            r.update(outcome_collisions_not_fatal=q["outcome"], steps_collisions_not_fatal=q["steps"],
+                     spl_collisions_not_fatal=q["spl"])
+        with open(csv_file, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+        return summary(rows, rows_not_fatal)
+
+    def play_files():
+        for name, path in plays:
+            file_data, file_scenes = read_episodes(path)
+            rules = {"sim.scenes": file_scenes, "task.collision_ends_episode": True}
+            cell = play_both(make_env(args.peer, args.agent_run, rules),
+                             make_env(args.peer, args.agent_run, dict(rules, **{"task.collision_ends_episode": False})),
+                             file_data["episodes"], os.path.join(out, f"episodes-{name}.csv"))
+            cell.update(episodes_file=os.path.abspath(path), policy=os.path.abspath(weights))
+            with open(os.path.join(out, f"play-{name}.json"), "w") as f:
+                json.dump(cell, f, indent=1)
+            print(f"{args.peer} s{args.seed}: {name}: success {cell['success_rate']:.3f} (collisions not fatal "
+                  f"{cell['collisions_not_fatal']['success_rate']:.3f}), SPL {cell['spl']:.3f}", file=sys.stderr)
+
+    weights = os.path.join(out, "policy.pt")
+    if args.trained:
+        if not os.path.isfile(weights):
+            sys.exit(f"peer_sb3: {weights}: not found (train the peer first, without --trained)")
+        model.policy.load_state_dict(torch.load(weights))
+        play_files()
+        return
     model.learn(total_timesteps=planned, callback=EvaluateAndStop())
     trained_s, steps = clock.now(), int(model.num_timesteps)
+    torch.save(model.policy.state_dict(), weights)
     final = data["episodes"][:args.final_episodes or None]
-    rows = play(eval_env, act, start, final, grid_m)
-    rows_not_fatal = play(eval_env_not_fatal, act, start, final, grid_m)
-    for r, q in zip(rows, rows_not_fatal):
-        r.update(outcome_collisions_not_fatal=q["outcome"], steps_collisions_not_fatal=q["steps"],
-                 spl_collisions_not_fatal=q["spl"])
-    with open(os.path.join(out, "episodes.csv"), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
+    validation = play_both(eval_env, eval_env_not_fatal, final, os.path.join(out, "episodes.csv"))
     result = {"peer": args.peer, "seed": args.seed, "settings": PEERS[args.peer], "cpu_seconds": trained_s,
               "budget_cpu_seconds": budget, "train_steps": steps, "agent_run": os.path.abspath(args.agent_run),
               "episodes_file": os.path.abspath(args.episodes_file), "curve": curve,
-              "validation-rooms": summary(rows, rows_not_fatal),
+              "validation-rooms": validation,
               "versions": {"stable_baselines3": __import__("stable_baselines3").__version__,
                            "torch": torch.__version__}}
     with open(os.path.join(out, "result.json"), "w") as f:
@@ -294,6 +333,7 @@ def main():
     print(f"{args.peer} s{args.seed}: {steps} steps in {trained_s:.0f} CPU s; validation success "
           f"{v['success_rate']:.3f} (collisions not fatal {v['collisions_not_fatal']['success_rate']:.3f}), "
           f"SPL {v['spl']:.3f}", file=sys.stderr)
+    play_files()
 
 
 if __name__ == "__main__":
