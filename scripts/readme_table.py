@@ -106,6 +106,25 @@ def sealed_test_row(folder, name, label):
                     f"{pct(hand['success'])} on {rooms} hand-made", "thesis: 1 of 50", link("generalisation"))]
 
 
+def map_planner_row():
+    """The map planner, a reference without learning, on the opened hand-made sets, beside the second
+    final agent's seed 1 (experiments/generalisation/map-planner)."""
+    folder = os.path.join(ROOT, "experiments", "generalisation", "map-planner")
+    sets = [("episodes-second-hand-made-rooms", "final-second-hand-made-rooms", "rooms-second"),
+            ("episodes-development-rooms", "final-second-development-rooms", "rooms")]
+    ours, theirs = [], []
+    for played, agent, label in sets:
+        path = os.path.join(folder, played, "result.json")
+        if not os.path.isfile(path):
+            return []
+        ours.append(f"{pct(load('generalisation', f'map-planner/{played}/result.json')['success_rate'])} {label}/")
+        with open(os.path.join(ROOT, "experiments", "generalisation", "final-second", "episodes", f"{agent}.csv")) as f:
+            rows = list(csv.DictReader(f))
+        theirs.append(f"{pct(sum(r['outcome'] == 'success' for r in rows) / len(rows))}")
+    return [("hand-made rooms (opened), depth map + shortest path, no learning", ", ".join(ours),
+             "second final agent: " + ", ".join(theirs), link("generalisation"))]
+
+
 def generalisation_peer_row():
     """The final agent beside SB3 on its own inputs, validation rooms (experiments/generalisation/peer)."""
     peers = []
@@ -155,7 +174,7 @@ def table():
             sealed_test_row("final", "final", "rooms never seen, first sealed test (compass + depth)") +
             sealed_test_row("final-second", "final-second",
                             "rooms never seen, second sealed test (camera 45° down)") +
-            generalisation_peer_row() + sb3_row() + throughput_row())
+            map_planner_row() + generalisation_peer_row() + sb3_row() + throughput_row())
     lines = ["| result | hernav | thesis or peer | study |", "|---|---|---|---|"]
     lines += [f"| {what} | {ours} | {theirs} | {study} |" for what, ours, theirs, study in rows]
     return "\n".join(lines)

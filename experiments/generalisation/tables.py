@@ -340,27 +340,133 @@ def second_against_first():
 
 
 def second_seeds_table():
-    """The second final agent over seeds 1-3 on the validation and development rooms: seed 1 from
-    final-second.yaml, seeds 2 and 3 from confirm-second.yaml, pooled with the two-level bootstrap;
-    on validation, paired seed by seed to the first final agent's seeds 1-3 (final/, confirm/)."""
+    """The second final agent over seeds 1-5 on the validation and development rooms: seed 1 from
+    final-second.yaml, seeds 2 and 3 from confirm-second.yaml, 4 and 5 from
+    confirm-second-more.yaml, pooled with the two-level bootstrap; on validation, seeds 1-3 paired
+    seed by seed to the first final agent's seeds 1-3 (final/, confirm/)."""
     def runs(set_name):
         files = {1: os.path.join(HERE, "final-second", "episodes", f"final-second-{set_name}.csv")}
         files.update({k: os.path.join(HERE, "confirm-second", "episodes", f"final-second-seed-{k}-{set_name}.csv")
                       for k in (2, 3)})
+        files.update({k: os.path.join(HERE, "confirm-second-more", "episodes", f"final-second-seed-{k}-{set_name}.csv")
+                      for k in (4, 5)})
         return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
 
     first = {1: read_episodes(os.path.join(HERE, "final", "episodes", "final-validation-rooms.csv"))}
     first.update({k: read_episodes(os.path.join(HERE, "confirm", "episodes", f"final-seed-{k}-validation-rooms.csv"))
                   for k in (2, 3)})
-    out = ["| set | seeds | success by seed | pooled success | Δ to the first final agent, seed k against seed k |",
+    out = ["| set | seeds | success by seed | pooled success | Δ to the first final agent, seed k against seed k "
+           "(seeds 1–3) |",
            "|---|---|---|---|---|"]
     for label, set_name in (("validation rooms", "validation-rooms"), ("development rooms", "development-rooms")):
         by_seed = runs(set_name)
         rates = ", ".join(pct(share(rows, "success")) for rows in by_seed.values())
         delta = "–"
         if set_name == "validation-rooms":
-            delta = interval(two_level_bootstrap(paired_cells(by_seed, first)), True)
+            delta = interval(two_level_bootstrap(paired_cells({k: by_seed[k] for k in first}, first)), True)
         out.append(f"| {label} | {len(by_seed)} | {rates} | {interval(two_level_bootstrap(success_cells(by_seed)))} | {delta} |")
+    return "\n".join(out)
+
+
+VISIT_PAIRS = [("down-45-visits", "down-45 (100 rooms)", os.path.join("near-field", "episodes", "down-45")),
+               ("final-visits", "the second final agent (300 rooms)",
+                os.path.join("final-second", "episodes", "final-second"))]
+
+
+def visit_memory_table():
+    """visit-memory.yaml: each agent with the visit memory against the same agent without it,
+    episode by episode, on the validation rooms, the development rooms (rooms/) and the second
+    test's ten hand-made rooms (opened: a development set now; played with hernav eval
+    --episodes-file, the rows without the memory from the second test's own episodes)."""
+    folder = os.path.join(HERE, "visit-memory", "episodes")
+    sets = [("validation", "validation-rooms", "validation-rooms"),
+            ("development (rooms/)", "development-rooms", "development-rooms"),
+            ("rooms-second/ (opened)", "second-hand-made-rooms", None)]
+    out = ["| agent | set | episodes | without the memory | with it | Δ success (with − without) | "
+           "time-outs without, with | collisions without, with |", "|---|---|---|---|---|---|---|---|"]
+    for name, label, reference in VISIT_PAIRS:
+        for set_label, set_file, reference_set in sets:
+            mine = os.path.join(folder, f"{name}-{set_file}.csv")
+            # The second test's hand-made file was played by final-second.yaml itself (its
+            # hand-made-rooms set) and by hernav eval for down-45.
+            if reference_set:
+                theirs = os.path.join(HERE, f"{reference}-{reference_set}.csv")
+            elif name == "final-visits":
+                theirs = os.path.join(HERE, f"{reference}-hand-made-rooms.csv")
+            else:
+                theirs = os.path.join(folder, f"down-45-{set_file}.csv")
+            if not (os.path.isfile(mine) and os.path.isfile(theirs)):
+                continue
+            a, b = read_episodes(theirs), read_episodes(mine)
+            out.append(f"| {name} against {label} | {set_label} | {len(b)} | {pct(share(a, 'success'))} | "
+                       f"{pct(share(b, 'success'))} | {interval(paired(b, a), True)} | "
+                       f"{pct(share(a, 'timeout'))}, {pct(share(b, 'timeout'))} | "
+                       f"{pct(share(a, 'collision'))}, {pct(share(b, 'collision'))} |")
+    return "\n".join(out)
+
+
+def masks_table():
+    """What is left when no move can collide: each agent as trained and with every move that
+    would collide masked at evaluation (hernav eval --set rl.oracle=true), the agents trained
+    with the mask (visit-memory-oracle.yaml), and the map planner (map_planner.py), on the two
+    opened hand-made sets. Each cell: success, then the time-outs' share."""
+    vm, vo = os.path.join(HERE, "visit-memory", "episodes"), os.path.join(HERE, "visit-memory-oracle", "episodes")
+    fs, nf = os.path.join(HERE, "final-second", "episodes"), os.path.join(HERE, "near-field", "episodes")
+    mp = os.path.join(HERE, "map-planner")
+    second = "second-hand-made-rooms"
+    rows = [("down-45, 100 rooms", os.path.join(nf, "down-45-development-rooms.csv"),
+             os.path.join(vm, f"down-45-{second}.csv"), "down-45"),
+            ("down-45-visits, 100 rooms", os.path.join(vm, "down-45-visits-development-rooms.csv"),
+             os.path.join(vm, f"down-45-visits-{second}.csv"), "down-45-visits"),
+            ("second final agent, 300 rooms", os.path.join(fs, "final-second-development-rooms.csv"),
+             os.path.join(fs, "final-second-hand-made-rooms.csv"), "final-second"),
+            ("final-visits, 300 rooms", os.path.join(vm, "final-visits-development-rooms.csv"),
+             os.path.join(vm, f"final-visits-{second}.csv"), "final-visits")]
+
+    def cell(path):
+        if not os.path.isfile(path):
+            return "–"
+        r = read_episodes(path)
+        return f"{pct(share(r, 'success'))} ({pct(share(r, 'timeout'))})"
+
+    out = ["| agent | development rooms: as it is | masked at evaluation | rooms-second/: as it is | "
+           "masked at evaluation |", "|---|---|---|---|---|"]
+    for label, dev, hand, name in rows:
+        out.append(f"| {label} | {cell(dev)} | {cell(os.path.join(vm, f'{name}-masked-development-rooms.csv'))} | "
+                   f"{cell(hand)} | {cell(os.path.join(vm, f'{name}-masked-{second}.csv'))} |")
+    for name in ("down-45-oracle", "down-45-visits-oracle"):
+        out.append(f"| {name}, trained with the mask, 100 rooms | – | "
+                   f"{cell(os.path.join(vo, f'{name}-development-rooms.csv'))} | – | "
+                   f"{cell(os.path.join(vo, f'{name}-{second}.csv'))} |")
+    out.append(f"| map planner (map_planner.py): no learning, its own map | "
+               f"{cell(os.path.join(mp, 'episodes-development-rooms', 'episodes.csv'))} | – | "
+               f"{cell(os.path.join(mp, 'episodes-' + second, 'episodes.csv'))} | – |")
+    return "\n".join(out)
+
+
+def map_planner_table():
+    """The map planner on each file it played, under both collision rules, with how well its map
+    saw the move ahead, and its paired difference to the second final agent (seed 1) there."""
+    fs = os.path.join(HERE, "final-second", "episodes")
+    files = [("validation rooms", "episodes-validation-rooms", os.path.join(fs, "final-second-validation-rooms.csv")),
+             ("development rooms (rooms/)", "episodes-development-rooms",
+              os.path.join(fs, "final-second-development-rooms.csv")),
+             ("rooms-second/ (opened)", "episodes-second-hand-made-rooms",
+              os.path.join(fs, "final-second-hand-made-rooms.csv")),
+             ("second test: generated (opened)", "episodes-test-rooms", os.path.join(fs, "final-second-test-rooms.csv"))]
+    out = ["| set | episodes | success (a collision fails) | success (collisions not fatal) | SPL | collisions | "
+           "time-outs | the move ahead seen blocked: recall, precision | Δ success to the second final agent |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for label, folder, reference in files:
+        path = os.path.join(HERE, "map-planner", folder)
+        if not os.path.isfile(os.path.join(path, "episodes.csv")):
+            continue
+        rows = read_episodes(os.path.join(path, "episodes.csv"))
+        c, seen = episode_stats(rows), load(os.path.join(path, "perception.json"))
+        delta = interval(paired(rows, read_episodes(reference)), True) if os.path.isfile(reference) else "–"
+        out.append(f"| {label} | {len(rows)} | {interval(c['success'])} | {interval(c['success_not_fatal'])} | "
+                   f"{c['spl']:.2f} | {pct(c['collisions'])} | {pct(c['timeouts'])} | "
+                   f"{seen['recall']:.3f}, {seen['precision']:.3f} | {delta} |")
     return "\n".join(out)
 
 
@@ -383,7 +489,8 @@ def main():
     # Every later experiment's results, for the study's CPU-hours.
     later = [load(f) for f in (os.path.join(HERE, d, "results.json")
                                for d in ("near-field", "collision-depth", "collision-depth-45", "final-second",
-                                         "confirm-second"))
+                                         "confirm-second", "visit-memory", "visit-memory-oracle",
+                                         "confirm-second-more"))
              if os.path.isfile(f)]
     tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
                             f"{study_hours(screen, final, confirm, *later):.1f} (one thread per run, the peers' "
@@ -398,6 +505,11 @@ def main():
         tables["second against first"] = second_against_first()
     if os.path.isdir(os.path.join(HERE, "confirm-second")):
         tables["second seeds"] = second_seeds_table()
+    if os.path.isdir(os.path.join(HERE, "visit-memory")):
+        tables["visit memory"] = visit_memory_table()
+        tables["masks"] = masks_table()
+    if os.path.isdir(os.path.join(HERE, "map-planner")):
+        tables["map planner"] = map_planner_table()
     if os.path.isdir(os.path.join(HERE, "near-field")):
         tables["near-field"] = near_field_table(final)
     if "--write" not in sys.argv[1:]:
