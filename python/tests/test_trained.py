@@ -18,10 +18,10 @@ def replay_eval(run, episodes, observation):
     agent = hernav.load_agent(run)
     outcomes, actions = [], np.zeros(agent.action_count, int)
     for k in range(episodes):
-        obs, _ = env.reset(seed=_hernav.stream_seed(12345, k))
+        obs, info = env.reset(seed=_hernav.stream_seed(12345, k))
         agent.reset()
         while True:
-            action = agent.act(obs)
+            action = agent.act(obs, heading=info["pose"][2] if agent.sees_heading else None)
             actions[action] += 1
             obs, _, terminated, truncated, info = env.step(action)
             if terminated or truncated:
@@ -57,6 +57,24 @@ def test_an_agent_on_principal_components_takes_the_encoders_whole_code(tiny_run
         assert tuple(outcomes.mean(0)) == (metrics["success_rate"], metrics["collision_rate"],
                                            metrics["timeout_rate"])
         assert actions.tolist() == metrics["action_counts"]
+
+
+def test_an_agent_with_the_visit_memory_keeps_its_path_and_replays_hernav_eval(tiny_run, tmp_path):
+    """rl.visit_memory: load_agent keeps the episode's positions itself (and needs the heading), so
+    it takes hernav eval's actions exactly; reset() forgets the path."""
+    run = str(tmp_path / "run")
+    shutil.copytree(tiny_run[0], run)
+    memory = ("--set", "rl.visit_memory=true")
+    run_cli("train", TINY, "--run-dir", run, "--restart", *memory)
+    metrics = json.loads(run_cli("eval", TINY, "--run-dir", run, "--episodes", "20", "--json",
+                                 *memory).stdout.splitlines()[-1])
+    agent = hernav.load_agent(run)
+    assert agent.sees_heading
+    with pytest.raises(_hernav.HernavError, match="needs its heading"):
+        agent.act(hernav.Env(SMALL_ROOM, TINY).reset(seed=1)[0])
+    outcomes, actions = replay_eval(run, metrics["episodes"], "rgb")
+    assert tuple(outcomes.mean(0)) == (metrics["success_rate"], metrics["collision_rate"], metrics["timeout_rate"])
+    assert actions.tolist() == metrics["action_counts"]
 
 
 def test_the_agents_state_carries_through_an_episode_and_reset_clears_it(tiny_run):
