@@ -64,8 +64,9 @@ TEST(VisitMemory, TheReplayRebuildsTheObservationsTheAgentActedOn) {
   bool remembered = false;
   for (int t = 0; t <= lived.length(); ++t) {
     const float* replayed = batch.inputs.data() + static_cast<std::size_t>(t) * static_cast<std::size_t>(layout.size());
-    for (int k = 0; k < layout.size(); ++k) EXPECT_NEAR(replayed[k], acted[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)], 1e-6) << t << ", " << k;
-    remembered = remembered || acted[static_cast<std::size_t>(t)][1] > 0;  // a return to a cell
+    const std::vector<float>& acted_t = acted[static_cast<std::size_t>(t)];
+    for (int k = 0; k < layout.size(); ++k) EXPECT_NEAR(replayed[k], acted_t[static_cast<std::size_t>(k)], 1e-6) << t << ", " << k;
+    remembered = remembered || acted_t[1] > 0;  // a return to a cell
   }
   EXPECT_TRUE(remembered) << "the walk came back to a cell, so the memory was not all zeros";
 }

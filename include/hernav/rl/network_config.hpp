@@ -19,8 +19,9 @@ struct NetworkConfig {
 
   int input_size() const { return latent + depth + visits + position + goal + actions; }
 
-  // Only the hidden sizes are config keys: the input sizes follow from ae.model.latent, rl.depth_strip, rl.visit_memory, rl.inputs
-  // and sim.actions (rl::network_for), so they cannot disagree with the encoder and the env.
+  // Only the hidden sizes are config keys: the input sizes follow from ae.model.latent, rl.depth_strip,
+  // rl.visit_memory, rl.inputs and sim.actions (rl::network_for), so they cannot disagree with the encoder
+  // and the env.
   template <class V>
   void visit(V& v) {
     v.field("lstm_units", lstm_units, "LSTM hidden size", config::Range{1, 65536});

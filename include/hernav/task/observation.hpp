@@ -1,7 +1,8 @@
 // The task's sensors: what the agent sees at each step (thesis §3.2.2) — the frozen encoder's
-// latent code of the frame (and the depth strip, depth_strip.hpp), the visit memory (below), the agent's position (for
-// `images_and_positions`), the episode's goal, and the previous action as a one-hot. NavTask::observe (acting) and the replay build it with
-// the same function, so a new input is one change here.
+// latent code of the frame (and the depth strip, depth_strip.hpp), the visit memory (below), the
+// agent's position (for `images_and_positions`), the episode's goal, and the previous action as a
+// one-hot. NavTask::observe (acting) and the replay build it with the same function, so a new
+// input is one change here.
 #pragma once
 #include <Eigen/Core>
 
