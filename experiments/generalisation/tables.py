@@ -457,6 +457,9 @@ def map_planner_table():
     out = ["| set | episodes | success (a collision fails) | success (collisions not fatal) | SPL | collisions | "
            "time-outs | the move ahead seen blocked: recall, precision | Δ success to the second final agent |",
            "|---|---|---|---|---|---|---|---|---|"]
+    # The same planner with a level camera (--pitch-deg 0, the first final agent's), in level-camera/.
+    files += [(f"{label}, level camera", os.path.join("level-camera", folder), reference)
+              for label, folder, reference in files[1:3]]
     for label, folder, reference in files:
         path = os.path.join(HERE, "map-planner", folder)
         if not os.path.isfile(os.path.join(path, "episodes.csv")):
