@@ -41,7 +41,9 @@ def cost(results, name):
     return f"{frames / 1e6:.2f} M", f"{hours:.2f}"
 
 
-PEERS = [("dqn_her-s1", "SB3 DQN + HER (peer)"), ("recurrent_ppo-s1", "SB3 RecurrentPPO (peer)")]
+# Each peer run (peer/<folder>), its label, and the final agent whose inputs it learned from.
+PEERS = [("dqn_her-s1", "SB3 DQN + HER (peer)", "final"), ("recurrent_ppo-s1", "SB3 RecurrentPPO (peer)", "final"),
+         ("recurrent_ppo-second-s1", "SB3 RecurrentPPO (peer, the second final agent's inputs)", "final-second")]
 
 
 def read_episodes(path):
@@ -112,12 +114,13 @@ def episode_stats(rows):
 def peer_cells():
     """Each peer run's validation cell, from its result.json and episodes.csv (peer/)."""
     out = []
-    for folder, label in PEERS:
+    for folder, label, agent in PEERS:
         path = os.path.join(HERE, "peer", folder)
         if not os.path.isfile(os.path.join(path, "result.json")):
             continue
         result, rows = load(os.path.join(path, "result.json")), read_episodes(os.path.join(path, "episodes.csv"))
-        out.append({"label": label, "result": result, "rows": rows, **episode_stats(rows)})
+        agent_rows = os.path.join(HERE, agent, "episodes", f"{agent}-validation-rooms.csv")
+        out.append({"label": label, "result": result, "rows": rows, "agent_rows": agent_rows, **episode_stats(rows)})
     return out
 
 
@@ -174,15 +177,15 @@ def stop_table():
 
 
 def peer_table():
-    """The peers against the final agent on the same 500 validation episodes (paired)."""
-    final = read_episodes(os.path.join(HERE, "final", "episodes", "final-validation-rooms.csv"))
-    out = ["| peer | training steps | CPU-hours | success (a collision fails) | Δ success to the final agent | "
+    """The peers against the final agent whose inputs they learned from, on the same 500 validation
+    episodes (paired)."""
+    out = ["| peer | training steps | CPU-hours | success (a collision fails) | Δ success to that final agent | "
            "during training: success on the first 100 episodes, at 1/7 … 6/7 of the budget |", "|---|---|---|---|---|---|"]
     for c in peer_cells():
         r = c["result"]
         curve = ", ".join(f"{100 * p['success_100']:.0f} %" for p in r["curve"])
         out.append(f"| {c['label']} | {r['train_steps']:,} | {r['cpu_seconds'] / 3600:.2f} | {interval(c['success'])} | "
-                   f"{interval(paired(c['rows'], final), True)} | {curve} |")
+                   f"{interval(paired(c['rows'], read_episodes(c['agent_rows'])), True)} | {curve} |")
     return "\n".join(out)
 
 
