@@ -408,6 +408,46 @@ def visit_memory_table():
     return "\n".join(out)
 
 
+def visit_seeds_table():
+    """final-visits over seeds 1-3 (visit-memory.yaml's seed 1, confirm-visits.yaml's 2 and 3)
+    against the second final agent's seeds 1-3, seed k against seed k, pooled with the two-level
+    bootstrap; rooms-second/ from hernav eval for every seed but the second final agent's first
+    (final-second.yaml's own hand-made set)."""
+    vm, cv = os.path.join(HERE, "visit-memory", "episodes"), os.path.join(HERE, "confirm-visits", "episodes")
+    fs, cs = os.path.join(HERE, "final-second", "episodes"), os.path.join(HERE, "confirm-second", "episodes")
+
+    def runs(first, later):
+        files = {1: first, **{k: later(k) for k in (2, 3)}}
+        return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
+
+    sets = [("validation rooms", "validation-rooms", os.path.join(fs, "final-second-validation-rooms.csv")),
+            ("development rooms (rooms/)", "development-rooms", os.path.join(fs, "final-second-development-rooms.csv"))]
+    out = ["| set | seeds | second final agent, by seed | with the memory, by seed | pooled: without, with | "
+           "Δ success (with − without), seed k against seed k |", "|---|---|---|---|---|---|"]
+    rows = []
+    for label, name, first in sets:
+        rows.append((label, runs(first, lambda k: os.path.join(cs, f"final-second-seed-{k}-{name}.csv")),
+                     runs(os.path.join(vm, f"final-visits-{name}.csv"),
+                          lambda k: os.path.join(cv, f"final-visits-seed-{k}-{name}.csv"))))
+    second = "second-hand-made-rooms"
+    rows.append(("rooms-second/ (opened)",
+                 runs(os.path.join(fs, "final-second-hand-made-rooms.csv"),
+                      lambda k: os.path.join(vm, f"final-second-seed-{k}-{second}.csv")),
+                 runs(os.path.join(vm, f"final-visits-{second}.csv"),
+                      lambda k: os.path.join(cv, f"final-visits-seed-{k}-{second}.csv"))))
+    for label, without, with_memory in rows:
+        seeds = sorted(set(without) & set(with_memory))
+        if len(seeds) < 2:
+            continue
+        a, b = {k: without[k] for k in seeds}, {k: with_memory[k] for k in seeds}
+        by_seed = lambda runs: ", ".join(pct(share(runs[k], "success")) for k in seeds)  # noqa: E731
+        pooled = (f"{interval(two_level_bootstrap(success_cells(a)))}, "
+                  f"{interval(two_level_bootstrap(success_cells(b)))}")
+        out.append(f"| {label} | {len(seeds)} | {by_seed(a)} | {by_seed(b)} | {pooled} | "
+                   f"{interval(two_level_bootstrap(paired_cells(b, a)), True)} |")
+    return "\n".join(out)
+
+
 def masks_table():
     """What is left when no move can collide: each agent as trained and with every move that
     would collide masked at evaluation (hernav eval --set rl.oracle=true), the agents trained
@@ -496,7 +536,7 @@ def main():
     later = [load(f) for f in (os.path.join(HERE, d, "results.json")
                                for d in ("near-field", "collision-depth", "collision-depth-45", "final-second",
                                          "confirm-second", "visit-memory", "visit-memory-oracle",
-                                         "confirm-second-more"))
+                                         "confirm-second-more", "confirm-visits"))
              if os.path.isfile(f)]
     tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
                             f"{study_hours(screen, final, confirm, *later):.1f} (one thread per run, the peers' "
@@ -513,6 +553,8 @@ def main():
         tables["second seeds"] = second_seeds_table()
     if os.path.isdir(os.path.join(HERE, "visit-memory")):
         tables["visit memory"] = visit_memory_table()
+    if os.path.isdir(os.path.join(HERE, "confirm-visits")):
+        tables["visit seeds"] = visit_seeds_table()
         tables["masks"] = masks_table()
     if os.path.isdir(os.path.join(HERE, "map-planner")):
         tables["map planner"] = map_planner_table()
