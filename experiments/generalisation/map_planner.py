@@ -10,15 +10,15 @@ The agent has what the study's agents have: its position and heading (GPS + comp
 and the depth image of its camera (64 x 64, 90 degrees, 0.9 m high, pitched down like the final
 agent's). Each step it back-projects the depth image into the world and marks every point between
 5 cm and the agent's height (1 m) in a map of 4.5 cm cells; unseen floor counts as free. A move
-of one grid cell is open unless a marked cell lies within the agent's radius (plus 3 cm) of the
-move's path, or the move was tried and collided. A breadth-first search from the goal over the
+of one grid cell is open unless the centre of a marked cell lies ahead of the agent and within its
+radius of the move's path, or the move was tried and collided. A breadth-first search from the goal over the
 open moves gives each cell its number of moves to the goal; the agent turns towards the
 neighbour nearest the goal (ties: the way it faces) and moves when it faces it. With no way
 known it turns right, to look. Every episode of each file is played under both collision rules,
 as `hernav eval` plays it: <out>/<name>/episodes.csv and result.json, <name> the file's name.
-A first step measures the map's eyes: in every room of the file, for 200 random poses, whether
-the move ahead is marked blocked, against what the simulator says when the move is made
-(perception.json).
+A first step measures the map's eyes: in every room of the file, for --perception-poses random
+poses (200), whether the move ahead is marked blocked from that pose's one depth image, against
+what the simulator says when the move is made (perception.json).
 """
 import argparse
 import csv
@@ -36,7 +36,7 @@ from peer_sb3 import play, read_episodes, summary  # noqa: E402  (the peer's way
 GRID_M = 0.18       # sim.grid_size: one move
 RADIUS_M = 0.15     # sim.agent_radius
 HEIGHT_M = 1.0      # sim.agent_height
-MARGIN_M = 0.0      # kept clear beyond the radius
+MARGIN_M = 0.0      # kept clear beyond the radius; a point counts by its cell's centre, up to 3.2 cm off
 FINE = 4            # map cells per grid cell: 4.5 cm
 RANGE_M = 2.5       # depth beyond this is not mapped
 FLOOR_M = 0.05      # points below this are floor
