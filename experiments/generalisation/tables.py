@@ -408,6 +408,38 @@ def visit_memory_table():
     return "\n".join(out)
 
 
+def near_field_seeds_table():
+    """near-field.yaml's down-45 over seeds 1-3 (seed 1 from near-field/, 2 and 3 from
+    near-field-seeds.yaml) against compass-depth's seeds 1-3 (near-field/ and the first screen's
+    screen-episodes/ on validation; on the development rooms seeds 2 and 3 by hernav eval), seed k
+    against seed k, pooled with the two-level bootstrap."""
+    nf, ns = os.path.join(HERE, "near-field", "episodes"), os.path.join(HERE, "near-field-seeds", "episodes")
+    screen = os.path.join(HERE, "screen-episodes")
+
+    def runs(files):
+        return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
+
+    out = ["| set | seeds | compass-depth, by seed | down-45, by seed | pooled: compass-depth, down-45 | "
+           "Δ success (down-45 − compass-depth), seed k against seed k |", "|---|---|---|---|---|---|"]
+    sets = [("validation rooms", "validation-rooms",
+             lambda k: os.path.join(screen, f"compass-depth-seed-{k}-validation-rooms.csv")),
+            ("development rooms (rooms/)", "development-rooms",
+             lambda k: os.path.join(ns, f"compass-depth-seed-{k}-development-rooms.csv"))]
+    for label, name, later in sets:
+        level = runs({1: os.path.join(nf, f"compass-depth-{name}.csv"), **{k: later(k) for k in (2, 3)}})
+        down = runs({1: os.path.join(nf, f"down-45-{name}.csv"),
+                     **{k: os.path.join(ns, f"down-45-seed-{k}-{name}.csv") for k in (2, 3)}})
+        seeds = sorted(set(level) & set(down))
+        if len(seeds) < 2:
+            continue
+        a, b = {k: level[k] for k in seeds}, {k: down[k] for k in seeds}
+        by_seed = lambda runs: ", ".join(pct(share(runs[k], "success")) for k in seeds)  # noqa: E731
+        out.append(f"| {label} | {len(seeds)} | {by_seed(a)} | {by_seed(b)} | "
+                   f"{interval(two_level_bootstrap(success_cells(a)))}, {interval(two_level_bootstrap(success_cells(b)))} | "
+                   f"{interval(two_level_bootstrap(paired_cells(b, a)), True)} |")
+    return "\n".join(out)
+
+
 def visit_seeds_table():
     """final-visits over seeds 1-3 (visit-memory.yaml's seed 1, confirm-visits.yaml's 2 and 3)
     against the second final agent's seeds 1-3, seed k against seed k, pooled with the two-level
@@ -536,7 +568,7 @@ def main():
     later = [load(f) for f in (os.path.join(HERE, d, "results.json")
                                for d in ("near-field", "collision-depth", "collision-depth-45", "final-second",
                                          "confirm-second", "visit-memory", "visit-memory-oracle",
-                                         "confirm-second-more", "confirm-visits"))
+                                         "confirm-second-more", "confirm-visits", "near-field-seeds"))
              if os.path.isfile(f)]
     tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
                             f"{study_hours(screen, final, confirm, *later):.1f} (one thread per run, the peers' "
@@ -560,6 +592,8 @@ def main():
         tables["map planner"] = map_planner_table()
     if os.path.isdir(os.path.join(HERE, "near-field")):
         tables["near-field"] = near_field_table(final)
+    if os.path.isdir(os.path.join(HERE, "near-field-seeds")):
+        tables["near-field seeds"] = near_field_seeds_table()
     if "--write" not in sys.argv[1:]:
         for name, text in tables.items():
             print(f"{name}:\n{text}\n")
