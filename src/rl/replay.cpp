@@ -93,9 +93,11 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const task
     const Episode& e = episodes_[static_cast<std::size_t>(s.episode)];
     targets(s, rewards.data(), dones.data(), mask.data());
     if (layout.visits > 0) {
+      // Positions up to the window's last observation: all the memory there looks back on.
+      const int last = std::min(e.length(), s.window_start + tau);
       path.clear();
-      for (const EpisodeStep& step : e.steps) path.push_back(step.position);
-      path.push_back(e.steps.back().next_position);
+      for (int t = 0; t < last; ++t) path.push_back(e.steps[static_cast<std::size_t>(t)].position);
+      path.push_back(last < e.length() ? e.steps[static_cast<std::size_t>(last)].position : e.steps.back().next_position);
     }
     for (int i = 0; i < tau; ++i) {
       const std::size_t k = static_cast<std::size_t>(i * b_count + b);
