@@ -131,11 +131,13 @@ class DepthMap:
         blocked = self.blocked()
         n = 2 * HALF + 1
         dist = np.full((n, n), -1, dtype=np.int32)
-        g = (np.asarray(goal) - self.start) / GRID_M
+        g = (np.asarray(goal) - self.start) / GRID_M + HALF
         queue = deque()
-        for i in range(n):
-            for j in range(n):
-                if math.hypot(i - HALF - g[0], j - HALF - g[1]) * GRID_M <= success_m + 1e-6:
+        # The cells within success_m of the goal: a box of that radius around it holds them all.
+        reach = int(math.ceil(success_m / GRID_M)) + 1
+        for i in range(max(0, int(g[0]) - reach), min(n, int(g[0]) + reach + 2)):
+            for j in range(max(0, int(g[1]) - reach), min(n, int(g[1]) + reach + 2)):
+                if math.hypot(i - g[0], j - g[1]) * GRID_M <= success_m + 1e-6:
                     dist[i, j] = 0
                     queue.append((i, j))
         while queue:
