@@ -342,6 +342,11 @@ def second_against_first():
     return "\n".join(out)
 
 
+def seed_runs(files):
+    """{seed: episodes.csv rows} of the files ({seed: path}) that exist."""
+    return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
+
+
 def second_seeds_table():
     """The second final agent over seeds 1-5 on the validation and development rooms: seed 1 from
     final-second.yaml, seeds 2 and 3 from confirm-second.yaml, 4 and 5 from
@@ -353,7 +358,7 @@ def second_seeds_table():
                       for k in (2, 3)})
         files.update({k: os.path.join(HERE, "confirm-second-more", "episodes", f"final-second-seed-{k}-{set_name}.csv")
                       for k in (4, 5)})
-        return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
+        return seed_runs(files)
 
     first = {1: read_episodes(os.path.join(HERE, "final", "episodes", "final-validation-rooms.csv"))}
     first.update({k: read_episodes(os.path.join(HERE, "confirm", "episodes", f"final-seed-{k}-validation-rooms.csv"))
@@ -408,6 +413,19 @@ def visit_memory_table():
     return "\n".join(out)
 
 
+def paired_seeds_row(label, without, with_lever):
+    """A row of the seed tables: both agents' success by seed, pooled (two-level bootstrap), and the
+    paired difference seed k against seed k, over the seeds both have; None with fewer than two."""
+    seeds = sorted(set(without) & set(with_lever))
+    if len(seeds) < 2:
+        return None
+    a, b = {k: without[k] for k in seeds}, {k: with_lever[k] for k in seeds}
+    by_seed = lambda runs: ", ".join(pct(share(runs[k], "success")) for k in seeds)  # noqa: E731
+    return (f"| {label} | {len(seeds)} | {by_seed(a)} | {by_seed(b)} | "
+            f"{interval(two_level_bootstrap(success_cells(a)))}, {interval(two_level_bootstrap(success_cells(b)))} | "
+            f"{interval(two_level_bootstrap(paired_cells(b, a)), True)} |")
+
+
 def near_field_seeds_table():
     """near-field.yaml's down-45 over seeds 1-3 (seed 1 from near-field/, 2 and 3 from
     near-field-seeds.yaml) against compass-depth's seeds 1-3 (near-field/ and the first screen's
@@ -415,10 +433,6 @@ def near_field_seeds_table():
     against seed k, pooled with the two-level bootstrap."""
     nf, ns = os.path.join(HERE, "near-field", "episodes"), os.path.join(HERE, "near-field-seeds", "episodes")
     screen = os.path.join(HERE, "screen-episodes")
-
-    def runs(files):
-        return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
-
     out = ["| set | seeds | compass-depth, by seed | down-45, by seed | pooled: compass-depth, down-45 | "
            "Δ success (down-45 − compass-depth), seed k against seed k |", "|---|---|---|---|---|---|"]
     sets = [("validation rooms", "validation-rooms",
@@ -426,17 +440,12 @@ def near_field_seeds_table():
             ("development rooms (rooms/)", "development-rooms",
              lambda k: os.path.join(ns, f"compass-depth-seed-{k}-development-rooms.csv"))]
     for label, name, later in sets:
-        level = runs({1: os.path.join(nf, f"compass-depth-{name}.csv"), **{k: later(k) for k in (2, 3)}})
-        down = runs({1: os.path.join(nf, f"down-45-{name}.csv"),
-                     **{k: os.path.join(ns, f"down-45-seed-{k}-{name}.csv") for k in (2, 3)}})
-        seeds = sorted(set(level) & set(down))
-        if len(seeds) < 2:
-            continue
-        a, b = {k: level[k] for k in seeds}, {k: down[k] for k in seeds}
-        by_seed = lambda runs: ", ".join(pct(share(runs[k], "success")) for k in seeds)  # noqa: E731
-        out.append(f"| {label} | {len(seeds)} | {by_seed(a)} | {by_seed(b)} | "
-                   f"{interval(two_level_bootstrap(success_cells(a)))}, {interval(two_level_bootstrap(success_cells(b)))} | "
-                   f"{interval(two_level_bootstrap(paired_cells(b, a)), True)} |")
+        level = seed_runs({1: os.path.join(nf, f"compass-depth-{name}.csv"), **{k: later(k) for k in (2, 3)}})
+        down = seed_runs({1: os.path.join(nf, f"down-45-{name}.csv"),
+                          **{k: os.path.join(ns, f"down-45-seed-{k}-{name}.csv") for k in (2, 3)}})
+        row = paired_seeds_row(label, level, down)
+        if row:
+            out.append(row)
     return "\n".join(out)
 
 
@@ -449,8 +458,7 @@ def visit_seeds_table():
     fs, cs = os.path.join(HERE, "final-second", "episodes"), os.path.join(HERE, "confirm-second", "episodes")
 
     def runs(first, later):
-        files = {1: first, **{k: later(k) for k in (2, 3)}}
-        return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
+        return seed_runs({1: first, **{k: later(k) for k in (2, 3)}})
 
     sets = [("validation rooms", "validation-rooms", os.path.join(fs, "final-second-validation-rooms.csv")),
             ("development rooms (rooms/)", "development-rooms", os.path.join(fs, "final-second-development-rooms.csv"))]
@@ -467,16 +475,7 @@ def visit_seeds_table():
                       lambda k: os.path.join(vm, f"final-second-seed-{k}-{second}.csv")),
                  runs(os.path.join(vm, f"final-visits-{second}.csv"),
                       lambda k: os.path.join(cv, f"final-visits-seed-{k}-{second}.csv"))))
-    for label, without, with_memory in rows:
-        seeds = sorted(set(without) & set(with_memory))
-        if len(seeds) < 2:
-            continue
-        a, b = {k: without[k] for k in seeds}, {k: with_memory[k] for k in seeds}
-        by_seed = lambda runs: ", ".join(pct(share(runs[k], "success")) for k in seeds)  # noqa: E731
-        pooled = (f"{interval(two_level_bootstrap(success_cells(a)))}, "
-                  f"{interval(two_level_bootstrap(success_cells(b)))}")
-        out.append(f"| {label} | {len(seeds)} | {by_seed(a)} | {by_seed(b)} | {pooled} | "
-                   f"{interval(two_level_bootstrap(paired_cells(b, a)), True)} |")
+    out += [row for row in (paired_seeds_row(*r) for r in rows) if row]
     return "\n".join(out)
 
 
