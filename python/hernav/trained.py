@@ -47,14 +47,15 @@ class Agent:
 
     @property
     def sees_heading(self):
-        """Whether the agent takes the goal in its own frame (rl.goal_frame: agent) or has the
-        visit memory (rl.visit_memory): act() then needs the heading, info["pose"][2] of hernav.Env."""
+        """Whether the agent takes the goal in its own frame (rl.goal_frame: agent), has the
+        visit memory (rl.visit_memory) or the map's way (rl.map_way): act() then needs the heading,
+        info["pose"][2] of hernav.Env."""
         return self._policy.sees_heading
 
     @property
     def sees_depth(self):
-        """Whether the agent sees a depth strip (rl.depth_strip): act() then needs the
-        observation's "depth" (hernav.Env(depth=True))."""
+        """Whether the agent sees depth, a depth strip (rl.depth_strip) or the map's way
+        (rl.map_way): act() then needs the observation's "depth" (hernav.Env(depth=True))."""
         return self._policy.sees_depth
 
     def act(self, observation, heading=None):
@@ -73,7 +74,7 @@ class Agent:
         depth = None
         if self.sees_depth:
             if "depth" not in observation:
-                raise _hernav.HernavError("act: this agent sees a depth strip; make the env with depth=True")
+                raise _hernav.HernavError("act: this agent sees depth; make the env with depth=True")
             depth = np.ascontiguousarray(observation["depth"], dtype=np.float32)
         if "rgb" in observation:
             rgb = np.ascontiguousarray(observation["rgb"], dtype=np.uint8)

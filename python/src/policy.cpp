@@ -43,11 +43,13 @@ Policy::Policy(const pipeline::Config& config, const std::filesystem::path& run_
   network_ = std::make_unique<rl::DrqnNetwork>(network, 1);
   rl::load_agent_network(nn::Checkpoint::load(file), file.string(), *network_, latent_transform_);
   network_->set_precision(nn::inference_precision(config.precision));
-  layout_ = rl::layout_for(network, config.sim.grid_size);
+  layout_ = rl::layout_for(network, config.sim.grid_size, config.task.success_distance);
   x_.resize({1, 1, layout_.size()});
   h_.resize({1, network.lstm_units});
   c_.resize({1, network.lstm_units});
   depth_strip_ = config.rl.depth_strip;
+  way_geometry_ = task::way_geometry(config.sim);
+  sim_actions_ = sim::action_count(config.sim.actions);
   code_.resize(static_cast<std::size_t>(layout_.latent + layout_.depth));
   frame_code_.resize(static_cast<std::size_t>(encoder_.latent_size()));
   q_.resize(static_cast<std::size_t>(layout_.actions));
@@ -65,16 +67,31 @@ void Policy::begin_episode(int previous_action) {
 
 int Policy::act(const float* latent, const Eigen::Vector2f& position, int heading, const Eigen::Vector2f& goal,
                 const float* depth, int width, int height) {
-  if (sees_depth() && !depth) fail("act: this agent sees a depth strip; make the env with depth=True");
+  if (sees_depth() && !depth) fail("act: this agent sees depth (a depth strip or the map's way); make the env with depth=True");
   latent_transform_.apply(latent, encoder_.latent_size(), code_.data());
-  if (sees_depth()) task::pool_depth_strip(depth, width, height, depth_strip_, code_.data() + layout_.latent);
+  if (layout_.depth > 0) task::pool_depth_strip(depth, width, height, depth_strip_, code_.data() + layout_.latent);
+  path_.push_back(position);
   float visits[task::kVisitInputs];
-  if (layout_.visits > 0) {
-    path_.push_back(position);
-    task::write_visits(path_.data(), static_cast<int>(path_.size()), heading, layout_.cell_m, visits);
+  if (layout_.visits > 0) task::write_visits(path_.data(), static_cast<int>(path_.size()), heading, layout_.cell_m, visits);
+  float way[task::kWayInputs];
+  if (layout_.way > 0) {
+    // The map as NavTask::observe builds it; a translation that left the agent where it was collided.
+    if (width != way_geometry_.width || height != way_geometry_.height)
+      fail("act: a ", width, " x ", height, " depth image for the agent's ", way_geometry_.width, " x ",
+           way_geometry_.height, " camera");
+    if (path_.size() == 1) way_map_.begin(position, layout_.cell_m);
+    const std::size_t t = path_.size() - 1;
+    const int direction = task::move_direction(previous_action_, previous_heading_);
+    const int step = static_cast<int>(t);
+    if (t > 0 && previous_action_ < sim_actions_ && direction >= 0 && path_[t] == path_[t - 1])
+      way_map_.collided(path_[t - 1], direction, step);
+    task::closed_moves(depth, heading, way_geometry_, closed_);
+    way_map_.see(position, closed_, step);
+    way_map_.write_way(position, heading, goal, layout_.success_m, step, way);
   }
+  previous_heading_ = heading;
   task::write_observation(layout_, code_.data(), position, heading, goal, previous_action_, x_.data(),
-                          layout_.visits > 0 ? visits : nullptr);
+                          layout_.visits > 0 ? visits : nullptr, layout_.way > 0 ? way : nullptr);
   const nn::Tensor<float>& q = network_->forward(x_, &h_, &c_);
   std::copy_n(network_->lstm().final_h().data(), h_.size(), h_.data());
   std::copy_n(network_->lstm().final_c().data(), c_.size(), c_.data());

@@ -15,6 +15,7 @@
 #include "hernav/rl/latent_transform.hpp"
 #include "hernav/task/depth_strip.hpp"
 #include "hernav/task/observation.hpp"
+#include "hernav/task/way_map.hpp"
 
 namespace hernav::python {
 
@@ -46,11 +47,11 @@ class Policy {
   int latent_size() const { return encoder_.latent_size(); }
   bool sees_position() const { return layout_.position; }
   // Whether it takes the goal in its own frame (rl.goal_frame: agent), which needs the heading.
-  bool sees_heading() const { return layout_.goal_frame == task::GoalFrame::agent || layout_.visits > 0; }
-  // Zeroes the LSTM state and the visit memory's path; `previous_action` is the episode's first previous action.
+  bool sees_heading() const { return layout_.goal_frame == task::GoalFrame::agent || layout_.visits > 0 || layout_.way > 0; }
+  // Zeroes the LSTM state, the visit memory's path and the map's way; `previous_action` is the episode's first previous action.
   void begin_episode(int previous_action);
-  // Whether it sees a depth strip (rl.depth_strip), which needs the depth image.
-  bool sees_depth() const { return layout_.depth > 0; }
+  // Whether it sees a depth strip (rl.depth_strip) or the map's way (rl.map_way), which need the depth image.
+  bool sees_depth() const { return layout_.depth > 0 || layout_.way > 0; }
   // One greedy step from a raw (unstandardised) code: returns the action, keeps the Q-values.
   // `heading` is the grid's (0..3); only an agent that sees_heading() reads it. `depth` (width x
   // height metres) is read by an agent that sees_depth() only, and it needs one.
@@ -69,8 +70,13 @@ class Policy {
   Encoder encoder_;
   nn::Tensor<float> x_, h_, c_;
   std::vector<float> code_, frame_code_, q_;  // the transformed input code and depth strip; a frame's raw code
-  std::vector<Eigen::Vector2f> path_;  // the episode's positions so far (rl.visit_memory)
+  std::vector<Eigen::Vector2f> path_;  // the episode's positions so far (rl.visit_memory, rl.map_way)
+  task::WayGeometry way_geometry_;
+  task::WayMap way_map_;
+  std::vector<std::uint16_t> closed_;  // the frame's closed moves
+  int sim_actions_ = 3;                // actions from here on are STOP
   int previous_action_ = 0;
+  int previous_heading_ = 0;
 };
 
 }  // namespace hernav::python

@@ -11,10 +11,10 @@ from hernav import _hernav
 from conftest import SMALL_ROOM, TINY, run_cli
 
 
-def replay_eval(run, episodes, observation):
+def replay_eval(run, episodes, observation, depth=False):
     """hernav eval's episodes (rl.eval.seed 12345, the thesis's protocol) acted by load_agent."""
     kwargs = {"latents_from": run} if observation == "latent" else {}
-    env = hernav.Env(SMALL_ROOM, TINY, task__collision_ends_episode=True, **kwargs)
+    env = hernav.Env(SMALL_ROOM, TINY, task__collision_ends_episode=True, depth=depth, **kwargs)
     agent = hernav.load_agent(run)
     outcomes, actions = [], np.zeros(agent.action_count, int)
     for k in range(episodes):
@@ -73,6 +73,25 @@ def test_an_agent_with_the_visit_memory_keeps_its_path_and_replays_hernav_eval(t
     with pytest.raises(_hernav.HernavError, match="needs its heading"):
         agent.act(hernav.Env(SMALL_ROOM, TINY).reset(seed=1)[0])
     outcomes, actions = replay_eval(run, metrics["episodes"], "rgb")
+    assert tuple(outcomes.mean(0)) == (metrics["success_rate"], metrics["collision_rate"], metrics["timeout_rate"])
+    assert actions.tolist() == metrics["action_counts"]
+
+
+def test_an_agent_with_the_maps_way_builds_its_map_and_replays_hernav_eval(tiny_run, tmp_path):
+    """rl.map_way: load_agent maps the depth images itself, from the positions it is given, as
+    hernav eval's precomputed closed moves do, so it takes the same actions; it needs depth."""
+    run = str(tmp_path / "run")
+    shutil.copytree(tiny_run[0], run)
+    way = ("--set", "rl.map_way=true")
+    run_cli("train", TINY, "--run-dir", run, "--restart", *way)
+    metrics = json.loads(run_cli("eval", TINY, "--run-dir", run, "--episodes", "20", "--json",
+                                 *way).stdout.splitlines()[-1])
+    agent = hernav.load_agent(run)
+    assert agent.sees_depth and agent.sees_heading
+    obs, info = hernav.Env(SMALL_ROOM, TINY).reset(seed=1)
+    with pytest.raises(_hernav.HernavError, match="sees depth"):
+        agent.act(obs, heading=info["pose"][2])
+    outcomes, actions = replay_eval(run, metrics["episodes"], "rgb", depth=True)
     assert tuple(outcomes.mean(0)) == (metrics["success_rate"], metrics["collision_rate"], metrics["timeout_rate"])
     assert actions.tolist() == metrics["action_counts"]
 

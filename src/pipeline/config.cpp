@@ -20,8 +20,8 @@ Config load_config(const std::string& file, const std::vector<std::string>& over
   document.move_key("rl.reward", "task.reward");
   Config config;
   document.read_into(config);
-  // The agent's depth strip is pooled from the camera's depth image.
-  if (config.rl.depth_strip.on()) config.sim.camera.depth = true;
+  // The agent's depth strip and the map's way (rl.map_way) read the camera's depth image.
+  if (config.rl.depth_strip.on() || config.rl.map_way) config.sim.camera.depth = true;
   return config;
 }
 

@@ -5,9 +5,9 @@
 namespace hernav::rl {
 
 std::string network_description(const NetworkConfig& n) {
-  // The depth strip and the visit memory are named only when there, so older checkpoints keep their description.
+  // The depth strip, the visit memory and the way are named only when there, so older checkpoints keep their description.
   return cat("latent ", n.latent, n.image ? "" : " (blind)", n.depth > 0 ? cat(", depth strip ", n.depth) : std::string(),
-             n.visits > 0 ? cat(", visits ", n.visits) : std::string(),
+             n.visits > 0 ? cat(", visits ", n.visits) : std::string(), n.way > 0 ? cat(", way ", n.way) : std::string(),
              ", position ", n.position, ", goal ", n.goal, ", actions ",
              n.actions, ", lstm ", n.lstm_units, ", fc ", n.fc_units);
 }

@@ -41,8 +41,9 @@ EvalResult evaluate_run(const sim::SimConfig& sim_config, const task::TaskConfig
                     : draw_evaluation_episodes(task, request.episodes > 0 ? request.episodes : rl.eval.episodes,
                                                static_cast<std::uint64_t>(rl.eval.seed), request.goals.value_or(rl.eval.goals));
 
-  const task::LatentTable latents = encode_scenes(task.sim(), encoder, latent_transform, rl.train.latent_cache.path(), rl.depth_strip);
-  Agent agent(online, layout_for(network, config.grid_size), latents);
+  const task::LatentTable latents =
+      encode_scenes(task.sim(), encoder, latent_transform, rl.train.latent_cache.path(), rl.depth_strip, rl.map_way);
+  Agent agent(online, layout_for(network, config.grid_size, task_config.success_distance), latents);
   agent.set_oracle(rl.oracle);
   EvalResult result;
   result.agent = std::filesystem::absolute(file);

@@ -10,11 +10,13 @@
 #include "hernav/core/log.hpp"
 #include "hernav/core/progress.hpp"
 #include "hernav/task/depth_strip.hpp"
+#include "hernav/task/way_map.hpp"
 
 namespace hernav::rl {
 namespace {
 
 constexpr char kMagic[8] = {'H', 'N', 'C', 'O', 'D', 'E', 'S', '1'};
+constexpr char kMovesMagic[8] = {'H', 'N', 'M', 'O', 'V', 'E', 'S', '1'};
 
 std::uint32_t crc_of_text(const std::string& s, std::uint32_t seed) { return crc32_of(s.data(), s.size(), seed); }
 
@@ -54,6 +56,35 @@ void write_codes(const std::filesystem::path& file, int poses, int dim, const fl
   std::string bytes(kMagic, sizeof kMagic);
   bytes.append(reinterpret_cast<const char*>(shape), sizeof shape);
   bytes.append(reinterpret_cast<const char*>(codes), static_cast<std::size_t>(poses) * static_cast<std::size_t>(dim) * sizeof(float));
+  write_file_atomic(file, bytes);
+}
+
+// A room's closed moves when the file holds them for `poses` poses after the magic; false otherwise.
+bool read_moves(const std::filesystem::path& file, int poses, std::vector<std::uint32_t>& starts,
+                std::vector<std::uint16_t>& moves) {
+  if (!is_file(file)) return false;
+  const std::string bytes = read_file(file);
+  std::int32_t count = 0;
+  const std::size_t head = sizeof kMovesMagic + sizeof count;
+  const std::size_t starts_bytes = (static_cast<std::size_t>(poses) + 1) * sizeof(std::uint32_t);
+  if (bytes.size() < head + starts_bytes || std::memcmp(bytes.data(), kMovesMagic, sizeof kMovesMagic) != 0) return false;
+  std::memcpy(&count, bytes.data() + sizeof kMovesMagic, sizeof count);
+  if (count != poses) return false;
+  starts.resize(static_cast<std::size_t>(poses) + 1);
+  std::memcpy(starts.data(), bytes.data() + head, starts_bytes);
+  if (bytes.size() != head + starts_bytes + std::size_t{starts.back()} * sizeof(std::uint16_t)) return false;
+  moves.resize(starts.back());
+  std::memcpy(moves.data(), bytes.data() + head + starts_bytes, moves.size() * sizeof(std::uint16_t));
+  return true;
+}
+
+void write_moves(const std::filesystem::path& file, const std::vector<std::uint32_t>& starts,
+                 const std::vector<std::uint16_t>& moves) {
+  const auto count = static_cast<std::int32_t>(starts.size() - 1);
+  std::string bytes(kMovesMagic, sizeof kMovesMagic);
+  bytes.append(reinterpret_cast<const char*>(&count), sizeof count);
+  bytes.append(reinterpret_cast<const char*>(starts.data()), starts.size() * sizeof(std::uint32_t));
+  bytes.append(reinterpret_cast<const char*>(moves.data()), moves.size() * sizeof(std::uint16_t));
   write_file_atomic(file, bytes);
 }
 
@@ -130,6 +161,53 @@ void strip_all_poses(sim::Env& env, const task::DepthStripConfig& strip, task::L
                      rows += strip.size();
                    }
                  });
+}
+
+void close_all_poses(sim::Env& env, task::LatentTable& table, const std::filesystem::path& cache) {
+  if (table.scenes() != env.scene_count()) fail("closed moves: a table of ", table.scenes(), " rooms for ", env.scene_count());
+  if (!env.config().camera.depth)
+    fail("rl.map_way: the camera renders no depth; set sim.camera.depth=true (configs load it so)");
+  const task::WayGeometry geometry = task::way_geometry(env.config());
+  constexpr int kBatch = 64;
+  if (!cache.empty()) make_directories(cache);
+  std::int64_t total = 0;
+  for (int s = 0; s < env.scene_count(); ++s) total += env.world(s).grid->pose_count();
+  Progress progress("closed moves", total);
+  std::int64_t done = 0;
+  std::vector<std::uint16_t> pose_moves;
+  for (int s = 0; s < env.scene_count(); ++s) {
+    const int poses = env.world(s).grid->pose_count();
+    // Version 1 of the map's rules (task/way_map.cpp); the body and camera are in the sim config.
+    const std::filesystem::path file = cache.empty() ? std::filesystem::path() : cache_file(cache, 1, env, s, "moves", true);
+    std::vector<std::uint32_t> starts;
+    std::vector<std::uint16_t> moves;
+    if (file.empty() || !read_moves(file, poses, starts, moves)) {
+      starts.assign(1, 0);
+      moves.clear();
+      sim::FrameSource& frames = env.frames(s);
+      std::vector<int> asked;
+      for (int begin = 0; begin < poses; begin += kBatch) {
+        const int end = std::min(poses, begin + kBatch);
+        asked.clear();
+        for (int p = begin; p < end; ++p) asked.push_back(p);
+        const std::vector<sim::FrameView>& views = frames.frames(asked);
+        for (int p = begin; p < end; ++p) {
+          const sim::FrameView& f = views[static_cast<std::size_t>(p - begin)];
+          if (f.width != geometry.width || f.height != geometry.height)
+            fail("closed moves: a ", f.width, " x ", f.height, " depth image for a ", geometry.width, " x ", geometry.height, " camera");
+          task::closed_moves(f.depth, sim::NavGrid::pose_heading(p), geometry, pose_moves);
+          moves.insert(moves.end(), pose_moves.begin(), pose_moves.end());
+          starts.push_back(static_cast<std::uint32_t>(moves.size()));
+        }
+        progress.update(done + end);
+      }
+      if (!file.empty()) write_moves(file, starts, moves);
+    }
+    done += poses;
+    progress.update(done);
+    table.set_closed_moves(s, std::move(starts), std::move(moves));
+  }
+  progress.finish();
 }
 
 }  // namespace hernav::rl

@@ -5,6 +5,7 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/sim/nav_grid.hpp"
+#include "hernav/task/way_map.hpp"
 
 namespace hernav::rl {
 
@@ -88,6 +89,8 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const task
   std::vector<float> rewards(static_cast<std::size_t>(tau)), dones(rewards.size()), mask(rewards.size());
   std::vector<Eigen::Vector2f> path;  // the episode's positions, for the visit memory
   float visits[task::kVisitInputs];
+  float way[task::kWayInputs];
+  task::WayMap& way_map = way_map_;
   for (int b = 0; b < b_count; ++b) {
     const SequenceSample& s = samples[static_cast<std::size_t>(b)];
     const Episode& e = episodes_[static_cast<std::size_t>(s.episode)];
@@ -107,24 +110,47 @@ void SequenceReplay::fill(const std::vector<SequenceSample>& samples, const task
       const int t = s.window_start + i;
       if (t < e.length()) batch.actions[k] = e.steps[static_cast<std::size_t>(t)].action;
     }
+    // The map's way as NavTask::observe built it: each pose's closed moves and the moves that
+    // collided, each known from its step on; made once per episode, then restored to each step.
+    const auto pose_at = [&](int t) { return t < e.length() ? e.steps[static_cast<std::size_t>(t)].pose : e.steps.back().next_pose; };
+    const auto position_at = [&](int t) {
+      return t < e.length() ? e.steps[static_cast<std::size_t>(t)].position : e.steps.back().next_position;
+    };
+    if (layout.way > 0) {
+      if (!e.way_mapped) {
+        way_map.begin(e.steps.front().position, layout.cell_m);
+        for (int t = 0; t <= e.length(); ++t) {
+          if (t > 0) {
+            const EpisodeStep& before = e.steps[static_cast<std::size_t>(t - 1)];
+            if (before.collided)
+              way_map.collided(before.position,
+                               task::move_direction(before.action, sim::NavGrid::pose_heading(before.pose)), t);
+          }
+          way_map.see(position_at(t), latents.closed_moves(e.scene, pose_at(t)), t);
+        }
+        e.way_closures = way_map.closures();
+        e.way_mapped = true;
+      }
+      way_map.restore(e.steps.front().position, layout.cell_m, e.way_closures);
+      for (int t = 0; t < s.window_start; ++t) way_map.stand_in(position_at(t));
+    }
     // Observations o_w .. o_{w+window}; o_t for t = length is the state after the last step.
     for (int i = 0; i <= tau; ++i) {
       const int t = s.window_start + i;
       if (t > e.length()) break;
       float* out = batch.inputs.data() + (static_cast<std::size_t>(i) * static_cast<std::size_t>(b_count) + static_cast<std::size_t>(b)) * static_cast<std::size_t>(width);
-      const int pose = t < e.length() ? e.steps[static_cast<std::size_t>(t)].pose : e.steps.back().next_pose;
+      const int pose = pose_at(t);
       const int heading = sim::NavGrid::pose_heading(pose);
       if (layout.visits > 0) task::write_visits(path.data(), t + 1, heading, layout.cell_m, visits);
       const float* visit_memory = layout.visits > 0 ? visits : nullptr;
-      if (t < e.length()) {
-        const EpisodeStep& step = e.steps[static_cast<std::size_t>(t)];
-        task::write_observation(layout, latents.code(e.scene, pose), step.position, heading, s.goal,
-                                e.previous_action(t), out, visit_memory);
-      } else {
-        const EpisodeStep& last = e.steps.back();
-        task::write_observation(layout, latents.code(e.scene, pose), last.next_position, heading, s.goal, last.action,
-                                out, visit_memory);
+      if (layout.way > 0) {
+        way_map.stand_in(position_at(t));
+        way_map.write_way(position_at(t), heading, s.goal, layout.success_m, t, way);
       }
+      const float* map_way = layout.way > 0 ? way : nullptr;
+      const int previous_action = t < e.length() ? e.previous_action(t) : e.steps.back().action;
+      task::write_observation(layout, latents.code(e.scene, pose), position_at(t), heading, s.goal, previous_action, out,
+                              visit_memory, map_way);
     }
   }
   batch.h0 = nn::Tensor<float>();

@@ -122,7 +122,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
       task_(sim_config, task_config),
       encoder_(encoder_checkpoint(rl, run_dir), precision),
       network_(network_for(rl, encoder_.latent_size(), task_.action_count())),
-      layout_(layout_for(network_, sim_config.grid_size)),
+      layout_(layout_for(network_, sim_config.grid_size, task_config.success_distance)),
       learner_(network_, rl.update, seed),
       replay_(rl.replay, rl.her, task_.rules()),
       epsilon_(epsilon_for_run(rl.epsilon, rl.train.episodes)),
@@ -153,6 +153,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
   check_ranks_agree();
   if (!latent_transform_.empty()) latents_ = latent_transform_.apply(latents_);
   latents_ = with_depth_strips(task_.sim(), std::move(latents_), rl.depth_strip, rl.train.latent_cache.path());
+  latents_ = with_closed_moves(task_.sim(), std::move(latents_), rl.map_way, rl.train.latent_cache.path());
 
   const sim::SimConfig eval_scenes = evaluation_scenes(sim_config, rl);
   const task::TaskConfig eval_rules = evaluation_rules(task_config);
@@ -161,7 +162,7 @@ AgentTraining::AgentTraining(const sim::SimConfig& sim_config, const task::TaskC
                              : std::make_unique<task::NavTask>(eval_scenes, eval_rules, task_.sim().worlds());
   if (separate_eval)
     eval_latents_ = encode_scenes(eval_task_->sim(), encoder_, latent_transform_, rl.train.latent_cache.path(),
-                                  rl.depth_strip);
+                                  rl.depth_strip, rl.map_way);
   actor_ = std::make_unique<Agent>(learner_.online(), layout_, latents_, envs_);
   eval_actor_ = std::make_unique<Agent>(learner_.online(), layout_, separate_eval ? eval_latents_ : latents_);
   actor_->set_oracle(rl.oracle);

@@ -2,6 +2,7 @@
 
 #include "hernav/core/error.hpp"
 #include "hernav/task/shortest_path.hpp"
+#include "hernav/task/way_map.hpp"
 
 namespace hernav::task {
 
@@ -72,6 +73,7 @@ void NavTask::begin(const EpisodeSpec& episode) {
   record_ = EpisodeRecord();
   record_.episode = episode;
   record_.poses.push_back(state_.agent.pose);
+  way_seen_ = 0;
   started_ = true;
   over_ = false;
 }
@@ -133,8 +135,30 @@ void NavTask::observe(const ObservationLayout& layout, const LatentTable& latent
     for (const int pose : record_.poses) path.push_back(grid.position(sim::NavGrid::pose_cell(pose)).cast<float>());
     write_visits(path.data(), static_cast<int>(path.size()), a.heading, layout.cell_m, visits);
   }
+  float way[kWayInputs];
+  if (layout.way > 0) {
+    // The map as the replay builds it (rl/replay.cpp): each pose's closed moves and the moves that
+    // collided (a translation that left the pose as it was), added as the episode goes.
+    const sim::NavGrid& grid = *env_.world(a.scene).grid;
+    const auto position_of = [&](int pose) -> Eigen::Vector2f { return grid.position(sim::NavGrid::pose_cell(pose)).cast<float>(); };
+    const std::vector<int>& poses = record_.poses;
+    if (way_seen_ == 0) way_map_.begin(position_of(poses.front()), layout.cell_m);
+    for (; way_seen_ < poses.size(); ++way_seen_) {
+      const int t = static_cast<int>(way_seen_);
+      if (t > 0) {
+        const int action = record_.actions[static_cast<std::size_t>(t - 1)];
+        const int before = poses[static_cast<std::size_t>(t - 1)];
+        const int direction = move_direction(action, sim::NavGrid::pose_heading(before));
+        if (!rules_.is_stop(action) && direction >= 0 && poses[way_seen_] == before)
+          way_map_.collided(position_of(before), direction, t);
+      }
+      way_map_.see(position_of(poses[way_seen_]), latents.closed_moves(a.scene, poses[way_seen_]), t);
+    }
+    way_map_.write_way(a.position.cast<float>(), a.heading, state_.goal.cast<float>(), layout.success_m,
+                       static_cast<int>(poses.size()) - 1, way);
+  }
   write_observation(layout, latents.code(a.scene, a.pose), a.position.cast<float>(), a.heading, state_.goal.cast<float>(),
-                    state_.previous_action, out, layout.visits > 0 ? visits : nullptr);
+                    state_.previous_action, out, layout.visits > 0 ? visits : nullptr, layout.way > 0 ? way : nullptr);
 }
 
 }  // namespace hernav::task

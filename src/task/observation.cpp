@@ -12,6 +12,22 @@ int LatentTable::add_scene(int poses) {
   return static_cast<int>(codes_.size()) - 1;
 }
 
+void LatentTable::set_closed_moves(int scene, std::vector<std::uint32_t> starts, std::vector<std::uint16_t> moves) {
+  if (scene < 0 || scene >= scenes()) fail("latent table: no scene ", scene);
+  if (starts.size() != static_cast<std::size_t>(poses(scene)) + 1 || starts.back() != moves.size())
+    fail("latent table: scene ", scene, "'s closed moves do not match its ", poses(scene), " poses");
+  closed_.resize(static_cast<std::size_t>(scenes()));
+  closed_[static_cast<std::size_t>(scene)] = ClosedMoves{std::move(starts), std::move(moves)};
+}
+
+std::span<const std::uint16_t> LatentTable::closed_moves(int scene, int pose) const {
+  if (scene < 0 || static_cast<std::size_t>(scene) >= closed_.size() || closed_[static_cast<std::size_t>(scene)].starts.empty())
+    fail("latent table: scene ", scene, " has no closed moves (rl.map_way)");
+  const ClosedMoves& c = closed_[static_cast<std::size_t>(scene)];
+  const auto p = static_cast<std::size_t>(pose);
+  return {c.moves.data() + c.starts[p], c.starts[p + 1] - c.starts[p]};
+}
+
 LatentTable join_columns(const LatentTable& a, const LatentTable& b) {
   if (a.scenes() != b.scenes()) fail("latent tables: ", a.scenes(), " scenes against ", b.scenes());
   LatentTable joined(a.dim() + b.dim());
@@ -60,12 +76,17 @@ void write_visits(const Eigen::Vector2f* path, int count, int heading, float cel
 }
 
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
-                       int heading, const Eigen::Vector2f& goal, int previous_action, float* out, const float* visits) {
+                       int heading, const Eigen::Vector2f& goal, int previous_action, float* out, const float* visits,
+                       const float* way) {
   out = layout.image ? std::copy(latent, latent + layout.latent, out) : std::fill_n(out, layout.latent, 0.0f);
   out = std::copy(latent + layout.latent, latent + layout.latent + layout.depth, out);  // blind keeps its depth
   if (layout.visits > 0) {
     if (!visits) fail("observation: this agent has the visit memory (rl.visit_memory) but no path was given");
     out = std::copy_n(visits, layout.visits, out);
+  }
+  if (layout.way > 0) {
+    if (!way) fail("observation: this agent has the map's way (rl.map_way) but none was given");
+    out = std::copy_n(way, layout.way, out);
   }
   if (layout.position) {
     *out++ = position.x();

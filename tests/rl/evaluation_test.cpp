@@ -26,7 +26,7 @@ TEST(GreedyEvaluation, OneRunUnderTheLenientRuleGivesTheThesisRulesEpisodes) {
   ae::FrozenEncoder encoder(RunFiles(s.run_dir).ae_best());
   task::LatentTable latents(network.latent);
   rl::encode_all_poses(thesis.sim(), encoder, latents);
-  rl::Agent agent(net, rl::layout_for(network, s.sim.grid_size), latents);
+  rl::Agent agent(net, rl::layout_for(network, s.sim.grid_size, s.task.success_distance), latents);
   const auto direct = rl::evaluate_greedy(thesis, agent, 40, 77, task::GoalSet::any);
   const auto drawn = rl::draw_evaluation_episodes(lenient, 40, 77, task::GoalSet::any);
   const rl::GreedyOutcomes both = rl::evaluate_episodes(lenient, agent, drawn);
@@ -67,7 +67,7 @@ TEST(GreedyEvaluation, TheOracleNeverCollidesAndTheBlindAgentSeesNoImage) {
   ae::FrozenEncoder encoder(RunFiles(s.run_dir).ae_best());
   task::LatentTable latents(network.latent);
   rl::encode_all_poses(lenient.sim(), encoder, latents);
-  rl::Agent agent(net, rl::layout_for(network, s.sim.grid_size), latents);
+  rl::Agent agent(net, rl::layout_for(network, s.sim.grid_size, s.task.success_distance), latents);
   const auto episodes = rl::draw_evaluation_episodes(lenient, 40, 77, task::GoalSet::any);
   int collisions = 0;
   for (const auto& r : rl::evaluate_episodes(lenient, agent, episodes).thesis) collisions += r.collision;
@@ -89,7 +89,7 @@ TEST(GreedyEvaluation, TheOracleNeverCollidesAndTheBlindAgentSeesNoImage) {
   auto blind_rl = s.rl;
   blind_rl.inputs = rl::AgentInputs::blind;
   const rl::NetworkConfig blind = rl::network_for(blind_rl, s.ae_model.latent, lenient.action_count());
-  const task::ObservationLayout layout = rl::layout_for(blind, s.sim.grid_size);
+  const task::ObservationLayout layout = rl::layout_for(blind, s.sim.grid_size, s.task.success_distance);
   EXPECT_FALSE(layout.image);
   EXPECT_TRUE(layout.position);
   std::vector<float> x(static_cast<std::size_t>(layout.size()), -1.0f);

@@ -36,7 +36,7 @@ TEST(ParallelEnvs, OneEnvIsTheLoopOfAlgorithm5) {
 
   task::NavTask episodes(s.sim, s.task);
   const rl::NetworkConfig network = rl::network_for(s.rl, s.ae_model.latent, episodes.action_count());
-  const task::ObservationLayout layout = rl::layout_for(network, s.sim.grid_size);
+  const task::ObservationLayout layout = rl::layout_for(network, s.sim.grid_size, s.task.success_distance);
   rl::DoubleQLearner learner(network, s.rl.update, seed);
   learner.set_precision(s.precision);
   rl::SequenceReplay replay(s.rl.replay, s.rl.her, episodes.rules());
@@ -228,7 +228,7 @@ TEST(ParallelEnvs, SplitEvaluationEqualsTheUnsplitOne) {
   ae::FrozenEncoder encoder(RunFiles(s.run_dir).ae_best());
   task::LatentTable latents(network.latent);
   rl::encode_all_poses(episodes.sim(), encoder, latents);
-  rl::Agent agent(net, rl::layout_for(network, s.sim.grid_size), latents);
+  rl::Agent agent(net, rl::layout_for(network, s.sim.grid_size, s.task.success_distance), latents);
   const auto whole = rl::evaluate_greedy(episodes, agent, 9, 77, task::GoalSet::train);
   const auto part0 = rl::evaluate_greedy(episodes, agent, 9, 77, task::GoalSet::train, 0, 2);
   const auto part1 = rl::evaluate_greedy(episodes, agent, 9, 77, task::GoalSet::train, 1, 2);

@@ -39,7 +39,7 @@ TEST_P(StoredState, IsTheStateEachStepStartedFrom) {
   online.set_precision(s.precision);
   ae::FrozenEncoder encoder(rl::encoder_checkpoint(s.rl, s.run_dir));
   const task::LatentTable latents = rl::encode_scenes(env, encoder, latent_transform);
-  const task::ObservationLayout layout = rl::layout_for(network, s.sim.grid_size);
+  const task::ObservationLayout layout = rl::layout_for(network, s.sim.grid_size, s.task.success_distance);
   rl::SequenceReplay replay(s.rl.replay, s.rl.her, task::TaskRules(s.task));
   replay.load(checkpoint, "replay.");
   ASSERT_EQ(replay.episode_count(), 8u);

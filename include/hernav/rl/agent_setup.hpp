@@ -19,8 +19,9 @@ namespace hernav::rl {
 // principal components as rl.train.latent_components asks for) and the depth strip, the
 // position when rl.inputs says so, the goal, and one-hot actions of the action set.
 NetworkConfig network_for(const RlConfig& rl, int latent, int actions);
-// The observation's layout for that network; `cell_m` is the grid's cell size (sim.grid_size).
-task::ObservationLayout layout_for(const NetworkConfig& network, double cell_m);
+// The observation's layout for that network; `cell_m` is the grid's cell size (sim.grid_size) and
+// `success_m` the task's success distance, where the map's way leads.
+task::ObservationLayout layout_for(const NetworkConfig& network, double cell_m, double success_m);
 
 // The encoder the agent sees: rl.train.encoder, else the run folder's.
 std::filesystem::path encoder_checkpoint(const RlConfig& rl, const std::filesystem::path& run_dir);
@@ -30,13 +31,18 @@ sim::SimConfig evaluation_scenes(const sim::SimConfig& sim, const RlConfig& rl,
                                  const std::vector<std::filesystem::path>& scenes = {});
 
 // The latent code of every reachable pose of env's scenes, through `transform` unless it is empty,
-// then its depth strip when `strip` is on; `cache` (rl.train.latent_cache) keeps each room's
-// codes and strips on disk (latent_cache.hpp).
+// then its depth strip when `strip` is on, and its closed moves with `map_way` (rl.map_way);
+// `cache` (rl.train.latent_cache) keeps each room's codes, strips and moves on disk (latent_cache.hpp).
 task::LatentTable encode_scenes(sim::Env& env, ae::FrozenEncoder& encoder, const LatentTransform& transform = {},
-                                const std::filesystem::path& cache = {}, const task::DepthStripConfig& strip = {});
+                                const std::filesystem::path& cache = {}, const task::DepthStripConfig& strip = {},
+                                bool map_way = false);
 
 // `codes` with every pose's depth strip after its code; `codes` itself when the strip is off.
 task::LatentTable with_depth_strips(sim::Env& env, task::LatentTable codes, const task::DepthStripConfig& strip,
+                                    const std::filesystem::path& cache = {});
+
+// `codes` with every pose's closed moves (task/way_map.hpp) when `map_way`; `codes` itself otherwise.
+task::LatentTable with_closed_moves(sim::Env& env, task::LatentTable codes, bool map_way,
                                     const std::filesystem::path& cache = {});
 
 }  // namespace hernav::rl

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hernav/task/way_map.hpp"
+
 namespace hernav::rl {
 
 struct EpisodeStep {
@@ -25,6 +27,10 @@ struct Episode {
   std::vector<EpisodeStep> steps;
   // With stored recurrent state (R2D2): the LSTM's (h, c) before each step, hidden floats each.
   std::vector<float> h, c;
+  // The map's way (rl.map_way): the episode's closed moves and the step each closed at, made by
+  // the replay when it first fills a sequence of this episode.
+  mutable std::vector<task::WayMap::Closure> way_closures;
+  mutable bool way_mapped = false;
 
   int length() const { return static_cast<int>(steps.size()); }
   int previous_action(int t) const { return t == 0 ? first_previous_action : steps[static_cast<std::size_t>(t - 1)].action; }

@@ -25,4 +25,8 @@ void encode_all_poses(sim::Env& env, ae::FrozenEncoder& encoder, task::LatentTab
 void strip_all_poses(sim::Env& env, const task::DepthStripConfig& strip, task::LatentTable& table,
                      const std::filesystem::path& cache = {});
 
+// Every pose's closed moves (task::closed_moves) into `table`, which holds env's scenes already;
+// cached as cache/<key>.moves, keyed by the sim config (camera, body, grid) and the scene.
+void close_all_poses(sim::Env& env, task::LatentTable& table, const std::filesystem::path& cache = {});
+
 }  // namespace hernav::rl

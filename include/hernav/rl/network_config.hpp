@@ -10,6 +10,7 @@ struct NetworkConfig {
   int latent = 512;    // autoencoder code
   int depth = 0;       // depth strip after the code (rl.depth_strip)
   int visits = 0;      // the visit memory after the strip (rl.visit_memory)
+  int way = 0;         // the map's way after the visit memory (rl.map_way)
   int position = 2;    // agent x, z (0 for the images-only agents)
   int goal = 2;        // goal x, z
   int actions = 3;     // |A|; the previous action enters as a one-hot of this size
@@ -17,10 +18,10 @@ struct NetworkConfig {
   int lstm_units = 256;
   int fc_units = 512;
 
-  int input_size() const { return latent + depth + visits + position + goal + actions; }
+  int input_size() const { return latent + depth + visits + way + position + goal + actions; }
 
   // Only the hidden sizes are config keys: the input sizes follow from ae.model.latent, rl.depth_strip,
-  // rl.visit_memory, rl.inputs and sim.actions (rl::network_for), so they cannot disagree with the encoder
+  // rl.visit_memory, rl.map_way, rl.inputs and sim.actions (rl::network_for), so they cannot disagree with the encoder
   // and the env.
   template <class V>
   void visit(V& v) {

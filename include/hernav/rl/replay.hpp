@@ -58,6 +58,7 @@ class SequenceReplay {
   GoalAllowed allowed_;
   std::deque<Episode> episodes_;
   std::size_t transitions_ = 0;
+  mutable task::WayMap way_map_;  // fill()'s scratch for the map's way (rl.map_way)
 };
 
 }  // namespace hernav::rl

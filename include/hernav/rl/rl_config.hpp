@@ -27,6 +27,7 @@ struct RlConfig {
   bool oracle = false;                                     // blocked moves masked out of every choice
   task::DepthStripConfig depth_strip;                      // pooled depth after the image code (off: 0 columns)
   bool visit_memory = false;                               // the episode's visits of the cell and its neighbours
+  bool map_way = false;                                    // the next move on the shortest way over the depth map
   NetworkConfig network;
   UpdateConfig update;
   ReplayConfig replay;
@@ -52,6 +53,10 @@ struct RlConfig {
     v.field("visit_memory", visit_memory,
             "give the agent how often this episode was in its cell before and entered each neighbouring cell (ahead, "
             "right, behind, left), each capped at 3: a memory of where it has been, to leave loops");
+    v.field("map_way", map_way,
+            "give the agent the next move on the shortest way to the goal over a map of the moves this episode's depth "
+            "images showed blocked or that collided (ahead, right, behind, left, or none known); turns on "
+            "sim.camera.depth");
     v.section("network", network);
     v.section("update", update);
     v.section("replay", replay);

@@ -14,6 +14,7 @@
 #include "hernav/task/goal_split.hpp"
 #include "hernav/task/observation.hpp"
 #include "hernav/task/rules.hpp"
+#include "hernav/task/way_map.hpp"
 
 namespace hernav::task {
 
@@ -62,7 +63,7 @@ class NavTask {
   bool started() const { return started_; }
   bool over() const { return over_; }
   // The agent's input now (layout.size() floats): the pose's code from `latents`, the position,
-  // the goal and the previous action.
+  // the goal and the previous action (and the visit memory and the map's way when the layout has them).
   void observe(const ObservationLayout& layout, const LatentTable& latents, float* out) const;
 
   sim::Env& sim() { return env_; }
@@ -82,6 +83,9 @@ class NavTask {
   TaskState state_;
   EpisodeRecord record_;
   bool started_ = false, over_ = true;
+  // The map's way, built as observe() is called: the poses of record_ it has seen.
+  mutable WayMap way_map_;
+  mutable std::size_t way_seen_ = 0;
 };
 
 }  // namespace hernav::task

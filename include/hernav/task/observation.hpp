@@ -6,6 +6,8 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "hernav/core/config_schema.hpp"
@@ -37,10 +39,13 @@ struct ObservationLayout {
   int depth = 0;      // the depth strip's numbers, after the code in the same table row
   int visits = 0;     // kVisitInputs with the visit memory, after the depth strip
   float cell_m = 0;   // the grid's cell size (sim.grid_size): which positions share a cell
-  int size() const { return latent + depth + visits + (position ? 2 : 0) + goal_input_size(goal_frame) + actions; }
+  int way = 0;        // kWayInputs with the map's way (way_map.hpp), after the visit memory
+  float success_m = 0;  // task.success_distance: where the way leads
+  int size() const { return latent + depth + visits + way + (position ? 2 : 0) + goal_input_size(goal_frame) + actions; }
 };
 
-// Latent codes by (scene, pose): each reachable pose is encoded once per training run.
+// Latent codes by (scene, pose): each reachable pose is encoded once per training run. With the
+// map's way, each pose also keeps the moves its depth image shows blocked (way_map.hpp).
 class LatentTable {
  public:
   explicit LatentTable(int dim) : dim_(dim) {}
@@ -54,13 +59,24 @@ class LatentTable {
   int scenes() const { return static_cast<int>(codes_.size()); }
   int poses(int scene) const { return static_cast<int>(codes_[static_cast<std::size_t>(scene)].size()) / std::max(1, dim_); }
 
+  // Scene s's closed moves: pose p's are moves[starts[p] .. starts[p + 1]) (poses + 1 starts).
+  void set_closed_moves(int scene, std::vector<std::uint32_t> starts, std::vector<std::uint16_t> moves);
+  bool has_closed_moves() const { return !closed_.empty(); }
+  std::span<const std::uint16_t> closed_moves(int scene, int pose) const;
+
  private:
+  struct ClosedMoves {
+    std::vector<std::uint32_t> starts;
+    std::vector<std::uint16_t> moves;
+  };
   int dim_;
   std::vector<std::vector<float>> codes_;
+  std::vector<ClosedMoves> closed_;  // per scene, when set
 };
 
 // Each pose's entry of `a` followed by its entry of `b` (an Error unless both hold the same
-// scenes and poses): the image code, then the depth strip.
+// scenes and poses): the image code, then the depth strip. Closed moves are not carried: they
+// join a table last (rl::with_closed_moves).
 LatentTable join_columns(const LatentTable& a, const LatentTable& b);
 
 // The visit memory's kVisitInputs numbers into `out`: `path` holds the agent's positions at each step of
@@ -70,9 +86,10 @@ void write_visits(const Eigen::Vector2f* path, int count, int heading, float cel
 // Writes one observation (layout.size() floats) into `out`: `latent` holds the pose's code and
 // then its depth strip (layout.latent + layout.depth floats); `heading` is the grid's (0..3, a
 // quarter turn each, sim/nav_grid.hpp), used by the agent frame and the visit memory;
-// `visits` the visit memory's numbers (write_visits), needed when the layout has them.
+// `visits` the visit memory's numbers (write_visits) and `way` the map's way (WayMap::write_way),
+// each needed when the layout has them.
 void write_observation(const ObservationLayout& layout, const float* latent, const Eigen::Vector2f& position,
                        int heading, const Eigen::Vector2f& goal, int previous_action, float* out,
-                       const float* visits = nullptr);
+                       const float* visits = nullptr, const float* way = nullptr);
 
 }  // namespace hernav::task
