@@ -376,33 +376,34 @@ def second_seeds_table():
     return "\n".join(out)
 
 
-VISIT_PAIRS = [("down-45-visits", "down-45 (100 rooms)", os.path.join("near-field", "episodes", "down-45")),
-               ("final-visits", "the second final agent (300 rooms)",
-                os.path.join("final-second", "episodes", "final-second"))]
+LEVER_SETS = [("validation", "validation-rooms"), ("development (rooms/)", "development-rooms"),
+              ("rooms-second/ (opened)", "second-hand-made-rooms")]
 
 
-def visit_memory_table():
-    """visit-memory.yaml: each agent with the visit memory against the same agent without it,
-    episode by episode, on the validation rooms, the development rooms (rooms/) and the second
-    test's ten hand-made rooms (opened: a development set now; played with hernav eval
-    --episodes-file, the rows without the memory from the second test's own episodes)."""
-    folder = os.path.join(HERE, "visit-memory", "episodes")
-    sets = [("validation", "validation-rooms", "validation-rooms"),
-            ("development (rooms/)", "development-rooms", "development-rooms"),
-            ("rooms-second/ (opened)", "second-hand-made-rooms", None)]
-    out = ["| agent | set | episodes | without the memory | with it | Δ success (with − without) | "
+def lever_references(down_45_second):
+    """Each lever row's reference, per set: the same agent without the lever, episode by episode.
+    The second test's hand-made file was played by final-second.yaml itself (its hand-made-rooms
+    set) and by hernav eval for down-45 (`down_45_second`)."""
+    near, second = os.path.join(HERE, "near-field", "episodes"), os.path.join(HERE, "final-second", "episodes")
+    return {"down-45": {"validation-rooms": os.path.join(near, "down-45-validation-rooms.csv"),
+                        "development-rooms": os.path.join(near, "down-45-development-rooms.csv"),
+                        "second-hand-made-rooms": down_45_second},
+            "final-second": {"validation-rooms": os.path.join(second, "final-second-validation-rooms.csv"),
+                             "development-rooms": os.path.join(second, "final-second-development-rooms.csv"),
+                             "second-hand-made-rooms": os.path.join(second, "final-second-hand-made-rooms.csv")}}
+
+
+def lever_table(folder, pairs, lever):
+    """Each agent with a lever against the same agent without it, episode by episode, on the
+    validation rooms, the development rooms (rooms/) and the second test's ten hand-made rooms
+    (opened: a development set now; played with hernav eval --episodes-file). `pairs`: (the run
+    with the lever, its label, the reference's key in lever_references)."""
+    references = lever_references(os.path.join(HERE, "visit-memory", "episodes", "down-45-second-hand-made-rooms.csv"))
+    out = [f"| agent | set | episodes | without {lever} | with it | Δ success (with − without) | "
            "time-outs without, with | collisions without, with |", "|---|---|---|---|---|---|---|---|"]
-    for name, label, reference in VISIT_PAIRS:
-        for set_label, set_file, reference_set in sets:
-            mine = os.path.join(folder, f"{name}-{set_file}.csv")
-            # The second test's hand-made file was played by final-second.yaml itself (its
-            # hand-made-rooms set) and by hernav eval for down-45.
-            if reference_set:
-                theirs = os.path.join(HERE, f"{reference}-{reference_set}.csv")
-            elif name == "final-visits":
-                theirs = os.path.join(HERE, f"{reference}-hand-made-rooms.csv")
-            else:
-                theirs = os.path.join(folder, f"down-45-{set_file}.csv")
+    for name, label, reference in pairs:
+        for set_label, set_file in LEVER_SETS:
+            mine, theirs = os.path.join(folder, f"{name}-{set_file}.csv"), references[reference][set_file]
             if not (os.path.isfile(mine) and os.path.isfile(theirs)):
                 continue
             a, b = read_episodes(theirs), read_episodes(mine)
@@ -411,6 +412,20 @@ def visit_memory_table():
                        f"{pct(share(a, 'timeout'))}, {pct(share(b, 'timeout'))} | "
                        f"{pct(share(a, 'collision'))}, {pct(share(b, 'collision'))} |")
     return "\n".join(out)
+
+
+def visit_memory_table():
+    """visit-memory.yaml: the visit memory on down-45 (100 rooms) and the second final agent."""
+    return lever_table(os.path.join(HERE, "visit-memory", "episodes"),
+                       [("down-45-visits", "down-45 (100 rooms)", "down-45"),
+                        ("final-visits", "the second final agent (300 rooms)", "final-second")], "the memory")
+
+
+def map_way_table():
+    """map-way.yaml: the map's way on down-45 (100 rooms) and the second final agent."""
+    return lever_table(os.path.join(HERE, "map-way", "episodes"),
+                       [("down-45-way", "down-45 (100 rooms)", "down-45"),
+                        ("final-way", "the second final agent (300 rooms)", "final-second")], "the way")
 
 
 def paired_seeds_row(label, without, with_lever):
@@ -567,7 +582,7 @@ def main():
     later = [load(f) for f in (os.path.join(HERE, d, "results.json")
                                for d in ("near-field", "collision-depth", "collision-depth-45", "final-second",
                                          "confirm-second", "visit-memory", "visit-memory-oracle",
-                                         "confirm-second-more", "confirm-visits", "near-field-seeds"))
+                                         "confirm-second-more", "confirm-visits", "near-field-seeds", "map-way"))
              if os.path.isfile(f)]
     tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
                             f"{study_hours(screen, final, confirm, *later):.1f} (one thread per run, the peers' "
@@ -584,6 +599,8 @@ def main():
         tables["second seeds"] = second_seeds_table()
     if os.path.isdir(os.path.join(HERE, "visit-memory")):
         tables["visit memory"] = visit_memory_table()
+    if os.path.isdir(os.path.join(HERE, "map-way")):
+        tables["map way"] = map_way_table()
     if os.path.isdir(os.path.join(HERE, "confirm-visits")):
         tables["visit seeds"] = visit_seeds_table()
         tables["masks"] = masks_table()
