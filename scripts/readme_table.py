@@ -174,6 +174,7 @@ def table():
             sealed_test_row("final", "final", "rooms never seen, first sealed test (compass + depth)") +
             sealed_test_row("final-second", "final-second",
                             "rooms never seen, second sealed test (camera 45° down)") +
+            sealed_test_row("final-third", "final-way", "rooms never seen, third sealed test (+ the map's way)") +
             map_planner_row() + generalisation_peer_row() + sb3_row() + throughput_row())
     lines = ["| result | hernav | thesis or peer | study |", "|---|---|---|---|"]
     lines += [f"| {what} | {ours} | {theirs} | {study} |" for what, ours, theirs, study in rows]

@@ -342,6 +342,37 @@ def second_against_first():
     return "\n".join(out)
 
 
+def third_test_table(third):
+    """The third sealed test (final-third.yaml, opened once): every row of the experiment, then the
+    RecurrentPPO peer on the second final agent's inputs (trained after the second test, played with
+    peer_sb3.py --trained --play) on the same files, from its episodes.csv."""
+    table = test_table(third)
+    folder = os.path.join(HERE, "peer", "recurrent_ppo-second-s1")
+    for set_file, set_name in (("third-test-rooms", "test"), ("third-hand-made-rooms", "hand-made")):
+        path = os.path.join(folder, f"episodes-{set_file}.csv")
+        if os.path.isfile(path):
+            table += "\n" + episodes_row("peer: RecurrentPPO (the second final agent's inputs)", set_name,
+                                         read_episodes(path))
+    return table
+
+
+def third_against_second():
+    """The third final agent (the map's way) against the second, episode by episode on every set of
+    the third test's run folder."""
+    folder = os.path.join(HERE, "final-third", "episodes")
+    sets = [("validation rooms", "validation-rooms"), ("development rooms (rooms/)", "development-rooms"),
+            ("third test: generated", "test-rooms"), ("third test: hand-made (rooms-third/)", "hand-made-rooms")]
+    out = ["| set | episodes | second final agent | third final agent | Δ success (third − second) | "
+           "time-outs second, third | collisions second, third |", "|---|---|---|---|---|---|---|"]
+    for label, set_file in sets:
+        a = read_episodes(os.path.join(folder, f"final-second-{set_file}.csv"))
+        b = read_episodes(os.path.join(folder, f"final-way-{set_file}.csv"))
+        out.append(f"| {label} | {len(b)} | {pct(share(a, 'success'))} | {pct(share(b, 'success'))} | "
+                   f"{interval(paired(b, a), True)} | {pct(share(a, 'timeout'))}, {pct(share(b, 'timeout'))} | "
+                   f"{pct(share(a, 'collision'))}, {pct(share(b, 'collision'))} |")
+    return "\n".join(out)
+
+
 def seed_runs(files):
     """{seed: episodes.csv rows} of the files ({seed: path}) that exist."""
     return {k: read_episodes(f) for k, f in files.items() if os.path.isfile(f)}
@@ -595,6 +626,10 @@ def main():
     if os.path.isfile(second_file):
         tables["second test"] = second_test_table(load(second_file))
         tables["second against first"] = second_against_first()
+    third_file = os.path.join(HERE, "final-third", "results.json")
+    if os.path.isfile(third_file):
+        tables["third test"] = third_test_table(load(third_file))
+        tables["third against second"] = third_against_second()
     if os.path.isdir(os.path.join(HERE, "confirm-second")):
         tables["second seeds"] = second_seeds_table()
     if os.path.isdir(os.path.join(HERE, "visit-memory")):
