@@ -5,9 +5,10 @@
 #   hernav eval --run-dir runs/general/runs/general/hernav/seed-1 --scene my_room/scene.yaml
 # models/general/ holds this agent, trained (hernav eval --run-dir models/general --scene ...).
 # The autoencoder trains on 80 generated rooms (generator seed 1), the agent on 300 others (seed 2)
-# with the goal in its own frame (distance, bearing, heading), an 8 x 4 depth strip and the camera
-# pitched 45 degrees down (so that the strip sees the floor beside it: the study's second final
-# agent); it is measured on 100 validation rooms (seed 3) it never saw. About an hour on 2 cores.
+# with the goal in its own frame (distance, bearing, heading), an 8 x 4 depth strip, the camera
+# pitched 45 degrees down (so that the depth sees the floor beside it) and the map's way (the next
+# move on the shortest way over a map of its depth images: the study's third final agent); it is
+# measured on 100 validation rooms (seed 3) it never saw. Under an hour on 2 cores.
 base: default.yaml
 notes: the final agent of experiments/generalisation/, as a preset
 run_dir: runs/general
@@ -30,10 +31,10 @@ room_sets:
 configs:
   - name: general
     group: generalisation
-    description: "the goal in the agent's frame, the depth strip, the camera 45 degrees down; 300 rooms, 12,000 episodes"
+    description: "the goal in the agent's frame, the depth strip, the camera 45 degrees down, the map's way; 300 rooms, 12,000 episodes"
     rules: [hernav]
     train_scenes: generated
     train_rooms: 300
     evaluate: [validation-rooms, bundled-rooms]
     set: [rl.train.episodes=12000, rl.goal_frame=agent, rl.depth_strip.columns=8, rl.depth_strip.rows=4,
-          sim.camera.pitch_deg=-45]
+          sim.camera.pitch_deg=-45, rl.map_way=true]

@@ -90,6 +90,8 @@ rl:
     columns: 8  # depth blocks across the view given to the agent, each the nearest depth it holds (0: none); turns on sim.camera.depth
     rows: 4  # depth blocks down the view
     max_m: 2.0  # depths are clipped at this many metres, then scaled to [0, 1]
+  visit_memory: false  # give the agent how often this episode was in its cell before and entered each neighbouring cell (ahead, right, behind, left), each capped at 3: a memory of where it has been, to leave loops
+  map_way: true  # give the agent the next move on the shortest way to the goal over a map of the moves this episode's depth images showed blocked or that collided (ahead, right, behind, left, or none known); turns on sim.camera.depth
   network:
     lstm_units: 64  # LSTM hidden size
     fc_units: 128  # hidden dense layer after the LSTM
