@@ -495,34 +495,43 @@ def near_field_seeds_table():
     return "\n".join(out)
 
 
-def visit_seeds_table():
-    """final-visits over seeds 1-3 (visit-memory.yaml's seed 1, confirm-visits.yaml's 2 and 3)
-    against the second final agent's seeds 1-3, seed k against seed k, pooled with the two-level
-    bootstrap; rooms-second/ from hernav eval for every seed but the second final agent's first
-    (final-second.yaml's own hand-made set)."""
-    vm, cv = os.path.join(HERE, "visit-memory", "episodes"), os.path.join(HERE, "confirm-visits", "episodes")
+def lever_seeds_table(lever, first_folder, later_folder, name):
+    """A lever's 300-room agent over seeds 1-3 (seed 1 from `first_folder`, 2 and 3 from
+    `later_folder`, the run `name`) against the second final agent's seeds 1-3, seed k against seed
+    k, pooled with the two-level bootstrap; rooms-second/ from hernav eval for every seed but the
+    second final agent's first (final-second.yaml's own hand-made set)."""
+    vm = os.path.join(HERE, "visit-memory", "episodes")
     fs, cs = os.path.join(HERE, "final-second", "episodes"), os.path.join(HERE, "confirm-second", "episodes")
+    first_dir, later_dir = os.path.join(HERE, first_folder, "episodes"), os.path.join(HERE, later_folder, "episodes")
 
     def runs(first, later):
         return seed_runs({1: first, **{k: later(k) for k in (2, 3)}})
 
-    sets = [("validation rooms", "validation-rooms", os.path.join(fs, "final-second-validation-rooms.csv")),
-            ("development rooms (rooms/)", "development-rooms", os.path.join(fs, "final-second-development-rooms.csv"))]
-    out = ["| set | seeds | second final agent, by seed | with the memory, by seed | pooled: without, with | "
+    sets = [("validation rooms", "validation-rooms", os.path.join(fs, "final-second-validation-rooms.csv"),
+             lambda k, n: os.path.join(cs, f"final-second-seed-{k}-{n}.csv")),
+            ("development rooms (rooms/)", "development-rooms", os.path.join(fs, "final-second-development-rooms.csv"),
+             lambda k, n: os.path.join(cs, f"final-second-seed-{k}-{n}.csv")),
+            ("rooms-second/ (opened)", "second-hand-made-rooms", os.path.join(fs, "final-second-hand-made-rooms.csv"),
+             lambda k, n: os.path.join(vm, f"final-second-seed-{k}-{n}.csv"))]
+    out = [f"| set | seeds | second final agent, by seed | with {lever}, by seed | pooled: without, with | "
            "Δ success (with − without), seed k against seed k |", "|---|---|---|---|---|---|"]
     rows = []
-    for label, name, first in sets:
-        rows.append((label, runs(first, lambda k: os.path.join(cs, f"final-second-seed-{k}-{name}.csv")),
-                     runs(os.path.join(vm, f"final-visits-{name}.csv"),
-                          lambda k: os.path.join(cv, f"final-visits-seed-{k}-{name}.csv"))))
-    second = "second-hand-made-rooms"
-    rows.append(("rooms-second/ (opened)",
-                 runs(os.path.join(fs, "final-second-hand-made-rooms.csv"),
-                      lambda k: os.path.join(vm, f"final-second-seed-{k}-{second}.csv")),
-                 runs(os.path.join(vm, f"final-visits-{second}.csv"),
-                      lambda k: os.path.join(cv, f"final-visits-seed-{k}-{second}.csv"))))
+    for label, set_file, first, later in sets:
+        rows.append((label, runs(first, lambda k: later(k, set_file)),
+                     runs(os.path.join(first_dir, f"{name}-{set_file}.csv"),
+                          lambda k: os.path.join(later_dir, f"{name}-seed-{k}-{set_file}.csv"))))
     out += [row for row in (paired_seeds_row(*r) for r in rows) if row]
     return "\n".join(out)
+
+
+def visit_seeds_table():
+    """final-visits over seeds 1-3 (visit-memory.yaml's seed 1, confirm-visits.yaml's 2 and 3)."""
+    return lever_seeds_table("the memory", "visit-memory", "confirm-visits", "final-visits")
+
+
+def way_seeds_table():
+    """final-way over seeds 1-3 (map-way.yaml's seed 1, confirm-way.yaml's 2 and 3)."""
+    return lever_seeds_table("the way", "map-way", "confirm-way", "final-way")
 
 
 def masks_table():
@@ -613,7 +622,7 @@ def main():
     later = [load(f) for f in (os.path.join(HERE, d, "results.json")
                                for d in ("near-field", "collision-depth", "collision-depth-45", "final-second",
                                          "confirm-second", "visit-memory", "visit-memory-oracle",
-                                         "confirm-second-more", "confirm-visits", "near-field-seeds", "map-way"))
+                                         "confirm-second-more", "confirm-visits", "near-field-seeds", "map-way", "confirm-way"))
              if os.path.isfile(f)]
     tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
                             f"{study_hours(screen, final, confirm, *later):.1f} (one thread per run, the peers' "
@@ -636,6 +645,8 @@ def main():
         tables["visit memory"] = visit_memory_table()
     if os.path.isdir(os.path.join(HERE, "map-way")):
         tables["map way"] = map_way_table()
+    if os.path.isdir(os.path.join(HERE, "confirm-way")):
+        tables["way seeds"] = way_seeds_table()
     if os.path.isdir(os.path.join(HERE, "confirm-visits")):
         tables["visit seeds"] = visit_seeds_table()
         tables["masks"] = masks_table()
