@@ -52,12 +52,19 @@ PEERS = {
 class Heading(gym.ObservationWrapper):
     """Adds the sine and cosine of the agent's heading (yaw = heading quarter turns, as
     task::write_observation has it): to "observation" for the goal env (so HER's relabelling leaves
-    it alone), as its own key "heading" otherwise."""
+    it alone), as its own key "heading" otherwise; and, when the agent run has the map's way
+    (rl.map_way), its five numbers as the key "way" (hernav's own map of this episode's depth
+    images). The way depends on the goal, so the goal env, whose goals HER relabels, refuses it."""
 
     def __init__(self, env):
         super().__init__(env)
         spaces = dict(env.observation_space.spaces)
         self.goal_env = "observation" in spaces
+        self.way = bool(env.unwrapped._task.has_way)
+        if self.way and self.goal_env:
+            raise SystemExit("peer_sb3: the map's way depends on the goal, which HER relabels; use recurrent_ppo")
+        if self.way:
+            spaces["way"] = gym.spaces.Box(0.0, 1.0, (5,), dtype=np.float32)
         if self.goal_env:
             box = spaces["observation"]
             spaces["observation"] = gym.spaces.Box(np.append(box.low, [-1, -1]).astype(np.float32),
@@ -74,13 +81,15 @@ class Heading(gym.ObservationWrapper):
             obs["observation"] = np.concatenate([obs["observation"], sc]).astype(np.float32)
         else:
             obs["heading"] = sc
+        if self.way:
+            obs["way"] = np.asarray(self.env.unwrapped._env.way(), np.float32)
         return obs
 
 
 def agent_frame_extractor():
     """A features extractor that gives the network the final agent's inputs: the code and strip,
-    then the goal in the agent's frame (task::write_observation's five numbers), then (RecurrentPPO)
-    the previous action, one-hot."""
+    then the map's way when the agent has it, then the goal in the agent's frame
+    (task::write_observation's five numbers), then (RecurrentPPO) the previous action, one-hot."""
     import torch
     from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 
@@ -89,7 +98,8 @@ def agent_frame_extractor():
             goal_env = "observation" in space.spaces
             image = space["observation"].shape[0] - 2 if goal_env else space["latent"].shape[0]
             actions = 0 if goal_env else int(space["previous_action"].n)
-            super().__init__(space, int(image + 5 + actions))
+            self.way = "way" in space.spaces
+            super().__init__(space, int(image + (5 if self.way else 0) + 5 + actions))
             self.goal_env = goal_env
 
         def forward(self, obs):
@@ -107,7 +117,8 @@ def agent_frame_extractor():
             safe = torch.clamp(distance, min=1e-6)
             sine = torch.where(distance > 0, right / safe, torch.zeros_like(right))
             cosine = torch.where(distance > 0, ahead / safe, torch.ones_like(ahead))
-            return torch.cat([code, distance, sine, cosine, s, c] + extra, dim=1)
+            way = [obs["way"]] if self.way else []
+            return torch.cat([code] + way + [distance, sine, cosine, s, c] + extra, dim=1)
 
     return AgentFrame
 

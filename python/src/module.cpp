@@ -63,6 +63,7 @@ void bind_task(nb::module_& m) {
       .def_prop_ro("action_count", &Task::action_count)
       .def_prop_ro("latent_size", &Task::latent_size)
       .def_prop_ro("has_latents", &Task::has_latents)
+      .def_prop_ro("has_way", &Task::has_way)
       .def_prop_ro("latent_low", &Task::latent_low)
       .def_prop_ro("latent_high", &Task::latent_high)
       .def_prop_ro("width", [](const Task& t) { return t.config().sim.camera.width; })
@@ -152,6 +153,11 @@ void bind_task_env(nb::module_& m) {
            })
       .def("latent", [](const TaskEnv& e) {
         return owned_copy(e.latent(), {static_cast<std::size_t>(const_cast<TaskEnv&>(e).task().latent_size())});
+      })
+      .def("way", [](const TaskEnv& e) {
+        float way[task::kWayInputs];
+        e.way(way);
+        return owned_copy(way, {static_cast<std::size_t>(task::kWayInputs)});
       });
 }
 

@@ -53,8 +53,12 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
     transform = rl::read_latent_transform(nn::Checkpoint::load(file), file.string());
   }
   ae::FrozenEncoder encoder(run_encoder(run, latents_from), nn::inference_precision(run.precision));
-  latents_ = std::make_unique<task::LatentTable>(
-      rl::encode_scenes(*frames_, encoder, transform, run.rl.train.latent_cache.path(), run.rl.depth_strip));
+  // The agent's depth strip after each code, and its map's way's closed moves, so that a peer sees
+  // what the run's agent saw.
+  if (run.rl.map_way && !config_.sim.camera.depth)
+    fail("latents_from: ", latents_from.string(), "'s agent has the map's way; make the env with depth=True");
+  latents_ = std::make_unique<task::LatentTable>(rl::encode_scenes(
+      *frames_, encoder, transform, run.rl.train.latent_cache.path(), run.rl.depth_strip, run.rl.map_way));
   if (codes == Codes::standardized)
     *latents_ = rl::LatentTransform::fit(*latents_, latents_->scenes(), true, 0).apply(*latents_);
   const auto dim = static_cast<std::size_t>(latents_->dim());
@@ -99,6 +103,12 @@ void TaskEnv::reset(std::optional<std::uint64_t> seed, int scene, int start_pose
 sim::FrameView TaskEnv::frame() {
   const sim::AgentState& a = state().agent;
   return task_->frames().frames(a.scene).frame(a.pose);
+}
+
+void TaskEnv::way(float* out) const {
+  if (!task_->has_way()) fail("way: this environment's latents_from run has no map's way (rl.map_way)");
+  episodes_.write_way(task_->latents(), static_cast<float>(task_->config().sim.grid_size),
+                      static_cast<float>(task_->rules().success_distance()), out);
 }
 
 const float* TaskEnv::latent() const {

@@ -45,6 +45,9 @@ class Task {
   bool has_latents() const { return latents_ != nullptr; }
   int latent_size() const { return latents_ ? latents_->dim() : 0; }
   const float* latent(int scene, int pose) const { return latents_->code(scene, pose); }
+  const task::LatentTable& latents() const { return *latents_; }
+  // Whether the latents_from run's agent has the map's way (rl.map_way): its closed moves are here.
+  bool has_way() const { return latents_ && latents_->has_closed_moves(); }
   // Per dimension, the smallest and largest code of any pose (every observation lies within).
   const std::vector<float>& latent_low() const { return latent_low_; }
   const std::vector<float>& latent_high() const { return latent_high_; }
@@ -83,6 +86,8 @@ class TaskEnv {
   // The current pose's frame (a view into the pose cache, or the renderer's buffer until the next frame).
   sim::FrameView frame();
   const float* latent() const;
+  // The map's way now (task::kWayInputs floats), as the latents_from run's agent sees it.
+  void way(float* out) const;
   Task& task() { return *task_; }
 
  private:

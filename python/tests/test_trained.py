@@ -96,6 +96,35 @@ def test_an_agent_with_the_maps_way_builds_its_map_and_replays_hernav_eval(tiny_
     assert actions.tolist() == metrics["action_counts"]
 
 
+def test_an_env_gives_a_peer_the_maps_way_and_following_it_reaches_the_goal(tiny_run, tmp_path):
+    """latents_from a run with rl.map_way: the env's TaskEnv.way() is the agent's own way (what
+    peer_sb3.py feeds a peer). A walker that only follows it, turning towards the cell it names and
+    moving when it faces it, reaches most goals of the small room, collisions fatal; a run without
+    the way says so in one line."""
+    run = str(tmp_path / "run")
+    shutil.copytree(tiny_run[0], run)
+    run_cli("train", TINY, "--run-dir", run, "--restart", "--set", "rl.map_way=true", "--set", "rl.train.episodes=2")
+    env = hernav.Env(SMALL_ROOM, TINY, latents_from=run, depth=True, task__collision_ends_episode=True)
+    assert env._task.has_way
+    successes, episodes = 0, 40
+    for k in range(episodes):
+        env.reset(seed=k)
+        while True:
+            way = env._env.way()
+            assert way.shape == (5,) and way.sum() == 1.0
+            turn = int(np.argmax(way))  # ahead, right, behind, left, none known
+            _, _, terminated, truncated, info = env.step({0: 0, 1: 2, 2: 2, 3: 1, 4: 2}[turn])
+            if terminated or truncated:
+                successes += info["success"]
+                break
+    assert successes >= 0.8 * episodes, f"{successes} of {episodes}"
+    plain = hernav.Env(SMALL_ROOM, TINY, latents_from=tiny_run[0])
+    assert not plain._task.has_way
+    with pytest.raises(_hernav.HernavError, match="no map's way"):
+        plain.reset(seed=1)
+        plain._env.way()
+
+
 def test_the_agents_state_carries_through_an_episode_and_reset_clears_it(tiny_run):
     run, _ = tiny_run
     env = hernav.Env(SMALL_ROOM, TINY)

@@ -136,29 +136,32 @@ void NavTask::observe(const ObservationLayout& layout, const LatentTable& latent
     write_visits(path.data(), static_cast<int>(path.size()), a.heading, layout.cell_m, visits);
   }
   float way[kWayInputs];
-  if (layout.way > 0) {
-    // The map as the replay builds it (rl/replay.cpp): each pose's closed moves and the moves that
-    // collided (a translation that left the pose as it was), added as the episode goes.
-    const sim::NavGrid& grid = *env_.world(a.scene).grid;
-    const auto position_of = [&](int pose) -> Eigen::Vector2f { return grid.position(sim::NavGrid::pose_cell(pose)).cast<float>(); };
-    const std::vector<int>& poses = record_.poses;
-    if (way_seen_ == 0) way_map_.begin(position_of(poses.front()), layout.cell_m);
-    for (; way_seen_ < poses.size(); ++way_seen_) {
-      const int t = static_cast<int>(way_seen_);
-      if (t > 0) {
-        const int action = record_.actions[static_cast<std::size_t>(t - 1)];
-        const int before = poses[static_cast<std::size_t>(t - 1)];
-        const int direction = move_direction(action, sim::NavGrid::pose_heading(before));
-        if (!rules_.is_stop(action) && direction >= 0 && poses[way_seen_] == before)
-          way_map_.collided(position_of(before), direction, t);
-      }
-      way_map_.see(position_of(poses[way_seen_]), latents.closed_moves(a.scene, poses[way_seen_]), t);
-    }
-    way_map_.write_way(a.position.cast<float>(), a.heading, state_.goal.cast<float>(), layout.success_m,
-                       static_cast<int>(poses.size()) - 1, way);
-  }
+  if (layout.way > 0) write_way(latents, layout.cell_m, layout.success_m, way);
   write_observation(layout, latents.code(a.scene, a.pose), a.position.cast<float>(), a.heading, state_.goal.cast<float>(),
                     state_.previous_action, out, layout.visits > 0 ? visits : nullptr, layout.way > 0 ? way : nullptr);
+}
+
+void NavTask::write_way(const LatentTable& latents, float cell_m, float success_m, float* out) const {
+  // The map as the replay builds it (rl/replay.cpp): each pose's closed moves and the moves that
+  // collided (a translation that left the pose as it was), added as the episode goes.
+  const sim::AgentState& a = state_.agent;
+  const sim::NavGrid& grid = *env_.world(a.scene).grid;
+  const auto position_of = [&](int pose) -> Eigen::Vector2f { return grid.position(sim::NavGrid::pose_cell(pose)).cast<float>(); };
+  const std::vector<int>& poses = record_.poses;
+  if (way_seen_ == 0) way_map_.begin(position_of(poses.front()), cell_m);
+  for (; way_seen_ < poses.size(); ++way_seen_) {
+    const int t = static_cast<int>(way_seen_);
+    if (t > 0) {
+      const int action = record_.actions[static_cast<std::size_t>(t - 1)];
+      const int before = poses[static_cast<std::size_t>(t - 1)];
+      const int direction = move_direction(action, sim::NavGrid::pose_heading(before));
+      if (!rules_.is_stop(action) && direction >= 0 && poses[way_seen_] == before)
+        way_map_.collided(position_of(before), direction, t);
+    }
+    way_map_.see(position_of(poses[way_seen_]), latents.closed_moves(a.scene, poses[way_seen_]), t);
+  }
+  way_map_.write_way(a.position.cast<float>(), a.heading, state_.goal.cast<float>(), success_m,
+                     static_cast<int>(poses.size()) - 1, out);
 }
 
 }  // namespace hernav::task

@@ -65,6 +65,9 @@ class NavTask {
   // The agent's input now (layout.size() floats): the pose's code from `latents`, the position,
   // the goal and the previous action (and the visit memory and the map's way when the layout has them).
   void observe(const ObservationLayout& layout, const LatentTable& latents, float* out) const;
+  // The map's way now (kWayInputs floats, way_map.hpp), from `latents`' closed moves: what observe
+  // writes for it, on a grid of `cell_m` towards the cells within `success_m` of the goal.
+  void write_way(const LatentTable& latents, float cell_m, float success_m, float* out) const;
 
   sim::Env& sim() { return env_; }
   const sim::Env& sim() const { return env_; }
