@@ -42,8 +42,13 @@ def cost(results, name):
 
 
 # Each peer run (peer/<folder>), its label, and the final agent whose inputs it learned from.
-PEERS = [("dqn_her-s1", "SB3 DQN + HER (peer)", "final"), ("recurrent_ppo-s1", "SB3 RecurrentPPO (peer)", "final"),
-         ("recurrent_ppo-second-s1", "SB3 RecurrentPPO (peer, the second final agent's inputs)", "final-second")]
+# Each peer's folder in peer/, its label, and the episodes of the final agent whose inputs it has.
+PEERS = [("dqn_her-s1", "SB3 DQN + HER (peer)", "final/episodes/final"),
+         ("recurrent_ppo-s1", "SB3 RecurrentPPO (peer)", "final/episodes/final"),
+         ("recurrent_ppo-second-s1", "SB3 RecurrentPPO (peer, the second final agent's inputs)",
+          "final-second/episodes/final-second"),
+         ("recurrent_ppo-way-s1", "SB3 RecurrentPPO (peer, the third final agent's inputs, the way too)",
+          "map-way/episodes/final-way")]
 
 
 def read_episodes(path):
@@ -119,7 +124,7 @@ def peer_cells():
         if not os.path.isfile(os.path.join(path, "result.json")):
             continue
         result, rows = load(os.path.join(path, "result.json")), read_episodes(os.path.join(path, "episodes.csv"))
-        agent_rows = os.path.join(HERE, agent, "episodes", f"{agent}-validation-rooms.csv")
+        agent_rows = os.path.join(HERE, f"{agent}-validation-rooms.csv")
         out.append({"label": label, "result": result, "rows": rows, "agent_rows": agent_rows, **episode_stats(rows)})
     return out
 
@@ -347,12 +352,13 @@ def third_test_table(third):
     RecurrentPPO peer on the second final agent's inputs (trained after the second test, played with
     peer_sb3.py --trained --play) on the same files, from its episodes.csv."""
     table = test_table(third)
-    folder = os.path.join(HERE, "peer", "recurrent_ppo-second-s1")
-    for set_file, set_name in (("third-test-rooms", "test"), ("third-hand-made-rooms", "hand-made")):
-        path = os.path.join(folder, f"episodes-{set_file}.csv")
-        if os.path.isfile(path):
-            table += "\n" + episodes_row("peer: RecurrentPPO (the second final agent's inputs)", set_name,
-                                         read_episodes(path))
+    peers = [("recurrent_ppo-second-s1", "peer: RecurrentPPO (the second final agent's inputs)"),
+             ("recurrent_ppo-way-s1", "peer: RecurrentPPO (the third's inputs; trained and played after the opening)")]
+    for folder, label in peers:
+        for set_file, set_name in (("third-test-rooms", "test"), ("third-hand-made-rooms", "hand-made")):
+            path = os.path.join(HERE, "peer", folder, f"episodes-{set_file}.csv")
+            if os.path.isfile(path):
+                table += "\n" + episodes_row(label, set_name, read_episodes(path))
     return table
 
 

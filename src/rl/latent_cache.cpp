@@ -88,6 +88,19 @@ void write_moves(const std::filesystem::path& file, const std::vector<std::uint3
   write_file_atomic(file, bytes);
 }
 
+// The frames of a room's poses 0 .. poses - 1, drawn 64 at a time (FrameSource::frames; the views
+// stay valid until the next call): `each` gets the batch's first pose and its views.
+void render_in_batches(sim::FrameSource& frames, int poses,
+                       const std::function<void(int first, const std::vector<sim::FrameView>& views)>& each) {
+  constexpr int kBatch = 64;
+  std::vector<int> asked;
+  for (int begin = 0; begin < poses; begin += kBatch) {
+    asked.clear();
+    for (int p = begin; p < std::min(poses, begin + kBatch); ++p) asked.push_back(p);
+    each(begin, frames.frames(asked));
+  }
+}
+
 // One table entry per scene of `env`, filled from cache/<key>.<extension> when the file is there
 // and whole, else batch by batch from the frames drawn together (FrameSource::frames; the views
 // stay valid until the next call) and then written there. `fill` writes the rows of `views`,
@@ -95,7 +108,6 @@ void write_moves(const std::filesystem::path& file, const std::vector<std::uint3
 int fill_all_poses(sim::Env& env, task::LatentTable& table, const std::filesystem::path& cache, std::uint32_t key,
                    const char* extension, bool depth_matters, const char* what,
                    const std::function<void(const std::vector<sim::FrameView>& views, float* rows)>& fill) {
-  constexpr int kBatch = 64;
   if (!cache.empty()) make_directories(cache);
   std::int64_t total = 0;
   for (int s = 0; s < env.scene_count(); ++s) total += env.world(s).grid->pose_count();
@@ -113,16 +125,11 @@ int fill_all_poses(sim::Env& env, task::LatentTable& table, const std::filesyste
       progress.update(done);
       continue;
     }
-    sim::FrameSource& frames = env.frames(s);
-    std::vector<int> asked;
-    for (int begin = 0; begin < poses; begin += kBatch) {
-      const int end = std::min(poses, begin + kBatch);
-      asked.clear();
-      for (int p = begin; p < end; ++p) asked.push_back(p);
-      fill(frames.frames(asked), table.code(index, begin));
-      done += end - begin;
+    render_in_batches(env.frames(s), poses, [&](int first, const std::vector<sim::FrameView>& views) {
+      fill(views, table.code(index, first));
+      done += static_cast<std::int64_t>(views.size());
       progress.update(done);
-    }
+    });
     if (!file.empty()) write_codes(file, poses, table.dim(), table.code(index, 0));
   }
   progress.finish();
@@ -168,7 +175,6 @@ void close_all_poses(sim::Env& env, task::LatentTable& table, const std::filesys
   if (!env.config().camera.depth)
     fail("rl.map_way: the camera renders no depth; set sim.camera.depth=true (configs load it so)");
   const task::WayGeometry geometry = task::way_geometry(env.config());
-  constexpr int kBatch = 64;
   if (!cache.empty()) make_directories(cache);
   std::int64_t total = 0;
   for (int s = 0; s < env.scene_count(); ++s) total += env.world(s).grid->pose_count();
@@ -184,23 +190,17 @@ void close_all_poses(sim::Env& env, task::LatentTable& table, const std::filesys
     if (file.empty() || !read_moves(file, poses, starts, moves)) {
       starts.assign(1, 0);
       moves.clear();
-      sim::FrameSource& frames = env.frames(s);
-      std::vector<int> asked;
-      for (int begin = 0; begin < poses; begin += kBatch) {
-        const int end = std::min(poses, begin + kBatch);
-        asked.clear();
-        for (int p = begin; p < end; ++p) asked.push_back(p);
-        const std::vector<sim::FrameView>& views = frames.frames(asked);
-        for (int p = begin; p < end; ++p) {
-          const sim::FrameView& f = views[static_cast<std::size_t>(p - begin)];
+      render_in_batches(env.frames(s), poses, [&](int first, const std::vector<sim::FrameView>& views) {
+        for (std::size_t k = 0; k < views.size(); ++k) {
+          const sim::FrameView& f = views[k];
           if (f.width != geometry.width || f.height != geometry.height)
             fail("closed moves: a ", f.width, " x ", f.height, " depth image for a ", geometry.width, " x ", geometry.height, " camera");
-          task::closed_moves(f.depth, sim::NavGrid::pose_heading(p), geometry, pose_moves);
+          task::closed_moves(f.depth, sim::NavGrid::pose_heading(first + static_cast<int>(k)), geometry, pose_moves);
           moves.insert(moves.end(), pose_moves.begin(), pose_moves.end());
           starts.push_back(static_cast<std::uint32_t>(moves.size()));
         }
-        progress.update(done + end);
-      }
+        progress.update(done + first + static_cast<std::int64_t>(views.size()));
+      });
       if (!file.empty()) write_moves(file, starts, moves);
     }
     done += poses;
