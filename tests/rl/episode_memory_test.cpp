@@ -52,9 +52,10 @@ Walk random_walk(task::NavTask& episodes, const task::ObservationLayout& layout,
   return w;
 }
 
-// The replay's observations of the whole walk, o_0 .. o_length, expected equal to the acted ones.
+// The replay's observations of the walk from step `from` on, o_from .. o_length (a sequence that
+// starts there), expected equal to the acted ones.
 void expect_replayed_as_acted(const Walk& w, const task::ObservationLayout& layout, const task::LatentTable& latents,
-                              Rng& rng) {
+                              Rng& rng, int from = 0) {
   ReplayConfig config;
   config.sequence_length = w.lived.length();
   HerConfig her;
@@ -64,10 +65,11 @@ void expect_replayed_as_acted(const Walk& w, const task::ObservationLayout& layo
   replay.add(w.lived, rng);
   SequenceSample sample;
   sample.goal = w.lived.goal;
+  sample.start = sample.window_start = from;
   SequenceBatch batch;
   replay.fill({sample}, layout, latents, batch);
-  for (int t = 0; t <= w.lived.length(); ++t) {
-    const float* replayed = batch.inputs.data() + static_cast<std::size_t>(t) * static_cast<std::size_t>(layout.size());
+  for (int t = from; t <= w.lived.length(); ++t) {
+    const float* replayed = batch.inputs.data() + static_cast<std::size_t>(t - from) * static_cast<std::size_t>(layout.size());
     const std::vector<float>& acted_t = w.acted[static_cast<std::size_t>(t)];
     for (int k = 0; k < layout.size(); ++k) EXPECT_NEAR(replayed[k], acted_t[static_cast<std::size_t>(k)], 1e-6) << t << ", " << k;
   }
@@ -110,6 +112,8 @@ TEST(EpisodeMemory, TheReplayRebuildsTheMapsWayTheAgentActedOn) {
   for (int walk = 0; walk < 3; ++walk) {
     const Walk w = random_walk(episodes, layout, latents, rng, 25);
     expect_replayed_as_acted(w, layout, latents, rng);
+    // A sequence that starts mid-episode: the map of the steps before it, restored.
+    expect_replayed_as_acted(w, layout, latents, rng, w.lived.length() / 2);
     for (const EpisodeStep& s : w.lived.steps) collided = collided || s.collided;
     for (const std::vector<float>& o : w.acted)  // the way comes right after the code here
       for (int k = 0; k < task::kWayInputs; ++k)
