@@ -536,8 +536,31 @@ def visit_seeds_table():
 
 
 def way_seeds_table():
-    """final-way over seeds 1-3 (map-way.yaml's seed 1, confirm-way.yaml's 2 and 3)."""
-    return lever_seeds_table("the way", "map-way", "confirm-way", "final-way")
+    """final-way over seeds 1-5 (map-way.yaml's seed 1, confirm-way.yaml's 2 and 3,
+    confirm-way-more.yaml's 4 and 5) against the second final agent's seeds 1-5, seed k against seed
+    k, over the seeds both have; rooms-second/ from hernav eval for every seed but the second final
+    agent's first (final-second.yaml's own hand-made set)."""
+    def ep(folder, name):
+        return os.path.join(HERE, folder, "episodes", f"{name}.csv")
+
+    out = ["| set | seeds | second final agent, by seed | with the way, by seed | pooled: without, with | "
+           "Δ success (with − without), seed k against seed k |", "|---|---|---|---|---|---|"]
+    sets = [("validation rooms", "validation-rooms"), ("development rooms (rooms/)", "development-rooms"),
+            ("rooms-second/ (opened)", "second-hand-made-rooms")]
+    for label, set_file in sets:
+        first_second = "final-second-hand-made-rooms" if set_file == "second-hand-made-rooms" else f"final-second-{set_file}"
+        early = "visit-memory" if set_file == "second-hand-made-rooms" else "confirm-second"
+        late = "confirm-way-more" if set_file == "second-hand-made-rooms" else "confirm-second-more"
+        second = {1: ep("final-second", first_second),
+                  **{k: ep(early, f"final-second-seed-{k}-{set_file}") for k in (2, 3)},
+                  **{k: ep(late, f"final-second-seed-{k}-{set_file}") for k in (4, 5)}}
+        way = {1: ep("map-way", f"final-way-{set_file}"),
+               **{k: ep("confirm-way", f"final-way-seed-{k}-{set_file}") for k in (2, 3)},
+               **{k: ep("confirm-way-more", f"final-way-seed-{k}-{set_file}") for k in (4, 5)}}
+        row = paired_seeds_row(label, seed_runs(second), seed_runs(way))
+        if row:
+            out.append(row)
+    return "\n".join(out)
 
 
 def masks_table():
@@ -628,7 +651,8 @@ def main():
     later = [load(f) for f in (os.path.join(HERE, d, "results.json")
                                for d in ("near-field", "collision-depth", "collision-depth-45", "final-second",
                                          "confirm-second", "visit-memory", "visit-memory-oracle",
-                                         "confirm-second-more", "confirm-visits", "near-field-seeds", "map-way", "confirm-way"))
+                                         "confirm-second-more", "confirm-visits", "near-field-seeds", "map-way", "confirm-way",
+                                         "confirm-way-more"))
              if os.path.isfile(f)]
     tables = {"validation": validation_table(screen, final, confirm) + f"\n\nCPU-hours of the study's runs: "
                             f"{study_hours(screen, final, confirm, *later):.1f} (one thread per run, the peers' "

@@ -587,7 +587,8 @@ TEST(BundledExperiments, LoadAndPlan) {
         std::pair{"experiments/generalisation/near-field-seeds.yaml", 3},
         std::pair{"experiments/generalisation/map-way.yaml", 2},
         std::pair{"experiments/generalisation/final-third.yaml", 5},
-        std::pair{"experiments/generalisation/confirm-way.yaml", 3}, std::pair{"configs/general.yaml", 1}}) {
+        std::pair{"experiments/generalisation/confirm-way.yaml", 3},
+        std::pair{"experiments/generalisation/confirm-way-more.yaml", 5}, std::pair{"configs/general.yaml", 1}}) {
     const CommandRun run = hernav(std::string("experiment ") + HERNAV_SOURCE_DIR + "/" + file + " --list");
     ASSERT_EQ(run.exit_code, 0) << file << ": " << run.out;
     EXPECT_EQ(listed_folders(run.out).size(), std::size_t(runs)) << file;
