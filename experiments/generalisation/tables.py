@@ -501,66 +501,45 @@ def near_field_seeds_table():
     return "\n".join(out)
 
 
-def lever_seeds_table(lever, first_folder, later_folder, name):
-    """A lever's 300-room agent over seeds 1-3 (seed 1 from `first_folder`, 2 and 3 from
-    `later_folder`, the run `name`) against the second final agent's seeds 1-3, seed k against seed
-    k, pooled with the two-level bootstrap; rooms-second/ from hernav eval for every seed but the
-    second final agent's first (final-second.yaml's own hand-made set)."""
-    vm = os.path.join(HERE, "visit-memory", "episodes")
-    fs, cs = os.path.join(HERE, "final-second", "episodes"), os.path.join(HERE, "confirm-second", "episodes")
-    first_dir, later_dir = os.path.join(HERE, first_folder, "episodes"), os.path.join(HERE, later_folder, "episodes")
+def lever_seeds_table(lever, name, folders):
+    """A lever's 300-room agent `name` over seeds (`folders`: {seed: the study folder whose
+    episodes/ holds it}; seed 1's file is <name>-<set>.csv, the others' <name>-seed-<k>-<set>.csv)
+    against the second final agent's seeds 1-5, seed k against seed k over the seeds both have,
+    pooled with the two-level bootstrap. rooms-second/ is played with hernav eval for every seed
+    but the second final agent's first (final-second.yaml's own hand-made set)."""
+    def ep(folder, file):
+        return os.path.join(HERE, folder, "episodes", f"{file}.csv")
 
-    def runs(first, later):
-        return seed_runs({1: first, **{k: later(k) for k in (2, 3)}})
+    def seed_file(k, base, set_file):
+        return f"{base}-{set_file}" if k == 1 else f"{base}-seed-{k}-{set_file}"
 
-    sets = [("validation rooms", "validation-rooms", os.path.join(fs, "final-second-validation-rooms.csv"),
-             lambda k, n: os.path.join(cs, f"final-second-seed-{k}-{n}.csv")),
-            ("development rooms (rooms/)", "development-rooms", os.path.join(fs, "final-second-development-rooms.csv"),
-             lambda k, n: os.path.join(cs, f"final-second-seed-{k}-{n}.csv")),
-            ("rooms-second/ (opened)", "second-hand-made-rooms", os.path.join(fs, "final-second-hand-made-rooms.csv"),
-             lambda k, n: os.path.join(vm, f"final-second-seed-{k}-{n}.csv"))]
     out = [f"| set | seeds | second final agent, by seed | with {lever}, by seed | pooled: without, with | "
            "Δ success (with − without), seed k against seed k |", "|---|---|---|---|---|---|"]
-    rows = []
-    for label, set_file, first, later in sets:
-        rows.append((label, runs(first, lambda k: later(k, set_file)),
-                     runs(os.path.join(first_dir, f"{name}-{set_file}.csv"),
-                          lambda k: os.path.join(later_dir, f"{name}-seed-{k}-{set_file}.csv"))))
-    out += [row for row in (paired_seeds_row(*r) for r in rows) if row]
+    sets = [("validation rooms", "validation-rooms"), ("development rooms (rooms/)", "development-rooms"),
+            ("rooms-second/ (opened)", "second-hand-made-rooms")]
+    for label, set_file in sets:
+        hand = set_file == "second-hand-made-rooms"
+        early, late = ("visit-memory", "confirm-way-more") if hand else ("confirm-second", "confirm-second-more")
+        second_folders = {1: "final-second", 2: early, 3: early, 4: late, 5: late}
+        second = {k: ep(f, "final-second-hand-made-rooms" if hand and k == 1 else seed_file(k, "final-second", set_file))
+                  for k, f in second_folders.items()}
+        with_lever = {k: ep(f, seed_file(k, name, set_file)) for k, f in folders.items()}
+        row = paired_seeds_row(label, seed_runs(second), seed_runs(with_lever))
+        if row:
+            out.append(row)
     return "\n".join(out)
 
 
 def visit_seeds_table():
     """final-visits over seeds 1-3 (visit-memory.yaml's seed 1, confirm-visits.yaml's 2 and 3)."""
-    return lever_seeds_table("the memory", "visit-memory", "confirm-visits", "final-visits")
+    return lever_seeds_table("the memory", "final-visits", {1: "visit-memory", 2: "confirm-visits", 3: "confirm-visits"})
 
 
 def way_seeds_table():
     """final-way over seeds 1-5 (map-way.yaml's seed 1, confirm-way.yaml's 2 and 3,
-    confirm-way-more.yaml's 4 and 5) against the second final agent's seeds 1-5, seed k against seed
-    k, over the seeds both have; rooms-second/ from hernav eval for every seed but the second final
-    agent's first (final-second.yaml's own hand-made set)."""
-    def ep(folder, name):
-        return os.path.join(HERE, folder, "episodes", f"{name}.csv")
-
-    out = ["| set | seeds | second final agent, by seed | with the way, by seed | pooled: without, with | "
-           "Δ success (with − without), seed k against seed k |", "|---|---|---|---|---|---|"]
-    sets = [("validation rooms", "validation-rooms"), ("development rooms (rooms/)", "development-rooms"),
-            ("rooms-second/ (opened)", "second-hand-made-rooms")]
-    for label, set_file in sets:
-        first_second = "final-second-hand-made-rooms" if set_file == "second-hand-made-rooms" else f"final-second-{set_file}"
-        early = "visit-memory" if set_file == "second-hand-made-rooms" else "confirm-second"
-        late = "confirm-way-more" if set_file == "second-hand-made-rooms" else "confirm-second-more"
-        second = {1: ep("final-second", first_second),
-                  **{k: ep(early, f"final-second-seed-{k}-{set_file}") for k in (2, 3)},
-                  **{k: ep(late, f"final-second-seed-{k}-{set_file}") for k in (4, 5)}}
-        way = {1: ep("map-way", f"final-way-{set_file}"),
-               **{k: ep("confirm-way", f"final-way-seed-{k}-{set_file}") for k in (2, 3)},
-               **{k: ep("confirm-way-more", f"final-way-seed-{k}-{set_file}") for k in (4, 5)}}
-        row = paired_seeds_row(label, seed_runs(second), seed_runs(way))
-        if row:
-            out.append(row)
-    return "\n".join(out)
+    confirm-way-more.yaml's 4 and 5)."""
+    return lever_seeds_table("the way", "final-way", {1: "map-way", 2: "confirm-way", 3: "confirm-way",
+                                                      4: "confirm-way-more", 5: "confirm-way-more"})
 
 
 def masks_table():

@@ -43,9 +43,11 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
     }
   if (latents_from.empty()) return;
   const pipeline::Config run = run_config(latents_from);
-  // The agent's depth strip after each code, so that a peer sees what the run's agent saw.
-  if (run.rl.depth_strip.on() && !config_.sim.camera.depth)
-    fail("latents_from: ", latents_from.string(), "'s agent sees a depth strip; make the env with depth=True");
+  // The agent's depth strip after each code, and its map's way's closed moves, so that a peer sees
+  // what the run's agent saw: both come from the depth image.
+  if ((run.rl.depth_strip.on() || run.rl.map_way) && !config_.sim.camera.depth)
+    fail("latents_from: ", latents_from.string(),
+         "'s agent sees depth (a depth strip or the map's way); make the env with depth=True");
   rl::LatentTransform transform;
   if (codes == Codes::agent) {
     const std::filesystem::path file = RunFiles(latents_from).agent_latest();
@@ -53,10 +55,6 @@ Task::Task(const std::string& config_file, const std::vector<std::string>& overr
     transform = rl::read_latent_transform(nn::Checkpoint::load(file), file.string());
   }
   ae::FrozenEncoder encoder(run_encoder(run, latents_from), nn::inference_precision(run.precision));
-  // The agent's depth strip after each code, and its map's way's closed moves, so that a peer sees
-  // what the run's agent saw.
-  if (run.rl.map_way && !config_.sim.camera.depth)
-    fail("latents_from: ", latents_from.string(), "'s agent has the map's way; make the env with depth=True");
   latents_ = std::make_unique<task::LatentTable>(rl::encode_scenes(
       *frames_, encoder, transform, run.rl.train.latent_cache.path(), run.rl.depth_strip, run.rl.map_way));
   if (codes == Codes::standardized)

@@ -30,6 +30,18 @@ def replay_eval(run, episodes, observation, depth=False):
     return np.array(outcomes, dtype=float), actions
 
 
+def retrained(tiny_run, tmp_path, *keys):
+    """The tiny run's agent trained again with `keys` (--set), and hernav eval --json of 20 of
+    its episodes with them."""
+    run = str(tmp_path / "run")
+    shutil.copytree(tiny_run[0], run)
+    sets = [arg for key in keys for arg in ("--set", key)]
+    run_cli("train", TINY, "--run-dir", run, "--restart", *sets)
+    metrics = json.loads(run_cli("eval", TINY, "--run-dir", run, "--episodes", "20", "--json",
+                                 *sets).stdout.splitlines()[-1])
+    return run, metrics
+
+
 def test_the_agent_replays_hernav_evals_episodes_exactly(tiny_run):
     run, metrics = tiny_run
     for observation in ("rgb", "latent"):
@@ -43,12 +55,7 @@ def test_the_agent_replays_hernav_evals_episodes_exactly(tiny_run):
 def test_an_agent_on_principal_components_takes_the_encoders_whole_code(tiny_run, tmp_path):
     """rl.train.latent_components: the agent's network sees 4 of the code's 16 numbers, and
     load_agent projects the encoder's code itself, so it still replays hernav eval exactly."""
-    run = str(tmp_path / "run")
-    shutil.copytree(tiny_run[0], run)
-    components = ("--set", "rl.train.latent_components=4")
-    run_cli("train", TINY, "--run-dir", run, "--restart", *components)
-    metrics = json.loads(run_cli("eval", TINY, "--run-dir", run, "--episodes", "20", "--json",
-                                 *components).stdout.splitlines()[-1])
+    run, metrics = retrained(tiny_run, tmp_path, "rl.train.latent_components=4")
     # The run's agent is another network than the config's without the key: one clear line.
     refused = run_cli("eval", TINY, "--run-dir", run, "--episodes", "2", check=False)
     assert refused.returncode != 0 and "made for another network" in refused.stderr
@@ -62,12 +69,7 @@ def test_an_agent_on_principal_components_takes_the_encoders_whole_code(tiny_run
 def test_an_agent_with_the_visit_memory_keeps_its_path_and_replays_hernav_eval(tiny_run, tmp_path):
     """rl.visit_memory: load_agent keeps the episode's positions itself (and needs the heading), so
     it takes hernav eval's actions exactly; reset() forgets the path."""
-    run = str(tmp_path / "run")
-    shutil.copytree(tiny_run[0], run)
-    memory = ("--set", "rl.visit_memory=true")
-    run_cli("train", TINY, "--run-dir", run, "--restart", *memory)
-    metrics = json.loads(run_cli("eval", TINY, "--run-dir", run, "--episodes", "20", "--json",
-                                 *memory).stdout.splitlines()[-1])
+    run, metrics = retrained(tiny_run, tmp_path, "rl.visit_memory=true")
     agent = hernav.load_agent(run)
     assert agent.sees_heading
     with pytest.raises(_hernav.HernavError, match="needs its heading"):
@@ -80,12 +82,7 @@ def test_an_agent_with_the_visit_memory_keeps_its_path_and_replays_hernav_eval(t
 def test_an_agent_with_the_maps_way_builds_its_map_and_replays_hernav_eval(tiny_run, tmp_path):
     """rl.map_way: load_agent maps the depth images itself, from the positions it is given, as
     hernav eval's precomputed closed moves do, so it takes the same actions; it needs depth."""
-    run = str(tmp_path / "run")
-    shutil.copytree(tiny_run[0], run)
-    way = ("--set", "rl.map_way=true")
-    run_cli("train", TINY, "--run-dir", run, "--restart", *way)
-    metrics = json.loads(run_cli("eval", TINY, "--run-dir", run, "--episodes", "20", "--json",
-                                 *way).stdout.splitlines()[-1])
+    run, metrics = retrained(tiny_run, tmp_path, "rl.map_way=true")
     agent = hernav.load_agent(run)
     assert agent.sees_depth and agent.sees_heading
     obs, info = hernav.Env(SMALL_ROOM, TINY).reset(seed=1)
@@ -101,9 +98,7 @@ def test_an_env_gives_a_peer_the_maps_way_and_following_it_reaches_the_goal(tiny
     peer_sb3.py feeds a peer). A walker that only follows it, turning towards the cell it names and
     moving when it faces it, reaches most goals of the small room, collisions fatal; a run without
     the way says so in one line."""
-    run = str(tmp_path / "run")
-    shutil.copytree(tiny_run[0], run)
-    run_cli("train", TINY, "--run-dir", run, "--restart", "--set", "rl.map_way=true", "--set", "rl.train.episodes=2")
+    run, _ = retrained(tiny_run, tmp_path, "rl.map_way=true", "rl.train.episodes=2")
     env = hernav.Env(SMALL_ROOM, TINY, latents_from=run, depth=True, task__collision_ends_episode=True)
     assert env._task.has_way
     successes, episodes = 0, 40

@@ -173,7 +173,6 @@ void WayMap::restore(const Eigen::Vector2f& start, float cell_m, const std::vect
     stamps_[c.index] = stamp_;
     since_[c.index] = c.since;
   }
-  closures_ = closures;
 }
 
 Eigen::Vector2i WayMap::cell_of(const Eigen::Vector2f& position) const {

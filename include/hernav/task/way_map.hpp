@@ -77,7 +77,8 @@ class WayMap {
                  float* out);
 
   // The replay's shortcut: a whole episode's closures, kept once, make the map of any step again
-  // with restore() and then stand_in() for each step's cell up to it.
+  // with restore() and then stand_in() for each step's cell up to it. closures() lists the moves
+  // closed since begin() or restore(), so a restored map's own list starts empty.
   const std::vector<Closure>& closures() const { return closures_; }
   void restore(const Eigen::Vector2f& start, float cell_m, const std::vector<Closure>& closures);
   void stand_in(const Eigen::Vector2f& position);
