@@ -1,7 +1,8 @@
 # hernav's default preset: small and fast, for a laptop's CPU. The whole pipeline
 # (collect -> train-ae -> train -> eval) takes a few minutes on 2 cores; the same model and
-# iteration counts on every CPU, where `precision: auto` picks the arithmetic
-# (experiments/default-preset/ has the times per CPU class).
+# iteration counts on every CPU, where `precision: auto` picks the arithmetic and
+# `conv_library: auto` the library of the fp32 convolutions (experiments/default-preset/ has the
+# times per CPU class).
 # Paths are relative to this file; run_dir is relative to the folder you run hernav from.
 # `hernav config show` lists every key with its default and meaning.
 run_dir: runs/default
@@ -9,6 +10,7 @@ seed: 1
 threads: 2
 adapt_threads: true  # drop to one thread while that is faster (a busy machine); results are the same
 precision: auto  # bf16 where the CPU has bf16 products (AMX, AVX512-BF16), else fp32
+conv_library: auto  # fp32 convolutions on oneDNN where measured faster (AVX2), else on Eigen
 sim:
   scenes: [../scenes/living_room/scene.yaml]  # thesis scale: about 781 reachable cells
   grid_size: 0.18

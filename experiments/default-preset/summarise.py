@@ -59,11 +59,13 @@ def main():
     evaluation = json.loads(open(os.path.join(run, "eval-500.json")).read().strip().splitlines()[-1])
     resolved = open(os.path.join(run, "config.resolved.yaml")).read()
     precision = re.search(r"^precision: (\w+)", resolved, re.M).group(1)
+    library = re.search(r"^conv_library: (\w+)", resolved, re.M)  # runs before it was a key: eigen
     revision = args.revision or subprocess.run(["git", "-C", HERE, "rev-parse", "--short", "HEAD"],
                                                capture_output=True, text=True).stdout.strip()
     model, isa = cpu()
     seed = int(re.search(r"^seed: (\d+)", resolved, re.M).group(1))
-    row = {"cpu": isa, "cpu_model": model, "precision": precision, "seed": seed, "revision": revision,
+    row = {"cpu": isa, "cpu_model": model, "precision": precision,
+           "conv_library": library.group(1) if library else "eigen", "seed": seed, "revision": revision,
            "preset": args.preset or preset_digest(), "date": args.date or datetime.date.today().isoformat(),
            "train_psnr_db": summary["train_psnr_db"], "validation_psnr_db": summary["validation_psnr_db"],
            "test_psnr_db": summary["test_psnr_db"], "episodes": evaluation["episodes"],

@@ -73,26 +73,55 @@ void Autoencoder<T>::set_need_input_grad(bool need) {
 }
 
 template <class T>
-void Autoencoder<T>::set_precision(nn::Precision precision) {
+void Autoencoder<T>::set_precision(nn::Precision precision, nn::ConvLibrary library) {
   nn::checked_bf16<T>("autoencoder", precision);
+  if (library == nn::ConvLibrary::automatic) fail("autoencoder: resolve the convolutions' library before setting it");
+  if (library == nn::ConvLibrary::onednn && !std::is_same_v<T, float>) fail("autoencoder: oneDNN runs float models only");
   fc1_.set_precision(precision);
   fc2_.set_precision(precision);
   if (linear_) linear_->set_precision(precision);
   precision_ = precision;
+  library_ = library;
 }
 
-// In bf16 the blocks hand each other bf16 activations (nn/bf16.hpp); the images, the dense
-// layers and the loss see fp32, converted at the ends of the encoder's and the decoder's blocks.
+namespace {
+
+// The blocks on oneDNN in A (bfloat16 or float): the NCHW images or gradients converted to NHWC
+// at the chain's start and back at its end (nn/nhwc.hpp).
+template <class A>
+const nn::Tensor<float>& blocks_on_dnnl(auto& blocks, nn::Nhwc<A>& in, nn::Tensor<float>& out,
+                                        const nn::Tensor<float>& x) {
+  nn::to_nhwc(x, in);
+  const nn::Nhwc<A>* h = &in;
+  for (auto& b : blocks) h = &b->forward(*h);
+  nn::to_nchw(*h, out);
+  return out;
+}
+
+template <class A>
+const nn::Tensor<float>& blocks_backward_on_dnnl(auto& blocks, nn::GradientBuffers<A>& buffers,
+                                                 nn::Tensor<float>& grad_out, const nn::Tensor<float>& dy) {
+  nn::Nhwc<A>& first = buffers.spare(nullptr);
+  nn::to_nhwc(dy, first);
+  const nn::Nhwc<A>* g = &first;
+  for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) g = &(*it)->backward(*g, buffers);
+  if (g->size())
+    nn::to_nchw(*g, grad_out);
+  else
+    grad_out.resize({});  // the first layer computes no input gradient
+  return grad_out;
+}
+
+}  // namespace
+
+// On oneDNN the blocks hand each other NHWC activations (nn/nhwc.hpp); the images, the dense
+// layers and the loss see fp32 NCHW, converted at the ends of the encoder's and the decoder's
+// blocks.
 template <class T>
-const nn::Tensor<T>& Autoencoder<T>::run_blocks(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& x) {
+const nn::Tensor<T>& Autoencoder<T>::run_blocks(auto& blocks, DnnlEnds& io, const nn::Tensor<T>& x) {
   if constexpr (std::is_same_v<T, float>) {
-    if (precision_ == nn::Precision::bf16) {
-      nn::to_bf16(x, io.in);
-      const nn::Tensor<nn::bfloat16>* h = &io.in;
-      for (auto& b : blocks) h = &b->forward(*h);
-      nn::to_fp32(*h, io.out);
-      return io.out;
-    }
+    if (precision_ == nn::Precision::bf16) return blocks_on_dnnl(blocks, io.in16, io.out, x);
+    if (library_ == nn::ConvLibrary::onednn) return blocks_on_dnnl(blocks, io.in32, io.out, x);
   }
   const nn::Tensor<T>* h = &x;
   for (auto& b : blocks) h = &b->forward(*h);
@@ -100,19 +129,10 @@ const nn::Tensor<T>& Autoencoder<T>::run_blocks(auto& blocks, Bf16Ends& io, cons
 }
 
 template <class T>
-const nn::Tensor<T>& Autoencoder<T>::run_blocks_backward(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& dy) {
+const nn::Tensor<T>& Autoencoder<T>::run_blocks_backward(auto& blocks, DnnlEnds& io, const nn::Tensor<T>& dy) {
   if constexpr (std::is_same_v<T, float>) {
-    if (precision_ == nn::Precision::bf16) {
-      nn::Tensor<nn::bfloat16>& dy16 = gradients_.spare(nullptr);
-      nn::to_bf16(dy, dy16);
-      const nn::Tensor<nn::bfloat16>* g = &dy16;
-      for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) g = &(*it)->backward(*g, gradients_);
-      if (g->size())
-        nn::to_fp32(*g, io.grad_out);
-      else
-        io.grad_out.resize({});  // the first layer computes no input gradient
-      return io.grad_out;
-    }
+    if (precision_ == nn::Precision::bf16) return blocks_backward_on_dnnl(blocks, gradients16_, io.grad_out, dy);
+    if (library_ == nn::ConvLibrary::onednn) return blocks_backward_on_dnnl(blocks, gradients32_, io.grad_out, dy);
   }
   const nn::Tensor<T>* g = &dy;
   for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) g = &(*it)->backward(*g);

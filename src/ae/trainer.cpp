@@ -161,7 +161,8 @@ void start_from_pca(Autoencoder<float>& model, const Normalizer& normalizer, con
 }  // namespace
 
 TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::path& dataset_dir,
-                               const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision) {
+                               const std::filesystem::path& run_dir, std::uint64_t seed, nn::Precision precision,
+                               nn::ConvLibrary library) {
   const auto began = std::chrono::steady_clock::now();
   config.model.validate("ae.model");
   const TrainConfig& tc = config.train;
@@ -174,7 +175,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   if (frames.train.empty()) fail(dataset_dir.string(), ": no training frame left after ae.train.validation_frames");
 
   Autoencoder<float> model(config.model, seed);
-  model.set_precision(precision);
+  model.set_precision(precision, library);
   nn::Adam<float> adam(model.params().size(), {tc.learning_rate, 0.9, 0.999, 1e-8});
   // The three means and deviations come from every training-room frame, held-out ones included.
   Normalizer normalizer = Normalizer::fit(train);
@@ -230,10 +231,11 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
     last_validation = history.validation[i];
     last_test = history.test[i];
   }
-  // In fp32 no result depends on the thread count (nn/conv.cpp), so each step may follow the
-  // machine's load. oneDNN's bf16 weight gradients do depend on it, and its primitives keep the
-  // count they were made with (docs/nn.md), so bf16 stays on `threads`.
-  ThreadTuner step_threads = precision == nn::Precision::bf16 ? ThreadTuner(1) : phase_tuner();
+  // On Eigen no result depends on the thread count (nn/conv.cpp), so each step may follow the
+  // machine's load. oneDNN's weight gradients (bf16, or fp32 on oneDNN) do depend on it, and its
+  // primitives keep the count they were made with (docs/nn.md), so those stay on `threads`.
+  const bool on_dnnl = precision == nn::Precision::bf16 || library == nn::ConvLibrary::onednn;
+  ThreadTuner step_threads = on_dnnl ? ThreadTuner(1) : phase_tuner();
   for (std::int64_t it = start; it < tc.iterations; ++it) {
     double loss = 0;
     step_threads.run([&] {
@@ -293,7 +295,7 @@ TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::pa
   // changes while they are measured).
   const nn::Checkpoint best_file = nn::Checkpoint::load(files.ae_best());
   Autoencoder<float> chosen(config.model, seed);
-  chosen.set_precision(precision);
+  chosen.set_precision(precision, library);
   const Normalizer chosen_normalizer = get_model(best_file, files.ae_best().string(), chosen);
   const SubsetScore on_train = evaluate(chosen, chosen_normalizer, train, train_subset, tc.eval_batch_size);
   const SubsetScore on_validation = held_out ? evaluate(chosen, chosen_normalizer, train, validation_subset, tc.eval_batch_size)

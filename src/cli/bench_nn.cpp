@@ -1,4 +1,5 @@
-// `hernav bench nn [CONFIG] [--json] [--res 64,128,256] [--threads N] [--precision P]`: time the thesis's networks
+// `hernav bench nn [CONFIG] [--json] [--res 64,128,256] [--threads N] [--precision P] [--conv-library L]`:
+// time the thesis's networks
 // on our kernels (pipeline/bench_nn.hpp measures): the autoencoder's forward pass and training
 // step at each resolution and one DRQN double-Q update.
 #include <iomanip>
@@ -12,9 +13,10 @@
 namespace hernav::cli {
 namespace {
 
-std::vector<std::string> precision_words() {
+template <class Enum>
+std::vector<std::string> words_of() {
   std::vector<std::string> words;
-  for (const auto& n : enum_names(nn::Precision{})) words.emplace_back(n.word);
+  for (const auto& n : enum_names(Enum{})) words.emplace_back(n.word);
   return words;
 }
 
@@ -24,7 +26,7 @@ void add_bench_nn(CLI::App& bench) {
   struct Options {
     ConfigOptions config;
     pipeline::NnBenchOptions bench;
-    std::string precision;
+    std::string precision, conv_library;
     bool json = false;
   };
   auto* nn = bench.add_subcommand("nn", "time the autoencoder and the DRQN update on hernav's kernels");
@@ -37,7 +39,10 @@ void add_bench_nn(CLI::App& bench) {
   nn->add_option("--threads", opt->bench.threads, "worker threads (default: the config's threads)")
       ->check(CLI::Range(1, 256));
   nn->add_option("--precision", opt->precision, "the networks' precision (default: the config's precision)")
-      ->check(CLI::IsMember(precision_words()));
+      ->check(CLI::IsMember(words_of<nn::Precision>()));
+  nn->add_option("--conv-library", opt->conv_library,
+                 "the library of the autoencoder's fp32 convolutions (default: the config's conv_library)")
+      ->check(CLI::IsMember(words_of<nn::ConvLibrary>()));
   nn->add_option("--iters", opt->bench.iters, "timed autoencoder runs (median)")->check(CLI::Range(1, 1000));
   nn->add_option("--drqn-iters", opt->bench.drqn_iters, "timed DRQN updates (median)")->check(CLI::Range(1, 100000));
   nn->callback([opt] {
@@ -45,12 +50,14 @@ void add_bench_nn(CLI::App& bench) {
     pipeline::NnBenchOptions options = opt->bench;
     options.config_networks = !opt->config.file.empty() || !opt->config.overrides.empty();
     if (!opt->precision.empty()) options.precision = config::from_name<nn::Precision>(opt->precision);
+    if (!opt->conv_library.empty()) options.conv_library = config::from_name<nn::ConvLibrary>(opt->conv_library);
     const pipeline::NnBenchResult r = pipeline::bench_nn(opt->config.load(), options);
     if (opt->json) {
       std::cout << pipeline::to_json(r).str() << "\n";
       return;
     }
-    std::cout << std::fixed << "threads " << r.threads << ", " << config::name_of(r.precision) << " ("
+    std::cout << std::fixed << "threads " << r.threads << ", " << config::name_of(r.precision)
+              << (r.precision == nn::Precision::fp32 ? " on " + std::string(config::name_of(r.conv_library)) : "") << " ("
               << nn::cpu_isa() << "), peak RSS " << std::setprecision(1) << r.peak_rss_mb << " MB\n"
               << std::setprecision(4);
     for (const auto& a : r.autoencoder)

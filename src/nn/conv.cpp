@@ -118,14 +118,19 @@ void check_input(const char* layer, const Shape& s, int channels) {
 
 }  // namespace
 
-// ------------------------------------------------------------------------------- Bf16Pass
+// ------------------------------------------------------------------------------- DnnlPass
 
-Tensor<bfloat16>& Bf16Pass::forward(bool transposed, const Tensor<bfloat16>& x, const Shape& out, int stride,
-                                    const Epilogue& epilogue, const float* weight, const float* bias) {
+template <class A>
+DnnlPass<A>::DnnlPass() = default;
+template <class A>
+DnnlPass<A>::~DnnlPass() = default;
+
+template <class A>
+Nhwc<A>& DnnlPass<A>::forward(bool transposed, const Nhwc<A>& x, const Shape& out, int stride,
+                              const Epilogue<A>& epilogue, const float* weight, const float* bias) {
   // A stride-1 transposed convolution runs flipped, a stride-2 one as its adjoint (dnnl_conv.hpp).
-  const DnnlConv::Kind kind = !transposed ? DnnlConv::Kind::conv
-                              : stride == 1 ? DnnlConv::Kind::flipped
-                                            : DnnlConv::Kind::deconv;
+  using Kind = typename DnnlConv<A>::Kind;
+  const Kind kind = !transposed ? Kind::conv : stride == 1 ? Kind::flipped : Kind::deconv;
   y.resize(out);
   // The primitives for this input shape and epilogue, made the first time they are met
   // (training and evaluation batches differ; each keeps its own); those of this shape made for
@@ -135,7 +140,7 @@ Tensor<bfloat16>& Bf16Pass::forward(bool transposed, const Tensor<bfloat16>& x, 
     if (d->fits(x.shape(), epilogue)) last = d.get();
   if (!last) {
     std::erase_if(made, [&](const auto& d) { return d->fits_shape(x.shape(), epilogue); });
-    made.push_back(std::make_unique<DnnlConv>(kind, x.shape(), out[1], stride, epilogue));
+    made.push_back(std::make_unique<DnnlConv<A>>(kind, x.shape(), out[1], stride, epilogue));
     last = made.back().get();
   }
   last->forward(x, weight, bias, y, epilogue.skip);
@@ -143,13 +148,41 @@ Tensor<bfloat16>& Bf16Pass::forward(bool transposed, const Tensor<bfloat16>& x, 
   return y;
 }
 
-void Bf16Pass::backward(const char* layer, const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx, bool need_input_grad,
-                        float* weight_grad, float* bias_grad) {
-  if (!last) fail(layer, ": bf16 backward without a bf16 forward");
+template <class A>
+void DnnlPass<A>::backward(const char* layer, const Nhwc<A>& dz, Nhwc<A>& dx, bool need_input_grad,
+                           float* weight_grad, float* bias_grad) {
+  if (!last) fail(layer, ": oneDNN backward without a oneDNN forward");
   if (dz.shape() != y.shape()) fail(layer, ": gradient shape ", dz.shape().str(), " != output ", y.shape().str());
   dx.resize(need_input_grad ? input->shape() : Shape{});
   last->backward(dz, need_input_grad ? &dx : nullptr, weight_grad, bias_grad);
 }
+
+template struct DnnlPass<bfloat16>;
+template struct DnnlPass<float>;
+
+namespace {
+
+// A layer's oneDNN passes: float layers only (a double layer, for the finite-difference tests,
+// has none).
+template <class T, class A>
+Nhwc<A>& dnnl_forward(const char* layer, bool transposed, DnnlPass<A>& pass, const Nhwc<A>& x, const Shape& out,
+                      int stride, const Epilogue<A>& epilogue, const T* weight, const T* bias) {
+  if constexpr (!std::is_same_v<T, float>)
+    fail(layer, ": oneDNN runs float layers only");
+  else
+    return pass.forward(transposed, x, out, stride, epilogue, weight, bias);
+}
+
+template <class T, class A>
+void dnnl_backward(const char* layer, DnnlPass<A>& pass, const Nhwc<A>& dz, Nhwc<A>& dx, bool need_input_grad,
+                   T* weight_grad, T* bias_grad) {
+  if constexpr (!std::is_same_v<T, float>)
+    fail(layer, ": oneDNN runs float layers only");
+  else
+    pass.backward(layer, dz, dx, need_input_grad, weight_grad, bias_grad);
+}
+
+}  // namespace
 
 // ---------------------------------------------------------------------------------- Conv2d
 
@@ -296,21 +329,25 @@ Tensor<T>& Conv2d<T>::backward(const Tensor<T>& dy) {
 }
 
 template <class T>
-Tensor<bfloat16>& Conv2d<T>::forward(const Tensor<bfloat16>& x, const Epilogue& epilogue) {
-  if constexpr (!std::is_same_v<T, float>) {
-    fail("conv2d: bf16 runs float layers only");
-  } else {
-    return bf16_.forward(false, x, output_shape(x.shape()), stride_, epilogue, params_.value(weight_),
-                         params_.value(bias_));
-  }
+Nhwc<bfloat16>& Conv2d<T>::forward(const Nhwc<bfloat16>& x, const Epilogue<bfloat16>& epilogue) {
+  return dnnl_forward("conv2d", false, bf16_, x, output_shape(x.shape()), stride_, epilogue, params_.value(weight_),
+                      params_.value(bias_));
 }
 
 template <class T>
-void Conv2d<T>::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx) {
-  if constexpr (std::is_same_v<T, float>)
-    bf16_.backward("conv2d", dz, dx, need_input_grad, params_.grad(weight_), params_.grad(bias_));
-  else
-    fail("conv2d: bf16 runs float layers only");
+Nhwc<float>& Conv2d<T>::forward(const Nhwc<float>& x, const Epilogue<float>& epilogue) {
+  return dnnl_forward("conv2d", false, f32_, x, output_shape(x.shape()), stride_, epilogue, params_.value(weight_),
+                      params_.value(bias_));
+}
+
+template <class T>
+void Conv2d<T>::backward(const Nhwc<bfloat16>& dz, Nhwc<bfloat16>& dx) {
+  dnnl_backward("conv2d", bf16_, dz, dx, need_input_grad, params_.grad(weight_), params_.grad(bias_));
+}
+
+template <class T>
+void Conv2d<T>::backward(const Nhwc<float>& dz, Nhwc<float>& dx) {
+  dnnl_backward("conv2d", f32_, dz, dx, need_input_grad, params_.grad(weight_), params_.grad(bias_));
 }
 
 // -------------------------------------------------------------------------- ConvTranspose2d
@@ -462,21 +499,25 @@ Tensor<T>& ConvTranspose2d<T>::backward(const Tensor<T>& dy) {
 }
 
 template <class T>
-Tensor<bfloat16>& ConvTranspose2d<T>::forward(const Tensor<bfloat16>& x, const Epilogue& epilogue) {
-  if constexpr (!std::is_same_v<T, float>) {
-    fail("conv_transpose2d: bf16 runs float layers only");
-  } else {
-    return bf16_.forward(true, x, output_shape(x.shape()), stride_, epilogue, params_.value(weight_),
-                         params_.value(bias_));
-  }
+Nhwc<bfloat16>& ConvTranspose2d<T>::forward(const Nhwc<bfloat16>& x, const Epilogue<bfloat16>& epilogue) {
+  return dnnl_forward("conv_transpose2d", true, bf16_, x, output_shape(x.shape()), stride_, epilogue,
+                      params_.value(weight_), params_.value(bias_));
 }
 
 template <class T>
-void ConvTranspose2d<T>::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>& dx) {
-  if constexpr (std::is_same_v<T, float>)
-    bf16_.backward("conv_transpose2d", dz, dx, need_input_grad, params_.grad(weight_), params_.grad(bias_));
-  else
-    fail("conv_transpose2d: bf16 runs float layers only");
+Nhwc<float>& ConvTranspose2d<T>::forward(const Nhwc<float>& x, const Epilogue<float>& epilogue) {
+  return dnnl_forward("conv_transpose2d", true, f32_, x, output_shape(x.shape()), stride_, epilogue,
+                      params_.value(weight_), params_.value(bias_));
+}
+
+template <class T>
+void ConvTranspose2d<T>::backward(const Nhwc<bfloat16>& dz, Nhwc<bfloat16>& dx) {
+  dnnl_backward("conv_transpose2d", bf16_, dz, dx, need_input_grad, params_.grad(weight_), params_.grad(bias_));
+}
+
+template <class T>
+void ConvTranspose2d<T>::backward(const Nhwc<float>& dz, Nhwc<float>& dx) {
+  dnnl_backward("conv_transpose2d", f32_, dz, dx, need_input_grad, params_.grad(weight_), params_.grad(bias_));
 }
 
 template class Conv2d<float>;

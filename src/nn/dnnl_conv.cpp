@@ -24,7 +24,8 @@ using dnnl::prop_kind;
 using dt = memory::data_type;
 using tag = memory::format_tag;
 
-DnnlConv::DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, const Epilogue& epilogue)
+template <class A>
+DnnlConv<A>::DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, const Epilogue<A>& epilogue)
     : kind_(kind),
       input_(input),
       threads_(dnnl_threads()),
@@ -34,13 +35,13 @@ DnnlConv::DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, 
   // deconvolutions were 2-4x slower on our shapes): that convolution maps our output (the large
   // side) to our input, and torch's (in, out, 3, 3) weights are its (out, in, 3, 3) ones.
   const bool deconv = kind == Kind::deconv;
-  if (kind == Kind::flipped && stride != 1) fail("bf16 transposed convolution: only stride 1 runs flipped");
+  if (kind == Kind::flipped && stride != 1) fail("oneDNN transposed convolution: only stride 1 runs flipped");
   const int batch = input[0], in_channels = input[1], in_height = input[2], in_width = input[3];
   const int large_channels = deconv ? out_channels : in_channels, small_channels = deconv ? in_channels : out_channels;
   const int large_height = deconv ? in_height * stride : in_height, large_width = deconv ? in_width * stride : in_width;
   const int small_height = (large_height - 1) / stride + 1, small_width = (large_width - 1) / stride + 1;
-  large_ = bf16_activation({batch, large_channels, large_height, large_width});
-  small_ = bf16_activation({batch, small_channels, small_height, small_width});
+  large_ = nhwc_activation<A>({batch, large_channels, large_height, large_width});
+  small_ = nhwc_activation<A>({batch, small_channels, small_height, small_width});
   const memory::dims weight_dims{small_channels, large_channels, 3, 3};
   // A flipped layer's turned (in, out, 3, 3) kernels are the convolution's (out, in) ones stored
   // in iohw order.
@@ -49,7 +50,7 @@ DnnlConv::DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, 
     turned_.resize(user_weights_.get_size() / sizeof(float));
     turned_grad_.resize(turned_.size());
   }
-  const memory::desc any_weights(weight_dims, dt::bf16, tag::any), any_diff_weights(weight_dims, dt::f32, tag::any);
+  const memory::desc any_weights(weight_dims, dnnl_type<A>(), tag::any), any_diff_weights(weight_dims, dt::f32, tag::any);
   bias_ = memory::desc({small_channels}, dt::f32, tag::x);
   const memory::desc& bias_desc = bias_;
   const memory::dims strides{stride, stride}, pad{1, 1};
@@ -119,21 +120,24 @@ DnnlConv::DnnlConv(Kind kind, const Shape& input, int out_channels, int stride, 
   if (!deconv) diff_bias_ = memory(bias_desc, engine);
 }
 
-bool DnnlConv::fits_shape(const Shape& input, const Epilogue& epilogue) const {
+template <class A>
+bool DnnlConv<A>::fits_shape(const Shape& input, const Epilogue<A>& epilogue) const {
   return input == input_ && epilogue.leaky_slope == slope_ && (epilogue.skip != nullptr) == has_skip_;
 }
 
-bool DnnlConv::fits(const Shape& input, const Epilogue& epilogue) const {
+template <class A>
+bool DnnlConv<A>::fits(const Shape& input, const Epilogue<A>& epilogue) const {
   return fits_shape(input, epilogue) && threads_ == dnnl_threads();
 }
 
-void DnnlConv::forward(const Tensor<bfloat16>& x, const float* weights, const float* bias, Tensor<bfloat16>& y,
-                       const Tensor<bfloat16>* skip) {
+template <class A>
+void DnnlConv<A>::forward(const Nhwc<A>& x, const float* weights, const float* bias, Nhwc<A>& y,
+                          const Nhwc<A>* skip) {
   if ((skip != nullptr) != has_skip_)
-    fail("bf16 convolution: made ", has_skip_ ? "with" : "without", " a residual input, called ",
+    fail("oneDNN convolution: made ", has_skip_ ? "with" : "without", " a residual input, called ",
          skip ? "with one" : "without");
   if (skip && skip->shape() != y.shape())
-    fail("bf16 convolution: residual input ", skip->shape().str(), " != output ", y.shape().str());
+    fail("oneDNN convolution: residual input ", skip->shape().str(), " != output ", y.shape().str());
   if (kind_ == Kind::flipped) {
     turn_kernels(weights, turned_.data(), turned_.size());
     weights = turned_.data();
@@ -164,7 +168,8 @@ void DnnlConv::forward(const Tensor<bfloat16>& x, const float* weights, const fl
   }
 }
 
-void DnnlConv::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>* dx, float* weight_grad, float* bias_grad) {
+template <class A>
+void DnnlConv<A>::backward(const Nhwc<A>& dz, Nhwc<A>* dx, float* weight_grad, float* bias_grad) {
   const bool conv = kind_ != Kind::deconv;
   const memory grad = memory_of(conv ? small_ : large_, dz.data());
   if (dx) {
@@ -209,5 +214,8 @@ void DnnlConv::backward(const Tensor<bfloat16>& dz, Tensor<bfloat16>* dx, float*
     add_channel_sums(dz, bias_grad);
   }
 }
+
+template class DnnlConv<bfloat16>;
+template class DnnlConv<float>;
 
 }  // namespace hernav::nn

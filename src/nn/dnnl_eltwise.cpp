@@ -24,10 +24,10 @@ void check_same(const char* what, const Shape& a, const Shape& b) {
 
 }  // namespace
 
-void add_bias_in_place(Tensor<bfloat16>& y, const float* bias, std::optional<float> slope,
-                       const Tensor<bfloat16>* skip) {
-  if (skip) check_same("bf16 residual sum", y.shape(), skip->shape());
-  const memory::desc data = bf16_activation(y.shape()), channels = per_channel(y.shape());
+template <class A>
+void add_bias_in_place(Nhwc<A>& y, const float* bias, std::optional<float> slope, const Nhwc<A>* skip) {
+  if (skip) check_same("oneDNN residual sum", y.shape(), skip->shape());
+  const memory::desc data = nhwc_activation<A>(y.shape()), channels = per_channel(y.shape());
   dnnl::post_ops ops;
   if (slope) ops.append_eltwise(1.0f, algorithm::eltwise_relu, *slope, 0.0f);
   if (skip) ops.append_binary(algorithm::binary_add, data);
@@ -44,12 +44,13 @@ void add_bias_in_place(Tensor<bfloat16>& y, const float* bias, std::optional<flo
   dnnl_stream().wait();
 }
 
-void leaky_relu_backward(const Tensor<bfloat16>& y, Tensor<bfloat16>& d, float slope, const Tensor<bfloat16>* add) {
-  check_same("bf16 LeakyReLU gradient", y.shape(), d.shape());
-  const memory::desc data = bf16_activation(y.shape());
+template <class A>
+void leaky_relu_backward(const Nhwc<A>& y, Nhwc<A>& d, float slope, const Nhwc<A>* add) {
+  check_same("oneDNN LeakyReLU gradient", y.shape(), d.shape());
+  const memory::desc data = nhwc_activation<A>(y.shape());
   memory d_memory = memory_of(data, d.data());
   if (add) {
-    check_same("bf16 gradient sum", d.shape(), add->shape());
+    check_same("oneDNN gradient sum", d.shape(), add->shape());
     const dnnl::binary::primitive_desc sum(dnnl::binary::desc(algorithm::binary_add, data, data, data), dnnl_engine());
     dnnl::binary(sum).execute(dnnl_stream(),
                               {{DNNL_ARG_SRC_0, d_memory}, {DNNL_ARG_SRC_1, memory_of(data, add->data())},
@@ -70,23 +71,31 @@ void leaky_relu_backward(const Tensor<bfloat16>& y, Tensor<bfloat16>& d, float s
   dnnl_stream().wait();
 }
 
-void add_channel_sums(const Tensor<bfloat16>& d, float* sums) {
+template <class A>
+void add_channel_sums(const Nhwc<A>& d, float* sums) {
   // By hand: oneDNN 2.6 runs this reduction on its reference kernel (ten times a convolution's
   // time). Fixed chunks of pixels summed in a fixed order, so no thread count changes the result.
   const long channels = d.dim(1), pixels = static_cast<long>(d.size()) / channels;
   constexpr long chunks = 64;
   std::vector<float> partial(static_cast<std::size_t>(chunks * channels), 0.0f);
-  const bfloat16* data = d.data();
+  const A* data = d.data();
 #pragma omp parallel for schedule(static) if (d.size() > 1 << 16)
   for (long k = 0; k < chunks; ++k) {
     float* out = partial.data() + k * channels;
     for (long p = pixels * k / chunks; p < pixels * (k + 1) / chunks; ++p) {
-      const bfloat16* pixel = data + p * channels;
+      const A* pixel = data + p * channels;
       for (long c = 0; c < channels; ++c) out[c] += static_cast<float>(pixel[c]);
     }
   }
   for (long k = 0; k < chunks; ++k)
     for (long c = 0; c < channels; ++c) sums[c] += partial[static_cast<std::size_t>(k * channels + c)];
 }
+
+template void add_bias_in_place(Nhwc<bfloat16>&, const float*, std::optional<float>, const Nhwc<bfloat16>*);
+template void add_bias_in_place(Nhwc<float>&, const float*, std::optional<float>, const Nhwc<float>*);
+template void leaky_relu_backward(const Nhwc<bfloat16>&, Nhwc<bfloat16>&, float, const Nhwc<bfloat16>*);
+template void leaky_relu_backward(const Nhwc<float>&, Nhwc<float>&, float, const Nhwc<float>*);
+template void add_channel_sums(const Nhwc<bfloat16>&, float*);
+template void add_channel_sums(const Nhwc<float>&, float*);
 
 }  // namespace hernav::nn

@@ -24,12 +24,8 @@ dnnl::stream& dnnl_stream() {
 int dnnl_threads() { return omp_in_parallel() ? 1 : omp_get_max_threads(); }
 
 memory::dims dnnl_dims(const Shape& s) {
-  if (s.rank() != 4) fail("bf16: expected an (N, C, H, W) tensor, got ", s.str());
+  if (s.rank() != 4) fail("oneDNN: expected an (N, C, H, W) tensor, got ", s.str());
   return {s[0], s[1], s[2], s[3]};
-}
-
-memory::desc bf16_activation(const Shape& s) {
-  return memory::desc(dnnl_dims(s), memory::data_type::bf16, memory::format_tag::nhwc);
 }
 
 memory::desc fp32_nchw(const Shape& s) {

@@ -3,7 +3,9 @@
 #pragma once
 #include <oneapi/dnnl/dnnl.hpp>
 
-#include "hernav/nn/bf16.hpp"
+#include <type_traits>
+
+#include "hernav/nn/nhwc.hpp"
 
 namespace hernav::nn {
 
@@ -12,8 +14,17 @@ dnnl::stream& dnnl_stream();  // the calling thread's
 
 // (N, C, H, W) as oneDNN dims.
 dnnl::memory::dims dnnl_dims(const Shape& s);
-// A bf16 activation (nn/bf16.hpp: NHWC order) and an fp32 one in NCHW order.
-dnnl::memory::desc bf16_activation(const Shape& s);
+// oneDNN's name for an element type of the oneDNN path: bfloat16 or float.
+template <class A>
+constexpr dnnl::memory::data_type dnnl_type() {
+  static_assert(std::is_same_v<A, bfloat16> || std::is_same_v<A, float>, "the oneDNN path runs bf16 or fp32");
+  return std::is_same_v<A, bfloat16> ? dnnl::memory::data_type::bf16 : dnnl::memory::data_type::f32;
+}
+// An activation of the oneDNN path (nn/nhwc.hpp: NHWC order), and an fp32 one in NCHW order.
+template <class A>
+dnnl::memory::desc nhwc_activation(const Shape& s) {
+  return dnnl::memory::desc(dnnl_dims(s), dnnl_type<A>(), dnnl::memory::format_tag::nhwc);
+}
 dnnl::memory::desc fp32_nchw(const Shape& s);
 
 // The threads a primitive made now would plan for: one inside an OpenMP parallel region (where

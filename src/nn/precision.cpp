@@ -44,4 +44,11 @@ Precision inference_precision(Precision recorded) {
   return recorded == Precision::fp32 || !cpu_has_bf16() ? Precision::fp32 : Precision::bf16;
 }
 
+ConvLibrary resolve_conv_library(ConvLibrary requested) {
+  if (requested != ConvLibrary::automatic) return requested;
+  // Measured faster on AVX2 only (experiments/nn-speed/); AVX-512 and the bf16 classes keep the
+  // reference until they are measured.
+  return dnnl::get_effective_cpu_isa() == dnnl::cpu_isa::avx2 ? ConvLibrary::onednn : ConvLibrary::eigen;
+}
+
 }  // namespace hernav::nn

@@ -64,26 +64,48 @@ Tensor<T>& ResidualBlock<T, Layer>::backward(const Tensor<T>& dy) {
 }
 
 template <class T, template <class> class Layer>
-Tensor<bfloat16>& ResidualBlock<T, Layer>::forward(const Tensor<bfloat16>& x) {
+template <class A>
+Nhwc<A>& ResidualBlock<T, Layer>::dnnl_forward(const Nhwc<A>& x) {
   const float slope = static_cast<float>(act_.slope);
-  Tensor<bfloat16>& a = c1_.forward(x, {slope});
-  Tensor<bfloat16>& b = c2_.forward(a, {slope});
+  Nhwc<A>& a = c1_.forward(x, {slope});
+  Nhwc<A>& b = c2_.forward(a, {slope});
   return c3_.forward(b, {std::nullopt, &a});
 }
 
 template <class T, template <class> class Layer>
-Tensor<bfloat16>& ResidualBlock<T, Layer>::backward(const Tensor<bfloat16>& dy, GradientBuffers& buffers) {
+template <class A>
+Nhwc<A>& ResidualBlock<T, Layer>::dnnl_backward(const Nhwc<A>& dy, GradientBuffers<A>& buffers) {
   const float slope = static_cast<float>(act_.slope);
-  Tensor<bfloat16>& d_b = buffers.spare(&dy);
+  Nhwc<A>& d_b = buffers.spare(&dy);
   c3_.backward(dy, d_b);
-  leaky_relu_backward(c2_.bf16_output(), d_b, slope);
+  leaky_relu_backward(c2_.template dnnl_output<A>(), d_b, slope);
   // dL/da through c2 and through the skip, then through c1's LeakyReLU.
-  Tensor<bfloat16>& d_a = buffers.spare(&dy, &d_b);
+  Nhwc<A>& d_a = buffers.spare(&dy, &d_b);
   c2_.backward(d_b, d_a);
-  leaky_relu_backward(c1_.bf16_output(), d_a, slope, &dy);
-  Tensor<bfloat16>& dx = buffers.spare(&d_a);  // dy and d_b are spent
+  leaky_relu_backward(c1_.template dnnl_output<A>(), d_a, slope, &dy);
+  Nhwc<A>& dx = buffers.spare(&d_a);  // dy and d_b are spent
   c1_.backward(d_a, dx);
   return dx;
+}
+
+template <class T, template <class> class Layer>
+Nhwc<bfloat16>& ResidualBlock<T, Layer>::forward(const Nhwc<bfloat16>& x) {
+  return dnnl_forward(x);
+}
+
+template <class T, template <class> class Layer>
+Nhwc<float>& ResidualBlock<T, Layer>::forward(const Nhwc<float>& x) {
+  return dnnl_forward(x);
+}
+
+template <class T, template <class> class Layer>
+Nhwc<bfloat16>& ResidualBlock<T, Layer>::backward(const Nhwc<bfloat16>& dy, GradientBuffers<bfloat16>& buffers) {
+  return dnnl_backward(dy, buffers);
+}
+
+template <class T, template <class> class Layer>
+Nhwc<float>& ResidualBlock<T, Layer>::backward(const Nhwc<float>& dy, GradientBuffers<float>& buffers) {
+  return dnnl_backward(dy, buffers);
 }
 
 template class ResidualBlock<float, Conv2d>;

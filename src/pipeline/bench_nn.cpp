@@ -48,6 +48,7 @@ NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options) {
   NnBenchResult r;
   r.threads = set_thread_count(options.threads > 0 ? options.threads : config.threads);
   r.precision = nn::resolve_precision(options.precision.value_or(config.precision));
+  r.conv_library = nn::resolve_conv_library(options.conv_library.value_or(config.conv_library));
   ae::ModelConfig model = options.config_networks ? config.ae.model : ae::ModelConfig{};
   const rl::NetworkConfig network = options.config_networks
                                         ? rl::network_for(config.rl, config.ae.model.latent, sim::action_count(config.sim.actions))
@@ -61,7 +62,7 @@ NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options) {
   for (const int res : resolutions) {
     model.resolution = res;
     ae::Autoencoder<float> net(model, 1);
-    net.set_precision(r.precision);
+    net.set_precision(r.precision, r.conv_library);
     nn::Adam<float> adam(net.params().size(), {1e-3, 0.9, 0.999, 1e-8});
     nn::Tensor<float> x({r.batch, model.channels, res, res});
     Rng rng(7);
@@ -117,6 +118,7 @@ JsonObject to_json(const NnBenchResult& r) {
       .add("drqn_gflops", r.drqn_gflops)
       .add("threads", r.threads)
       .add("precision", config::name_of(r.precision))
+      .add("conv_library", config::name_of(r.conv_library))
       .add("cpu_isa", nn::cpu_isa())
       .add("peak_rss_mb", r.peak_rss_mb);
   return json;

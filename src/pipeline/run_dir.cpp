@@ -11,8 +11,10 @@ std::filesystem::path run_folder(const Config& config) {
 }
 
 PreparedRun prepare_run_dir(Config& config, std::string_view command) {
-  // The precision as this machine runs it (auto becomes fp32 or bf16), so the file says what ran.
+  // The precision and the convolutions' library as this machine runs them (auto becomes fp32 or
+  // bf16, eigen or onednn), so the file says what ran.
   config.precision = nn::resolve_precision(config.precision);
+  config.conv_library = nn::resolve_conv_library(config.conv_library);
   PreparedRun run{run_folder(config), std::nullopt};
   make_directories(run.dir);
   if (mpi::rank() != 0) return run;  // under MPI rank 0 alone writes the run's files

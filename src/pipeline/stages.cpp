@@ -16,14 +16,15 @@ ae::CollectSummary collect(Config config) {
 
 ae::TrainSummary train_ae(Config config) {
   const int threads = set_thread_count(config.threads, config.adapt_threads);
-  const auto run = prepare_run_dir(config, "train-ae");  // resolves config.precision
+  const auto run = prepare_run_dir(config, "train-ae");  // resolves config.precision and conv_library
   const nn::Precision precision = config.precision;
   settle_run_folder(run.dir, Stage::train_ae, config.ae.train.resume, RunFiles(run.dir).ae_latest());
   log::info("train-ae: ", config.ae.train.iterations, " iterations at ", config.ae.model.resolution, "x",
-            config.ae.model.resolution, ", ", threads, " threads, ", config::name_of(precision), " (",
-            nn::cpu_isa(), ")");
+            config.ae.model.resolution, ", ", threads, " threads, ", config::name_of(precision),
+            precision == nn::Precision::fp32 ? cat(" on ", config::name_of(config.conv_library)) : std::string(),
+            " (", nn::cpu_isa(), ")");
   return ae::train_autoencoder(config.ae, ae::dataset_dir(config.dataset, run.dir), run.dir,
-                               static_cast<std::uint64_t>(config.seed), precision);
+                               static_cast<std::uint64_t>(config.seed), precision, config.conv_library);
 }
 
 rl::AgentTrainSummary train(Config config, int stop_after) {

@@ -185,4 +185,20 @@ TEST(Cli, PrecisionFollowsTheCpu) {
       << typo.out;
 }
 
+// The convolutions' library: auto resolves per CPU class (oneDNN on AVX2, nn/precision.hpp) and
+// says which it took; a name it does not know is one line.
+TEST(Cli, ConvLibraryFollowsTheCpuClass) {
+  const std::string bench = "-q bench nn --json --res 32 --drqn-iters 2 --iters 1 --precision fp32 --conv-library ";
+  const CommandRun avx2 = hernav(bench + "auto", "ONEDNN_MAX_CPU_ISA=AVX2");
+  EXPECT_EQ(avx2.exit_code, 0) << avx2.out;
+  EXPECT_NE(avx2.out.find("\"conv_library\": \"onednn\""), std::string::npos) << avx2.out;
+  const CommandRun eigen = hernav(bench + "eigen", "ONEDNN_MAX_CPU_ISA=AVX2");
+  EXPECT_EQ(eigen.exit_code, 0) << eigen.out;
+  EXPECT_NE(eigen.out.find("\"conv_library\": \"eigen\""), std::string::npos) << eigen.out;
+  const CommandRun typo = hernav("-q bench nn --json --res 32 --set conv_library=mkl");
+  EXPECT_EQ(typo.exit_code, 1);
+  EXPECT_NE(typo.out.find("--set conv_library: expected one of {auto, eigen, onednn}, got 'mkl'"), std::string::npos)
+      << typo.out;
+}
+
 }  // namespace

@@ -12,7 +12,7 @@
 
 #include "hernav/ae/model_config.hpp"
 #include "hernav/nn/activation.hpp"
-#include "hernav/nn/bf16.hpp"
+#include "hernav/nn/nhwc.hpp"
 #include "hernav/nn/dense.hpp"
 #include "hernav/nn/optim.hpp"
 #include "hernav/nn/precision.hpp"
@@ -44,9 +44,10 @@ class Autoencoder {
   // dL/dx after backward, when set_need_input_grad(true) (off by default: training never needs it).
   const nn::Tensor<T>& input_grad() const { return *input_grad_; }
   void set_need_input_grad(bool need);
-  // The layers' arithmetic (nn/precision.hpp; resolved): fp32 by default, or bf16 through
-  // oneDNN for float models (activations between the blocks in bf16, nn/bf16.hpp).
-  void set_precision(nn::Precision precision);
+  // The layers' arithmetic and the library of the fp32 convolutions (nn/precision.hpp; both
+  // resolved): fp32 on Eigen by default; bf16 through oneDNN, or fp32 convolutions on oneDNN,
+  // for float models (activations between the blocks in NHWC order, nn/nhwc.hpp).
+  void set_precision(nn::Precision precision, nn::ConvLibrary library = nn::ConvLibrary::eigen);
   nn::Precision precision() const { return precision_; }
 
   // Starts the linear path at a linear code (`basis`: inputs x latent, orthonormal columns;
@@ -74,21 +75,25 @@ class Autoencoder {
   nn::Reshape<T> unflatten_;
   std::vector<std::unique_ptr<nn::DecoderBlock<T>>> decoder_;
   nn::LeakyRelu<T> act_;
-  // bf16: a chain of blocks' bf16 input, and the fp32 output and input gradient at its ends; the
-  // gradients in between live in gradients_, shared by both chains.
-  struct Bf16Ends {
-    nn::Tensor<nn::bfloat16> in;
+  // On oneDNN: a chain of blocks' NHWC input (bf16 or fp32), and the NCHW output and input
+  // gradient at its ends; the gradients in between live in the GradientBuffers, shared by both
+  // chains.
+  struct DnnlEnds {
+    nn::Nhwc<nn::bfloat16> in16;
+    nn::Nhwc<float> in32;
     nn::Tensor<T> out, grad_out;
   };
-  // The blocks, run in fp32 or (float models) in bf16 between conversions at their ends.
-  const nn::Tensor<T>& run_blocks(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& x);
-  const nn::Tensor<T>& run_blocks_backward(auto& blocks, Bf16Ends& io, const nn::Tensor<T>& dy);
-  Bf16Ends encoder_io_, decoder_io_;
-  nn::GradientBuffers gradients_;
+  // The blocks, run on Eigen or (float models) on oneDNN between conversions at their ends.
+  const nn::Tensor<T>& run_blocks(auto& blocks, DnnlEnds& io, const nn::Tensor<T>& x);
+  const nn::Tensor<T>& run_blocks_backward(auto& blocks, DnnlEnds& io, const nn::Tensor<T>& dy);
+  DnnlEnds encoder_io_, decoder_io_;
+  nn::GradientBuffers<nn::bfloat16> gradients16_;
+  nn::GradientBuffers<float> gradients32_;
   nn::Tensor<T> z_, z_act_, reconstruction_, loss_grad_, input_grad_sum_;
   const nn::Tensor<T>* input_grad_ = nullptr;
   bool need_input_grad_ = false;
   nn::Precision precision_ = nn::Precision::fp32;
+  nn::ConvLibrary library_ = nn::ConvLibrary::eigen;
 };
 
 }  // namespace hernav::ae

@@ -32,9 +32,11 @@ struct TrainSummary {
 };
 
 // `precision` (resolved: fp32 or bf16) is the networks' arithmetic, in training and in its
-// validations; weights, Adam and the loss stay fp32, and checkpoints are the same either way.
+// validations, and `library` (resolved) runs the fp32 convolutions (nn/precision.hpp); weights,
+// Adam and the loss stay fp32, and checkpoints are the same either way.
 TrainSummary train_autoencoder(const AeConfig& config, const std::filesystem::path& dataset_dir,
                                const std::filesystem::path& run_dir, std::uint64_t seed,
-                               nn::Precision precision = nn::Precision::fp32);
+                               nn::Precision precision = nn::Precision::fp32,
+                               nn::ConvLibrary library = nn::ConvLibrary::eigen);
 
 }  // namespace hernav::ae

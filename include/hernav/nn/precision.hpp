@@ -36,6 +36,22 @@ Precision resolve_precision(Precision requested);
 // (bf16 where it has bf16 products), else fp32, the same numbers rounded less.
 Precision inference_precision(Precision recorded);
 
+// Which library runs the autoencoder's convolutions in fp32 (bf16 runs them on oneDNN always).
+// eigen: hernav's im2col GEMMs (nn/conv.hpp), the reference the tests compare against, the same
+// bits on any thread count. onednn: oneDNN's JIT convolutions on NHWC activations (nn/nhwc.hpp),
+// the bf16 path's primitives in fp32; their weight gradients sum over the batch in an order that
+// depends on the thread count, as bf16's do. `auto` picks per instruction-set class as measured
+// (experiments/nn-speed/, "oneDNN's fp32 convolutions"): onednn on AVX2, eigen on the classes
+// not measured yet. Only train-ae and `hernav bench nn` train or time with it; the frozen encoder
+// that feeds the agent encodes fp32 on Eigen everywhere, so every place that encodes agrees.
+// The top-level config key `conv_library` chooses.
+enum class ConvLibrary { automatic, eigen, onednn };
+constexpr auto enum_names(ConvLibrary) {
+  return config::names<ConvLibrary>(
+      {{ConvLibrary::automatic, "auto"}, {ConvLibrary::eigen, "eigen"}, {ConvLibrary::onednn, "onednn"}});
+}
+ConvLibrary resolve_conv_library(ConvLibrary requested);
+
 // For a layer's set_precision: whether it runs bf16, failing on an unresolved precision or on
 // bf16 for a layer that is not float.
 template <class T>

@@ -19,17 +19,23 @@ class ResidualBlock {
   Shape output_shape(const Shape& input) const;
   Tensor<T>& forward(const Tensor<T>& x);
   Tensor<T>& backward(const Tensor<T>& dy);
-  // The same in bf16 (float blocks only; nn/bf16.hpp), the LeakyReLUs and the sum fused into
-  // the layers' passes where oneDNN can; the gradients live in the network's shared buffers
-  // (dy may be one of them), dL/dx in one that is returned.
-  Tensor<bfloat16>& forward(const Tensor<bfloat16>& x);
-  Tensor<bfloat16>& backward(const Tensor<bfloat16>& dy, GradientBuffers& buffers);
+  // The same on oneDNN in bf16 or fp32 (float blocks only; nn/nhwc.hpp), the LeakyReLUs and the
+  // sum fused into the layers' passes where oneDNN can; the gradients live in the network's
+  // shared buffers (dy may be one of them), dL/dx in one that is returned.
+  Nhwc<bfloat16>& forward(const Nhwc<bfloat16>& x);
+  Nhwc<float>& forward(const Nhwc<float>& x);
+  Nhwc<bfloat16>& backward(const Nhwc<bfloat16>& dy, GradientBuffers<bfloat16>& buffers);
+  Nhwc<float>& backward(const Nhwc<float>& dy, GradientBuffers<float>& buffers);
   double forward_flops(const Shape& input) const;
 
   // False for a network's first block: skips dL/dx of its first layer.
   void set_need_input_grad(bool need) { c1_.need_input_grad = need; }
 
  private:
+  template <class A>
+  Nhwc<A>& dnnl_forward(const Nhwc<A>& x);
+  template <class A>
+  Nhwc<A>& dnnl_backward(const Nhwc<A>& dy, GradientBuffers<A>& buffers);
   Layer<T> c1_, c2_, c3_;
   LeakyRelu<T> act_;
 };

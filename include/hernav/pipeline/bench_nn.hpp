@@ -19,6 +19,7 @@ struct NnBenchOptions {
   std::vector<int> resolutions;  // empty: 64, 128 and 256, or ae.model.resolution with config_networks
   int threads = 0;               // 0: the config's threads
   std::optional<nn::Precision> precision;  // empty: the config's precision
+  std::optional<nn::ConvLibrary> conv_library;  // empty: the config's conv_library
   int iters = 3;                 // timed autoencoder runs (median)
   int drqn_iters = 50;           // timed DRQN updates (median)
 };
@@ -34,6 +35,7 @@ struct NnBenchResult {
   };
   int threads = 0;
   nn::Precision precision = nn::Precision::fp32;  // both networks' (resolved)
+  nn::ConvLibrary conv_library = nn::ConvLibrary::eigen;  // the autoencoder's fp32 convolutions' (resolved)
   int batch = 32;
   std::vector<Autoencoder> autoencoder;  // by increasing resolution
   int drqn_sequence = 8;
@@ -49,7 +51,7 @@ NnBenchResult bench_nn(const Config& config, const NnBenchOptions& options);
 
 // {"ae_forward_s": {"64": ..., ...}, "ae_train_step_s": {...}, "ae_forward_gflops": {...},
 //  "ae_train_step_gflops": {...}, "drqn_update_ms": ..., "drqn_update_gflop": ..., "drqn_gflops": ...,
-//  "threads": ..., "precision": ..., "cpu_isa": ..., "peak_rss_mb": ...}
+//  "threads": ..., "precision": ..., "conv_library": ..., "cpu_isa": ..., "peak_rss_mb": ...}
 JsonObject to_json(const NnBenchResult& result);
 
 }  // namespace hernav::pipeline

@@ -21,6 +21,8 @@ struct Config {
   bool adapt_threads = true;
   // fp32 until the default preset's bf16 autoencoder is shown as good as its fp32 one (experiments/bf16/).
   nn::Precision precision = nn::Precision::fp32;
+  // Eigen, the reference (the same bits on any thread count), unless a preset asks for speed.
+  nn::ConvLibrary conv_library = nn::ConvLibrary::eigen;
   sim::SimConfig sim;
   task::TaskConfig task;
   ae::DatasetConfig dataset;
@@ -41,7 +43,12 @@ struct Config {
             "arithmetic of the networks' products (the autoencoder's convolutions and dense layers in "
             "train-ae, the Q-network's LSTM and dense layers in train and eval): fp32 (Eigen, portable), "
             "bf16 (operands and activations in bfloat16 through oneDNN; fp32 accumulation, weights, Adam and "
-            "loss), or auto (bf16 where the CPU has AMX, else fp32); docs/nn.md");
+            "loss), or auto (bf16 where the CPU has AMX or AVX512-BF16, else fp32); docs/nn.md");
+    v.field("conv_library", conv_library,
+            "which library runs the autoencoder's convolutions in fp32 in train-ae and bench nn (bf16 runs on "
+            "oneDNN always): eigen (hernav's own, the same bits on any thread count), onednn (oneDNN's JIT "
+            "kernels; faster on AVX2; train-ae then keeps `threads`), or auto (per CPU class as measured: "
+            "onednn on AVX2, else eigen); the agent's encoder runs on eigen everywhere; docs/nn.md");
     v.section("sim", sim);
     v.section("task", task);
     v.section("dataset", dataset);
