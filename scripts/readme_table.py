@@ -61,7 +61,10 @@ def default_preset_rows():
         seeds = sorted(r["seed"] for r in mine)
         timed = [r["pipeline_s"] for r in mine if r.get("pipeline_s")]
         took = f"; {span(timed, '{:.0f}')} s" if timed else ""
-        where = f"{mine[0]['cpu_model']}, {mine[0]['precision']}, {max(r['date'] for r in mine)}"
+        arithmetic = mine[0]["precision"]
+        if arithmetic == "fp32" and mine[0].get("conv_library") == "onednn":
+            arithmetic += " on oneDNN"
+        where = f"{mine[0]['cpu_model']}, {arithmetic}, {max(r['date'] for r in mine)}"
         rows.append((f"`make demo`, {isa} ({where}), seeds {', '.join(map(str, seeds))}",
                      f"{span([r['test_psnr_db'] for r in mine], '{:.1f}')} dB unseen rooms; "
                      f"{span([100 * r['success_rate'] for r in mine], '{:.1f}')} % success{took}",

@@ -5,6 +5,7 @@
 and the stages' seconds. A run of the same CPU, precision, seed and revision replaces its row.
 
     summarise.py RUN [collect=S train-ae=S train=S eval=S] [--revision R]
+    summarise.py --table [--preset DIGEST]   (the README's table of a preset's rows; run nothing)
 
 Without the stages' seconds (a run on a busy machine) the row gives no time. The revision is the
 source tree's (git HEAD) unless --revision names the one the binary was built from.
@@ -45,8 +46,32 @@ def cpu():
     return model, "other"
 
 
+def table(preset):
+    """The rows of one preset as the README's markdown table."""
+    runs = [r for r in json.load(open(RESULTS))["runs"] if r["preset"] == preset]
+    lines = ["| CPU (class) | precision | seed | PSNR train / held-out / unseen rooms | greedy success "
+             "(500 episodes) | SPL | collect / train-ae / train / eval | pipeline |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        arithmetic = r["precision"] + (" on oneDNN" if r.get("conv_library") == "onednn" else "")
+        low, high = r["success_ci95"]
+        sec = r.get("seconds") or {}
+        stages = " / ".join(f"{sec[k]:.0f}" for k in ("collect", "train-ae", "train", "eval")) + " s" if sec else "-"
+        lines.append(f"| {r['cpu_model']} ({r['cpu']}) | {arithmetic} | {r['seed']} | {r['train_psnr_db']:.1f} / "
+                     f"{r['validation_psnr_db']:.1f} / {r['test_psnr_db']:.1f} dB | {100 * r['success_rate']:.1f} % "
+                     f"({100 * low:.1f}–{100 * high:.1f}) | {r['spl']:.2f} | {stages} | "
+                     + (f"{r['pipeline_s']:.0f} s |" if r.get("pipeline_s") else "- |"))
+    return "\n".join(lines)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    if "--table" in os.sys.argv:
+        parser.add_argument("--table", action="store_true")
+        parser.add_argument("--preset")
+        args = parser.parse_args()
+        print(table(args.preset or preset_digest()))
+        return
     parser.add_argument("run")
     parser.add_argument("seconds", nargs="*", help="STAGE=SECONDS of each stage")
     parser.add_argument("--revision")

@@ -6,7 +6,11 @@ medians. The networks: table A.3's autoencoder at 64², 128² and 256² and the 
 64² (its linear path included); the DRQN update of the thesis's head and of the default preset's.
 
     compare.py --python build/venv-sb3/bin/python [--hernav build/bin/hernav] [--rounds 3]
-               [--precision auto] [--json experiments/nn-speed/results/NAME.json]
+               [--precision auto] [--conv-library auto [eigen ...]]
+               [--json experiments/nn-speed/results/NAME.json]
+
+With several --conv-library values hernav runs once per library in each round: the first gives the
+ratios, the others are timed beside it (keys "hernav/LIBRARY NETWORK").
     compare.py --table experiments/nn-speed/results/NAME.json   (the README's table of one file)
 """
 import argparse
@@ -27,16 +31,17 @@ def cpu():
     return re.search(r"^model name\s*:\s*(.+)$", info, re.M).group(1).strip()
 
 
-def hernav_bench(hernav, precision, default):
-    """{network: seconds} from one `hernav bench nn --json`."""
-    args = [hernav, "-q", "bench", "nn", "--threads", "2", "--precision", precision, "--json"]
+def hernav_bench(hernav, precision, library, default):
+    """{network: seconds} from one `hernav bench nn --json`, and the precision and library it resolved."""
+    args = [hernav, "-q", "bench", "nn", "--threads", "2", "--precision", precision, "--conv-library", library,
+            "--json"]
     if default:
         args.insert(4, os.path.join(ROOT, "configs", "default.yaml"))
     out = json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout.strip().splitlines()[-1])
     prefix = "default" if default else "thesis"
     times = {f"{prefix} ae {res}": s for res, s in out["ae_train_step_s"].items()}
     times[f"{prefix} drqn"] = out["drqn_update_ms"] / 1e3
-    return times, out["precision"]
+    return times, out["precision"], out["conv_library"]
 
 
 def torch_bench(python, what, bf16, extra):
@@ -48,10 +53,14 @@ def torch_bench(python, what, bf16, extra):
 
 
 def one_round(args):
-    times = {}
-    for default in (False, True):
-        ours, precision = hernav_bench(args.hernav, args.precision, default)
-        times.update({f"hernav {k}": v for k, v in ours.items()})
+    times, resolved = {}, None
+    for i, library in enumerate(args.conv_library):
+        for default in (False, True):
+            ours, precision, used = hernav_bench(args.hernav, args.precision, library, default)
+            name = "hernav" if i == 0 else f"hernav/{used}"
+            times.update({f"{name} {k}": v for k, v in ours.items()})
+            if i == 0:
+                resolved = (precision, used)
     for bf16 in [kind == "bf16" for kind in args.torch]:
         kind = "bf16" if bf16 else "fp32"
         for res in (64, 128, 256):
@@ -60,7 +69,7 @@ def one_round(args):
         times[f"torch {kind} thesis drqn"] = torch_bench(args.python, "drqn", bf16, [])
         times[f"torch {kind} default drqn"] = torch_bench(
             args.python, "drqn", bf16, ["--preset", "default", "--components", "64", "--lstm", "64", "--fc", "128"])
-    return times, precision
+    return times, resolved
 
 
 def table(path):
@@ -69,12 +78,16 @@ def table(path):
         r = json.load(f)
     m = r["median_s"]
     kinds = r.get("torch_precisions", ["fp32", "bf16"])
-    lines = [f"{r['cpu']}, {r['threads']} threads, hernav precision {r['precision']}, {len(r['rounds'])} rounds "
-             f"(medians, seconds per step):", "",
-             "| network | hernav | " + " | ".join(f"PyTorch {k}" for k in kinds) + " | hernav / the faster |",
-             "|---|---|" + "---|" * len(kinds) + "---|"]
+    library = r.get("conv_library", "eigen")  # files from before the key: hernav's own convolutions
+    others = sorted({k.split(" ", 1)[0] for k in m if k.startswith("hernav/")})
+    lines = [f"{r['cpu']}, {r['threads']} threads, hernav precision {r['precision']}"
+             + (f" (convolutions on {library})" if r["precision"] == "fp32" else "")
+             + f", {len(r['rounds'])} rounds (medians, seconds per step):", "",
+             "| network | hernav | " + "".join(f"{o} | " for o in others)
+             + " | ".join(f"PyTorch {k}" for k in kinds) + " | hernav / the faster |",
+             "|---|---|" + "---|" * (len(others) + len(kinds)) + "---|"]
     for net, ratio in r["ratio_to_faster_pytorch"].items():
-        lines.append(f"| {net} | {m['hernav ' + net]:.4f} | "
+        lines.append(f"| {net} | {m['hernav ' + net]:.4f} | " + "".join(f"{m[f'{o} {net}']:.4f} | " for o in others)
                      + " | ".join(f"{m[f'torch {k} {net}']:.4f}" for k in kinds) + f" | **{ratio:.2f}×** |")
     return "\n".join(lines)
 
@@ -86,6 +99,8 @@ def main():
     parser.add_argument("--hernav", default=os.path.join(ROOT, "build", "bin", "hernav"))
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--precision", default="auto")
+    parser.add_argument("--conv-library", nargs="+", default=["auto"], choices=["auto", "eigen", "onednn"],
+                        help="the library of hernav's fp32 convolutions; the first gives the ratios")
     parser.add_argument("--json")
     parser.add_argument("--torch", nargs="+", choices=["fp32", "bf16"], default=["fp32", "bf16"],
                         help="PyTorch's precisions to time (where the CPU has no bf16 instructions, autocast "
@@ -96,13 +111,13 @@ def main():
         return
     if not args.python:
         parser.error("--python: a Python with PyTorch is needed to run the comparison")
-    rounds, precision = [], None
+    rounds, resolved = [], None
     for r in range(args.rounds):
-        times, precision = one_round(args)
+        times, resolved = one_round(args)
         rounds.append(times)
         print(f"round {r + 1}: " + ", ".join(f"{k} {v:.4f}" for k, v in times.items()), file=sys.stderr)
     median = {k: statistics.median(t[k] for t in rounds) for k in rounds[0]}
-    networks = [k[len("hernav "):] for k in median if k.startswith("hernav ")]
+    networks = [k[len("hernav "):] for k in median if k.startswith("hernav ")]  # not "hernav/..."
     ratios = {}
     for net in networks:
         best = min(median[f"torch {kind} {net}"] for kind in args.torch)
@@ -110,7 +125,8 @@ def main():
         print(f"{net}: hernav {median['hernav ' + net]:.4f} s, "
               + ", ".join(f"PyTorch {kind} {median[f'torch {kind} {net}']:.4f} s" for kind in args.torch)
               + f": {ratios[net]:.2f}x the faster", file=sys.stderr)
-    result = {"cpu": cpu(), "threads": 2, "precision": precision, "torch_precisions": args.torch, "rounds": rounds,
+    result = {"cpu": cpu(), "threads": 2, "precision": resolved[0], "conv_library": resolved[1],
+              "torch_precisions": args.torch, "rounds": rounds,
               "median_s": median, "ratio_to_faster_pytorch": ratios}
     if args.json:
         with open(args.json, "w") as f:
