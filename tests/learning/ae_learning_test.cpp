@@ -24,7 +24,7 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   s.dataset.frames_per_scene = 64;
   ae::collect(s.dataset, s.sim, s.task, s.dir, 3);
   s.ae.train.iterations = 400;
-  const auto full = ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 11, test::precision());
+  const auto full = ae::train_autoencoder(s.ae, s.data_dir(), s.dir, 11, test::precision(), test::conv_library());
   std::ifstream csv(s.dir / "ae_loss.csv");
   std::string header, row;
   std::getline(csv, header);
@@ -84,15 +84,15 @@ TEST(TrainAe, LowersTheLossAndResumesWithTheSameOptimiserState) {
   r.ae.train.augment.brightness = 0.2;
   ae::collect(r.dataset, r.sim, r.task, r.dir, 3);
   r.ae.train.iterations = 100;
-  ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11, test::precision());
+  ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11, test::precision(), test::conv_library());
   r.ae.train.iterations = 150;
-  EXPECT_TRUE(ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11, test::precision()).resumed);
+  EXPECT_TRUE(ae::train_autoencoder(r.ae, r.data_dir(), r.dir, 11, test::precision(), test::conv_library()).resumed);
   AeRun straight("straight");
   straight.dataset = s.dataset;
   straight.ae.train.augment = r.ae.train.augment;
   ae::collect(straight.dataset, straight.sim, straight.task, straight.dir, 3);
   straight.ae.train.iterations = 150;
-  ae::train_autoencoder(straight.ae, straight.data_dir(), straight.dir, 11, test::precision());
+  ae::train_autoencoder(straight.ae, straight.data_dir(), straight.dir, 11, test::precision(), test::conv_library());
   const auto a = nn::Checkpoint::load(RunFiles(r.dir).ae_latest());
   const auto b = nn::Checkpoint::load(RunFiles(straight.dir).ae_latest());
   EXPECT_TRUE(a.get("adam.m").bytes == b.get("adam.m").bytes);
