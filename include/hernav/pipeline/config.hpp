@@ -41,7 +41,8 @@ struct Config {
             "keep a core busy); no result depends on the thread count (docs/scaling.md)");
     v.field("precision", precision,
             "arithmetic of the networks' products (the autoencoder's convolutions and dense layers in "
-            "train-ae, the Q-network's LSTM and dense layers in train and eval): fp32 (Eigen, portable), "
+            "train-ae, the Q-network's LSTM and dense layers in train and eval): fp32 (portable; the "
+            "autoencoder's convolutions on the library conv_library names), "
             "bf16 (operands and activations in bfloat16 through oneDNN; fp32 accumulation, weights, Adam and "
             "loss), or auto (bf16 where the CPU has AMX or AVX512-BF16, else fp32); docs/nn.md");
     v.field("conv_library", conv_library,
