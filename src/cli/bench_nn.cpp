@@ -1,7 +1,6 @@
 // `hernav bench nn [CONFIG] [--json] [--res 64,128,256] [--threads N] [--precision P] [--conv-library L]`:
-// time the thesis's networks
-// on our kernels (pipeline/bench_nn.hpp measures): the autoencoder's forward pass and training
-// step at each resolution and one DRQN double-Q update.
+// time the thesis's networks on our kernels (pipeline/bench_nn.hpp measures): the autoencoder's
+// forward pass and training step at each resolution and one DRQN double-Q update.
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -11,16 +10,6 @@
 #include "hernav/pipeline/bench_nn.hpp"
 
 namespace hernav::cli {
-namespace {
-
-template <class Enum>
-std::vector<std::string> words_of() {
-  std::vector<std::string> words;
-  for (const auto& n : enum_names(Enum{})) words.emplace_back(n.word);
-  return words;
-}
-
-}  // namespace
 
 void add_bench_nn(CLI::App& bench) {
   struct Options {
@@ -39,10 +28,10 @@ void add_bench_nn(CLI::App& bench) {
   nn->add_option("--threads", opt->bench.threads, "worker threads (default: the config's threads)")
       ->check(CLI::Range(1, 256));
   nn->add_option("--precision", opt->precision, "the networks' precision (default: the config's precision)")
-      ->check(CLI::IsMember(words_of<nn::Precision>()));
+      ->check(CLI::IsMember(config::word_list<nn::Precision>()));
   nn->add_option("--conv-library", opt->conv_library,
                  "the library of the autoencoder's fp32 convolutions (default: the config's conv_library)")
-      ->check(CLI::IsMember(words_of<nn::ConvLibrary>()));
+      ->check(CLI::IsMember(config::word_list<nn::ConvLibrary>()));
   nn->add_option("--iters", opt->bench.iters, "timed autoencoder runs (median)")->check(CLI::Range(1, 1000));
   nn->add_option("--drqn-iters", opt->bench.drqn_iters, "timed DRQN updates (median)")->check(CLI::Range(1, 100000));
   nn->callback([opt] {

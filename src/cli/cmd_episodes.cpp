@@ -54,7 +54,7 @@ void add_episodes_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--seed", options->seed, "seed of the draw")->capture_default_str();
   command->add_option("--goals", options->goals, "goal cells: any, or train / validation (task.goal_split)")
-      ->check(CLI::IsMember({"train", "validation", "any"}))
+      ->check(CLI::IsMember(config::word_list<task::GoalSet>()))
       ->capture_default_str();
   command->footer(
       "The config gives the grid (sim.grid_size) and the task (task.success_distance, task.max_steps); `hernav eval`\n"

@@ -35,7 +35,7 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--goals", options->goals,
                       "goals to evaluate on: train, validation (held-out goal blocks, task.goal_split) or any; "
                       "repeatable, each into <run-dir>/eval-<goals> (default: rl.eval.goals, into <run-dir>/eval)")
-      ->check(CLI::IsMember({"train", "validation", "any"}));
+      ->check(CLI::IsMember(config::word_list<task::GoalSet>()));
   auto* count =
       command->add_option("--episodes", options->episodes, "greedy episodes (default: rl.eval.episodes)")->check(CLI::Range(1, 10000000));
   command

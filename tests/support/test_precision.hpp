@@ -14,20 +14,22 @@
 
 namespace hernav::test {
 
+// The option an environment variable names, or `unset` when it is empty or not set.
+template <config::NamedEnum E>
+E named_in_environment(const char* variable, E unset) {
+  const char* word = std::getenv(variable);
+  if (!word || !*word) return unset;
+  const auto named = config::from_name<E>(word);
+  if (!named) fail(variable, ": expected one of {", config::words_of<E>(), "}, got '", word, "'");
+  return *named;
+}
+
 inline nn::Precision precision() {
-  const char* word = std::getenv("HERNAV_TEST_PRECISION");
-  if (!word || !*word) return nn::Precision::fp32;
-  const auto named = config::from_name<nn::Precision>(word);
-  if (!named) fail("HERNAV_TEST_PRECISION: expected fp32, bf16 or auto, got '", word, "'");
-  return nn::resolve_precision(*named);
+  return nn::resolve_precision(named_in_environment("HERNAV_TEST_PRECISION", nn::Precision::fp32));
 }
 
 inline nn::ConvLibrary conv_library() {
-  const char* word = std::getenv("HERNAV_TEST_CONV_LIBRARY");
-  if (!word || !*word) return nn::ConvLibrary::eigen;
-  const auto named = config::from_name<nn::ConvLibrary>(word);
-  if (!named) fail("HERNAV_TEST_CONV_LIBRARY: expected eigen, onednn or auto, got '", word, "'");
-  return nn::resolve_conv_library(*named);
+  return nn::resolve_conv_library(named_in_environment("HERNAV_TEST_CONV_LIBRARY", nn::ConvLibrary::eigen));
 }
 
 }  // namespace hernav::test

@@ -78,11 +78,19 @@ constexpr std::optional<E> from_name(std::string_view word) {
   return std::nullopt;
 }
 
-// The words of an option in table order, comma-separated: "mse, huber".
+// The words of an option in table order: {"mse", "huber"} (a command line's choices).
+template <NamedEnum E>
+std::vector<std::string> word_list() {
+  std::vector<std::string> words;
+  for (const auto& n : enum_names(E{})) words.emplace_back(n.word);
+  return words;
+}
+
+// The same, comma-separated: "mse, huber".
 template <NamedEnum E>
 std::string words_of() {
   std::string list;
-  for (const auto& n : enum_names(E{})) list += (list.empty() ? "" : ", ") + std::string(n.word);
+  for (const std::string& word : word_list<E>()) list += (list.empty() ? "" : ", ") + word;
   return list;
 }
 
