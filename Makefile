@@ -26,7 +26,7 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-python-env:
+python-env: deps
 	@scripts/python-env.sh $(PYTHON_ENV)
 
 test: python-env

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages hernav builds and runs with (or, given names, those packages:
-# scripts/fuzz.sh asks for clang). Does nothing when all are present.
+# scripts/fuzz.sh asks for clang). Does nothing when all are present. Python 3 is among them:
+# make demo's plan (scripts/demo_plan.py) and make test's virtual environment need it, and a
+# bare Debian has none.
 set -euo pipefail
 packages=("$@")
 [ ${#packages[@]} -gt 0 ] || packages=(
@@ -9,6 +11,7 @@ packages=("$@")
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libgtest-dev zlib1g-dev libdnnl-dev
   libopenmpi-dev openmpi-bin
+  python3 python3-venv python3-dev
 )
 missing=()
 for p in "${packages[@]}"; do
