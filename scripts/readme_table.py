@@ -72,6 +72,22 @@ def default_preset_rows():
     return rows
 
 
+def fresh_clone_rows():
+    """A fresh clone's whole make demo on a bare machine, the latest per CPU class (experiments/default-preset)."""
+    clones = load("default-preset", "results.json").get("fresh_clones", [])
+    rows = []
+    for isa in ("AMX", "AVX512-BF16", "AVX-512", "AVX2"):
+        mine = sorted((c for c in clones if c["cpu"] == isa), key=lambda c: c["date"])
+        if not mine:
+            continue
+        c = mine[-1]
+        minutes, seconds = divmod(round(c["make_demo_s"]), 60)
+        rows.append((f"fresh clone's whole `make demo`, {c['machine']}, {isa} ({c['cpu_model']}, {c['date']})",
+                     f"{minutes} min {seconds} s: packages {c['deps_s']:.0f} s, build {c['build_s']:.0f} s, "
+                     f"pipeline {c['pipeline_s']:.0f} s", "target: 12 min", link("default-preset")))
+    return rows
+
+
 def table_a4_rows():
     """Table A.4's rows 1-5 under hernav's rules on held-out goals (experiments/table-a4)."""
     rows = []
@@ -173,7 +189,7 @@ def throughput_row():
 
 
 def table():
-    rows = (default_preset_rows() + table_a4_rows() + unseen_rooms_row() +
+    rows = (default_preset_rows() + fresh_clone_rows() + table_a4_rows() + unseen_rooms_row() +
             sealed_test_row("final", "final", "rooms never seen, first sealed test (compass + depth)") +
             sealed_test_row("final-second", "final-second",
                             "rooms never seen, second sealed test (camera 45° down)") +
