@@ -29,9 +29,12 @@ git clone -q /src /root/hernav && cd /root/hernav
 t0=$(date +%s%N); make deps; t1=$(date +%s%N); make demo; t2=$(date +%s%N)
 echo "bare_machine: deps_ms=$(( (t1 - t0) / 1000000 )) rest_ms=$(( (t2 - t1) / 1000000 ))"
 EOF
+model=$(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+echo "# experiments/default-preset/bare_machine.sh: a fresh clone of $revision in a bare Debian 12 (debootstrap" \
+  "--variant=minbase bookworm), make demo with CCACHE_DISABLE=1; $model, $(nproc) cores, $(date -u +%FT%TZ)" > "$root.log"
 chroot "$root" /bin/bash /root/demo.sh 2>&1 \
   | grep -v -E "^(Preparing to unpack|Unpacking|Setting up|Selecting previously|\(Reading database|Processing triggers|update-alternatives)" \
-  > "$root.log"
+  >> "$root.log"
 times=$(grep -o "deps_ms=[0-9]* rest_ms=[0-9]*" "$root.log")
 pipeline=$(grep -o "demo: done in [0-9]* s" "$root.log" | grep -o "[0-9]*")
 python3 "$here/fresh_clone.py" $times pipeline_s="$pipeline" --revision "$revision" --log "$root.log" \
