@@ -1,15 +1,18 @@
 // How fast can oneDNN run the autoencoder's convolutions on this CPU at all? Times, with the
 // same oneDNN hernav links (fp32, NHWC activations, OMP_NUM_THREADS threads), each 3x3 layer of
-// table A.3's autoencoder (or the default preset's) at 64x64, batch 32: forward, backward data
-// and backward weights, alone, median of 5 after a warm-up; then one large sgemm (2048^3) as the
-// CPU's practical peak. The sum over layers is a floor under any training step built on these
-// kernels (it leaves out the dense layers, the element-wise passes, the loss and Adam).
+// table A.3's autoencoder (or the default preset's) at 64x64 (or RES), batch 32: forward,
+// backward data and backward weights, alone, median of 5 after a warm-up; then one large sgemm
+// (2048^3) as the CPU's practical peak. The sum over layers is a floor under any training step
+// built on these kernels (it leaves out the dense layers, the element-wise passes, the loss and
+// Adam). It builds against oneDNN 2.x (Debian's) and 3.x, whose API differs (onednn3_ceiling.sh
+// runs both).
 //   g++ -O2 -std=c++17 experiments/nn-speed/dnnl_ceiling.cpp -o /tmp/dnnl_ceiling -ldnnl
-//   OMP_NUM_THREADS=2 /tmp/dnnl_ceiling [thesis|default]
+//   OMP_NUM_THREADS=2 /tmp/dnnl_ceiling [thesis|default] [RES]
 #include <oneapi/dnnl/dnnl.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <oneapi/dnnl/dnnl.hpp>
 #include <string>
@@ -44,12 +47,12 @@ double median_of_five(F run) {
 
 // A residual block's three convolutions; a decoder block's first is a transposed convolution,
 // which runs as the convolution it is the adjoint of (large = its output).
-std::vector<Layer> layers(bool thesis) {
+std::vector<Layer> layers(bool thesis, int resolution) {
   const std::vector<int> enc = thesis ? std::vector<int>{3, 4, 8, 16, 32, 64, 128} : std::vector<int>{3, 8, 16, 32, 64, 64, 64};
   const std::vector<int> dec = thesis ? std::vector<int>{16, 256, 128, 64, 32, 16, 3} : std::vector<int>{16, 64, 64, 32, 16, 8, 3};
   const std::vector<int> strides = thesis ? std::vector<int>{2, 2, 2, 2, 2, 1} : std::vector<int>{2, 2, 2, 2, 1, 1};
   std::vector<Layer> out;
-  int side = 64;
+  int side = resolution;
   for (int i = 0; i < 6; ++i) {
     out.push_back({enc[i], enc[i + 1], strides[i], side});
     side /= strides[i];
@@ -69,17 +72,32 @@ std::vector<Layer> layers(bool thesis) {
 
 int main(int argc, char** argv) {
   const bool thesis = argc < 2 || std::string(argv[1]) != "default";
+  const int resolution = argc < 3 ? 64 : std::atoi(argv[2]);
+  if (resolution < 64 || resolution % 64 != 0) {
+    std::fprintf(stderr, "dnnl_ceiling: the resolution must be a multiple of 64, got %s\n", argv[2]);
+    return 1;
+  }
+  const dnnl_version_t* v = dnnl_version();
+  std::printf("# oneDNN %d.%d.%d\n", v->major, v->minor, v->patch);
   engine eng(engine::kind::cpu, 0);
   stream s(eng);
   const int batch = 32;
   double total = 0, flops = 0;
-  for (const Layer& l : layers(thesis)) {
+  for (const Layer& l : layers(thesis, resolution)) {
     const int small_side = (l.large_side - 1) / l.stride + 1;
     const memory::desc large({batch, l.large_channels, l.large_side, l.large_side}, dt::f32, tag::nhwc);
     const memory::desc small({batch, l.small_channels, small_side, small_side}, dt::f32, tag::nhwc);
     const memory::desc weights({l.small_channels, l.large_channels, 3, 3}, dt::f32, tag::any);
     const memory::desc bias({l.small_channels}, dt::f32, tag::x);
     const memory::dims strides{l.stride, l.stride}, pad{1, 1};
+#if DNNL_VERSION_MAJOR >= 3
+    const convolution_forward::primitive_desc f(eng, prop_kind::forward_training, algorithm::convolution_direct, large,
+                                                weights, bias, small, strides, pad, pad);
+    const convolution_backward_data::primitive_desc d(eng, algorithm::convolution_direct, large, weights, small,
+                                                      strides, pad, pad, f);
+    const convolution_backward_weights::primitive_desc w(eng, algorithm::convolution_direct, large, weights, bias,
+                                                         small, strides, pad, pad, f);
+#else
     const convolution_forward::primitive_desc f(
         convolution_forward::desc(prop_kind::forward_training, algorithm::convolution_direct, large, weights, bias,
                                   small, strides, pad, pad),
@@ -89,6 +107,7 @@ int main(int argc, char** argv) {
     const convolution_backward_weights::primitive_desc w(
         convolution_backward_weights::desc(algorithm::convolution_direct, large, weights, bias, small, strides, pad, pad),
         eng, f);
+#endif
     memory x(large, eng), y(small, eng), dx(large, eng), dy(small, eng), b(bias, eng), db(bias, eng);
     memory fw(f.weights_desc(), eng), dw_data(d.weights_desc(), eng), dw(w.diff_weights_desc(), eng);
     for (memory* m : {&x, &y, &dx, &dy, &b, &db, &fw, &dw_data, &dw}) {
@@ -112,8 +131,9 @@ int main(int argc, char** argv) {
                 l.small_channels, l.stride, l.large_side, t, layer_flops / t / 1e9, f.impl_info_str(),
                 d.impl_info_str(), w.impl_info_str());
   }
-  std::printf("%s autoencoder's 3x3 layers at 64x64, batch 32, three passes: %.4f s, %.1f GFLOP, %.1f GFLOP/s\n",
-              thesis ? "table A.3's" : "the default preset's", total, flops / 1e9, flops / total / 1e9);
+  std::printf("%s autoencoder's 3x3 layers at %dx%d, batch 32, three passes: %.4f s, %.1f GFLOP, %.1f GFLOP/s\n",
+              thesis ? "table A.3's" : "the default preset's", resolution, resolution, total, flops / 1e9,
+              flops / total / 1e9);
   const int n = 2048;
   std::vector<float> a(std::size_t(n) * n, 0.5f), bm(std::size_t(n) * n, 0.25f), c(std::size_t(n) * n);
   const double g = median_of_five([&] { dnnl_sgemm('N', 'N', n, n, n, 1.f, a.data(), n, bm.data(), n, 0.f, c.data(), n); });
