@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """hernav's networks beside PyTorch in the same minutes: rounds that alternate `hernav bench nn`
-and torch_reference.py (PyTorch fp32 and its bf16 autocast) on the same networks, 2 threads each,
-then the ratio of hernav's time to the faster of PyTorch's two, per network, over the rounds'
-medians. The networks: table A.3's autoencoder at 64², 128² and 256² and the default preset's at
+and torch_reference.py (PyTorch fp32 and its bf16 autocast, each also in the channels_last memory
+format with --torch ...-nhwc) on the same networks, 2 threads each, then the ratio of hernav's time
+to the fastest of PyTorch's settings, per network, over the rounds' medians. The networks: table A.3's autoencoder at 64², 128² and 256² and the default preset's at
 64² (its linear path included); the DRQN update of the thesis's head and of the default preset's.
 
     compare.py --python build/venv-sb3/bin/python [--hernav build/bin/hernav] [--rounds 3]
@@ -61,11 +61,15 @@ def one_round(args):
             times.update({f"{name} {k}": v for k, v in ours.items()})
             if i == 0:
                 resolved = (precision, used)
-    for bf16 in [kind == "bf16" for kind in args.torch]:
-        kind = "bf16" if bf16 else "fp32"
+    for kind in args.torch:
+        bf16, nhwc = kind.startswith("bf16"), kind.endswith("-nhwc")
+        layout = ["--channels-last"] if nhwc else []
         for res in (64, 128, 256):
-            times[f"torch {kind} thesis ae {res}"] = torch_bench(args.python, "ae", bf16, ["--res", str(res)])
-        times[f"torch {kind} default ae 64"] = torch_bench(args.python, "ae", bf16, ["--preset", "default", "--res", "64"])
+            times[f"torch {kind} thesis ae {res}"] = torch_bench(args.python, "ae", bf16, ["--res", str(res)] + layout)
+        times[f"torch {kind} default ae 64"] = torch_bench(
+            args.python, "ae", bf16, ["--preset", "default", "--res", "64"] + layout)
+        if nhwc:  # the memory format is the autoencoder's; the DRQN has no images
+            continue
         times[f"torch {kind} thesis drqn"] = torch_bench(args.python, "drqn", bf16, [])
         times[f"torch {kind} default drqn"] = torch_bench(
             args.python, "drqn", bf16, ["--preset", "default", "--components", "64", "--lstm", "64", "--fc", "128"])
@@ -84,11 +88,13 @@ def table(path):
              + (f" (convolutions on {library})" if r["precision"] == "fp32" else "")
              + f", {len(r['rounds'])} rounds (medians, seconds per step):", "",
              "| network | hernav | " + "".join(f"{o} | " for o in others)
-             + " | ".join(f"PyTorch {k}" for k in kinds) + " | hernav / the faster |",
+             + " | ".join(f"PyTorch {k}" for k in kinds)
+             + (" | hernav / the faster |" if len(kinds) <= 2 else " | hernav / the fastest |"),
              "|---|---|" + "---|" * (len(others) + len(kinds)) + "---|"]
     for net, ratio in r["ratio_to_faster_pytorch"].items():
         lines.append(f"| {net} | {m['hernav ' + net]:.4f} | " + "".join(f"{m[f'{o} {net}']:.4f} | " for o in others)
-                     + " | ".join(f"{m[f'torch {k} {net}']:.4f}" for k in kinds) + f" | **{ratio:.2f}×** |")
+                     + " | ".join(f"{m[f'torch {k} {net}']:.4f}" if f"torch {k} {net}" in m else "–" for k in kinds)
+                     + f" | **{ratio:.2f}×** |")
     return "\n".join(lines)
 
 
@@ -102,9 +108,11 @@ def main():
     parser.add_argument("--conv-library", nargs="+", default=["auto"], choices=["auto", "eigen", "onednn"],
                         help="the library of hernav's fp32 convolutions; the first gives the ratios")
     parser.add_argument("--json")
-    parser.add_argument("--torch", nargs="+", choices=["fp32", "bf16"], default=["fp32", "bf16"],
-                        help="PyTorch's precisions to time (where the CPU has no bf16 instructions, autocast "
-                             "emulates it: minutes per step at 256², so `--torch fp32` leaves it out)")
+    parser.add_argument("--torch", nargs="+", choices=["fp32", "bf16", "fp32-nhwc", "bf16-nhwc"],
+                        default=["fp32", "bf16"],
+                        help="PyTorch's settings to time: precision, and -nhwc for the autoencoder in "
+                             "torch.channels_last (where the CPU has no bf16 instructions, autocast emulates it: "
+                             "minutes per step at 256², so `--torch fp32 fp32-nhwc` leaves it out)")
     args = parser.parse_args()
     if args.table:
         print(table(args.table))
@@ -120,10 +128,11 @@ def main():
     networks = [k[len("hernav "):] for k in median if k.startswith("hernav ")]  # not "hernav/..."
     ratios = {}
     for net in networks:
-        best = min(median[f"torch {kind} {net}"] for kind in args.torch)
+        kinds = [kind for kind in args.torch if f"torch {kind} {net}" in median]
+        best = min(median[f"torch {kind} {net}"] for kind in kinds)
         ratios[net] = median[f"hernav {net}"] / best
         print(f"{net}: hernav {median['hernav ' + net]:.4f} s, "
-              + ", ".join(f"PyTorch {kind} {median[f'torch {kind} {net}']:.4f} s" for kind in args.torch)
+              + ", ".join(f"PyTorch {kind} {median[f'torch {kind} {net}']:.4f} s" for kind in kinds)
               + f": {ratios[net]:.2f}x the faster", file=sys.stderr)
     result = {"cpu": cpu(), "threads": 2, "precision": resolved[0], "conv_library": resolved[1],
               "torch_precisions": args.torch, "rounds": rounds,
