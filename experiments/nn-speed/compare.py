@@ -81,7 +81,7 @@ def table(path):
     with open(path) as f:
         r = json.load(f)
     m = r["median_s"]
-    kinds = r.get("torch_precisions", ["fp32", "bf16"])
+    kinds = r.get("torch_precisions", ["fp32", "bf16"])  # files from before the key timed these two
     library = r.get("conv_library", "eigen")  # files from before the key: hernav's own convolutions
     others = sorted({k.split(" ", 1)[0] for k in m if k.startswith("hernav/")})
     lines = [f"{r['cpu']}, {r['threads']} threads, hernav precision {r['precision']}"
@@ -109,7 +109,7 @@ def main():
                         help="the library of hernav's fp32 convolutions; the first gives the ratios")
     parser.add_argument("--json")
     parser.add_argument("--torch", nargs="+", choices=["fp32", "bf16", "fp32-nhwc", "bf16-nhwc"],
-                        default=["fp32", "bf16"],
+                        default=["fp32", "bf16", "fp32-nhwc", "bf16-nhwc"],
                         help="PyTorch's settings to time: precision, and -nhwc for the autoencoder in "
                              "torch.channels_last (where the CPU has no bf16 instructions, autocast emulates it: "
                              "minutes per step at 256², so `--torch fp32 fp32-nhwc` leaves it out)")
