@@ -82,7 +82,7 @@ def fresh_clone_rows():
             continue
         c = mine[-1]
         minutes, seconds = divmod(round(c["make_demo_s"]), 60)
-        rows.append((f"fresh clone's whole `make demo`, {c['machine']}, {isa} ({c['cpu_model']}, {c['date']})",
+        rows.append((f"fresh clone's `make demo`, {c['machine']}, {isa} ({c['cpu_model']}, {c['date']})",
                      f"{minutes} min {seconds} s: packages {c['deps_s']:.0f} s, build {c['build_s']:.0f} s, "
                      f"pipeline {c['pipeline_s']:.0f} s", "target: 12 min", link("default-preset")))
     return rows

@@ -7,6 +7,7 @@
 # times to results.json (fresh_clone.py). Needs root and debootstrap; run it on an idle machine.
 #   sudo experiments/default-preset/bare_machine.sh [DIR]   (default /tmp/hernav-bare)
 set -euo pipefail
+case "${1:-}" in -h | --help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 root=${1:-/tmp/hernav-bare}
@@ -14,7 +15,9 @@ root=${1:-/tmp/hernav-bare}
 command -v debootstrap > /dev/null || { echo "bare_machine: needs debootstrap (apt-get install debootstrap)" >&2; exit 1; }
 [ ! -e "$root" ] || { echo "bare_machine: $root exists; give a new folder" >&2; exit 1; }
 revision=$(git -C "$repo" rev-parse --short HEAD)
-debootstrap --variant=minbase bookworm "$root" http://deb.debian.org/debian > "$root.debootstrap.log"
+# debootstrap's own default mirror: the one a new user's Debian gets.
+debootstrap --variant=minbase bookworm "$root" > "$root.debootstrap.log" \
+  || { echo "bare_machine: debootstrap failed; see $root.debootstrap.log" >&2; exit 1; }
 mkdir -p "$root/src"
 unmount() { for m in src sys dev proc; do umount -R "$root/$m" 2> /dev/null || true; done; }
 trap unmount EXIT
@@ -32,9 +35,13 @@ EOF
 model=$(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 echo "# experiments/default-preset/bare_machine.sh: a fresh clone of $revision in a bare Debian 12 (debootstrap" \
   "--variant=minbase bookworm), make demo with CCACHE_DISABLE=1; $model, $(nproc) cores, $(date -u +%FT%TZ)" > "$root.log"
-chroot "$root" /bin/bash /root/demo.sh 2>&1 \
+if ! chroot "$root" /bin/bash /root/demo.sh 2>&1 \
   | grep -v -E "^(Preparing to unpack|Unpacking|Setting up|Selecting previously|\(Reading database|Processing triggers|update-alternatives)" \
-  >> "$root.log"
+  >> "$root.log"; then
+  echo "bare_machine: make demo failed in the bare machine; see $root.log" >&2
+  exit 1
+fi
+# Two words, deps_ms=... rest_ms=..., passed to fresh_clone.py as two arguments.
 times=$(grep -o "deps_ms=[0-9]* rest_ms=[0-9]*" "$root.log")
 pipeline=$(grep -o "demo: done in [0-9]* s" "$root.log" | grep -o "[0-9]*")
 python3 "$here/fresh_clone.py" $times pipeline_s="$pipeline" --revision "$revision" --log "$root.log" \

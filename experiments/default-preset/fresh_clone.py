@@ -42,8 +42,9 @@ def main():
         summary = json.load(open(args.summary))
         entry.update(validation_psnr_db=summary["validation_psnr_db"], test_psnr_db=summary["test_psnr_db"])
     results = json.load(open(RESULTS))
-    same = lambda e: (e["cpu"], e["revision"], e["date"]) == (isa, args.revision, date)
-    results["fresh_clones"] = [e for e in results.get("fresh_clones", []) if not same(e)] + [entry]
+    key = (isa, args.revision, date)
+    results["fresh_clones"] = [e for e in results.get("fresh_clones", [])
+                               if (e["cpu"], e["revision"], e["date"]) != key] + [entry]
     with open(RESULTS, "w") as f:
         json.dump(results, f, indent=1)
         f.write("\n")

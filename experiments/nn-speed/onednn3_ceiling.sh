@@ -8,6 +8,7 @@
 # RES: 64 (default), 128, 256; NETWORKS: "thesis default" (default), or one of them.
 # Needs mvn, unzip, g++ and libdnnl-dev; OMP_NUM_THREADS defaults to 2.
 set -euo pipefail
+case "${1:-}" in -h | --help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 rounds=${1:-3}
 resolution=${2:-64}
 networks=${3:-thesis default}
