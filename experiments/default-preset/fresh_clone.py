@@ -33,7 +33,7 @@ def main():
         parser.error(f"times: expected deps_ms=MS rest_ms=MS pipeline_s=S, got {' '.join(args.times)}")
     model, isa = cpu()
     date = datetime.date.today().isoformat()
-    log = f"bare-machine-make-demo-{date}-{isa.lower()}.log"
+    log = f"bare-machine-make-demo-{date}-{isa.lower()}-{args.revision}.log"
     shutil.copyfile(args.log, os.path.join(HERE, "results", log))
     entry = {"cpu": isa, "cpu_model": model, "revision": args.revision, "date": date, "machine": "bare Debian 12",
              "make_demo_s": round(deps + rest, 1), "deps_s": round(deps, 1), "pipeline_s": pipeline,
