@@ -1,13 +1,13 @@
 // How fast can oneDNN run the autoencoder's convolutions on this CPU at all? Times, with the
 // same oneDNN hernav links (fp32, NHWC activations, OMP_NUM_THREADS threads), each 3x3 layer of
-// table A.3's autoencoder (or the default preset's) at 64x64 (or RES), batch 32: forward,
-// backward data and backward weights, alone, median of 5 after a warm-up; then one large sgemm
-// (2048^3) as the CPU's practical peak. The sum over layers is a floor under any training step
-// built on these kernels (it leaves out the dense layers, the element-wise passes, the loss and
-// Adam). It builds against oneDNN 2.x (Debian's) and 3.x, whose API differs (onednn3_ceiling.sh
-// runs both).
+// table A.3's autoencoder (or the default preset's) at 64x64 (or RES), batch 32 (or BATCH):
+// forward, backward data and backward weights, alone, median of 5 after a warm-up; then one
+// large sgemm (2048^3) as the CPU's practical peak. The sum over layers is a floor under any
+// training step built on these kernels (it leaves out the dense layers, the element-wise passes,
+// the loss and Adam). It builds against oneDNN 2.x (Debian's) and 3.x, whose API differs
+// (onednn3_ceiling.sh runs both; data_parallel_ceiling.sh runs half batches side by side).
 //   g++ -O2 -std=c++17 experiments/nn-speed/dnnl_ceiling.cpp -o /tmp/dnnl_ceiling -ldnnl
-//   OMP_NUM_THREADS=2 /tmp/dnnl_ceiling [thesis|default] [RES]
+//   OMP_NUM_THREADS=2 /tmp/dnnl_ceiling [thesis|default] [RES] [BATCH]
 #include <oneapi/dnnl/dnnl.h>
 
 #include <algorithm>
@@ -77,11 +77,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dnnl_ceiling: the resolution must be a multiple of 64, got %s\n", argv[2]);
     return 1;
   }
+  const int batch = argc < 4 ? 32 : std::atoi(argv[3]);
+  if (batch < 1) {
+    std::fprintf(stderr, "dnnl_ceiling: the batch must be a positive count, got %s\n", argv[3]);
+    return 1;
+  }
   const dnnl_version_t* v = dnnl_version();
   std::printf("# oneDNN %d.%d.%d\n", v->major, v->minor, v->patch);
   engine eng(engine::kind::cpu, 0);
   stream s(eng);
-  const int batch = 32;
   double total = 0, flops = 0;
   for (const Layer& l : layers(thesis, resolution)) {
     const int small_side = (l.large_side - 1) / l.stride + 1;
@@ -131,8 +135,8 @@ int main(int argc, char** argv) {
                 l.small_channels, l.stride, l.large_side, t, layer_flops / t / 1e9, f.impl_info_str(),
                 d.impl_info_str(), w.impl_info_str());
   }
-  std::printf("%s autoencoder's 3x3 layers at %dx%d, batch 32, three passes: %.4f s, %.1f GFLOP, %.1f GFLOP/s\n",
-              thesis ? "table A.3's" : "the default preset's", resolution, resolution, total, flops / 1e9,
+  std::printf("%s autoencoder's 3x3 layers at %dx%d, batch %d, three passes: %.4f s, %.1f GFLOP, %.1f GFLOP/s\n",
+              thesis ? "table A.3's" : "the default preset's", resolution, resolution, batch, total, flops / 1e9,
               flops / total / 1e9);
   const int n = 2048;
   std::vector<float> a(std::size_t(n) * n, 0.5f), bm(std::size_t(n) * n, 0.25f), c(std::size_t(n) * n);
