@@ -2,8 +2,9 @@
 """hernav's networks beside PyTorch in the same minutes: rounds that alternate `hernav bench nn`
 and torch_reference.py (PyTorch fp32 and its bf16 autocast, each also in the channels_last memory
 format with --torch ...-nhwc) on the same networks, 2 threads each, then the ratio of hernav's time
-to the fastest of PyTorch's settings, per network, over the rounds' medians. The networks: table A.3's autoencoder at 64², 128² and 256² and the default preset's at
-64² (its linear path included); the DRQN update of the thesis's head and of the default preset's.
+to the fastest of PyTorch's settings, per network, over the rounds' medians. The networks: table
+A.3's autoencoder at 64², 128² and 256² and the default preset's at 64² (its linear path
+included); the DRQN update of the thesis's head and of the default preset's.
 
     compare.py --python build/venv-sb3/bin/python [--hernav build/bin/hernav] [--rounds 3]
                [--precision auto] [--conv-library auto [eigen ...]]
