@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Says how long each stage of the default pipeline will take on this CPU, before `make demo`
-starts them: the median seconds of the runs measured on this CPU's class (AMX, AVX512-BF16,
-AVX-512, AVX2) in experiments/default-preset/results.json. Prints nothing it cannot back."""
+starts them: the median seconds of the runs measured on this CPU (its model name) in
+experiments/default-preset/results.json, or, where this model has none, on its class (AMX,
+AVX512-BF16, AVX-512, AVX2) with the spread between the class's machines. Prints nothing it
+cannot back."""
 import importlib.util
 import json
 import os
-import re
 import statistics
 import sys
 
@@ -14,42 +15,49 @@ RESULTS = os.path.join(HERE, "..", "experiments", "default-preset", "results.jso
 STAGES = ("collect", "train-ae", "train", "eval")
 
 
-def cpu_class():
-    flags = set(re.search(r"^flags\s*:\s*(.+)$", open("/proc/cpuinfo").read(), re.M).group(1).split())
-    for flag, name in (("amx_bf16", "AMX"), ("avx512_bf16", "AVX512-BF16"), ("avx512f", "AVX-512"), ("avx2", "AVX2")):
-        if flag in flags:
-            return name
-    return "other"
-
-
-def current_preset():
-    """configs/default.yaml's digest, as the study's summarise.py takes it."""
+def summarise():
+    """The study's summarise.py: how it names the CPU and digests the preset."""
     path = os.path.join(os.path.dirname(RESULTS), "summarise.py")
     spec = importlib.util.spec_from_file_location("summarise", path)
-    summarise = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(summarise)
-    return summarise.preset_digest()
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def runs_of(rows):
+    return f"{len(rows)} run" + ("" if len(rows) == 1 else "s")
 
 
 def main():
     try:
         runs = json.load(open(RESULTS))["runs"]
-        isa, preset = cpu_class(), current_preset()
+        study = summarise()
+        (model, isa), preset = study.cpu(), study.preset_digest()
     except (OSError, ValueError, KeyError, AttributeError):
         return
     timed = [r for r in runs if r["cpu"] == isa and r.get("preset") == preset and r.get("seconds")]
     if not timed:
         print(f"demo: no timing of this preset on this CPU class ({isa}) yet (experiments/default-preset/)")
         return
+    mine = [r for r in timed if r["cpu_model"] == model]
+    basis = mine or timed
     parts = []
     for stage in STAGES:
-        seconds = [r["seconds"][stage] for r in timed if stage in r["seconds"]]
+        seconds = [r["seconds"][stage] for r in basis if stage in r["seconds"]]
         if seconds:
             parts.append(f"{stage} ~{statistics.median(seconds):.0f} s")
-    total = statistics.median(r["pipeline_s"] for r in timed)
+    if mine:
+        total = statistics.median(r["pipeline_s"] for r in mine)
+        print(f"demo: on this CPU ({model}, {isa}; {runs_of(mine)}): " + ", ".join(parts)
+              + f"; about {total / 60:.0f} min in all")
+        return
+    # Machines of one class differ by up to 2x: give the range of their medians.
     models = sorted({r["cpu_model"] for r in timed})
-    print(f"demo: on this CPU class ({isa}; measured on {', '.join(models)}, {len(timed)} runs): " + ", ".join(parts)
-          + f"; about {total / 60:.0f} min in all")
+    totals = [statistics.median(r["pipeline_s"] for r in timed if r["cpu_model"] == m) / 60 for m in models]
+    low, high = round(min(totals)), round(max(totals))
+    minutes = f"{low}" if low == high else f"{low}–{high}"
+    print(f"demo: on this CPU class ({isa}; measured on {', '.join(models)}, {runs_of(timed)}): " + ", ".join(parts)
+          + f"; about {minutes} min in all")
 
 
 if __name__ == "__main__":

@@ -28,8 +28,13 @@ REFERENCE = os.path.join(HERE, "torch_reference.py")
 
 
 def cpu():
+    """The CPU's model name, with its family and model numbers where a hypervisor hid the part number."""
     info = open("/proc/cpuinfo").read()
-    return re.search(r"^model name\s*:\s*(.+)$", info, re.M).group(1).strip()
+    model = re.search(r"^model name\s*:\s*(.+)$", info, re.M).group(1).strip()
+    if not re.search(r"\d", model):
+        family, number = (re.search(rf"^{k}\s*:\s*(\d+)$", info, re.M).group(1) for k in ("cpu family", "model"))
+        model += f" family {family} model {number}"
+    return model
 
 
 def hernav_bench(hernav, precision, library, default):

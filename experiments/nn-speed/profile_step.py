@@ -14,6 +14,8 @@ import re
 import subprocess
 import sys
 
+from compare import cpu
+
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 
@@ -56,8 +58,7 @@ def main():
     if not total:
         sys.exit("profile_step: no oneDNN execution in the output (is conv_library onednn and oneDNN verbose?)")
     shown = [os.path.relpath(c, ROOT) if os.path.isabs(c) else c for c in command]
-    model = re.search(r"^model name\s*:\s*(.+)$", open("/proc/cpuinfo").read(), re.M).group(1).strip()
-    print(f"# ONEDNN_VERBOSE=1 {' '.join(shown)}  ({model})")
+    print(f"# ONEDNN_VERBOSE=1 {' '.join(shown)}  ({cpu()})")
     print(f"# bench nn: {next((l for l in reversed(lines) if l.startswith('{')), '?')}")
     print(f"oneDNN executions: {sum(count.values())}, {total:.1f} ms")
     print("\n## per primitive and pass")
