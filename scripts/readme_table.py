@@ -50,40 +50,42 @@ def span(values, fmt):
     return fmt.format(low) if fmt.format(low) == fmt.format(high) else fmt.format(low) + "–" + fmt.format(high)
 
 
+def machines(entries):
+    """The (class, model name) pairs of results rows, by class (AMX first), then as first seen: one
+    class's machines differ by up to 2x (a Zen 1 and a Zen 3 are both "AMD EPYC, AVX2")."""
+    order = ("AMX", "AVX512-BF16", "AVX-512", "AVX2")
+    seen = list(dict.fromkeys((e["cpu"], e["cpu_model"]) for e in entries if e["cpu"] in order))
+    return sorted(seen, key=lambda m: order.index(m[0]))
+
+
 def default_preset_rows():
-    """The current default pipeline per CPU class, over its seeds (experiments/default-preset)."""
+    """The current default pipeline per CPU, over its seeds (experiments/default-preset)."""
     runs = [r for r in load("default-preset", "results.json")["runs"] if r.get("preset") == current_preset()]
     rows = []
-    for isa in ("AMX", "AVX512-BF16", "AVX-512", "AVX2"):
-        mine = [r for r in runs if r["cpu"] == isa]
-        if not mine:
-            continue
+    for isa, model in machines(runs):
+        mine = [r for r in runs if (r["cpu"], r["cpu_model"]) == (isa, model)]
         seeds = sorted(r["seed"] for r in mine)
+        consecutive = len(seeds) > 2 and seeds == list(range(seeds[0], seeds[-1] + 1))
+        seed_list = f"{seeds[0]}–{seeds[-1]}" if consecutive else ", ".join(map(str, seeds))
         timed = [r["pipeline_s"] for r in mine if r.get("pipeline_s")]
         took = f"; {span(timed, '{:.0f}')} s" if timed else ""
-        arithmetic = mine[0]["precision"]
-        if arithmetic == "fp32" and mine[0].get("conv_library") == "onednn":
-            arithmetic += " on oneDNN"
-        where = f"{mine[0]['cpu_model']}, {arithmetic}, {max(r['date'] for r in mine)}"
-        rows.append((f"`make demo`, {isa} ({where}), seeds {', '.join(map(str, seeds))}",
-                     f"{span([r['test_psnr_db'] for r in mine], '{:.1f}')} dB unseen rooms; "
+        # The arithmetic where the class has a choice (AVX2 and AVX-512 run fp32 only).
+        arithmetic = f"{mine[0]['precision']}, " if isa in ("AMX", "AVX512-BF16") else ""
+        rows.append((f"`make demo` seeds {seed_list}, {isa}, {model}, {arithmetic}{max(r['date'] for r in mine)}", f"{span([r['test_psnr_db'] for r in mine], '{:.1f}')} dB unseen; "
                      f"{span([100 * r['success_rate'] for r in mine], '{:.1f}')} % success{took}",
                      "thesis: 72 %", link("default-preset")))
     return rows
 
 
 def fresh_clone_rows():
-    """A fresh clone's whole make demo on a bare machine, the latest per CPU class (experiments/default-preset)."""
+    """A fresh clone's whole make demo on a bare machine, the latest per CPU (experiments/default-preset)."""
     clones = load("default-preset", "results.json").get("fresh_clones", [])
     rows = []
-    for isa in ("AMX", "AVX512-BF16", "AVX-512", "AVX2"):
-        mine = sorted((c for c in clones if c["cpu"] == isa), key=lambda c: c["date"])
-        if not mine:
-            continue
-        c = mine[-1]
+    for isa, model in machines(clones):
+        c = sorted((c for c in clones if (c["cpu"], c["cpu_model"]) == (isa, model)), key=lambda c: c["date"])[-1]
         minutes, seconds = divmod(round(c["make_demo_s"]), 60)
-        rows.append((f"fresh clone's `make demo`, {c['machine']}, {isa} ({c['cpu_model']}, {c['date']})",
-                     f"{minutes} min {seconds} s: packages {c['deps_s']:.0f} s, build {c['build_s']:.0f} s, "
+        rows.append((f"`make demo` on a {c['machine']}, {isa}, {model}, {c['date']}",
+                     f"{minutes} min {seconds} s: apt {c['deps_s']:.0f} s, build {c['build_s']:.0f} s, "
                      f"pipeline {c['pipeline_s']:.0f} s", "target: 12 min", link("default-preset")))
     return rows
 
