@@ -22,8 +22,21 @@ hernav_require(CLI11_FOUND "CLI11" libcli11-dev)
 find_package(assimp QUIET)
 hernav_require(assimp_FOUND "assimp" libassimp-dev)
 
-find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
-hernav_require(OpenCV_FOUND "OpenCV (core, imgproc, imgcodecs)" libopencv-dev)
+# OpenCV: the three modules hernav uses. Debian ships OpenCV's CMake config only in
+# libopencv-dev, which pulls in every module and what they need (VTK, Qt, FFmpeg: 187 of a bare
+# Debian 12's 587 packages for make deps, 568 MB), so each module's library and header are found
+# directly, as oneDNN's are below.
+set(OpenCV_LIBS "")
+set(OpenCV_INCLUDE_DIRS "")
+foreach(module core imgproc imgcodecs)
+  find_library(OPENCV_${module}_LIBRARY opencv_${module})
+  find_path(OPENCV_${module}_INCLUDE_DIR opencv2/${module}.hpp PATH_SUFFIXES opencv4)
+  hernav_require(OPENCV_${module}_LIBRARY "OpenCV's ${module} module" libopencv-${module}-dev)
+  hernav_require(OPENCV_${module}_INCLUDE_DIR "OpenCV's ${module} headers" libopencv-${module}-dev)
+  list(APPEND OpenCV_LIBS "${OPENCV_${module}_LIBRARY}")
+  list(APPEND OpenCV_INCLUDE_DIRS "${OPENCV_${module}_INCLUDE_DIR}")
+endforeach()
+list(REMOVE_DUPLICATES OpenCV_INCLUDE_DIRS)
 
 find_package(ZLIB QUIET)
 hernav_require(ZLIB_FOUND "zlib" zlib1g-dev)

@@ -7,7 +7,8 @@ set -euo pipefail
 packages=("$@")
 [ ${#packages[@]} -gt 0 ] || packages=(
   build-essential cmake pkg-config ccache
-  libeigen3-dev libbullet-dev libopencv-dev libassimp-dev libyaml-cpp-dev libcli11-dev
+  libeigen3-dev libbullet-dev libassimp-dev libyaml-cpp-dev libcli11-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libgtest-dev zlib1g-dev libdnnl-dev
   libopenmpi-dev openmpi-bin
