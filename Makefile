@@ -19,8 +19,12 @@ deps:
 	@scripts/install-deps.sh
 
 # The Python extension is built whenever the virtual environment is there (after `make test`).
+# A new build folder gets Ninja (install-deps.sh installs it): Make's generator compiles a
+# library's sources only once the libraries it links are built, which left one of two cores idle
+# for much of a clean build; a folder made before keeps its generator.
 configure: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) \
+	@generator=""; [ -f $(BUILD)/CMakeCache.txt ] || ! command -v ninja > /dev/null || generator="-G Ninja"; \
+	cmake -S . -B $(BUILD) $$generator -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) \
 	  $$(test -x $(PYTHON_ENV)/bin/python && echo -DHERNAV_PYTHON=ON -DPython_EXECUTABLE=$(abspath $(PYTHON_ENV))/bin/python) > /dev/null
 
 build: configure
