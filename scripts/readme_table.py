@@ -71,7 +71,9 @@ def default_preset_rows():
         took = f"; {span(timed, '{:.0f}')} s" if timed else ""
         # The arithmetic where the class has a choice (AVX2 and AVX-512 run fp32 only).
         arithmetic = f"{mine[0]['precision']}, " if isa in ("AMX", "AVX512-BF16") else ""
-        rows.append((f"`make demo` seeds {seed_list}, {isa}, {model}, {arithmetic}{max(r['date'] for r in mine)}", f"{span([r['test_psnr_db'] for r in mine], '{:.1f}')} dB unseen; "
+        date = max(r["date"] for r in mine)
+        rows.append((f"`make demo` seeds {seed_list}, {isa}, {model}, {arithmetic}{date}",
+                     f"{span([r['test_psnr_db'] for r in mine], '{:.1f}')} dB unseen; "
                      f"{span([100 * r['success_rate'] for r in mine], '{:.1f}')} % success{took}",
                      "thesis: 72 %", link("default-preset")))
     return rows
