@@ -32,9 +32,7 @@ git clone -q /src /root/hernav && cd /root/hernav
 t0=$(date +%s%N); make deps; t1=$(date +%s%N); make demo; t2=$(date +%s%N)
 echo "bare_machine: deps_ms=$(( (t1 - t0) / 1000000 )) rest_ms=$(( (t2 - t1) / 1000000 ))"
 EOF
-model=$(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
-family=$(grep -m1 "^cpu family" /proc/cpuinfo | cut -d: -f2 | tr -d " "); number=$(grep -m1 "^model\s*:" /proc/cpuinfo | cut -d: -f2 | tr -d " ")
-[[ $model =~ [0-9] ]] || model+=" family $family model $number"  # a part number hidden by a hypervisor
+model=$(python3 "$repo/scripts/cpu_name.py")
 echo "# experiments/default-preset/bare_machine.sh: a fresh clone of $revision in a bare Debian 12 (debootstrap" \
   "--variant=minbase bookworm), make demo with CCACHE_DISABLE=1; $model, $(nproc) cores, $(date -u +%FT%TZ)" > "$root.log"
 if ! chroot "$root" /bin/bash /root/demo.sh 2>&1 \

@@ -17,8 +17,11 @@ import json
 import os
 import re
 import subprocess
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+from cpu_name import cpu_name  # noqa: E402 (the path just above)
 RESULTS = os.path.join(HERE, "results.json")
 PRESET = os.path.join(HERE, "..", "..", "configs", "default.yaml")
 
@@ -38,12 +41,7 @@ def preset_digest(path=PRESET):
 def cpu():
     """The CPU's model name and the ISA class the presets are measured per (AMX, AVX512-BF16, AVX-512, AVX2)."""
     info = open("/proc/cpuinfo").read()
-    model = re.search(r"^model name\s*:\s*(.+)$", info, re.M).group(1).strip()
-    if not re.search(r"\d", model):
-        # A hypervisor that hides the part number ("AMD EPYC") leaves Zen 1 and Zen 3 one name;
-        # the family and model numbers tell them apart.
-        family, number = (re.search(rf"^{k}\s*:\s*(\d+)$", info, re.M).group(1) for k in ("cpu family", "model"))
-        model += f" family {family} model {number}"
+    model = cpu_name(info)
     flags = set(re.search(r"^flags\s*:\s*(.+)$", info, re.M).group(1).split())
     for flag, name in (("amx_bf16", "AMX"), ("avx512_bf16", "AVX512-BF16"), ("avx512f", "AVX-512"), ("avx2", "AVX2")):
         if flag in flags:

@@ -24,17 +24,9 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from cpu_name import cpu_name  # noqa: E402 (the path just above)
 REFERENCE = os.path.join(HERE, "torch_reference.py")
-
-
-def cpu():
-    """The CPU's model name, with its family and model numbers where a hypervisor hid the part number."""
-    info = open("/proc/cpuinfo").read()
-    model = re.search(r"^model name\s*:\s*(.+)$", info, re.M).group(1).strip()
-    if not re.search(r"\d", model):
-        family, number = (re.search(rf"^{k}\s*:\s*(\d+)$", info, re.M).group(1) for k in ("cpu family", "model"))
-        model += f" family {family} model {number}"
-    return model
 
 
 def hernav_bench(hernav, precision, library, default):
@@ -140,7 +132,7 @@ def main():
         print(f"{net}: hernav {median['hernav ' + net]:.4f} s, "
               + ", ".join(f"PyTorch {kind} {median[f'torch {kind} {net}']:.4f} s" for kind in kinds)
               + f": {ratios[net]:.2f}x the faster", file=sys.stderr)
-    result = {"cpu": cpu(), "threads": 2, "precision": resolved[0], "conv_library": resolved[1],
+    result = {"cpu": cpu_name(), "threads": 2, "precision": resolved[0], "conv_library": resolved[1],
               "torch_precisions": args.torch, "rounds": rounds,
               "median_s": median, "ratio_to_faster_pytorch": ratios}
     if args.json:

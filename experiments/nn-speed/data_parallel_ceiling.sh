@@ -11,7 +11,7 @@ rounds=${1:-3}
 here=$(cd "$(dirname "$0")" && pwd)
 binary=$(mktemp -d)/dnnl_ceiling
 g++ -O2 -std=c++17 "$here/dnnl_ceiling.cpp" -o "$binary" -ldnnl
-model=$(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+model=$(python3 "$here/../../scripts/cpu_name.py")
 echo "# experiments/nn-speed/data_parallel_ceiling.sh $rounds, $model, $(nproc) cores, $(date -u +%FT%TZ)"
 total() { grep "three passes" "$1" | sed 's/.*three passes: \([0-9.]*\) s.*/\1/'; }
 for r in $(seq "$rounds"); do

@@ -13,7 +13,7 @@ rounds=${2:-3}
 [ -x "$patched" ] || { echo "data_parallel_step: $patched is not an executable" >&2; exit 1; }
 step() { "$@" | python3 -c "import json,sys;print(json.loads(sys.stdin.read().splitlines()[-1])['ae_train_step_s']['64'])"; }
 args=(-q bench nn configs/default.yaml --precision fp32 --conv-library onednn --json)
-echo "# experiments/nn-speed/data_parallel_step.sh, $(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')," \
+echo "# experiments/nn-speed/data_parallel_step.sh, $(python3 scripts/cpu_name.py)," \
   "$(nproc) cores, $(date -u +%FT%TZ); seconds per training step"
 for r in $(seq "$rounds"); do
   echo "round $r, load $(cut -d' ' -f1 /proc/loadavg): as built, 2 threads $(step build/bin/hernav "${args[@]}" --threads 2);" \

@@ -27,7 +27,7 @@ g++ -O2 -std=c++17 "$here/dnnl_ceiling.cpp" -o "$work/ceiling2" -ldnnl
 g++ -O2 -std=c++17 -I"$root/include" "$here/dnnl_ceiling.cpp" -o "$work/ceiling3" "$root/libdnnl.so.3" \
   -Wl,-rpath,"$root"
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
-model=$(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+model=$(python3 "$here/../../scripts/cpu_name.py")
 echo "# experiments/nn-speed/onednn3_ceiling.sh $rounds $resolution '$networks', OMP_NUM_THREADS=$OMP_NUM_THREADS, $model, $(date -u +%FT%TZ)"
 for r in $(seq "$rounds"); do
   for net in $networks; do

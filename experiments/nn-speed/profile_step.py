@@ -14,9 +14,9 @@ import re
 import subprocess
 import sys
 
-from compare import cpu
-
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from cpu_name import cpu_name  # noqa: E402 (the path just above)
 
 
 def executions(lines):
@@ -58,7 +58,7 @@ def main():
     if not total:
         sys.exit("profile_step: no oneDNN execution in the output (is conv_library onednn and oneDNN verbose?)")
     shown = [os.path.relpath(c, ROOT) if os.path.isabs(c) else c for c in command]
-    print(f"# ONEDNN_VERBOSE=1 {' '.join(shown)}  ({cpu()})")
+    print(f"# ONEDNN_VERBOSE=1 {' '.join(shown)}  ({cpu_name()})")
     print(f"# bench nn: {next((l for l in reversed(lines) if l.startswith('{')), '?')}")
     print(f"oneDNN executions: {sum(count.values())}, {total:.1f} ms")
     print("\n## per primitive and pass")
