@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <memory>
 
 #include "hernav/ae/frame_dataset.hpp"
 #include "hernav/core/error.hpp"
@@ -12,6 +13,7 @@
 #include "hernav/core/run_files.hpp"
 #include "hernav/core/stop_request.hpp"
 #include "hernav/scenegen/scene_generator.hpp"
+#include "hernav/sim/render_device.hpp"
 #include "hernav/task/nav_task.hpp"
 
 namespace hernav::ae {
@@ -45,13 +47,15 @@ void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& 
 }
 
 // Random-policy episodes of the task in one scene until `frames` frames are taken; each step's
-// view counts, and an episode that ends starts the next.
-void roll_out(const std::string& scene_path, int scene_index, int frames, const sim::SimConfig& sim,
-              const task::TaskConfig& rules, Rng& rng, FrameDataset& out, Progress& progress, std::int64_t& done) {
-  sim::SimConfig config = sim;
-  config.scenes = {config::Path{scene_path}};
-  config.pose_cache = false;  // each frame is used once
-  task::NavTask walker(config, rules);
+// view counts, and an episode that ends starts the next. Drawn on `device`, which every room's
+// walker shares.
+void roll_out(const std::string& scene_path, int scene_index, int frames, const sim::SimConfig& config,
+              const task::TaskConfig& rules, const std::shared_ptr<sim::RenderDevice>& device, Rng& rng,
+              FrameDataset& out, Progress& progress, std::int64_t& done) {
+  sim::SimConfig one_room = config;
+  one_room.scenes = {config::Path{scene_path}};
+  task::NavTask walker(one_room, rules);
+  walker.sim().use_render_device(device);
   const auto next_episode = [&] { walker.begin(walker.draw(rng, task::GoalSet::train)); };
   next_episode();
   // The walk first, then its frames drawn together (FrameSource::frames), a chunk at a time: the
@@ -123,6 +127,9 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
   Progress progress("collect", total);
   std::int64_t done = 0;
   Rng rng(seed);
+  sim::SimConfig walk_config = sim;
+  walk_config.pose_cache = false;  // each frame is used once
+  const auto device = std::make_shared<sim::RenderDevice>(walk_config);
   for (const auto& [names, set] : {std::pair{&train, &train_set}, std::pair{&test, &test_set}}) {
     for (std::size_t i = 0; i < names->size(); ++i) {
       if (stop_requested()) {
@@ -135,7 +142,8 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
       if (recorded.rfind(staging.string(), 0) == 0) recorded = dir.string() + recorded.substr(staging.string().size());
       set->scenes.push_back(recorded);
       Rng scene_rng(rng.split());
-      roll_out((*names)[i], static_cast<int>(i), dataset.frames_per_scene, sim, rules, scene_rng, *set, progress, done);
+      roll_out((*names)[i], static_cast<int>(i), dataset.frames_per_scene, walk_config, rules, device, scene_rng, *set,
+               progress, done);
     }
   }
   progress.finish();

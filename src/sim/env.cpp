@@ -28,7 +28,7 @@ Env::Env(const SimConfig& config, std::vector<std::shared_ptr<const SceneWorld>>
 }
 
 Env::~Env() {
-  frame_sources_.clear();  // renderers go before their GL context
+  frame_sources_.clear();  // renderers go before their GL context (a shared device may stay)
 }
 
 const AgentState& Env::place(int scene, int pose) {
@@ -58,16 +58,28 @@ Move Env::step(Action action) {
 FrameSource& Env::frames(int scene) {
   auto& source = frame_sources_[static_cast<std::size_t>(scene)];
   if (!source) {
-    if (!context_) {
-      context_ = std::make_unique<GlContext>(config_.renderer);
-      if (config_.render_threads > 1) helper_ = RenderThread::open_beside(*context_);
-    }
+    const RenderDevice& device = *render_device();
     const auto& world = worlds_[static_cast<std::size_t>(scene)];
-    source = std::make_unique<FrameSource>(*context_, world, config_.camera,
+    source = std::make_unique<FrameSource>(device.context(), world, config_.camera,
                                            randomized_appearance(world->scene, config_.camera, config_.randomize),
-                                           config_.pose_cache, helper_.get());
+                                           config_.pose_cache, device.helper());
   }
   return *source;
+}
+
+const std::shared_ptr<RenderDevice>& Env::render_device() {
+  if (!device_) device_ = std::make_shared<RenderDevice>(config_);
+  return device_;
+}
+
+void Env::use_render_device(std::shared_ptr<RenderDevice> device) {
+  if (!device) fail("use_render_device: no device");
+  if (device_) fail("use_render_device: this env has drawn on a device of its own already");
+  if (device->platform() != config_.renderer || device->render_threads() != config_.render_threads)
+    fail("use_render_device: the device was made for sim.renderer ", config::name_of(device->platform()),
+         " and sim.render_threads ", device->render_threads(), ", this env has ", config::name_of(config_.renderer),
+         " and ", config_.render_threads);
+  device_ = std::move(device);
 }
 
 FrameView Env::frame() { return frames(state_.scene).frame(state_.pose); }

@@ -1,7 +1,7 @@
 // Rendering: real pictures (not flat), bit-identical for the same pose, different across
 // poses, the nearest surface seen, parts out of view left out without changing a picture, and
-// the pose cache, frames drawn together and frames drawn on the second display handing back the
-// same pixels as live rendering one frame at a time.
+// the pose cache, frames drawn together, frames drawn on the second display and on a device
+// shared by envs handing back the same pixels as live rendering one frame at a time.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -14,6 +14,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/sim/env.hpp"
 #include "hernav/sim/gl_context.hpp"
+#include "hernav/sim/render_device.hpp"
 #include "hernav/sim/render_thread.hpp"
 #include "hernav/sim/renderer.hpp"
 #include "sim_test_support.hpp"
@@ -164,6 +165,41 @@ TEST(Renderer, FramesDrawnOnTheSecondDisplayEqualTheFirstDisplays) {
           << "pose " << poses[k];
     }
   }
+}
+
+// Envs that draw one after another on one device (collect's walker per room) give the pixels
+// envs with devices of their own give, in a second room after the first env has gone too; a
+// device is given before the first frame, and only to an env with the settings it was made for.
+TEST(RenderDevice, EnvsTakingTurnsOnOneDeviceDrawWhatEnvsOfTheirOwnDraw) {
+  auto config = test::small_room_config();
+  config.pose_cache = false;
+  config.camera.depth = true;
+  auto default_room = config;
+  default_room.scenes = {config::Path{test::default_scene().string()}};
+  const auto device = std::make_shared<sim::RenderDevice>(config);
+  for (const auto* room : {&config, &default_room, &config}) {
+    sim::Env shared(*room), own(*room);
+    shared.use_render_device(device);
+    std::vector<int> poses;
+    for (int k = 0; k < 24; ++k) poses.push_back((k * 29) % shared.world(0).grid->pose_count());
+    const std::vector<sim::FrameView> views = shared.frames(0).frames(poses);
+    const std::vector<sim::FrameView> expected = own.frames(0).frames(poses);
+    EXPECT_EQ(shared.render_device(), device);
+    EXPECT_NE(own.render_device(), device);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      ASSERT_EQ(views[k].bytes(), expected[k].bytes());
+      ASSERT_EQ(std::memcmp(views[k].rgb, expected[k].rgb, expected[k].bytes()), 0)
+          << room->scenes[0].value << ", pose " << poses[k];
+      ASSERT_EQ(std::memcmp(views[k].depth, expected[k].depth, sizeof(float) * expected[k].width * expected[k].height), 0)
+          << room->scenes[0].value << ", pose " << poses[k];
+    }
+    EXPECT_THROW(shared.use_render_device(device), Error);  // it has drawn already
+  }
+  auto one_display = config;
+  one_display.render_threads = 1;
+  sim::Env other(one_display);
+  EXPECT_THROW(other.use_render_device(device), Error);
+  EXPECT_THROW(other.use_render_device(nullptr), Error);
 }
 
 TEST(RenderThread, RunsJobsOnItsOwnThreadAndHandsBackWhatTheyThrow) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "hernav/sim/frame_source.hpp"
-#include "hernav/sim/render_thread.hpp"
+#include "hernav/sim/render_device.hpp"
 #include "hernav/sim/scene_world.hpp"
 #include "hernav/sim/sim_config.hpp"
 
@@ -48,6 +48,12 @@ class Env {
   FrameView frame();
   FrameSource& frames(int scene);
 
+  // The device frames are drawn on, made on the first frame request unless given before it by
+  // use_render_device (an Error after it, or for a device made for another sim.renderer or
+  // sim.render_threads).
+  const std::shared_ptr<RenderDevice>& render_device();
+  void use_render_device(std::shared_ptr<RenderDevice> device);
+
   int action_count() const { return action_count_; }
   int scene_count() const { return static_cast<int>(worlds_.size()); }
   const SceneWorld& world(int scene) const { return *worlds_[static_cast<std::size_t>(scene)]; }
@@ -57,8 +63,7 @@ class Env {
  private:
   SimConfig config_;
   std::vector<std::shared_ptr<const SceneWorld>> worlds_;
-  std::unique_ptr<GlContext> context_;  // made on the first frame request
-  std::unique_ptr<RenderThread> helper_;  // a second display beside it, on llvmpipe (sim.render_threads)
+  std::shared_ptr<RenderDevice> device_;  // made on the first frame request, or shared
   std::vector<std::unique_ptr<FrameSource>> frame_sources_;
   int action_count_;
   AgentState state_;
