@@ -1,7 +1,9 @@
 #include "hernav/ae/collect.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <fstream>
+#include <future>
 #include <memory>
 
 #include "hernav/ae/frame_dataset.hpp"
@@ -14,6 +16,7 @@
 #include "hernav/core/stop_request.hpp"
 #include "hernav/scenegen/scene_generator.hpp"
 #include "hernav/sim/render_device.hpp"
+#include "hernav/sim/scene_world.hpp"
 #include "hernav/task/nav_task.hpp"
 
 namespace hernav::ae {
@@ -46,15 +49,16 @@ void add_generated(const GeneratedScenesConfig& g, const std::filesystem::path& 
   progress.finish();
 }
 
-// Random-policy episodes of the task in one scene until `frames` frames are taken; each step's
-// view counts, and an episode that ends starts the next. Drawn on `device`, which every room's
-// walker shares.
-void roll_out(const std::string& scene_path, int scene_index, int frames, const sim::SimConfig& config,
-              const task::TaskConfig& rules, const std::shared_ptr<sim::RenderDevice>& device, Rng& rng,
-              FrameDataset& out, Progress& progress, std::int64_t& done) {
+// Random-policy episodes of the task in one scene (`world`, loaded from scene_path) until `frames`
+// frames are taken; each step's view counts, and an episode that ends starts the next. Drawn on
+// `device`, which every room's walker shares.
+void roll_out(std::shared_ptr<const sim::SceneWorld> world, const std::string& scene_path, int scene_index, int frames,
+              const sim::SimConfig& config, const task::TaskConfig& rules,
+              const std::shared_ptr<sim::RenderDevice>& device, Rng& rng, FrameDataset& out, Progress& progress,
+              std::int64_t& done) {
   sim::SimConfig one_room = config;
   one_room.scenes = {config::Path{scene_path}};
-  task::NavTask walker(one_room, rules);
+  task::NavTask walker(one_room, rules, {std::move(world)});
   walker.sim().use_render_device(device);
   const auto next_episode = [&] { walker.begin(walker.draw(rng, task::GoalSet::train)); };
   next_episode();
@@ -80,6 +84,35 @@ void roll_out(const std::string& scene_path, int scene_index, int frames, const 
     }
   }
 }
+
+// The rooms' worlds in order, each loaded on a thread of its own while the rooms before it are
+// walked and drawn: loading (assimp, Bullet, the grid) took two thirds of collect's time on one
+// core and left the other one idle. A load's error comes out of next(), in the room's turn.
+class RoomLoader {
+ public:
+  RoomLoader(std::vector<std::string> paths, const sim::SimConfig& config) : paths_(std::move(paths)), config_(config) {
+    while (started_ < paths_.size() && started_ < kAhead) start();
+  }
+  std::shared_ptr<const sim::SceneWorld> next() {
+    if (started_ < paths_.size()) start();
+    auto world = pending_.front().get();
+    pending_.pop_front();
+    return world;
+  }
+
+ private:
+  static constexpr std::size_t kAhead = 2;  // rooms loading at once: two cores
+  void start() {
+    pending_.push_back(std::async(std::launch::async, [path = paths_[started_], this] {
+      return sim::load_scene_world(path, config_);
+    }));
+    ++started_;
+  }
+  std::vector<std::string> paths_;
+  sim::SimConfig config_;
+  std::size_t started_ = 0;
+  std::deque<std::future<std::shared_ptr<const sim::SceneWorld>>> pending_;  // waited for when it goes
+};
 
 void write_manifest(const std::filesystem::path& file, const FrameDataset& train, const FrameDataset& test) {
   std::string text = "index,split,scene,x,z,heading\n";
@@ -130,6 +163,9 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
   sim::SimConfig walk_config = sim;
   walk_config.pose_cache = false;  // each frame is used once
   const auto device = std::make_shared<sim::RenderDevice>(walk_config);
+  std::vector<std::string> rooms = train;
+  rooms.insert(rooms.end(), test.begin(), test.end());
+  RoomLoader loader(rooms, walk_config);
   for (const auto& [names, set] : {std::pair{&train, &train_set}, std::pair{&test, &test_set}}) {
     for (std::size_t i = 0; i < names->size(); ++i) {
       if (stop_requested()) {
@@ -142,8 +178,8 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
       if (recorded.rfind(staging.string(), 0) == 0) recorded = dir.string() + recorded.substr(staging.string().size());
       set->scenes.push_back(recorded);
       Rng scene_rng(rng.split());
-      roll_out((*names)[i], static_cast<int>(i), dataset.frames_per_scene, walk_config, rules, device, scene_rng, *set,
-               progress, done);
+      roll_out(loader.next(), (*names)[i], static_cast<int>(i), dataset.frames_per_scene, walk_config, rules, device,
+               scene_rng, *set, progress, done);
     }
   }
   progress.finish();

@@ -1,7 +1,9 @@
-// collect and train-ae on the small test room: determinism, the split by scene, learning,
-// resuming with the optimiser state, and one clear error for each kind of bad input.
+// collect and train-ae on the small test room: determinism, the split by scene, rooms loaded ahead
+// drawing their own views, learning, resuming with the optimiser state, and one clear error for
+// each kind of bad input.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "hernav/ae/trainer.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
+#include "hernav/sim/env.hpp"
 #include "../support/error_message.hpp"
 #include "ae_test_support.hpp"
 
@@ -43,6 +46,39 @@ TEST(Collect, IsDeterministicAndSplitsByScene) {
   std::filesystem::rename(ae::split_file(a.data_dir(), "test"), a.data_dir() / "val.frames");
   EXPECT_EQ(ae::split_file(a.data_dir(), "test"), a.data_dir() / "val.frames");
   EXPECT_EQ(ae::FrameDataset::load(ae::split_file(a.data_dir(), "test")).size(), test.size());
+}
+
+// Rooms load ahead of their turn and share one GL device: each frame must still be its room's
+// view at its recorded pose, as an env of that room alone draws it, and a room that fails to load
+// stops collect with its own error.
+TEST(Collect, EachRoomsFramesAreItsViewsWhenRoomsLoadAhead) {
+  AeRun a("collect_rooms");
+  const auto scenes = std::filesystem::path(HERNAV_SOURCE_DIR) / "scenes";
+  a.sim.scenes.push_back(config::Path{(scenes / "kitchen" / "scene.yaml").string()});
+  a.sim.scenes.push_back(config::Path{(scenes / "living_room" / "scene.yaml").string()});
+  a.dataset.frames_per_scene = 12;
+  ae::collect(a.dataset, a.sim, a.task, a.dir, 3);
+  const auto train = ae::FrameDataset::load(ae::split_file(a.data_dir(), "train"));
+  ASSERT_EQ(train.scenes.size(), 3u);
+  ASSERT_EQ(train.size(), 36u);
+  for (std::size_t room = 0; room < train.scenes.size(); ++room) {
+    sim::SimConfig alone = a.sim;
+    alone.scenes = {config::Path{train.scenes[room]}};
+    alone.pose_cache = false;
+    sim::Env env(alone);
+    for (std::size_t k = room * 12; k < room * 12 + 12; ++k) {
+      ASSERT_EQ(train.scene[k], static_cast<int>(room));
+      const sim::FrameView view = env.frames(0).frame(train.pose[k]);
+      ASSERT_EQ(view.bytes(), train.frame_bytes());
+      EXPECT_EQ(std::memcmp(view.rgb, train.frame(k), view.bytes()), 0) << "frame " << k << " of " << train.scenes[room];
+    }
+  }
+  AeRun b("collect_broken_room");
+  b.sim.scenes.push_back(config::Path{(scenes / "kitchen" / "scene.yaml").string()});
+  b.sim.scenes.push_back(config::Path{(b.dir / "missing" / "scene.yaml").string()});
+  const std::string e = test::error_message([&] { ae::collect(b.dataset, b.sim, b.task, b.dir, 3); });
+  EXPECT_NE(e.find("missing"), std::string::npos) << e;
+  EXPECT_FALSE(std::filesystem::exists(ae::split_file(b.data_dir(), "train")));
 }
 
 TEST(Collect, RefusesToReplaceADatasetSilently) {
