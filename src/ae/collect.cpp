@@ -94,9 +94,9 @@ class RoomLoader {
     while (started_ < paths_.size() && started_ < kAhead) start();
   }
   std::shared_ptr<const sim::SceneWorld> next() {
-    if (started_ < paths_.size()) start();
     auto world = pending_.front().get();
     pending_.pop_front();
+    if (started_ < paths_.size()) start();
     return world;
   }
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <future>
 #include <map>
 #include <memory>
 #include <set>
@@ -181,35 +183,57 @@ std::vector<std::filesystem::path> generate_scenes(const GeneratorOptions& o) {
   make_directories(o.out);
   if (::access(o.out.c_str(), W_OK) != 0) fail(o.out.string(), ": folder is not writable");
 
-  std::vector<fs::path> written;
+  // Rooms are made two at a time on threads of their own (each room's files depend on its seed
+  // alone) and written in order on this one.
+  struct Job {
+    std::string category;
+    int index;
+    std::string name;
+  };
+  std::vector<Job> jobs;
   for (const auto& category : categories)
-    for (int i = 1; i <= o.count; ++i) {
-      const std::string name = room_name(category, i, o.count);
-      GeneratedRoom room = generate_room(category, o.seed, i, o.width, o.depth, name);
-      const fs::path dir = o.flat ? o.out : o.out / name;
-      // Only what a room consists of is replaced; anything else in the folder stays.
-      if (o.force) {
-        fs::remove(dir / "scene.yaml", ec);
-        fs::remove_all(dir / "meshes", ec);
-        fs::remove_all(dir / "textures", ec);
-      }
-      make_directories(dir / "meshes");
-      make_directories(dir / "textures");
-      // scene.yaml last, so that it only appears once everything it names is there.
-      for (const auto& [path, bytes] : room.files)
-        if (path != "scene.yaml") write_file_atomic(dir / path, bytes);
-      for (const auto& [path, bytes] : room.files)
-        if (path == "scene.yaml") write_file_atomic(dir / path, bytes);
-      sim::SceneFile check;
-      config::Document::load(dir / "scene.yaml", {}).read_into(check);
-      if (o.room_written)
-        o.room_written();
-      else
-        log::info(name, ": ", room.width, " x ", room.depth, " x ", room.height, " m, ", room.scene.objects.size(),
-                  " objects (", room.kinds, " kinds), ", room.triangles, " triangles, about ", room.reachable_estimate,
-                  " reachable cells of ", kGrid, " m");
-      written.push_back(dir / "scene.yaml");
+    for (int i = 1; i <= o.count; ++i) jobs.push_back({category, i, room_name(category, i, o.count)});
+  constexpr std::size_t kAhead = 2;  // rooms in the making at once: two cores
+  std::deque<std::future<GeneratedRoom>> making;
+  std::size_t started = 0;
+  const auto start_next = [&] {
+    if (started == jobs.size()) return;
+    making.push_back(std::async(std::launch::async, [&o, job = jobs[started]] {
+      return generate_room(job.category, o.seed, job.index, o.width, o.depth, job.name);
+    }));
+    ++started;
+  };
+  while (started < std::min(kAhead, jobs.size())) start_next();
+  std::vector<fs::path> written;
+  for (const Job& job : jobs) {
+    GeneratedRoom room = making.front().get();
+    making.pop_front();
+    start_next();
+    const std::string& name = job.name;
+    const fs::path dir = o.flat ? o.out : o.out / name;
+    // Only what a room consists of is replaced; anything else in the folder stays.
+    if (o.force) {
+      fs::remove(dir / "scene.yaml", ec);
+      fs::remove_all(dir / "meshes", ec);
+      fs::remove_all(dir / "textures", ec);
     }
+    make_directories(dir / "meshes");
+    make_directories(dir / "textures");
+    // scene.yaml last, so that it only appears once everything it names is there.
+    for (const auto& [path, bytes] : room.files)
+      if (path != "scene.yaml") write_file_atomic(dir / path, bytes);
+    for (const auto& [path, bytes] : room.files)
+      if (path == "scene.yaml") write_file_atomic(dir / path, bytes);
+    sim::SceneFile check;
+    config::Document::load(dir / "scene.yaml", {}).read_into(check);
+    if (o.room_written)
+      o.room_written();
+    else
+      log::info(name, ": ", room.width, " x ", room.depth, " x ", room.height, " m, ", room.scene.objects.size(),
+                " objects (", room.kinds, " kinds), ", room.triangles, " triangles, about ", room.reachable_estimate,
+                " reachable cells of ", kGrid, " m");
+    written.push_back(dir / "scene.yaml");
+  }
   return written;
 }
 

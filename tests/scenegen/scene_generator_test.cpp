@@ -191,7 +191,17 @@ TEST(SceneGenerator, RoomOfASeedDoesNotDependOnTheCount) {
   EXPECT_TRUE(one == first);
   EXPECT_NE(first.at("scene.yaml"), second.at("scene.yaml"));
   EXPECT_NE(first.at("textures/wall_0.png"), second.at("textures/wall_0.png"));
-  fs::remove_all(a), fs::remove_all(b);
+  // Rooms are made two at a time on threads of their own: each folder holds its own room's files.
+  const fs::path c = fresh_dir("three");
+  generate_scenes(options("bathroom", 3, 9, c));
+  for (int i = 1; i <= 3; ++i) {
+    const std::string name = "bathroom_0" + std::to_string(i);
+    const auto on_disk = read_tree(c / name);
+    const GeneratedRoom made = generate_room("bathroom", 9, i, 0, 0, name);
+    ASSERT_EQ(on_disk.size(), made.files.size()) << name;
+    for (const auto& [path, bytes] : made.files) EXPECT_EQ(on_disk.at(path), bytes) << name << "/" << path;
+  }
+  fs::remove_all(a), fs::remove_all(b), fs::remove_all(c);
 }
 
 TEST(SceneGenerator, EveryCategoryReadsBackAndImports) {
