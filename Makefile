@@ -16,7 +16,7 @@ SB3_ENV ?= $(BUILD)/venv-sb3
 all: build
 
 deps:
-	@scripts/install-deps.sh
+	@CMAKE_FLAGS="$(CMAKE_FLAGS)" scripts/install-deps.sh
 
 # The Python extension is built whenever the virtual environment is there (after `make test`).
 # A new build folder gets Ninja (install-deps.sh installs it): Make's generator compiles a

@@ -2,8 +2,8 @@
 """Says how long each stage of the default pipeline will take on this CPU, before `make demo`
 starts them: the median seconds of the runs measured on this CPU (its model name) in
 experiments/default-preset/results.json, or, where this model has none, on its class (AMX,
-AVX512-BF16, AVX-512, AVX2) with the spread between the class's machines. Prints nothing it
-cannot back."""
+AVX512-BF16, AVX-512, AVX2) with the spread between the class's machines; of each machine, the
+runs of the revision it measured last. Prints nothing it cannot back."""
 import importlib.util
 import json
 import os
@@ -39,8 +39,10 @@ def main():
     if not timed:
         print(f"demo: no timing of this preset on this CPU class ({isa}) yet (experiments/default-preset/)")
         return
-    mine = [r for r in timed if r["cpu_model"] == model]
-    basis = mine or timed
+    models = sorted({r["cpu_model"] for r in timed})
+    latest = {m: study.latest_revision([r for r in timed if r["cpu_model"] == m]) for m in models}
+    mine = latest.get(model, [])
+    basis = mine or [r for m in models for r in latest[m]]
     parts = []
     for stage in STAGES:
         seconds = [r["seconds"][stage] for r in basis if stage in r["seconds"]]
@@ -52,11 +54,10 @@ def main():
               + f"; about {total / 60:.0f} min in all")
         return
     # Machines of one class differ by up to 2x: give the range of their medians.
-    models = sorted({r["cpu_model"] for r in timed})
-    totals = [statistics.median(r["pipeline_s"] for r in timed if r["cpu_model"] == m) / 60 for m in models]
+    totals = [statistics.median(r["pipeline_s"] for r in latest[m]) / 60 for m in models]
     low, high = round(min(totals)), round(max(totals))
     minutes = f"{low}" if low == high else f"{low}–{high}"
-    print(f"demo: on this CPU class ({isa}; measured on {', '.join(models)}, {runs_of(timed)}): " + ", ".join(parts)
+    print(f"demo: on this CPU class ({isa}; measured on {', '.join(models)}, {runs_of(basis)}): " + ", ".join(parts)
           + f"; about {minutes} min in all")
 
 

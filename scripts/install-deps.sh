@@ -2,7 +2,9 @@
 # Installs the Debian packages hernav builds and runs with (or, given names, those packages:
 # scripts/fuzz.sh asks for clang). Does nothing when all are present. Python 3 is among them:
 # make demo's plan (scripts/demo_plan.py) and make test's virtual environment need it, and a
-# bare Debian has none.
+# bare Debian has none. Open MPI comes only for a build with data-parallel training
+# (CMAKE_FLAGS holding -DHERNAV_MPI=ON, as make passes it): 31 packages, gfortran among them, that
+# the default build never uses.
 set -euo pipefail
 packages=("$@")
 [ ${#packages[@]} -gt 0 ] || packages=(
@@ -11,9 +13,11 @@ packages=("$@")
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libgtest-dev zlib1g-dev libdnnl-dev
-  libopenmpi-dev openmpi-bin
   python3 python3-venv python3-dev
 )
+if [ $# -eq 0 ]; then
+  case " ${CMAKE_FLAGS:-} " in *HERNAV_MPI=ON*) packages+=(libopenmpi-dev openmpi-bin) ;; esac
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

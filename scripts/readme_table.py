@@ -36,13 +36,13 @@ def pct(x):
     return f"{100 * x:.1f} %"
 
 
-def current_preset():
-    """configs/default.yaml's digest, as experiments/default-preset/summarise.py takes it."""
+def default_preset_study():
+    """experiments/default-preset/summarise.py: how it digests the preset and picks a machine's runs."""
     path = os.path.join(ROOT, "experiments", "default-preset", "summarise.py")
     spec = importlib.util.spec_from_file_location("summarise", path)
     summarise = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(summarise)
-    return summarise.preset_digest()
+    return summarise
 
 
 def span(values, fmt):
@@ -59,11 +59,13 @@ def machines(entries):
 
 
 def default_preset_rows():
-    """The current default pipeline per CPU, over its seeds (experiments/default-preset)."""
-    runs = [r for r in load("default-preset", "results.json")["runs"] if r.get("preset") == current_preset()]
+    """The current default pipeline per CPU, over the seeds of the revision it measured last
+    (experiments/default-preset)."""
+    study = default_preset_study()
+    runs = [r for r in load("default-preset", "results.json")["runs"] if r.get("preset") == study.preset_digest()]
     rows = []
     for isa, model in machines(runs):
-        mine = [r for r in runs if (r["cpu"], r["cpu_model"]) == (isa, model)]
+        mine = study.latest_revision([r for r in runs if (r["cpu"], r["cpu_model"]) == (isa, model)])
         seeds = sorted(r["seed"] for r in mine)
         consecutive = len(seeds) > 2 and seeds == list(range(seeds[0], seeds[-1] + 1))
         seed_list = f"{seeds[0]}–{seeds[-1]}" if consecutive else ", ".join(map(str, seeds))

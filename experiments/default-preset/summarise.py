@@ -38,6 +38,12 @@ def preset_digest(path=PRESET):
     return hashlib.sha256("\n".join(lines).encode()).hexdigest()[:12]
 
 
+def latest_revision(runs):
+    """Of one machine's runs, in the order they were added, those of the revision measured last:
+    the figures of the code as it is, not a mix of revisions (scripts/demo_plan.py, the README)."""
+    return [r for r in runs if r["revision"] == runs[-1]["revision"]] if runs else []
+
+
 def cpu():
     """The CPU's model name and the ISA class the presets are measured per (AMX, AVX512-BF16, AVX-512, AVX2)."""
     info = open("/proc/cpuinfo").read()
@@ -52,15 +58,15 @@ def cpu():
 def table(preset):
     """The rows of one preset as the README's markdown table."""
     runs = [r for r in json.load(open(RESULTS))["runs"] if r["preset"] == preset]
-    lines = ["| CPU (class) | precision | seed | PSNR train / held-out / unseen rooms | greedy success "
+    lines = ["| CPU (class) | precision | revision | seed | PSNR train / held-out / unseen rooms | greedy success "
              "(500 episodes) | SPL | collect / train-ae / train / eval | pipeline |",
-             "|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         arithmetic = r["precision"] + (" on oneDNN" if r.get("conv_library") == "onednn" else "")
         low, high = r["success_ci95"]
         sec = r.get("seconds") or {}
         stages = " / ".join(f"{sec[k]:.0f}" for k in ("collect", "train-ae", "train", "eval")) + " s" if sec else "-"
-        lines.append(f"| {r['cpu_model']} ({r['cpu']}) | {arithmetic} | {r['seed']} | {r['train_psnr_db']:.1f} / "
+        lines.append(f"| {r['cpu_model']} ({r['cpu']}) | {arithmetic} | {r['revision']} | {r['seed']} | {r['train_psnr_db']:.1f} / "
                      f"{r['validation_psnr_db']:.1f} / {r['test_psnr_db']:.1f} dB | {100 * r['success_rate']:.1f} % "
                      f"({100 * low:.1f}–{100 * high:.1f}) | {r['spl']:.2f} | {stages} | "
                      + (f"{r['pipeline_s']:.0f} s |" if r.get("pipeline_s") else "- |"))
