@@ -1,15 +1,14 @@
 #include "hernav/ae/collect.hpp"
 
 #include <algorithm>
-#include <deque>
 #include <fstream>
-#include <future>
 #include <memory>
 
 #include "hernav/ae/frame_dataset.hpp"
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/prefetch.hpp"
 #include "hernav/core/progress.hpp"
 #include "hernav/core/rng.hpp"
 #include "hernav/core/run_files.hpp"
@@ -85,35 +84,6 @@ void roll_out(std::shared_ptr<const sim::SceneWorld> world, const std::string& s
   }
 }
 
-// The rooms' worlds in order, each loaded on a thread of its own while the rooms before it are
-// walked and drawn: loading (assimp, Bullet, the grid) took two thirds of collect's time on one
-// core and left the other one idle. A load's error comes out of next(), in the room's turn.
-class RoomLoader {
- public:
-  RoomLoader(std::vector<std::string> paths, const sim::SimConfig& config) : paths_(std::move(paths)), config_(config) {
-    while (started_ < paths_.size() && started_ < kAhead) start();
-  }
-  std::shared_ptr<const sim::SceneWorld> next() {
-    auto world = pending_.front().get();
-    pending_.pop_front();
-    if (started_ < paths_.size()) start();
-    return world;
-  }
-
- private:
-  static constexpr std::size_t kAhead = 2;  // rooms loading at once: two cores
-  void start() {
-    pending_.push_back(std::async(std::launch::async, [path = paths_[started_], this] {
-      return sim::load_scene_world(path, config_);
-    }));
-    ++started_;
-  }
-  std::vector<std::string> paths_;
-  sim::SimConfig config_;
-  std::size_t started_ = 0;
-  std::deque<std::future<std::shared_ptr<const sim::SceneWorld>>> pending_;  // waited for when it goes
-};
-
 void write_manifest(const std::filesystem::path& file, const FrameDataset& train, const FrameDataset& test) {
   std::string text = "index,split,scene,x,z,heading\n";
   const auto rows = [&](const FrameDataset& d, const char* split) {
@@ -165,7 +135,10 @@ CollectSummary collect(const DatasetConfig& dataset, const sim::SimConfig& sim, 
   const auto device = std::make_shared<sim::RenderDevice>(walk_config);
   std::vector<std::string> rooms = train;
   rooms.insert(rooms.end(), test.begin(), test.end());
-  RoomLoader loader(rooms, walk_config);
+  // Rooms load (assimp, Bullet, the grid) two ahead while one is walked and drawn: loading one
+  // at a time took two thirds of collect's time on one core and left the other idle.
+  Prefetch<std::shared_ptr<const sim::SceneWorld>> loader(
+      rooms.size(), 2, [&](std::size_t i) { return sim::load_scene_world(rooms[i], walk_config); });
   for (const auto& [names, set] : {std::pair{&train, &train_set}, std::pair{&test, &test_set}}) {
     for (std::size_t i = 0; i < names->size(); ++i) {
       if (stop_requested()) {

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
-#include <future>
 #include <map>
 #include <memory>
 #include <set>
@@ -14,6 +12,7 @@
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
 #include "hernav/core/log.hpp"
+#include "hernav/core/prefetch.hpp"
 #include "hernav/core/rng.hpp"
 #include "mesh_export.hpp"
 #include "procedural_textures.hpp"
@@ -193,22 +192,12 @@ std::vector<std::filesystem::path> generate_scenes(const GeneratorOptions& o) {
   std::vector<Job> jobs;
   for (const auto& category : categories)
     for (int i = 1; i <= o.count; ++i) jobs.push_back({category, i, room_name(category, i, o.count)});
-  constexpr std::size_t kAhead = 2;  // rooms in the making at once: two cores
-  std::deque<std::future<GeneratedRoom>> making;
-  std::size_t started = 0;
-  const auto start_next = [&] {
-    if (started == jobs.size()) return;
-    making.push_back(std::async(std::launch::async, [&o, job = jobs[started]] {
-      return generate_room(job.category, o.seed, job.index, o.width, o.depth, job.name);
-    }));
-    ++started;
-  };
-  while (started < std::min(kAhead, jobs.size())) start_next();
+  Prefetch<GeneratedRoom> making(jobs.size(), 2, [&](std::size_t i) {
+    return generate_room(jobs[i].category, o.seed, jobs[i].index, o.width, o.depth, jobs[i].name);
+  });
   std::vector<fs::path> written;
   for (const Job& job : jobs) {
-    GeneratedRoom room = making.front().get();
-    making.pop_front();
-    start_next();
+    GeneratedRoom room = making.next();
     const std::string& name = job.name;
     const fs::path dir = o.flat ? o.out : o.out / name;
     // Only what a room consists of is replaced; anything else in the folder stays.
