@@ -3,6 +3,7 @@
 // rooms while it writes one. A job's exception comes out of next(), in that item's turn; jobs
 // still running when the Prefetch goes are waited for.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <deque>
 #include <functional>
@@ -17,8 +18,8 @@ class Prefetch {
   // make(i) for i < count, at most `ahead` of them (at least one) running or done before next()
   // takes them. make must be safe to call on several threads at once.
   Prefetch(std::size_t count, std::size_t ahead, std::function<T(std::size_t)> make)
-      : count_(count), ahead_(ahead < 1 ? 1 : ahead), make_(std::move(make)) {
-    while (started_ < count_ && started_ < ahead_) start_next();
+      : count_(count), make_(std::move(make)) {
+    while (started_ < count_ && started_ < std::max<std::size_t>(ahead, 1)) start_next();
   }
 
   // Item i of the list, the i-th call; the caller asks for at most `count` items. After an item
@@ -43,7 +44,6 @@ class Prefetch {
     ++started_;
   }
   std::size_t count_;
-  std::size_t ahead_;
   std::function<T(std::size_t)> make_;
   std::size_t started_ = 0;
   std::deque<std::future<T>> pending_;  // declared last: goes first, waiting for its jobs
