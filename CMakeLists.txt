@@ -75,9 +75,8 @@ hernav_module(rl       DEPS nn sim ae task plot)
 hernav_module(pipeline DEPS core sim scenegen task nn ae rl plot)
 hernav_module(exp      DEPS pipeline)
 hernav_module(cli      DEPS pipeline exp PCH <CLI/CLI.hpp>)
-# CLI11 is header-only: each source that includes it compiles its inline code again. A unity
-# build of the command line (its sources in two batches) compiles it twice instead of 15 times.
-set_target_properties(hernav_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+# CLI11 is header-only: each source that includes it compiles its inline code again, once per
+# unity batch (hernav_module) instead of once per source.
 
 add_executable(hernav apps/hernav.cpp)
 hernav_enable_warnings(hernav)
@@ -97,9 +96,11 @@ endif()
 
 # `package:` paths in scenes (docs/scenes.md) ask the Python the build was configured with for a
 # package's folder, unless $HERNAV_PYTHON names another. Defined on the one source that reads it
-# (it skips the precompiled header, built without the definition), so a new Python rebuilds one file.
+# (it skips the precompiled header, built without the definition, and core's unity batches), so a
+# new Python rebuilds one file.
 set(python_package_source "${CMAKE_CURRENT_SOURCE_DIR}/src/core/python_package.cpp")
-set_source_files_properties("${python_package_source}" PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties("${python_package_source}" PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 if(Python_EXECUTABLE)
   set_property(SOURCE "${python_package_source}" APPEND PROPERTY COMPILE_DEFINITIONS
                "HERNAV_BUILD_PYTHON=\"${Python_EXECUTABLE}\"")

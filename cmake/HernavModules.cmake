@@ -34,6 +34,11 @@ function(hernav_module name)
   # Private headers of a module (scenegen's parts) sit beside its sources.
   target_include_directories(hernav_${name} PUBLIC "${view}" PRIVATE "${PROJECT_SOURCE_DIR}/src/${name}")
   hernav_enable_warnings(hernav_${name})
+  # Unity batches, as the test programs have: the headers' inline code and the Eigen products
+  # they share are compiled once per batch of eight sources, not per source (a clean build of the
+  # binary on two Zen 1 cores: 208 s against 271; docs/architecture.md). A helper in a source's
+  # anonymous namespace needs a name unique within its module.
+  set_target_properties(hernav_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   # core precompiles the common headers and the other modules reuse them, unless a module names
   # headers of its own (cmake/HernavPch.cmake).
   if(name STREQUAL "core" OR MODULE_PCH)

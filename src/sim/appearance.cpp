@@ -5,14 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "hernav/core/files.hpp"
 #include "hernav/core/rng.hpp"
 
 namespace hernav::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // One stream per option, so turning one option on does not change the draws of another.
 enum Stream : std::uint64_t { kColour, kLight, kIntensity, kHeight, kPitch, kTexture };
@@ -46,7 +45,7 @@ Appearance scene_appearance(const Scene& scene, const CameraConfig& camera) {
   a.ambient = scene.ambient;
   for (const auto& m : scene.materials) a.material_colour.push_back(m.color);
   a.camera_height_m = static_cast<float>(camera.height_m);
-  a.camera_pitch_rad = static_cast<float>(camera.pitch_deg * kPi / 180.0);
+  a.camera_pitch_rad = static_cast<float>(camera.pitch_deg * std::numbers::pi / 180.0);
   return a;
 }
 
@@ -63,9 +62,9 @@ Appearance randomized_appearance(const Scene& scene, const CameraConfig& camera,
   if (r.light_deg > 0) {
     Rng rng = stream(kLight);
     // A turn of up to light_deg about a random axis (uniform on the sphere).
-    const double z = rng.uniform(-1.0, 1.0), phi = 2 * kPi * rng.uniform(), s = std::sqrt(std::max(0.0, 1 - z * z));
+    const double z = rng.uniform(-1.0, 1.0), phi = 2 * std::numbers::pi * rng.uniform(), s = std::sqrt(std::max(0.0, 1 - z * z));
     const Eigen::Vector3f axis(static_cast<float>(s * std::cos(phi)), static_cast<float>(s * std::sin(phi)), static_cast<float>(z));
-    const float angle = static_cast<float>(rng.uniform() * r.light_deg * kPi / 180.0);
+    const float angle = static_cast<float>(rng.uniform() * r.light_deg * std::numbers::pi / 180.0);
     a.light_direction = Eigen::AngleAxisf(angle, axis) * a.light_direction;
   }
   if (r.light_intensity > 0) {
@@ -81,7 +80,7 @@ Appearance randomized_appearance(const Scene& scene, const CameraConfig& camera,
   if (r.camera_pitch_deg > 0) {
     Rng rng = stream(kPitch);
     const double pitch_deg = camera.pitch_deg + rng.uniform(-r.camera_pitch_deg, r.camera_pitch_deg);
-    a.camera_pitch_rad = static_cast<float>(pitch_deg * kPi / 180.0);
+    a.camera_pitch_rad = static_cast<float>(pitch_deg * std::numbers::pi / 180.0);
   }
   if (r.texture > 0) {
     Rng rng = stream(kTexture);

@@ -9,14 +9,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "hernav/core/error.hpp"
 
 namespace hernav::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Lighting and the material colour are computed per vertex: the meshes are flat-shaded
 // (assimp's flat normals), so the result is the same on the whole face, and llvmpipe's
@@ -64,20 +63,6 @@ GLuint compile(GLenum kind, const char* source) {
   return shader;
 }
 
-// One part's triangles in the index buffer, and the box around them, for culling.
-struct PartRange {
-  GLsizei count;
-  std::size_t offset;  // bytes into the index buffer
-  Eigen::AlignedBox3f box;
-};
-
-// One draw call per texture: the indices of every part using it, contiguous; each frame sends
-// the ranges of the parts in view.
-struct DrawRange {
-  std::size_t texture;  // into Gl::textures; the last one is plain white
-  std::vector<PartRange> parts;
-};
-
 // True when the box lies wholly beyond one of the view's six clip planes, so that none of it can
 // reach a pixel. The margin (far above float rounding) keeps a box that only touches a plane.
 bool outside_view(const Eigen::AlignedBox3f& box, const Eigen::Matrix4f& view_projection) {
@@ -97,13 +82,25 @@ bool outside_view(const Eigen::AlignedBox3f& box, const Eigen::Matrix4f& view_pr
 
 }  // namespace
 
-
 // One off-screen framebuffer: colour and depth renderbuffers of the camera's size.
 struct RenderTarget {
   GLuint fbo = 0, color_rb = 0, depth_rb = 0;
 };
 
 struct Renderer::Gl {
+  // One part's triangles in the index buffer, and the box around them, for culling.
+  struct PartRange {
+    GLsizei count;
+    std::size_t offset;  // bytes into the index buffer
+    Eigen::AlignedBox3f box;
+  };
+  // One draw call per texture: the indices of every part using it, contiguous; each frame sends
+  // the ranges of the parts in view.
+  struct DrawRange {
+    std::size_t texture;  // into textures; the last one is plain white
+    std::vector<PartRange> parts;
+  };
+
   GLuint program = 0, vao = 0, vbo = 0, ibo = 0;
   std::vector<RenderTarget> targets;  // by slot; slot 0 made with the renderer, the others on first use
   GLint u_view_projection = -1, u_light = -1, u_ambient = -1, u_map = -1;
@@ -120,7 +117,7 @@ struct Renderer::Gl {
 };
 
 CameraPose camera_pose(const Eigen::Vector2d& position, int heading) {
-  return {position, (heading & 3) * kPi / 2};
+  return {position, (heading & 3) * std::numbers::pi / 2};
 }
 
 Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraConfig& camera)
@@ -134,7 +131,7 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
       want_depth_(camera.depth),
       eye_height_(appearance.camera_height_m),
       pitch_rad_(appearance.camera_pitch_rad),
-      fov_rad_(static_cast<float>(camera.fov_deg * kPi / 180.0)) {
+      fov_rad_(static_cast<float>(camera.fov_deg * std::numbers::pi / 180.0)) {
   if (appearance.material_colour.size() != scene.materials.size())
     fail("renderer: the appearance has ", appearance.material_colour.size(), " material colours, the scene ",
          scene.materials.size(), " materials");
@@ -201,7 +198,7 @@ Renderer::Renderer(const GlContext& context, const Scene& scene, const CameraCon
   std::vector<std::uint32_t> indices;
   for (std::size_t t = parts_by_texture.size(); t-- > 0;) {
     if (parts_by_texture[t].empty()) continue;
-    DrawRange draw{t, {}};
+    Gl::DrawRange draw{t, {}};
     for (auto placed = parts_by_texture[t].rbegin(); placed != parts_by_texture[t].rend(); ++placed) {
       const std::vector<std::uint32_t>& own = placed->part->indices;
       const std::size_t whole = own.size() / 3 * 3;  // whole triangles
@@ -361,7 +358,7 @@ void Renderer::draw(const CameraPose& pose, int slot) {
     g.counts.clear();
     g.starts.clear();
     std::size_t next = 0;  // where the last range ends
-    for (const PartRange& part : draw.parts) {
+    for (const Gl::PartRange& part : draw.parts) {
       if (outside_view(part.box, view_projection)) continue;
       if (!g.counts.empty() && part.offset == next) {
         g.counts.back() += part.count;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <tuple>
 #include <opencv2/imgcodecs.hpp>
@@ -19,8 +20,6 @@
 
 namespace hernav::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 cv::Mat to_rgb(const cv::Mat& image) {
   cv::Mat rgb;
@@ -86,7 +85,7 @@ float metres_per_unit(MeshUnits units) {
 // The object's rotation and scale (with its unit), then the translation that puts the point
 // `align` names at `position`; that point is taken from the rotated, scaled triangle meshes.
 Eigen::Matrix4f object_transform(const SceneObjectFile& object, const aiScene& ai) {
-  const auto rad = [](double deg) { return static_cast<float>(deg * kPi / 180.0); };
+  const auto rad = [](double deg) { return static_cast<float>(deg * std::numbers::pi / 180.0); };
   Eigen::Affine3f linear = Eigen::Affine3f::Identity();
   linear.rotate(Eigen::AngleAxisf(rad(object.rotation_deg[2]), Eigen::Vector3f::UnitZ()));
   linear.rotate(Eigen::AngleAxisf(rad(object.rotation_deg[1]), Eigen::Vector3f::UnitY()));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "hernav/core/error.hpp"
 #include "hernav/core/files.hpp"
@@ -15,7 +16,6 @@ namespace hernav::task {
 namespace {
 
 constexpr const char* kFormat = "hernav-episodes-1";
-constexpr double kPi = 3.14159265358979323846;
 
 std::string hex(std::uint32_t v) {
   char text[9];
@@ -36,7 +36,7 @@ JsonObject episode_json(const NavTask& task, const EpisodeSpec& e, std::size_t i
   // Yaw about +y in (-180°, 180°]: hernav's camera looks along +z at heading 0 and turns by 90°
   // a heading.
   const int heading = sim::NavGrid::pose_heading(e.start_pose);
-  const double yaw = (heading <= 2 ? heading : heading - sim::kHeadings) * kPi / 2;
+  const double yaw = (heading <= 2 ? heading : heading - sim::kHeadings) * std::numbers::pi / 2;
   JsonArray path;
   for (const int c : shortest_path(grid, start_cell, [&](int cell) { return cell == e.goal_cell; })) path.add(c);
   return JsonObject()

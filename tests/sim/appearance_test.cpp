@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <opencv2/core.hpp>
 
@@ -19,12 +20,11 @@ namespace {
 using sim::Appearance;
 using sim::RandomizeConfig;
 
-constexpr double kPi = 3.14159265358979323846;
 
 sim::Scene small_room_scene() { return sim::load_scene(test::small_room()); }
 
 double angle_deg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  return std::acos(std::clamp(double(a.normalized().dot(b.normalized())), -1.0, 1.0)) * 180.0 / kPi;
+  return std::acos(std::clamp(double(a.normalized().dot(b.normalized())), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
 TEST(Appearance, EachOptionMovesOnlyWhatItNamesWithinItsBound) {
@@ -70,7 +70,7 @@ TEST(Appearance, EachOptionMovesOnlyWhatItNamesWithinItsBound) {
   EXPECT_NE(moved.camera_height_m, base.camera_height_m);
   EXPECT_LE(std::abs(moved.camera_height_m - base.camera_height_m), 0.2f + 1e-6f);
   EXPECT_NE(moved.camera_pitch_rad, 0.0f);
-  EXPECT_LE(std::abs(moved.camera_pitch_rad), float(10 * kPi / 180) + 1e-6f);
+  EXPECT_LE(std::abs(moved.camera_pitch_rad), float(10 * std::numbers::pi / 180) + 1e-6f);
   // Turning another option on leaves these draws as they were (a stream per option).
   view.colour = 0.3;
   EXPECT_EQ(sim::randomized_appearance(scene, camera, view).camera_height_m, moved.camera_height_m);
