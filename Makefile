@@ -43,8 +43,10 @@ test-sb3: python-env
 	@PYTHONPATH=$(abspath $(BUILD))/python HERNAV_BINARY=$(abspath $(BUILD))/bin/hernav OMP_NUM_THREADS=1 \
 	  $(SB3_ENV)/bin/python -m pytest -q -p no:cacheprovider -m sb3 python/tests
 
-# The demo builds the binary alone (the test programs are `make test`'s).
+# The demo builds the binary alone (the test programs are `make test`'s), after saying how long
+# a clean build took on this CPU (scripts/demo_plan.py --build; demo.sh plans the stages).
 demo: configure
+	@if command -v python3 > /dev/null; then python3 scripts/demo_plan.py --build || true; fi
 	@cmake --build $(BUILD) -j $(JOBS) --target hernav
 	@scripts/demo.sh $(BUILD)/bin/hernav $(RUN)
 

@@ -3,7 +3,10 @@
 starts them: the median seconds of the runs measured on this CPU (its model name) in
 experiments/default-preset/results.json, or, where this model has none, on its class (AMX,
 AVX512-BF16, AVX-512, AVX2) with the spread between the class's machines; of each machine, the
-runs of the revision it measured last. Prints nothing it cannot back."""
+runs of the revision it measured last. With --build, how long the binary's clean build took in
+the bare-machine runs (fresh_clones), the same way; make demo says it before it builds. Prints
+nothing it cannot back."""
+import argparse
 import importlib.util
 import json
 import os
@@ -28,12 +31,40 @@ def runs_of(rows):
     return f"{len(rows)} run" + ("" if len(rows) == 1 else "s")
 
 
+def build_line(clones, model, isa, latest_revision):
+    """The line make demo prints before it builds: the clean build's seconds in the bare-machine
+    runs of this CPU model (its last measured revision), else of its class's machines."""
+    timed = [c for c in clones if c["cpu"] == isa and c.get("build_s")]
+    if not timed:
+        return f"demo: building the binary (no clean build timed on this CPU class, {isa}, yet)"
+    models = sorted({c["cpu_model"] for c in timed})
+    latest = {m: latest_revision([c for c in timed if c["cpu_model"] == m]) for m in models}
+    mine = latest.get(model, [])
+    if mine:
+        seconds = statistics.median(c["build_s"] for c in mine)
+        where = f"this CPU ({model}, {isa}; {runs_of(mine)} on a bare machine)"
+        took = f"~{seconds:.0f} s"
+    else:
+        medians = [statistics.median(c["build_s"] for c in latest[m]) for m in models]
+        low, high = round(min(medians)), round(max(medians))
+        where = f"this CPU class ({isa}; measured on {', '.join(models)})"
+        took = f"~{low} s" if low == high else f"{low}–{high} s"
+    return f"demo: building the binary; a clean build took {took} on {where}, less with a build folder made before"
+
+
 def main():
+    parser = argparse.ArgumentParser(description="How long make demo's stages take on this CPU (results.json).")
+    parser.add_argument("--build", action="store_true", help="the binary's clean build instead of the pipeline")
+    args = parser.parse_args()
     try:
-        runs = json.load(open(RESULTS))["runs"]
+        results = json.load(open(RESULTS))
+        runs = results["runs"]
         study = summarise()
         (model, isa), preset = study.cpu(), study.preset_digest()
     except (OSError, ValueError, KeyError, AttributeError):
+        return
+    if args.build:
+        print(build_line(results.get("fresh_clones", []), model, isa, study.latest_revision))
         return
     timed = [r for r in runs if r["cpu"] == isa and r.get("preset") == preset and r.get("seconds")]
     if not timed:
