@@ -74,9 +74,9 @@ hernav_module(ae       DEPS nn sim scenegen task plot)
 hernav_module(rl       DEPS nn sim ae task plot)
 hernav_module(pipeline DEPS core sim scenegen task nn ae rl plot)
 hernav_module(exp      DEPS pipeline)
+# CLI11 is header-only: its inline code is compiled once per unity batch of the command line's
+# sources (hernav_module), on top of its own precompiled header.
 hernav_module(cli      DEPS pipeline exp PCH <CLI/CLI.hpp>)
-# CLI11 is header-only: each source that includes it compiles its inline code again, once per
-# unity batch (hernav_module) instead of once per source.
 
 add_executable(hernav apps/hernav.cpp)
 hernav_enable_warnings(hernav)
