@@ -31,23 +31,28 @@ def runs_of(rows):
     return f"{len(rows)} run" + ("" if len(rows) == 1 else "s")
 
 
+def latest_per_model(rows, latest_revision):
+    """Each CPU model's rows of the revision it measured last, by model name, in name order."""
+    models = sorted({r["cpu_model"] for r in rows})
+    return {m: latest_revision([r for r in rows if r["cpu_model"] == m]) for m in models}
+
+
 def build_line(clones, model, isa, latest_revision):
     """The line make demo prints before it builds: the clean build's seconds in the bare-machine
     runs of this CPU model (its last measured revision), else of its class's machines."""
     timed = [c for c in clones if c["cpu"] == isa and c.get("build_s")]
     if not timed:
         return f"demo: building the binary (no clean build timed on this CPU class, {isa}, yet)"
-    models = sorted({c["cpu_model"] for c in timed})
-    latest = {m: latest_revision([c for c in timed if c["cpu_model"] == m]) for m in models}
+    latest = latest_per_model(timed, latest_revision)
     mine = latest.get(model, [])
     if mine:
         seconds = statistics.median(c["build_s"] for c in mine)
         where = f"this CPU ({model}, {isa}; {runs_of(mine)} on a bare machine)"
         took = f"~{seconds:.0f} s"
     else:
-        medians = [statistics.median(c["build_s"] for c in latest[m]) for m in models]
+        medians = [statistics.median(c["build_s"] for c in rows) for rows in latest.values()]
         low, high = round(min(medians)), round(max(medians))
-        where = f"this CPU class ({isa}; measured on {', '.join(models)})"
+        where = f"this CPU class ({isa}; measured on {', '.join(latest)})"
         took = f"~{low} s" if low == high else f"{low}–{high} s"
     return f"demo: building the binary; a clean build took {took} on {where}, less with a build folder made before"
 
@@ -70,10 +75,9 @@ def main():
     if not timed:
         print(f"demo: no timing of this preset on this CPU class ({isa}) yet (experiments/default-preset/)")
         return
-    models = sorted({r["cpu_model"] for r in timed})
-    latest = {m: study.latest_revision([r for r in timed if r["cpu_model"] == m]) for m in models}
+    latest = latest_per_model(timed, study.latest_revision)
     mine = latest.get(model, [])
-    basis = mine or [r for m in models for r in latest[m]]
+    basis = mine or [r for rows in latest.values() for r in rows]
     parts = []
     for stage in STAGES:
         seconds = [r["seconds"][stage] for r in basis if stage in r["seconds"]]
@@ -85,10 +89,10 @@ def main():
               + f"; about {total / 60:.0f} min in all")
         return
     # Machines of one class differ by up to 2x: give the range of their medians.
-    totals = [statistics.median(r["pipeline_s"] for r in latest[m]) / 60 for m in models]
+    totals = [statistics.median(r["pipeline_s"] for r in rows) / 60 for rows in latest.values()]
     low, high = round(min(totals)), round(max(totals))
     minutes = f"{low}" if low == high else f"{low}–{high}"
-    print(f"demo: on this CPU class ({isa}; measured on {', '.join(models)}, {runs_of(basis)}): " + ", ".join(parts)
+    print(f"demo: on this CPU class ({isa}; measured on {', '.join(latest)}, {runs_of(basis)}): " + ", ".join(parts)
           + f"; about {minutes} min in all")
 
 
